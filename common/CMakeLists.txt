@@ -1,0 +1,29 @@
+# argus_core: every algorithm of Argus, testable without any middleware.
+add_library(argus_core
+  src/core/types.cpp
+  src/models/sensor_model.cpp
+  src/models/proximity_sensor.cpp
+  src/visibility/matrix_norm.cpp
+  src/visibility/fusion.cpp
+  src/occlusion/obstacle.cpp
+  src/kinematics/rail.cpp
+  src/world/trajectory.cpp
+  src/tracker/chi_square.cpp
+  src/tracker/kalman.cpp
+  src/dispatch/sensor_cell.cpp
+  src/dispatch/pose_search.cpp
+  src/dispatch/joint_positioning.cpp
+  src/dispatch/normalized_visibility.cpp
+  src/dispatch/dispatcher.cpp
+  src/scenario/yaml_field.cpp
+  src/scenario/scenario.cpp
+  src/sim/random.cpp
+  src/sim/episode.cpp
+  src/sim/output.cpp
+)
+add_library(Argus::core ALIAS argus_core)
+argus_target_options(argus_core)
+target_include_directories(argus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(argus_core
+  PUBLIC Eigen3::Eigen yaml-cpp
+  PRIVATE nlohmann_json::nlohmann_json)

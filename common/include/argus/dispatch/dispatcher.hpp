@@ -1,0 +1,96 @@
+#pragma once
+// The dispatcher contract: at the start of each search interval choose the fusion subset
+// for the first demand instant of the rolling horizon and a desired pose for every
+// sensor; during the interval re-position sensors when predictions move (replanning).
+// The fusion subset of an interval never changes once chosen (seed 000).
+
+#include "argus/dispatch/pose_search.hpp"
+#include "argus/tracker/kalman.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace argus {
+
+enum class Role { kIdle, kAssigned, kPreassigned };
+std::string to_string(Role role);
+
+// One demand instant of the rolling horizon and the demand point the plan is aimed at.
+struct HorizonSlot {
+  int demand = 0;
+  PointPrediction planned;
+};
+
+struct SensorTask {
+  Role role = Role::kIdle;
+  int slot = -1;   // index into DispatchPlan::slots, -1 when idle
+  RailState goal;  // desired pose (u, alpha) at the slot's demand instant
+};
+
+struct DispatchPlan {
+  std::vector<HorizonSlot> slots;     // slots[0] is the demand instant being serviced
+  std::vector<SensorTask> tasks;      // one per sensor
+  std::vector<size_t> fusion_subset;  // sensors assigned to slots[0], best first
+};
+
+// What a dispatcher sees: the time, the sensors' states, and the latest predictions of the
+// horizon's demand points (horizon[0] = first demand instant, at most m entries).
+struct DispatchRequest {
+  double now = 0.0;
+  const std::vector<RailState>* states = nullptr;
+  const std::vector<PointPrediction>* horizon = nullptr;
+  std::vector<int> demands;  // demand index of each horizon entry
+};
+
+struct DispatchOptions {
+  size_t k = 3;                  // fusion subset size
+  PoseSearchOptions search;
+  double replan_confidence = 0.95;  // confidence region that, once left, triggers replanning
+};
+
+class Dispatcher {
+ public:
+  virtual ~Dispatcher() = default;
+  virtual std::string name() const = 0;
+  virtual DispatchPlan plan(const DispatchRequest& request) const = 0;
+  // Returns the number of horizon slots whose demand point was replaced.
+  virtual int replan(DispatchPlan& plan, const DispatchRequest& request) const = 0;
+};
+
+// Replaces each slot's planned demand point that the latest prediction has left the
+// confidence region of; returns which slots changed.
+std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchRequest& request,
+                                           double chi_square_threshold);
+
+// Seed 000's heuristic dispatcher: assignment & positioning, preassignment &
+// prepositioning, replanning. With zero speeds it is the "static" system (coordination only).
+class HeuristicDispatcher final : public Dispatcher {
+ public:
+  HeuristicDispatcher(const SensorCell& cell, const DispatchOptions& options);
+  std::string name() const override { return "heuristic"; }
+  DispatchPlan plan(const DispatchRequest& request) const override;
+  int replan(DispatchPlan& plan, const DispatchRequest& request) const override;
+
+ private:
+  const SensorCell& cell_;
+  DispatchOptions options_;
+  double threshold_;
+};
+
+// Seed 000's non-dispatching baseline: "all the sensors, all the time"; nobody moves.
+class NonDispatcher final : public Dispatcher {
+ public:
+  NonDispatcher(const SensorCell& cell, const DispatchOptions& options);
+  std::string name() const override { return "non-dispatching"; }
+  DispatchPlan plan(const DispatchRequest& request) const override;
+  int replan(DispatchPlan& plan, const DispatchRequest& request) const override;
+
+ private:
+  const SensorCell& cell_;
+  double threshold_;
+};
+
+Vec3 to_point(const VecN& mean);
+
+}  // namespace argus

@@ -1,0 +1,99 @@
+#pragma once
+// Best-possible and best-achievable poses of a rail sensor for one demand point
+// (seed 001 §2.2; positioning strategy of seed 002 §2.3).
+//
+// The feasible region (rail positions reachable at rest before the demand instant, and
+// pan angles reachable in the same time) is discretised into `positions` rail positions;
+// at each, the axis is turned as close to the demand point as the stage allows (every
+// model's covariance grows with the bearing off the axis, so aiming is optimal for any
+// score that rewards a smaller covariance). A golden-section search then refines the best
+// sample between its neighbours.
+
+#include "argus/dispatch/sensor_cell.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace argus {
+
+struct PoseSearchOptions {
+  int positions = 32;    // samples of the feasible rail interval, >= 2
+  int refinements = 20;  // golden-section iterations around the best sample, >= 0
+  int joint_sweeps = 2;  // coordinate-ascent sweeps when positioning a fusion subset jointly
+};
+
+struct PoseChoice {
+  RailState state;          // desired u and alpha; u_dot = 0 (at rest)
+  double visibility = 0.0;  // the score reached from that pose
+};
+
+// The pose at rail coordinate u with the axis turned toward `target` within `angles`.
+RailState aimed_state(const RailSensor& sensor, double u, const Interval& angles, const Vec3& target);
+
+// Best pose for `score(RailState) -> double` with u in `positions`, alpha in `angles`.
+template <typename Score>
+PoseChoice best_pose_for(const RailSensor& sensor, const Interval& positions, const Interval& angles,
+                         const Vec3& target, const PoseSearchOptions& options, const Score& score) {
+  auto evaluate = [&](double u) {
+    PoseChoice c;
+    c.state = aimed_state(sensor, u, angles, target);
+    c.visibility = score(c.state);
+    return c;
+  };
+  const int samples = positions.width() > 0.0 ? std::max(options.positions, 2) : 1;
+  const double step = samples > 1 ? positions.width() / (samples - 1) : 0.0;
+  PoseChoice best = evaluate(positions.lo);
+  int best_index = 0;
+  for (int i = 1; i < samples; ++i) {
+    const PoseChoice candidate = evaluate(positions.lo + i * step);
+    if (candidate.visibility > best.visibility) {
+      best = candidate;
+      best_index = i;
+    }
+  }
+  if (samples == 1 || options.refinements == 0) return best;
+
+  // Golden-section search in the bracket around the best sample.
+  constexpr double kInvPhi = 0.6180339887498949;
+  double lo = positions.lo + std::max(best_index - 1, 0) * step;
+  double hi = std::min(positions.hi, positions.lo + (best_index + 1) * step);
+  double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
+  PoseChoice p1 = evaluate(x1), p2 = evaluate(x2);
+  for (int i = 0; i < options.refinements; ++i) {
+    if (p1.visibility >= p2.visibility) {
+      hi = x2; x2 = x1; p2 = p1;
+      x1 = hi - kInvPhi * (hi - lo);
+      p1 = evaluate(x1);
+    } else {
+      lo = x1; x1 = x2; p1 = p2;
+      x2 = lo + kInvPhi * (hi - lo);
+      p2 = evaluate(x2);
+    }
+  }
+  if (p1.visibility > best.visibility) best = p1;
+  if (p2.visibility > best.visibility) best = p2;
+  return best;
+}
+
+// Best single-sensor visibility v_s with u in `positions` and alpha in `angles`.
+PoseChoice best_pose_within(const SensorCell& cell, size_t sensor, const Interval& positions,
+                            const Interval& angles, const Vec3& target, const PoseSearchOptions& options);
+
+// The region a sensor can reach from `state` within dt under its dynamics.
+struct FeasibleRegion {
+  Interval positions;
+  Interval angles;
+};
+FeasibleRegion feasible_region(const SensorCell& cell, size_t sensor, const RailState& state, double dt);
+// The whole rail and stage (workspace limits only).
+FeasibleRegion whole_range(const SensorCell& cell, size_t sensor);
+
+// Best v_s reachable from `state` within dt under the sensor's dynamics.
+PoseChoice best_achievable_pose(const SensorCell& cell, size_t sensor, const RailState& state, double dt,
+                                const Vec3& target, const PoseSearchOptions& options);
+
+// Best v_s anywhere on the rail and stage.
+PoseChoice best_possible_pose(const SensorCell& cell, size_t sensor, const Vec3& target,
+                              const PoseSearchOptions& options);
+
+}  // namespace argus

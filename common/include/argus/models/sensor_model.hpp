@@ -1,0 +1,50 @@
+#pragma once
+// What every sensor model offers the visibility measures and pose searches.
+
+#include "argus/core/types.hpp"
+#include "argus/visibility/matrix_norm.hpp"
+
+#include <memory>
+#include <optional>
+
+namespace argus {
+
+// Where a sensor is and where its axis points. alpha is the pan angle of the axis in the
+// world x-y plane (counter-clockwise from +x); beta its elevation above that plane
+// (always 0 in a planar world).
+struct SensorPose {
+  Vec3 position = Vec3::Zero();
+  double alpha = 0.0;
+  double beta = 0.0;
+};
+
+// Range, bearing and elevation of a target as the sensor of Fig. 2 (seed 000) sees it.
+struct PolarGeometry {
+  double range = 0.0;          // r, metres
+  double bearing = 0.0;        // theta = azimuth - alpha, wrapped to (-pi, pi]
+  double elevation = 0.0;      // phi = absolute elevation - beta
+  double azimuth = 0.0;        // absolute azimuth of the line of sight
+  double abs_elevation = 0.0;  // absolute elevation of the line of sight
+};
+
+PolarGeometry polar_geometry(const SensorPose& pose, const Vec3& target);
+
+class SensorModel {
+ public:
+  virtual ~SensorModel() = default;
+
+  // World dimension the model measures in (2 or 3).
+  virtual int dimension() const = 0;
+
+  // Measurement covariance R in world Cartesian coordinates, or nothing when the target
+  // is outside the field of view (infinite variance).
+  virtual std::optional<Covariance> covariance(const SensorPose& pose, const Vec3& target) const = 0;
+
+  // Single-sensor visibility 1/||R|| of an unoccluded target (seed 000 eq 1), 0 outside the
+  // field of view. Models override it with a faster equivalent of the covariance path.
+  virtual double visibility(const SensorPose& pose, const Vec3& target, MatrixNorm norm) const;
+};
+
+using SensorModelPtr = std::shared_ptr<const SensorModel>;
+
+}  // namespace argus

@@ -1,0 +1,84 @@
+#pragma once
+// A scenario: the workspace, the sensors, the object's trajectory, the overhead camera,
+// the tracker, the dispatch parameters and the systems to compare. docs/scenarios.md
+// documents every key; load_scenario validates all of them before anything runs.
+
+#include "argus/dispatch/dispatcher.hpp"
+#include "argus/dispatch/sensor_cell.hpp"
+#include "argus/tracker/kalman.hpp"
+#include "argus/world/trajectory.hpp"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace argus {
+
+enum class DispatcherKind { kHeuristic, kNonDispatching };
+std::string to_string(DispatcherKind kind);
+
+struct OverheadCamera {
+  double noise_sigma = 0.02;  // per-axis Gaussian noise of observed positions, m
+  double rate = 20.0;         // observations per second
+  double lead_time = 0.0;     // seconds of observations before the object enters (t < 0)
+};
+
+struct DemandSchedule {
+  double delta = 0.6;         // spacing of demand instants, s
+  double first_demand = 0.0;  // time of the first demand instant, s
+  int count = 0;              // number of demand instants; 0: while the object is on its path
+  size_t m = 3;               // rolling-horizon size
+};
+
+// Weights of the configuration visibility v_c = w1 min v_n + w2 (v_n)_1 (seed 001 eq 10).
+struct VisibilityWeights {
+  double w1 = 0.8;
+  double w2 = 0.0888889;
+};
+
+struct SensorSpec {
+  RailSensor sensor;
+  Dynamics dynamics;
+  RailState initial;
+};
+
+struct SystemSpec {
+  std::string name;
+  DispatcherKind dispatcher = DispatcherKind::kHeuristic;
+  std::optional<Dynamics> dynamics;                  // for every sensor; else each sensor's own
+  std::map<std::string, RailState> initial;          // per sensor id; else the sensor's own
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source;  // file it was read from
+  std::uint64_t seed = 1;
+  int dimension = 2;
+  Vec3 workspace_min = Vec3::Zero();
+  Vec3 workspace_max = Vec3::Ones();
+  Trajectory trajectory = Trajectory::straight(Vec3::Zero(), Vec3::UnitX(), 1.0);
+  OverheadCamera overhead;
+  TrackerOptions tracker;
+  DemandSchedule schedule;
+  DispatchOptions dispatch;
+  MatrixNorm norm = MatrixNorm::kSpectral;
+  VisibilityWeights weights;
+  std::vector<SensorSpec> sensors;
+  std::vector<Obstacle> obstacles;
+  std::vector<SystemSpec> systems;
+
+  const SystemSpec& system(const std::string& name) const;  // throws naming the known systems
+};
+
+// Reads and validates a scenario; throws ScenarioError "file:line: key.path: reason".
+Scenario load_scenario(const std::string& path);
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name);
+
+// The cell and initial states of one system of a scenario.
+SensorCell make_cell(const Scenario& scenario, const SystemSpec& system);
+std::vector<RailState> initial_states(const Scenario& scenario, const SystemSpec& system);
+
+}  // namespace argus

@@ -1,0 +1,78 @@
+#pragma once
+// One dispatching run of one system through a scenario, in simulated time: the world
+// (object motion, overhead observations, sensor motion under its limits), the tracker and
+// a dispatcher, stepped together. This is argus-sim's library path; it allocates per run,
+// not per step, and reads no clock.
+
+#include "argus/dispatch/dispatcher.hpp"
+#include "argus/scenario/scenario.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace argus {
+
+struct DemandRecord {
+  int demand = 0;
+  double time = 0.0;
+  Vec3 truth = Vec3::Zero();    // where the object really is at the demand instant
+  Vec3 planned = Vec3::Zero();  // the demand point the sensors were positioned for
+  std::vector<size_t> assigned;  // fusion subset, best-ranked first
+  double v_f = 0.0;       // fused visibility of the planned point from the actual poses (eq 6)
+  double v_p = 0.0;       // best-possible fused visibility of the planned point (seed 001 §3.2)
+  double v_n = 0.0;       // v_f / v_p (seed 001 eq 8)
+  double v_f_true = 0.0;  // the same three for the true object position
+  double v_p_true = 0.0;
+  double v_n_true = 0.0;
+  int replans = 0;  // demand points replaced during the search interval
+};
+
+struct SensorRecord {
+  int demand = 0;
+  size_t sensor = 0;
+  Vec3 position = Vec3::Zero();
+  double alpha = 0.0;
+  Role role = Role::kIdle;
+  double v_s = 0.0;  // single-sensor visibility of the planned point (eq 1)
+};
+
+struct EpisodeSummary {
+  double mean_v_n = 0.0;
+  double min_v_n = 0.0;
+  double v_c = 0.0;  // w1 min v_n + w2 (v_n)_1 (seed 001 eq 10)
+  double mean_v_f = 0.0;
+  double mean_v_n_true = 0.0;
+  double min_v_n_true = 0.0;
+  int replans = 0;
+};
+
+struct EpisodeResult {
+  std::string system;
+  std::vector<DemandRecord> demands;
+  std::vector<SensorRecord> sensors;
+  EpisodeSummary summary;
+};
+
+// Demand instants of the scenario: `count` if set, else every t_j on the object's path.
+std::vector<double> demand_times(const Scenario& scenario);
+
+// Runs `system` of `scenario` with the observation noise drawn from `seed`. Every system run
+// with the same seed sees the same noisy observations (common random numbers).
+EpisodeResult run_episode(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);
+
+std::unique_ptr<Dispatcher> make_dispatcher(DispatcherKind kind, const SensorCell& cell,
+                                            const DispatchOptions& options);
+
+EpisodeSummary summarize(const std::vector<DemandRecord>& demands, const VisibilityWeights& weights);
+
+}  // namespace argus
+
+namespace argus {
+
+// Runs the named systems (every system of the scenario when `names` is empty), in the
+// scenario's order; throws ScenarioError for a name the scenario does not define.
+std::vector<EpisodeResult> run_systems(const Scenario& scenario, const std::vector<std::string>& names,
+                                       std::uint64_t seed);
+
+}  // namespace argus

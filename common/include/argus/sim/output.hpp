@@ -1,0 +1,33 @@
+#pragma once
+// The result files of a run, shared by argus-sim and (later) argus-launch:
+//   DIR/<system>/demands.csv, DIR/<system>/sensors.csv, DIR/<system>/summary.json.
+// Numbers are printed with a fixed format so that equal runs give byte-identical files.
+
+#include "argus/scenario/scenario.hpp"
+#include "argus/sim/episode.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace argus {
+
+std::string demands_csv(const EpisodeResult& result, const Scenario& scenario);
+std::string sensors_csv(const EpisodeResult& result, const Scenario& scenario);
+std::string summary_json(const EpisodeResult& result, const Scenario& scenario, const SystemSpec& system,
+                         std::uint64_t seed);
+
+// Writes the three files of every result under `out_dir`. Each system directory is written
+// beside its final name and renamed into place, so a failure never leaves a half-written
+// system directory behind.
+void write_results(const std::filesystem::path& out_dir, const Scenario& scenario,
+                   const std::vector<EpisodeResult>& results, std::uint64_t seed);
+
+}  // namespace argus
+
+namespace argus {
+
+// A plain-text table of each system's mean and min normalized visibility and v_c.
+std::string summary_table(const std::vector<EpisodeResult>& results);
+
+}  // namespace argus

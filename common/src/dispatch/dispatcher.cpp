@@ -1,0 +1,170 @@
+#include "argus/dispatch/dispatcher.hpp"
+
+#include "argus/dispatch/joint_positioning.hpp"
+#include "argus/tracker/chi_square.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace argus {
+
+std::string to_string(Role role) {
+  switch (role) {
+    case Role::kAssigned: return "assigned";
+    case Role::kPreassigned: return "preassigned";
+    case Role::kIdle: break;
+  }
+  return "idle";
+}
+
+Vec3 to_point(const VecN& mean) {
+  Vec3 p = Vec3::Zero();
+  p.head(mean.size()) = mean;
+  return p;
+}
+
+std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchRequest& request,
+                                           double chi_square_threshold) {
+  std::vector<size_t> changed;
+  const auto& horizon = *request.horizon;
+  for (size_t s = 0; s < plan.slots.size() && s < horizon.size(); ++s) {
+    HorizonSlot& slot = plan.slots[s];
+    if (nees(horizon[s].mean, slot.planned.mean, slot.planned.covariance) > chi_square_threshold) {
+      slot.planned = horizon[s];
+      changed.push_back(s);
+    }
+  }
+  return changed;
+}
+
+namespace {
+
+double threshold_for(const SensorCell& cell, double confidence) {
+  return chi_square_quantile(confidence, cell.dimension);
+}
+
+DispatchPlan empty_plan(const SensorCell& cell, const DispatchRequest& request) {
+  DispatchPlan plan;
+  for (size_t s = 0; s < request.horizon->size(); ++s)
+    plan.slots.push_back({request.demands[s], (*request.horizon)[s]});
+  plan.tasks.resize(cell.size());
+  for (size_t i = 0; i < cell.size(); ++i) plan.tasks[i].goal = (*request.states)[i];
+  return plan;
+}
+
+// Sensor indices ordered by visibility, highest first; ties keep the lower index first so
+// that runs are reproducible.
+std::vector<size_t> rank_by_visibility(const std::vector<PoseChoice>& choices) {
+  std::vector<size_t> order(choices.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return choices[a].visibility > choices[b].visibility;
+  });
+  return order;
+}
+
+// Positions the fusion subset of slot 0 jointly for its fused visibility, each member
+// starting from its best single-sensor pose within what it can reach from `states`.
+void position_fusion_subset(const SensorCell& cell, const PoseSearchOptions& search, DispatchPlan& plan,
+                            const std::vector<RailState>& states, double now) {
+  const HorizonSlot& slot = plan.slots.front();
+  const Vec3 point = to_point(slot.planned.mean);
+  const double dt = slot.planned.time - now;
+  std::vector<FeasibleRegion> regions;
+  std::vector<RailState> goals;
+  for (size_t i : plan.fusion_subset) {
+    regions.push_back(feasible_region(cell, i, states[i], dt));
+    goals.push_back(best_pose_within(cell, i, regions.back().positions, regions.back().angles, point, search).state);
+  }
+  position_jointly(cell, plan.fusion_subset, regions, point, search, goals);
+  for (size_t m = 0; m < plan.fusion_subset.size(); ++m) plan.tasks[plan.fusion_subset[m]].goal = goals[m];
+}
+
+}  // namespace
+
+HeuristicDispatcher::HeuristicDispatcher(const SensorCell& cell, const DispatchOptions& options)
+    : cell_(cell), options_(options), threshold_(threshold_for(cell, options.replan_confidence)) {
+  if (options.k == 0 || options.k > cell.size()) throw ArgusError("heuristic dispatcher: k must be in [1, n]");
+}
+
+DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
+  DispatchPlan plan = empty_plan(cell_, request);
+  const auto& states = *request.states;
+  const size_t n = cell_.size();
+  std::vector<PoseChoice> choices(n);
+
+  // Assignment & positioning: rank every sensor by its best-achievable v_s of D_j.
+  const double t0 = plan.slots[0].planned.time;
+  const Vec3 first_point = to_point(plan.slots[0].planned.mean);
+  for (size_t i = 0; i < n; ++i)
+    choices[i] = best_achievable_pose(cell_, i, states[i], t0 - request.now, first_point, options_.search);
+  const std::vector<size_t> ranked = rank_by_visibility(choices);
+  for (size_t r = 0; r < options_.k; ++r) {
+    const size_t i = ranked[r];
+    plan.tasks[i] = {Role::kAssigned, 0, choices[i].state};
+    plan.fusion_subset.push_back(i);
+  }
+  position_fusion_subset(cell_, options_.search, plan, states, request.now);
+
+  // Preassignment & prepositioning of the rest over the horizon. A sensor already given a
+  // demand instant is evaluated from its desired pose there, and is not taken again.
+  size_t busy = options_.k;
+  for (size_t p = 1; p < plan.slots.size() && busy < n; ++p) {
+    const double tp = plan.slots[p].planned.time;
+    const Vec3 point = to_point(plan.slots[p].planned.mean);
+    for (size_t i = 0; i < n; ++i) {
+      const SensorTask& task = plan.tasks[i];
+      const bool has_task = task.role != Role::kIdle;
+      const RailState from = has_task ? task.goal : states[i];
+      const double since = has_task ? plan.slots[task.slot].planned.time : request.now;
+      choices[i] = best_achievable_pose(cell_, i, from, tp - since, point, options_.search);
+    }
+    const std::vector<size_t> order = rank_by_visibility(choices);
+    for (size_t r = 0; r < options_.k && r < n; ++r) {
+      const size_t i = order[r];
+      if (plan.tasks[i].role != Role::kIdle) continue;
+      plan.tasks[i] = {Role::kPreassigned, static_cast<int>(p), choices[i].state};
+      ++busy;
+    }
+  }
+  return plan;
+}
+
+int HeuristicDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request) const {
+  const std::vector<size_t> changed = refresh_planned_points(plan, request, threshold_);
+  for (size_t s : changed) {
+    if (s == 0) {
+      position_fusion_subset(cell_, options_.search, plan, *request.states, request.now);
+      continue;
+    }
+    const HorizonSlot& slot = plan.slots[s];
+    const Vec3 point = to_point(slot.planned.mean);
+    for (size_t i = 0; i < cell_.size(); ++i) {
+      SensorTask& task = plan.tasks[i];
+      if (task.slot != static_cast<int>(s)) continue;
+      task.goal = best_achievable_pose(cell_, i, (*request.states)[i], slot.planned.time - request.now,
+                                       point, options_.search).state;
+    }
+  }
+  return static_cast<int>(changed.size());
+}
+
+NonDispatcher::NonDispatcher(const SensorCell& cell, const DispatchOptions& options)
+    : cell_(cell), threshold_(threshold_for(cell, options.replan_confidence)) {}
+
+DispatchPlan NonDispatcher::plan(const DispatchRequest& request) const {
+  DispatchPlan plan = empty_plan(cell_, request);
+  for (size_t i = 0; i < cell_.size(); ++i) {
+    plan.tasks[i].role = Role::kAssigned;
+    plan.tasks[i].slot = 0;
+    plan.fusion_subset.push_back(i);
+  }
+  return plan;
+}
+
+int NonDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request) const {
+  // Nobody moves; the demand point the run is judged at still follows the predictions.
+  return static_cast<int>(refresh_planned_points(plan, request, threshold_).size());
+}
+
+}  // namespace argus

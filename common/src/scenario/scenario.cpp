@@ -1,0 +1,357 @@
+#include "argus/scenario/scenario.hpp"
+
+#include "argus/models/proximity_sensor.hpp"
+#include "argus/scenario/yaml_field.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace argus {
+
+std::string to_string(DispatcherKind kind) {
+  return kind == DispatcherKind::kHeuristic ? "heuristic" : "non-dispatching";
+}
+
+const SystemSpec& Scenario::system(const std::string& wanted) const {
+  std::string known;
+  for (const SystemSpec& s : systems) {
+    if (s.name == wanted) return s;
+    known += (known.empty() ? "" : ", ") + s.name;
+  }
+  throw ScenarioError(source + ": systems: no system named '" + wanted + "' (known: " + known + ")");
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kBoundsTolerance = 1e-9;
+
+bool inside(const Scenario& s, const Vec3& p) {
+  for (int i = 0; i < s.dimension; ++i)
+    if (p(i) < s.workspace_min(i) - kBoundsTolerance || p(i) > s.workspace_max(i) + kBoundsTolerance) return false;
+  return true;
+}
+
+void read_workspace(const YamlField& root, Scenario& s) {
+  const YamlField ws = root.required("workspace");
+  ws.only_keys({"dimensions", "min", "max"});
+  s.dimension = static_cast<int>(ws.required("dimensions").integer_in(2, 3));
+  s.workspace_min = ws.required("min").point(s.dimension);
+  const YamlField max_field = ws.required("max");
+  s.workspace_max = max_field.point(s.dimension);
+  for (int i = 0; i < s.dimension; ++i)
+    if (!(s.workspace_max(i) > s.workspace_min(i))) max_field.fail("must exceed workspace.min on every axis");
+}
+
+void require_inside(const Scenario& s, const YamlField& field, const Vec3& p) {
+  if (!inside(s, p)) field.fail("lies outside the workspace");
+}
+
+Trajectory read_trajectory(const YamlField& root, const Scenario& s) {
+  const YamlField t = root.required("trajectory");
+  const std::string type = t.required("type").text();
+  const double speed = t.required("speed").number_above(0.0);
+  auto checked_point = [&](const char* key) {
+    const YamlField f = t.required(key);
+    const Vec3 p = f.point(s.dimension);
+    require_inside(s, f, p);
+    return p;
+  };
+  try {
+    if (type == "straight") {
+      t.only_keys({"type", "speed", "from", "to"});
+      return Trajectory::straight(checked_point("from"), checked_point("to"), speed);
+    }
+    if (type == "parabola") {
+      t.only_keys({"type", "speed", "from", "through", "to"});
+      return Trajectory::parabola(checked_point("from"), checked_point("through"), checked_point("to"), speed);
+    }
+    if (type == "polyline") {
+      t.only_keys({"type", "speed", "waypoints"});
+      std::vector<Vec3> points;
+      for (const YamlField& w : t.required("waypoints").items()) {
+        points.push_back(w.point(s.dimension));
+        require_inside(s, w, points.back());
+      }
+      return Trajectory(std::move(points), speed);
+    }
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const ArgusError& e) {
+    t.fail(e.what());
+  }
+  t.required("type").fail("unknown trajectory type '" + type + "' (expected straight, parabola or polyline)");
+}
+
+void read_overhead(const YamlField& root, Scenario& s) {
+  const YamlField o = root.required("overhead");
+  o.only_keys({"noise_sigma", "rate", "lead_time"});
+  s.overhead.noise_sigma = o.required("noise_sigma").number_above(0.0);
+  if (auto f = o.optional("rate")) s.overhead.rate = f->number_above(0.0);
+  if (auto f = o.optional("lead_time")) s.overhead.lead_time = f->number_at_least(0.0);
+}
+
+void read_tracker(const YamlField& root, Scenario& s) {
+  s.tracker.dimension = s.dimension;
+  s.tracker.measurement_sigma = s.overhead.noise_sigma;
+  const auto t = root.optional("tracker");
+  if (!t) return;
+  t->only_keys({"model", "process_noise", "initial_velocity_sigma", "initial_accel_sigma", "replan_confidence"});
+  if (auto f = t->optional("model")) {
+    const std::string model = f->text();
+    if (model == "constant-velocity") s.tracker.model = MotionModel::kConstantVelocity;
+    else if (model == "constant-acceleration") s.tracker.model = MotionModel::kConstantAcceleration;
+    else f->fail("unknown motion model '" + model + "' (expected constant-velocity or constant-acceleration)");
+  }
+  if (auto f = t->optional("process_noise")) s.tracker.process_noise = f->number_at_least(0.0);
+  if (auto f = t->optional("initial_velocity_sigma")) s.tracker.initial_velocity_sigma = f->number_above(0.0);
+  if (auto f = t->optional("initial_accel_sigma")) s.tracker.initial_accel_sigma = f->number_above(0.0);
+  if (auto f = t->optional("replan_confidence")) {
+    const double p = f->number();
+    if (!(p > 0.0 && p < 1.0)) f->fail("must be a probability in (0, 1) (got " + f->text() + ")");
+    s.dispatch.replan_confidence = p;
+  }
+}
+
+void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
+  const YamlField d = root.required("dispatch");
+  d.only_keys({"k", "m", "delta", "first_demand", "demands", "positions", "refinements", "norm", "weights"});
+  const YamlField k = d.required("k");
+  s.dispatch.k = static_cast<size_t>(k.integer_in(1, std::numeric_limits<int>::max()));
+  if (static_cast<long>(s.dispatch.k) > sensor_count)
+    k.fail("fusion subset size k = " + std::to_string(s.dispatch.k) + " exceeds the number of sensors n = " +
+           std::to_string(sensor_count));
+  s.schedule.m = static_cast<size_t>(d.required("m").integer_in(1, 64));
+  s.schedule.delta = d.required("delta").number_above(0.0);
+  if (auto f = d.optional("first_demand")) s.schedule.first_demand = f->number_at_least(0.0);
+  if (auto f = d.optional("demands")) s.schedule.count = static_cast<int>(f->integer_in(1, 100000));
+  if (auto f = d.optional("positions")) s.dispatch.search.positions = static_cast<int>(f->integer_in(2, 100000));
+  if (auto f = d.optional("refinements")) s.dispatch.search.refinements = static_cast<int>(f->integer_in(0, 200));
+  if (auto f = d.optional("norm")) {
+    try {
+      s.norm = parse_matrix_norm(f->text());
+    } catch (const ScenarioError&) {
+      throw;
+    } catch (const ArgusError& e) {
+      f->fail(e.what());
+    }
+  }
+  if (auto w = d.optional("weights")) {
+    w->only_keys({"w1", "w2"});
+    s.weights.w1 = w->required("w1").number_at_least(0.0);
+    s.weights.w2 = w->required("w2").number_at_least(0.0);
+    if (s.weights.w1 + s.weights.w2 <= 0.0) w->fail("w1 + w2 must be > 0");
+  }
+}
+
+std::map<std::string, SensorModelPtr> read_models(const YamlField& root, const Scenario& s) {
+  std::map<std::string, SensorModelPtr> models;
+  for (const auto& [name, m] : root.required("sensor_models").entries()) {
+    const std::string type = m.required("type").text();
+    if (type != "proximity") m.required("type").fail("unknown sensor model type '" + type + "' (expected proximity)");
+    m.only_keys({"type", "a", "b1", "b2", "r_star", "c", "d", "theta_max", "e", "f", "phi_max"});
+    ProximityParams p;
+    p.a = m.required("a").number_above(0.0);
+    p.b1 = m.required("b1").number_at_least(0.0);
+    p.b2 = m.required("b2").number_at_least(0.0);
+    p.r_star = m.required("r_star").number_at_least(0.0);
+    p.c = m.required("c").number_above(0.0);
+    p.d = m.required("d").number_at_least(0.0);
+    const YamlField theta_max = m.required("theta_max");
+    p.theta_max = theta_max.angle();
+    if (!(p.theta_max > 0.0 && p.theta_max <= kPi)) theta_max.fail("must be in (0, pi]");
+    // Elevation constants matter in 3-D only; they default to the bearing ones.
+    p.e = m.optional("e") ? m.required("e").number_above(0.0) : p.c;
+    p.f = m.optional("f") ? m.required("f").number_at_least(0.0) : p.d;
+    p.phi_max = m.optional("phi_max") ? m.required("phi_max").angle() : std::min(p.theta_max, kPi / 2);
+    if (!(p.phi_max > 0.0 && p.phi_max <= kPi / 2)) m.required("phi_max").fail("must be in (0, pi/2]");
+    models[name] = std::make_shared<ProximityModel>(p, s.dimension);
+  }
+  if (models.empty()) root.required("sensor_models").fail("must define at least one sensor model");
+  return models;
+}
+
+Dynamics read_dynamics(const YamlField& f) {
+  f.only_keys({"max_speed", "max_accel", "max_rot_speed"});
+  Dynamics d;
+  d.max_speed = f.required("max_speed").number_at_least(0.0);
+  d.max_accel = f.optional("max_accel") ? f.required("max_accel").number_above(0.0, true) : kInf;
+  d.max_rot_speed = f.required("max_rot_speed").angle();
+  if (d.max_rot_speed < 0.0) f.required("max_rot_speed").fail("must be >= 0");
+  return d;
+}
+
+RailState read_initial(const YamlField& f, const RailSensor& sensor) {
+  f.only_keys({"position", "alpha"});
+  RailState state;
+  const YamlField position = f.required("position");
+  state.u = position.number();
+  if (state.u < 0.0 || state.u > sensor.rail.length() + kBoundsTolerance)
+    position.fail("must lie on the rail, in [0, " + std::to_string(sensor.rail.length()) + "] m");
+  const YamlField alpha = f.required("alpha");
+  state.alpha = alpha.angle();
+  if (state.alpha < sensor.pan.lo - kBoundsTolerance || state.alpha > sensor.pan.hi + kBoundsTolerance)
+    alpha.fail("must lie within the sensor's pan limits [" + std::to_string(sensor.pan.lo) + ", " +
+               std::to_string(sensor.pan.hi) + "]");
+  return state;
+}
+
+std::string checked_name(const YamlField& f, const char* what) {
+  const std::string name = f.text();
+  static const std::regex allowed("^[A-Za-z0-9][A-Za-z0-9._-]*$");
+  if (!std::regex_match(name, allowed))
+    f.fail(std::string(what) + " '" + name + "' must start with a letter or digit and use only letters, digits, '.', '_' and '-'");
+  return name;
+}
+
+SensorSpec read_sensor(const YamlField& f, const Scenario& s, const std::map<std::string, SensorModelPtr>& models) {
+  f.only_keys({"id", "model", "rail", "pan", "tilt", "initial", "dynamics"});
+  SensorSpec spec;
+  RailSensor& sensor = spec.sensor;
+  sensor.id = checked_name(f.required("id"), "sensor id");
+  const YamlField model = f.required("model");
+  const auto found = models.find(model.text());
+  if (found == models.end()) model.fail("unknown sensor model '" + model.text() + "' (not in sensor_models)");
+  sensor.model = found->second;
+
+  const YamlField rail = f.required("rail");
+  rail.only_keys({"from", "to"});
+  sensor.rail.from = rail.required("from").point(s.dimension);
+  sensor.rail.to = rail.required("to").point(s.dimension);
+  require_inside(s, rail.required("from"), sensor.rail.from);
+  require_inside(s, rail.required("to"), sensor.rail.to);
+  if (!(sensor.rail.length() > 0.0)) rail.fail("rail ends coincide (zero length)");
+
+  const YamlField pan = f.required("pan");
+  const std::vector<YamlField> limits = pan.items();
+  if (limits.size() != 2) pan.fail("must be [lo, hi]");
+  sensor.pan = {limits[0].angle(), limits[1].angle()};
+  if (!(sensor.pan.lo <= sensor.pan.hi) || sensor.pan.hi - sensor.pan.lo > 2 * kPi + 1e-12)
+    pan.fail("needs lo <= hi and hi - lo <= 2 pi");
+  if (auto tilt = f.optional("tilt")) {
+    sensor.tilt = tilt->angle();
+    if (s.dimension == 2 && sensor.tilt != 0.0) tilt->fail("must be 0 in a planar workspace");
+  }
+  spec.initial = read_initial(f.required("initial"), sensor);
+  spec.dynamics = read_dynamics(f.required("dynamics"));
+  return spec;
+}
+
+SystemSpec read_system(const YamlField& f, const Scenario& s) {
+  f.only_keys({"name", "dispatcher", "dynamics", "initial"});
+  SystemSpec system;
+  system.name = checked_name(f.required("name"), "system name");
+  const YamlField dispatcher = f.required("dispatcher");
+  const std::string kind = dispatcher.text();
+  if (kind == "heuristic") system.dispatcher = DispatcherKind::kHeuristic;
+  else if (kind == "non-dispatching") system.dispatcher = DispatcherKind::kNonDispatching;
+  else dispatcher.fail("unknown dispatcher '" + kind + "' (expected heuristic or non-dispatching)");
+  if (auto d = f.optional("dynamics")) system.dynamics = read_dynamics(*d);
+  if (auto initial = f.optional("initial")) {
+    for (const auto& [id, pose] : initial->entries()) {
+      const SensorSpec* sensor = nullptr;
+      for (const SensorSpec& spec : s.sensors)
+        if (spec.sensor.id == id) sensor = &spec;
+      if (!sensor) pose.fail("unknown sensor id '" + id + "'");
+      system.initial[id] = read_initial(pose, sensor->sensor);
+    }
+  }
+  return system;
+}
+
+Scenario read_scenario(const YAML::Node& document, const std::string& source) {
+  const YamlField root(document, "", source);
+  root.only_keys({"name", "description", "seed", "workspace", "trajectory", "overhead", "tracker", "dispatch",
+                  "sensor_models", "sensors", "obstacles", "systems"});
+  Scenario s;
+  s.source = source;
+  s.name = checked_name(root.required("name"), "scenario name");
+  if (auto d = root.optional("description")) s.description = d->text();
+  if (auto seed = root.optional("seed")) s.seed = static_cast<std::uint64_t>(seed->integer_in(0, std::numeric_limits<long>::max()));
+  read_workspace(root, s);
+  s.trajectory = read_trajectory(root, s);
+  read_overhead(root, s);
+  read_tracker(root, s);
+
+  const auto models = read_models(root, s);
+  const YamlField sensors = root.required("sensors");
+  std::set<std::string> ids;
+  for (const YamlField& f : sensors.items()) {
+    SensorSpec spec = read_sensor(f, s, models);
+    if (!ids.insert(spec.sensor.id).second) f.required("id").fail("duplicate sensor id '" + spec.sensor.id + "'");
+    s.sensors.push_back(std::move(spec));
+  }
+  if (s.sensors.empty()) sensors.fail("must list at least one sensor");
+  read_dispatch(root, s, static_cast<long>(s.sensors.size()));
+
+  if (auto obstacles = root.optional("obstacles")) {
+    for (const YamlField& o : obstacles->items()) {
+      o.only_keys({"centre", "radius"});
+      s.obstacles.push_back({o.required("centre").point(s.dimension), o.required("radius").number_above(0.0)});
+    }
+  }
+
+  const YamlField systems = root.required("systems");
+  std::set<std::string> names;
+  for (const YamlField& f : systems.items()) {
+    SystemSpec system = read_system(f, s);
+    if (!names.insert(system.name).second) f.required("name").fail("duplicate system name '" + system.name + "'");
+    s.systems.push_back(std::move(system));
+  }
+  if (s.systems.empty()) systems.fail("must list at least one system");
+  return s;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name) {
+  YAML::Node document;
+  try {
+    document = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!document.IsMap()) throw ScenarioError(source_name + ": (top level): must be a mapping of keys to values");
+  try {
+    return read_scenario(document, source_name);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source_name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot open scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path);
+}
+
+SensorCell make_cell(const Scenario& scenario, const SystemSpec& system) {
+  SensorCell cell;
+  cell.dimension = scenario.dimension;
+  cell.norm = scenario.norm;
+  cell.obstacles = scenario.obstacles;
+  for (const SensorSpec& spec : scenario.sensors) {
+    cell.sensors.push_back(spec.sensor);
+    Dynamics d = system.dynamics.value_or(spec.dynamics);
+    if (system.dispatcher == DispatcherKind::kNonDispatching) d = {0.0, kInf, 0.0};  // static by definition
+    cell.dynamics.push_back(d);
+  }
+  return cell;
+}
+
+std::vector<RailState> initial_states(const Scenario& scenario, const SystemSpec& system) {
+  std::vector<RailState> states;
+  for (const SensorSpec& spec : scenario.sensors) {
+    const auto it = system.initial.find(spec.sensor.id);
+    states.push_back(it != system.initial.end() ? it->second : spec.initial);
+  }
+  return states;
+}
+
+}  // namespace argus

@@ -1,0 +1,118 @@
+#include "argus/sim/output.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace argus {
+
+namespace {
+
+// %.9g keeps visibilities (1e-3 .. 1e5) and positions to well below their noise.
+std::string num(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", v);
+  return buffer;
+}
+
+std::string sensor_list(const std::vector<size_t>& members, const Scenario& scenario) {
+  std::string out;
+  for (size_t i : members) out += (out.empty() ? "" : ";") + scenario.sensors[i].sensor.id;
+  return out;
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out.flush()) throw ArgusError("cannot write " + path.string());
+}
+
+}  // namespace
+
+std::string demands_csv(const EpisodeResult& result, const Scenario& scenario) {
+  std::ostringstream out;
+  out << "demand,t,true_x,true_y,true_z,pred_x,pred_y,pred_z,assigned,v_f,v_p,v_n,v_f_true,v_p_true,v_n_true,replans\n";
+  for (const DemandRecord& d : result.demands) {
+    out << d.demand << ',' << num(d.time) << ',' << num(d.truth.x()) << ',' << num(d.truth.y()) << ','
+        << num(d.truth.z()) << ',' << num(d.planned.x()) << ',' << num(d.planned.y()) << ','
+        << num(d.planned.z()) << ',' << sensor_list(d.assigned, scenario) << ',' << num(d.v_f) << ','
+        << num(d.v_p) << ',' << num(d.v_n) << ',' << num(d.v_f_true) << ',' << num(d.v_p_true) << ','
+        << num(d.v_n_true) << ',' << d.replans << '\n';
+  }
+  return out.str();
+}
+
+std::string sensors_csv(const EpisodeResult& result, const Scenario& scenario) {
+  std::ostringstream out;
+  out << "demand,sensor,x,y,z,alpha,role,v_s\n";
+  for (const SensorRecord& s : result.sensors) {
+    out << s.demand << ',' << scenario.sensors[s.sensor].sensor.id << ',' << num(s.position.x()) << ','
+        << num(s.position.y()) << ',' << num(s.position.z()) << ',' << num(s.alpha) << ',' << to_string(s.role)
+        << ',' << num(s.v_s) << '\n';
+  }
+  return out.str();
+}
+
+std::string summary_json(const EpisodeResult& result, const Scenario& scenario, const SystemSpec& system,
+                         std::uint64_t seed) {
+  const EpisodeSummary& s = result.summary;
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario.name;
+  j["system"] = system.name;
+  j["dispatcher"] = to_string(system.dispatcher);
+  j["seed"] = seed;
+  j["demands"] = result.demands.size();
+  j["k"] = scenario.dispatch.k;
+  j["m"] = scenario.schedule.m;
+  j["norm"] = to_string(scenario.norm);
+  j["w1"] = scenario.weights.w1;
+  j["w2"] = scenario.weights.w2;
+  j["mean_v_n"] = s.mean_v_n;
+  j["min_v_n"] = s.min_v_n;
+  j["v_c"] = s.v_c;
+  j["mean_v_f"] = s.mean_v_f;
+  j["mean_v_n_true"] = s.mean_v_n_true;
+  j["min_v_n_true"] = s.min_v_n_true;
+  j["replans"] = s.replans;
+  return j.dump(2) + "\n";
+}
+
+void write_results(const std::filesystem::path& out_dir, const Scenario& scenario,
+                   const std::vector<EpisodeResult>& results, std::uint64_t seed) {
+  namespace fs = std::filesystem;
+  fs::create_directories(out_dir);
+  for (const EpisodeResult& result : results) {
+    const SystemSpec& system = scenario.system(result.system);
+    const fs::path final_dir = out_dir / result.system;
+    const fs::path staging = out_dir / ("." + result.system + ".partial");
+    fs::remove_all(staging);
+    fs::create_directories(staging);
+    write_file(staging / "demands.csv", demands_csv(result, scenario));
+    write_file(staging / "sensors.csv", sensors_csv(result, scenario));
+    write_file(staging / "summary.json", summary_json(result, scenario, system, seed));
+    fs::remove_all(final_dir);
+    fs::rename(staging, final_dir);
+  }
+}
+
+}  // namespace argus
+
+namespace argus {
+
+std::string summary_table(const std::vector<EpisodeResult>& results) {
+  std::ostringstream out;
+  char line[160];
+  std::snprintf(line, sizeof line, "%-18s %8s %9s %9s %9s %12s\n", "system", "demands", "mean v_n", "min v_n",
+                "v_c", "mean v_n(true)");
+  out << line;
+  for (const EpisodeResult& r : results) {
+    std::snprintf(line, sizeof line, "%-18s %8zu %9.4f %9.4f %9.4f %12.4f\n", r.system.c_str(), r.demands.size(),
+                  r.summary.mean_v_n, r.summary.min_v_n, r.summary.v_c, r.summary.mean_v_n_true);
+    out << line;
+  }
+  return out.str();
+}
+
+}  // namespace argus

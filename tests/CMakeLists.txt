@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per room of common/, mirroring its tree.
+function(argus_test name)
+  add_executable(${name} ${ARGN})
+  argus_target_options(${name})
+  target_link_libraries(${name} PRIVATE Argus::core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+argus_test(models_test models/proximity_sensor_test.cpp)
+argus_test(visibility_test visibility/fusion_test.cpp)
+argus_test(occlusion_test occlusion/obstacle_test.cpp)
+argus_test(kinematics_test kinematics/rail_test.cpp)
+argus_test(world_test world/trajectory_test.cpp)
+argus_test(tracker_test tracker/kalman_test.cpp tracker/chi_square_test.cpp)
+argus_test(dispatch_test dispatch/pose_search_test.cpp dispatch/dispatcher_test.cpp dispatch/test_cell.cpp)
+argus_test(scenario_test scenario/scenario_test.cpp)
+argus_test(sim_test sim/episode_test.cpp)
+
+add_test(NAME argus_sim_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_sim_cli_test.sh
+                 $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,164 @@
+#include "argus/dispatch/dispatcher.hpp"
+
+#include "argus/sim/episode.hpp"
+#include "test_cell.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+namespace argus {
+namespace {
+
+using testing::cell_of;
+using testing::straight_scenario;
+
+PointPrediction prediction(double x, double y, double t, double sigma = 0.02) {
+  PointPrediction p;
+  p.mean = VecN(2);
+  p.mean << x, y;
+  p.covariance = Covariance::Identity(2, 2) * sigma * sigma;
+  p.time = t;
+  return p;
+}
+
+struct DispatchFixture {
+  SensorCell cell;
+  std::vector<RailState> states;
+  std::vector<PointPrediction> horizon;
+  DispatchRequest request() const {
+    DispatchRequest r;
+    r.now = 0.0;
+    r.states = &states;
+    r.horizon = &horizon;
+    r.demands = {0, 1, 2};
+    return r;
+  }
+};
+
+DispatchFixture make_fixture(const std::string& system) {
+  const Scenario& s = straight_scenario();
+  DispatchFixture out{cell_of(system), initial_states(s, s.system(system)), {}};
+  out.horizon = {prediction(0.12, 0.68, 0.6), prediction(0.24, 0.6, 1.2), prediction(0.36, 0.53, 1.8)};
+  return out;
+}
+
+// The contract every dispatcher keeps, run over each system of the shipped scenario.
+class DispatcherContract : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DispatcherContract, PlansAreConsistentAndFeasible) {
+  const Scenario& s = straight_scenario();
+  const SystemSpec& system = s.system(GetParam());
+  const DispatchFixture in = make_fixture(GetParam());
+  const auto dispatcher = make_dispatcher(system.dispatcher, in.cell, s.dispatch);
+  const DispatchPlan plan = dispatcher->plan(in.request());
+
+  ASSERT_EQ(plan.tasks.size(), in.cell.size());
+  ASSERT_EQ(plan.slots.size(), in.horizon.size());
+  const size_t expected = system.dispatcher == DispatcherKind::kNonDispatching ? in.cell.size() : s.dispatch.k;
+  EXPECT_EQ(plan.fusion_subset.size(), expected);
+  std::set<size_t> subset(plan.fusion_subset.begin(), plan.fusion_subset.end());
+  EXPECT_EQ(subset.size(), plan.fusion_subset.size()) << "a sensor appears twice in the fusion subset";
+  for (size_t i = 0; i < in.cell.size(); ++i) {
+    const SensorTask& task = plan.tasks[i];
+    EXPECT_EQ(subset.count(i) == 1, task.role == Role::kAssigned) << "sensor " << i;
+    if (task.role == Role::kIdle) {
+      EXPECT_EQ(task.goal.u, in.states[i].u);
+      EXPECT_EQ(task.goal.alpha, in.states[i].alpha);
+      continue;
+    }
+    // Every goal is reachable by its demand instant (preassigned ones may use the time of
+    // the intervals before theirs, so check against their own slot's instant).
+    const double dt = plan.slots[task.slot].planned.time - in.request().now;
+    const FeasibleRegion region = feasible_region(in.cell, i, in.states[i], dt);
+    EXPECT_TRUE(region.positions.contains(task.goal.u)) << "sensor " << i;
+    EXPECT_GE(task.goal.alpha, region.angles.lo - 1e-12);
+    EXPECT_LE(task.goal.alpha, region.angles.hi + 1e-12);
+  }
+}
+
+TEST_P(DispatcherContract, ReplanningOnlyWhenThePredictionLeavesItsRegion) {
+  const Scenario& s = straight_scenario();
+  const SystemSpec& system = s.system(GetParam());
+  DispatchFixture in = make_fixture(GetParam());
+  const auto dispatcher = make_dispatcher(system.dispatcher, in.cell, s.dispatch);
+  DispatchPlan plan = dispatcher->plan(in.request());
+  const DispatchPlan before = plan;
+
+  in.horizon[0] = prediction(0.125, 0.685, 0.6);  // 7 mm away: inside the 95 % region of sigma 2 cm
+  EXPECT_EQ(dispatcher->replan(plan, in.request()), 0);
+  EXPECT_EQ(plan.slots[0].planned.mean, before.slots[0].planned.mean);
+
+  in.horizon[0] = prediction(0.2, 0.6, 0.6);  // 11 cm away: far outside
+  EXPECT_EQ(dispatcher->replan(plan, in.request()), 1);
+  EXPECT_EQ(plan.slots[0].planned.mean, in.horizon[0].mean);
+  EXPECT_EQ(plan.fusion_subset, before.fusion_subset) << "replanning never changes the fusion subset";
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedSystems, DispatcherContract,
+                         ::testing::Values("fast", "medium", "slow", "rotate-only", "static", "non-dispatching"),
+                         [](const auto& param_info) {
+                           std::string name = param_info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+TEST(HeuristicDispatcher, AssignsTheTopKByBestAchievableVisibility) {
+  const Scenario& s = straight_scenario();
+  const DispatchFixture in = make_fixture("slow");
+  const HeuristicDispatcher dispatcher(in.cell, s.dispatch);
+  const DispatchPlan plan = dispatcher.plan(in.request());
+  const Vec3 first = to_point(in.horizon[0].mean);
+  std::vector<double> v(in.cell.size());
+  for (size_t i = 0; i < in.cell.size(); ++i)
+    v[i] = best_achievable_pose(in.cell, i, in.states[i], 0.6, first, s.dispatch.search).visibility;
+  const double worst_assigned = v[plan.fusion_subset.back()];
+  for (size_t i = 0; i < in.cell.size(); ++i)
+    if (plan.tasks[i].role != Role::kAssigned) {
+      EXPECT_LE(v[i], worst_assigned) << "sensor " << i;
+    }
+  for (size_t r = 1; r < plan.fusion_subset.size(); ++r)
+    EXPECT_GE(v[plan.fusion_subset[r - 1]], v[plan.fusion_subset[r]]) << "fusion subset is ranked";
+}
+
+TEST(HeuristicDispatcher, PrepositionsALeftOverSensorThatRanksForALaterInstant) {
+  // The fast cell, the object heading for the far corner: the second demand point lies
+  // 0.6 m further on, where the sensor left out of the first fusion subset ranks in the top k.
+  const Scenario& s = straight_scenario();
+  DispatchFixture in = make_fixture("fast");
+  in.horizon = {prediction(0.05, 0.8, 0.6), prediction(0.9, 0.1, 1.2), prediction(0.95, 0.05, 1.8)};
+  const DispatchPlan plan = HeuristicDispatcher(in.cell, s.dispatch).plan(in.request());
+  size_t preassigned = 0;
+  for (size_t i = 0; i < in.cell.size(); ++i) {
+    if (plan.tasks[i].role != Role::kPreassigned) continue;
+    ++preassigned;
+    EXPECT_GE(plan.tasks[i].slot, 1);
+    // It was among the top k for its instant, evaluated as seed 000 step 3 says.
+    const HorizonSlot& slot = plan.slots[plan.tasks[i].slot];
+    const double own = best_achievable_pose(in.cell, i, in.states[i], slot.planned.time, to_point(slot.planned.mean),
+                                            s.dispatch.search).visibility;
+    EXPECT_GT(own, 0.0);
+  }
+  EXPECT_EQ(preassigned, in.cell.size() - s.dispatch.k);
+}
+
+TEST(HeuristicDispatcher, StaticSensorsOnlyCoordinate) {
+  const Scenario& s = straight_scenario();
+  const DispatchFixture in = make_fixture("static");
+  const DispatchPlan plan = HeuristicDispatcher(in.cell, s.dispatch).plan(in.request());
+  for (size_t i = 0; i < in.cell.size(); ++i) {
+    EXPECT_EQ(plan.tasks[i].goal.u, in.states[i].u);
+    EXPECT_EQ(plan.tasks[i].goal.alpha, in.states[i].alpha);
+  }
+}
+
+TEST(HeuristicDispatcher, RejectsKLargerThanTheCell) {
+  const DispatchFixture in = make_fixture("slow");
+  DispatchOptions options;
+  options.k = 5;
+  EXPECT_THROW(HeuristicDispatcher(in.cell, options), ArgusError);
+}
+
+}  // namespace
+}  // namespace argus

@@ -1,0 +1,147 @@
+#include "argus/scenario/scenario.hpp"
+
+#include "argus/scenario/yaml_field.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace argus {
+namespace {
+
+const char* kStraight = ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml";
+
+std::string shipped_text() {
+  std::ifstream in(kStraight);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The shipped scenario with one piece of text replaced (the piece must exist).
+std::string with(const std::string& from, const std::string& to) {
+  std::string text = shipped_text();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test edit not found: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// Parses and returns the error message, failing the test when parsing succeeds.
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "bad.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "scenario was accepted";
+  return "";
+}
+
+TEST(Scenario, ShippedScenariosLoad) {
+  for (const char* name : {"naish2001-straight", "naish2001-parabolic"}) {
+    const Scenario s = load_scenario(std::string(ARGUS_SOURCE_DIR "/deploy/scenarios/") + name + ".yaml");
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.sensors.size(), 4u);
+    EXPECT_EQ(s.systems.size(), 6u);
+    EXPECT_EQ(s.dispatch.k, 3u);
+    EXPECT_EQ(s.schedule.m, 3u);
+    EXPECT_DOUBLE_EQ(s.schedule.delta, 0.6);
+    EXPECT_NEAR(s.system("rotate-only").dynamics->max_rot_speed, kPi / 3, 1e-12);
+  }
+}
+
+TEST(Scenario, MissingKeyNamesFileLineAndKey) {
+  const std::string e = error_of(with("  delta: 0.6              # s between demand instants\n", ""));
+  EXPECT_NE(e.find("bad.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("dispatch: missing required key 'delta'"), std::string::npos) << e;
+}
+
+TEST(Scenario, WrongTypeIsReported) {
+  const std::string e = error_of(with("  k: 3 ", "  k: three "));
+  EXPECT_NE(e.find("dispatch.k: must be an integer (got 'three')"), std::string::npos) << e;
+}
+
+TEST(Scenario, NegativeSpeedIsReported) {
+  const std::string e = error_of(with("dynamics: {max_speed: 0.2, max_rot_speed: pi/2}",
+                                      "dynamics: {max_speed: -0.2, max_rot_speed: pi/2}"));
+  EXPECT_NE(e.find("systems[1].dynamics.max_speed: must be >= 0 (got -0.2)"), std::string::npos) << e;
+}
+
+TEST(Scenario, FusionSubsetLargerThanTheSensorSet) {
+  const std::string e = error_of(with("  k: 3 ", "  k: 5 "));
+  EXPECT_NE(e.find("dispatch.k: fusion subset size k = 5 exceeds the number of sensors n = 4"), std::string::npos) << e;
+}
+
+TEST(Scenario, DegenerateTrajectoryIsReported) {
+  const std::string e = error_of(with("to: [1.0, 0.125]", "to: [0.0, 0.75]"));
+  EXPECT_NE(e.find("trajectory: trajectory points 0 and 1 coincide"), std::string::npos) << e;
+  const std::string empty = error_of(with("  type: straight\n", "  type: polyline\n  waypoints: []\n"));
+  EXPECT_NE(empty.find("trajectory.from: unknown key"), std::string::npos) << empty;  // from/to do not belong to a polyline
+}
+
+TEST(Scenario, EmptyPolylineIsReported) {
+  const std::string e = error_of(with("  type: straight\n  from: [0.0, 0.75]\n  to: [1.0, 0.125]\n",
+                                      "  type: polyline\n  waypoints: []\n"));
+  EXPECT_NE(e.find("trajectory: trajectory needs at least 2 points"), std::string::npos) << e;
+}
+
+TEST(Scenario, NaNIsRejected) {
+  const std::string e = error_of(with("noise_sigma: 0.02", "noise_sigma: .nan"));
+  EXPECT_NE(e.find("overhead.noise_sigma: must be a number, not NaN"), std::string::npos) << e;
+  const std::string inf = error_of(with("b2: 6.25e-5", "b2: .inf"));
+  EXPECT_NE(inf.find("sensor_models.proximity.b2: must be finite"), std::string::npos) << inf;
+}
+
+TEST(Scenario, DuplicateSensorIdIsReported) {
+  const std::string e = error_of(with("- id: S2", "- id: S1"));
+  EXPECT_NE(e.find("sensors[1].id: duplicate sensor id 'S1'"), std::string::npos) << e;
+}
+
+TEST(Scenario, UnknownKeysAndNamesAreReported) {
+  EXPECT_NE(error_of(with("  rate: 20 ", "  rat: 20 ")).find("overhead.rat: unknown key"), std::string::npos);
+  EXPECT_NE(error_of(with("model: proximity\n    rail: {from: [0.0, 0.0]", "model: sonar\n    rail: {from: [0.0, 0.0]"))
+                .find("sensors[0].model: unknown sensor model 'sonar'"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("dispatcher: non-dispatching", "dispatcher: random")).find("unknown dispatcher 'random'"),
+            std::string::npos);
+  const Scenario s = load_scenario(kStraight);
+  try {
+    s.system("turbo");
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("no system named 'turbo' (known: fast, medium"), std::string::npos);
+  }
+}
+
+TEST(Scenario, GeometryOutsideTheWorkspaceIsReported) {
+  EXPECT_NE(error_of(with("from: [0.0, 0.75]", "from: [-0.5, 0.75]")).find("trajectory.from: lies outside the workspace"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("initial: {position: 0.25, alpha: 1.8925469}", "initial: {position: 1.25, alpha: 1.8925469}"))
+                .find("sensors[0].initial.position: must lie on the rail"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("initial: {position: 0.25, alpha: 1.8925469}", "initial: {position: 0.25, alpha: -1}"))
+                .find("sensors[0].initial.alpha: must lie within the sensor's pan limits"),
+            std::string::npos);
+}
+
+TEST(Scenario, MalformedYamlAndMissingFile) {
+  EXPECT_NE(error_of("name: [unclosed").find("bad.yaml:"), std::string::npos);
+  EXPECT_NE(error_of("- a list").find("must be a mapping"), std::string::npos);
+  EXPECT_THROW(load_scenario("/nonexistent/scenario.yaml"), ScenarioError);
+}
+
+TEST(YamlField, AnglesAcceptPiExpressions) {
+  auto angle = [](const std::string& text) { return YamlField(YAML::Load(text), "a", "f").angle(); };
+  EXPECT_NEAR(angle("pi/2"), kPi / 2, 1e-15);
+  EXPECT_NEAR(angle("-pi/4"), -kPi / 4, 1e-15);
+  EXPECT_NEAR(angle("2*pi"), 2 * kPi, 1e-15);
+  EXPECT_NEAR(angle("1.5pi"), 1.5 * kPi, 1e-15);
+  EXPECT_NEAR(angle("0.25"), 0.25, 1e-15);
+  EXPECT_THROW(angle("pie"), ScenarioError);
+  EXPECT_THROW(angle("pi/0"), ScenarioError);
+}
+
+}  // namespace
+}  // namespace argus

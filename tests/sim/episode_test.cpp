@@ -1,0 +1,93 @@
+#include "argus/sim/episode.hpp"
+
+#include "argus/sim/output.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+namespace argus {
+namespace {
+
+const Scenario& scenario(const std::string& name) {
+  static std::map<std::string, Scenario> cache;
+  auto it = cache.find(name);
+  if (it == cache.end())
+    it = cache.emplace(name, load_scenario(std::string(ARGUS_SOURCE_DIR "/deploy/scenarios/") + name + ".yaml")).first;
+  return it->second;
+}
+
+TEST(Episode, SameSeedGivesIdenticalFilesAndAnotherSeedDoesNot) {
+  const Scenario& s = scenario("naish2001-straight");
+  const SystemSpec& slow = s.system("slow");
+  const EpisodeResult a = run_episode(s, slow, 42), b = run_episode(s, slow, 42), c = run_episode(s, slow, 43);
+  EXPECT_EQ(demands_csv(a, s), demands_csv(b, s));
+  EXPECT_EQ(sensors_csv(a, s), sensors_csv(b, s));
+  EXPECT_NE(demands_csv(a, s), demands_csv(c, s));
+}
+
+TEST(Episode, DemandInstantsFollowTheSchedule) {
+  const Scenario& s = scenario("naish2001-straight");
+  const std::vector<double> t = demand_times(s);
+  // The path is sqrt(1 + 0.625^2) = 1.179 m long: 5.90 s at 0.2 m/s; demands at 0.6, 1.2, ... 5.4.
+  ASSERT_EQ(t.size(), 9u);
+  EXPECT_DOUBLE_EQ(t.front(), 0.6);
+  EXPECT_NEAR(t.back(), 5.4, 1e-12);
+}
+
+TEST(Episode, SensorsMoveWithinTheirLimitsAndKAreAssigned) {
+  const Scenario& s = scenario("naish2001-parabolic");
+  for (const char* name : {"medium", "slow", "rotate-only", "static"}) {
+    const SystemSpec& system = s.system(name);
+    const EpisodeResult r = run_episode(s, system, 1);
+    const Dynamics& d = *system.dynamics;
+    const size_t n = s.sensors.size();
+    for (size_t row = n; row < r.sensors.size(); ++row) {
+      const SensorRecord& now = r.sensors[row];
+      const SensorRecord& before = r.sensors[row - n];
+      ASSERT_EQ(now.sensor, before.sensor);
+      EXPECT_LE((now.position - before.position).norm(), d.max_speed * s.schedule.delta + 1e-9) << name;
+      EXPECT_LE(std::abs(now.alpha - before.alpha), d.max_rot_speed * s.schedule.delta + 1e-9) << name;
+    }
+    for (const DemandRecord& demand : r.demands) EXPECT_EQ(demand.assigned.size(), s.dispatch.k) << name;
+  }
+}
+
+TEST(Episode, NonDispatchingFusesEverySensorAndNeverMoves) {
+  const Scenario& s = scenario("naish2001-straight");
+  const EpisodeResult r = run_episode(s, s.system("non-dispatching"), 1);
+  for (const DemandRecord& d : r.demands) EXPECT_EQ(d.assigned.size(), s.sensors.size());
+  for (size_t row = s.sensors.size(); row < r.sensors.size(); ++row)
+    EXPECT_EQ(r.sensors[row].position, r.sensors[row - s.sensors.size()].position);
+}
+
+// The papers' orderings, on the shipped scenarios averaged over a few seeds.
+TEST(Episode, FasterSystemsSeeBetterAndTheFastestIsNearTheBest) {
+  for (const char* name : {"naish2001-straight", "naish2001-parabolic"}) {
+    const Scenario& s = scenario(name);
+    std::map<std::string, double> mean;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed)
+      for (const EpisodeResult& r : run_systems(s, {}, seed)) mean[r.system] += r.summary.mean_v_n / 5.0;
+    EXPECT_GE(mean["fast"], 0.95) << name;
+    EXPECT_GE(mean["fast"], mean["medium"]) << name;
+    EXPECT_GE(mean["medium"], mean["slow"]) << name;
+    EXPECT_GE(mean["slow"], mean["rotate-only"]) << name;
+    EXPECT_GT(mean["rotate-only"], mean["static"]) << name;
+    EXPECT_GT(mean["rotate-only"], mean["non-dispatching"]) << name;
+  }
+}
+
+TEST(Episode, SummaryFollowsEquation10) {
+  std::vector<DemandRecord> d(3);
+  d[0].v_n = 0.5;
+  d[1].v_n = 0.9;
+  d[2].v_n = 0.2;
+  const EpisodeSummary s = summarize(d, {0.8, 0.1});
+  EXPECT_NEAR(s.mean_v_n, 1.6 / 3, 1e-12);
+  EXPECT_DOUBLE_EQ(s.min_v_n, 0.2);
+  EXPECT_NEAR(s.v_c, 0.8 * 0.2 + 0.1 * 0.5, 1e-12);  // w1 min v_n + w2 (v_n)_1
+}
+
+}  // namespace
+}  // namespace argus

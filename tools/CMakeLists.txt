@@ -1,0 +1,8 @@
+add_executable(argus-sim sim/main.cpp)
+argus_target_options(argus-sim)
+target_link_libraries(argus-sim PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

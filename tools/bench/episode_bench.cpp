@@ -1,0 +1,38 @@
+// Benchmark: one episode of the 4-sensor scenario through argus-sim's library path.
+// Target (issue 2): a 20-demand episode in under 20 ms on one core. The straight-line
+// scenario is slowed to 0.1 m/s so that the object stays on its path for 20 demand instants.
+
+#include "argus/scenario/scenario.hpp"
+#include "argus/sim/episode.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+argus::Scenario twenty_demand_scenario() {
+  argus::Scenario s = argus::load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml");
+  const auto& points = s.trajectory.waypoints();
+  s.trajectory = argus::Trajectory::straight(points.front(), points.back(), 0.1);
+  s.schedule.count = 20;
+  return s;
+}
+
+void BM_Episode(benchmark::State& state, const char* system_name) {
+  const argus::Scenario scenario = twenty_demand_scenario();
+  const argus::SystemSpec& system = scenario.system(system_name);
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    argus::EpisodeResult result = argus::run_episode(scenario, system, seed++);
+    benchmark::DoNotOptimize(result.summary.mean_v_n);
+  }
+  state.counters["demands"] = 20;
+}
+
+BENCHMARK_CAPTURE(BM_Episode, fast, "fast")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Episode, slow, "slow")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Episode, static, "static")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Episode, non_dispatching, "non-dispatching")->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

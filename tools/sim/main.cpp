@@ -1,0 +1,66 @@
+// argus-sim: the single-process simulator. Runs the systems of a scenario through the
+// dispatching library and writes DIR/<system>/{demands.csv,sensors.csv,summary.json}.
+
+#include "argus/scenario/yaml_field.hpp"
+#include "argus/sim/episode.hpp"
+#include "argus/sim/output.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <cstdint>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct SimFlags {
+  std::string scenario;
+  std::string out;
+  std::vector<std::string> systems;
+  std::optional<std::uint64_t> seed;
+  std::string log_level = "info";
+};
+
+void add_flags(CLI::App& app, SimFlags& flags) {
+  app.add_option("--scenario", flags.scenario, "Scenario YAML file (see docs/scenarios.md)")
+      ->required()->check(CLI::ExistingFile);
+  app.add_option("--out", flags.out, "Output directory; one sub-directory per system is (re)written")->required();
+  app.add_option("--system", flags.systems, "Run only this system (repeatable); default: every system");
+  app.add_option("--seed", flags.seed, "Random seed of the observation noise; default: the scenario's seed");
+  app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"argus-sim: run the dispatching systems of a scenario in one process, in simulated time.\n"
+               "Example: argus-sim --scenario deploy/scenarios/naish2001-straight.yaml --out runs/straight"};
+  SimFlags flags;
+  add_flags(app, flags);
+  CLI11_PARSE(app, argc, argv);
+
+  auto log = spdlog::stderr_color_mt("argus-sim");
+  log->set_level(spdlog::level::from_str(flags.log_level));
+  try {
+    const argus::Scenario scenario = argus::load_scenario(flags.scenario);
+    const std::uint64_t seed = flags.seed.value_or(scenario.seed);
+    log->info("scenario {} ({} sensors, {} systems), seed {}", scenario.name, scenario.sensors.size(),
+              scenario.systems.size(), seed);
+    const auto results = argus::run_systems(scenario, flags.systems, seed);
+    argus::write_results(flags.out, scenario, results, seed);
+    log->info("wrote {} system(s) to {}", results.size(), flags.out);
+    std::cout << argus::summary_table(results);
+    return 0;
+  } catch (const argus::ScenarioError& e) {
+    log->error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return 1;
+  }
+}
