@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <cmath>
 #include <random>
@@ -126,6 +127,26 @@ TEST(ProximityCovariance, PrincipalVariancesAreItsEigenvalues) {
       EXPECT_NEAR(principal_norm(principal, norm), covariance_norm(r, norm), 1e-12 * r.norm());
     EXPECT_NEAR(1.0 / covariance_norm(r, MatrixNorm::kSpectral), m.visibility(pose, target, MatrixNorm::kSpectral),
                 1e-6 * m.visibility(pose, target, MatrixNorm::kSpectral));
+  }
+}
+
+}  // namespace
+}  // namespace argus
+
+namespace argus {
+namespace {
+
+TEST(ProximityInformation, IsTheInverseOfTheCovariance) {
+  for (int dimension : {2, 3}) {
+    const ProximityModel m(paper_params(), dimension);
+    const SensorPose pose{Vec3(0.6, 0.875, dimension == 3 ? 0.3 : 0.0), -2.0, dimension == 3 ? -0.3 : 0.0};
+    const Vec3 target(0.3, 0.5, dimension == 3 ? 0.05 : 0.0);
+    const Covariance r = *m.covariance(pose, target);
+    const Covariance info = *m.information(pose, target);
+    EXPECT_TRUE((r * info).isApprox(Covariance::Identity(dimension, dimension), 1e-9)) << dimension;
+    for (MatrixNorm norm : {MatrixNorm::kSpectral, MatrixNorm::kFrobenius})
+      EXPECT_NEAR(visibility_from_information(info, norm), 1.0 / covariance_norm(r, norm),
+                  1e-9 / covariance_norm(r, norm));
   }
 }
 

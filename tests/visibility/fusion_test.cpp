@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include <vector>
 
 namespace argus {
@@ -49,6 +51,22 @@ TEST(Fusion, OccludedSensorsAreLeftOut) {
   const std::vector<std::optional<Covariance>> nobody{std::nullopt, std::nullopt};
   EXPECT_FALSE(fuse_covariances(nobody).has_value());
   EXPECT_EQ(fused_visibility(nobody, MatrixNorm::kSpectral), 0.0);
+}
+
+}  // namespace
+}  // namespace argus
+
+namespace argus {
+namespace {
+
+TEST(Fusion, InformationPathAgreesWithCovariancePath) {
+  Covariance a(2, 2), b(2, 2);
+  a << 3.0, 0.5, 0.5, 1.0;
+  b << 1.0, -0.2, -0.2, 2.0;
+  const std::vector<std::optional<Covariance>> rs{a, b, std::nullopt};
+  const std::vector<std::optional<Covariance>> infos{Covariance(a.inverse()), Covariance(b.inverse()), std::nullopt};
+  for (MatrixNorm norm : {MatrixNorm::kSpectral, MatrixNorm::kFrobenius})
+    EXPECT_NEAR(fused_visibility_of_information(infos, norm), fused_visibility(rs, norm), 1e-12);
 }
 
 }  // namespace

@@ -1,24 +1,13 @@
 #include "argus/dispatch/joint_positioning.hpp"
 
-#include <Eigen/LU>
-
 #include <optional>
 
 namespace argus {
 
 namespace {
 
-// R^-1 of a sensor at a pose, or nothing when it cannot see the target.
-std::optional<Covariance> information(const SensorCell& cell, size_t sensor, const RailState& state,
-                                      const Vec3& target) {
-  const auto r = sensor_covariance(cell, sensor, state, target);
-  if (!r) return std::nullopt;
-  return Covariance(r->inverse());
-}
-
 double visibility_of_information(const std::optional<Covariance>& info, MatrixNorm norm) {
-  if (!info) return 0.0;
-  return 1.0 / covariance_norm(info->inverse(), norm);
+  return info ? visibility_from_information(*info, norm) : 0.0;
 }
 
 std::optional<Covariance> add(std::optional<Covariance> sum, const std::optional<Covariance>& term) {
@@ -34,7 +23,7 @@ double position_jointly(const SensorCell& cell, const std::vector<size_t>& membe
                         const std::vector<FeasibleRegion>& regions, const Vec3& target,
                         const PoseSearchOptions& options, std::vector<RailState>& states) {
   std::optional<Covariance> total;
-  for (size_t i = 0; i < members.size(); ++i) total = add(total, information(cell, members[i], states[i], target));
+  for (size_t i = 0; i < members.size(); ++i) total = add(total, sensor_information(cell, members[i], states[i], target));
   double best = visibility_of_information(total, cell.norm);
   if (members.size() < 2) return best;
 
@@ -42,9 +31,9 @@ double position_jointly(const SensorCell& cell, const std::vector<size_t>& membe
     for (size_t i = 0; i < members.size(); ++i) {
       std::optional<Covariance> others;
       for (size_t o = 0; o < members.size(); ++o)
-        if (o != i) others = add(others, information(cell, members[o], states[o], target));
+        if (o != i) others = add(others, sensor_information(cell, members[o], states[o], target));
       const auto fused = [&](const RailState& candidate) {
-        return visibility_of_information(add(others, information(cell, members[i], candidate, target)), cell.norm);
+        return visibility_of_information(add(others, sensor_information(cell, members[i], candidate, target)), cell.norm);
       };
       const PoseChoice choice = best_pose_for(cell.sensors[members[i]], regions[i].positions, regions[i].angles,
                                               target, options, fused);

@@ -9,10 +9,10 @@ namespace argus {
 
 double subset_visibility(const SensorCell& cell, const std::vector<size_t>& members,
                          const std::vector<RailState>& states, const Vec3& target) {
-  std::vector<std::optional<Covariance>> covariances;
-  covariances.reserve(members.size());
-  for (size_t i : members) covariances.push_back(sensor_covariance(cell, i, states[i], target));
-  return fused_visibility(covariances, cell.norm);
+  std::vector<std::optional<Covariance>> informations;
+  informations.reserve(members.size());
+  for (size_t i : members) informations.push_back(sensor_information(cell, i, states[i], target));
+  return fused_visibility_of_information(informations, cell.norm);
 }
 
 double best_possible_visibility(const SensorCell& cell, size_t k, const Vec3& target,

@@ -109,6 +109,21 @@ std::optional<Covariance> ProximityModel::covariance(const SensorPose& pose, con
   return Covariance(j * polar_variances.asDiagonal() * j.transpose());
 }
 
+std::optional<Covariance> ProximityModel::information(const SensorPose& pose, const Vec3& target) const {
+  const PolarGeometry g = polar_geometry(pose, target);
+  if (!in_field_of_view(g)) return std::nullopt;
+  const VecN lambda = principal_variances(g);
+  const double cp = std::cos(g.azimuth), sp = std::sin(g.azimuth);
+  if (dimension_ == 2) {
+    const Eigen::Vector2d e_range(cp, sp), e_bearing(-sp, cp);
+    return Covariance(e_range * e_range.transpose() / lambda(0) + e_bearing * e_bearing.transpose() / lambda(1));
+  }
+  const double ce = std::cos(g.abs_elevation), se = std::sin(g.abs_elevation);
+  const Eigen::Vector3d e_range(ce * cp, ce * sp, se), e_bearing(-sp, cp, 0.0), e_elevation(-se * cp, -se * sp, ce);
+  return Covariance(e_range * e_range.transpose() / lambda(0) + e_bearing * e_bearing.transpose() / lambda(1) +
+                    e_elevation * e_elevation.transpose() / lambda(2));
+}
+
 double ProximityModel::visibility(const SensorPose& pose, const Vec3& target, MatrixNorm norm) const {
   const PolarGeometry g = polar_geometry(pose, target);
   if (!in_field_of_view(g)) return 0.0;

@@ -1,5 +1,7 @@
 #include "argus/models/sensor_model.hpp"
 
+#include <Eigen/LU>
+
 #include <cmath>
 
 namespace argus {
@@ -13,6 +15,12 @@ PolarGeometry polar_geometry(const SensorPose& pose, const Vec3& target) {
   g.bearing = wrap_angle(g.azimuth - pose.alpha);
   g.elevation = wrap_angle(g.abs_elevation - pose.beta);
   return g;
+}
+
+std::optional<Covariance> SensorModel::information(const SensorPose& pose, const Vec3& target) const {
+  const auto r = covariance(pose, target);
+  if (!r) return std::nullopt;
+  return Covariance(r->inverse());
 }
 
 double SensorModel::visibility(const SensorPose& pose, const Vec3& target, MatrixNorm norm) const {

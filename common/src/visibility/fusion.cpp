@@ -25,4 +25,14 @@ double fused_visibility(std::span<const std::optional<Covariance>> covariances, 
   return 1.0 / covariance_norm(*p, norm);
 }
 
+double fused_visibility_of_information(std::span<const std::optional<Covariance>> informations, MatrixNorm norm) {
+  std::optional<Covariance> total;
+  for (const auto& info : informations) {
+    if (!info) continue;
+    if (total) *total += *info;
+    else total = *info;
+  }
+  return total ? visibility_from_information(*total, norm) : 0.0;
+}
+
 }  // namespace argus

@@ -18,23 +18,35 @@ std::string to_string(MatrixNorm norm) {
 
 namespace {
 
-double largest_eigenvalue(const Covariance& m) {
+// Eigenvalues of a symmetric 2x2 or 3x3 matrix, ascending.
+VecN eigenvalues(const Covariance& m) {
+  VecN values(m.rows());
   if (m.rows() == 2) {
-    // Closed form for a symmetric 2x2: mean + sqrt(half-difference^2 + off-diagonal^2).
+    // Closed form for a symmetric 2x2: mean -/+ sqrt(half-difference^2 + off-diagonal^2).
     const double mean = 0.5 * (m(0, 0) + m(1, 1));
-    const double half_diff = 0.5 * (m(0, 0) - m(1, 1));
-    return mean + std::hypot(half_diff, m(0, 1));
+    const double spread = std::hypot(0.5 * (m(0, 0) - m(1, 1)), m(0, 1));
+    values << mean - spread, mean + spread;
+    return values;
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
   solver.computeDirect(Eigen::Matrix3d(m), Eigen::EigenvaluesOnly);
-  return solver.eigenvalues().maxCoeff();
+  return solver.eigenvalues();
 }
+
+double largest_eigenvalue(const Covariance& m) { return eigenvalues(m).maxCoeff(); }
 
 }  // namespace
 
 double covariance_norm(const Covariance& covariance, MatrixNorm norm) {
   if (norm == MatrixNorm::kFrobenius) return covariance.norm();
   return largest_eigenvalue(covariance);
+}
+
+double visibility_from_information(const Covariance& information, MatrixNorm norm) {
+  const VecN lambda = eigenvalues(information);
+  if (norm == MatrixNorm::kSpectral) return std::max(lambda.minCoeff(), 0.0);
+  if (lambda.minCoeff() <= 0.0) return 0.0;
+  return 1.0 / lambda.cwiseInverse().norm();
 }
 
 double principal_norm(const VecN& principal_variances, MatrixNorm norm) {

@@ -38,4 +38,8 @@ double sensor_visibility(const SensorCell& cell, size_t sensor, const RailState&
 std::optional<Covariance> sensor_covariance(const SensorCell& cell, size_t sensor, const RailState& state,
                                             const Vec3& target);
 
+// R^-1 of sensor `sensor` at `state` for `target`, nothing when occluded or out of view.
+std::optional<Covariance> sensor_information(const SensorCell& cell, size_t sensor, const RailState& state,
+                                             const Vec3& target);
+
 }  // namespace argus

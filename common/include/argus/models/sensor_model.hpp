@@ -40,6 +40,10 @@ class SensorModel {
   // is outside the field of view (infinite variance).
   virtual std::optional<Covariance> covariance(const SensorPose& pose, const Vec3& target) const = 0;
 
+  // Information matrix R^-1 (nothing outside the field of view); what fusion adds up.
+  // Models override it with a form that needs no general matrix inverse.
+  virtual std::optional<Covariance> information(const SensorPose& pose, const Vec3& target) const;
+
   // Single-sensor visibility 1/||R|| of an unoccluded target (seed 000 eq 1), 0 outside the
   // field of view. Models override it with a faster equivalent of the covariance path.
   virtual double visibility(const SensorPose& pose, const Vec3& target, MatrixNorm norm) const;

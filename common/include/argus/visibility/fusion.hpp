@@ -17,4 +17,8 @@ std::optional<Covariance> fuse_covariances(std::span<const std::optional<Covaria
 // v_f = 1/||P||, or 0 when no sensor of the subset sees the demand point.
 double fused_visibility(std::span<const std::optional<Covariance>> covariances, MatrixNorm norm);
 
+// The same v_f from information matrices R_i^-1 (nothing for a sensor that does not see):
+// 1/||(sum_i R_i^-1)^-1||, computed without any matrix inverse.
+double fused_visibility_of_information(std::span<const std::optional<Covariance>> informations, MatrixNorm norm);
+
 }  // namespace argus

@@ -24,6 +24,10 @@ std::string to_string(MatrixNorm norm);
 // Norm of a symmetric positive semi-definite matrix.
 double covariance_norm(const Covariance& covariance, MatrixNorm norm);
 
+// 1/||P|| for P = information^-1, from the eigenvalues of the information matrix alone:
+// spectral: the smallest eigenvalue; Frobenius: 1/sqrt(sum 1/lambda_i^2).
+double visibility_from_information(const Covariance& information, MatrixNorm norm);
+
 // Norm of diag(principal_variances): equals covariance_norm(E diag E^T) for any rotation E.
 double principal_norm(const VecN& principal_variances, MatrixNorm norm);
 
