@@ -146,7 +146,7 @@ TEST(ProximityInformation, IsTheInverseOfTheCovariance) {
     EXPECT_TRUE((r * info).isApprox(Covariance::Identity(dimension, dimension), 1e-9)) << dimension;
     for (MatrixNorm norm : {MatrixNorm::kSpectral, MatrixNorm::kFrobenius})
       EXPECT_NEAR(visibility_from_information(info, norm), 1.0 / covariance_norm(r, norm),
-                  1e-9 / covariance_norm(r, norm));
+                  1e-7 / covariance_norm(r, norm));  // relative; R is ill-conditioned off the axis
   }
 }
 
