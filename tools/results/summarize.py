@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""Aggregates argus-sim runs (RUNS/<scenario>/seed-N/<system>/summary.json) into docs/results.md.
+
+Standard library only. Usage: summarize.py RUNS SEEDS
+"""
+import json
+import statistics
+import sys
+from pathlib import Path
+
+SYSTEMS = [  # name, (x_dot m/s, alpha_dot rad/s), seed 001 Table 1 (v_c, v_n) where it has the row
+    ("fast", "2.5, 2π", (0.88888, 1.00000)),
+    ("medium", "0.2, π/2", (0.88837, 0.99943)),
+    ("slow", "0.1, π/3", (0.65450, 0.72507)),
+    ("rotate-only", "0, π/3", (0.55119, 0.62009)),
+    ("static", "0, 0", (0.09358, 0.10528)),
+    ("non-dispatching", "0, 0 (all 4 fused)", None),
+]
+SCENARIOS = [("naish2001-straight", "Straight line"), ("naish2001-parabolic", "Parabola (configured for the straight line)")]
+
+
+def load(runs: Path, scenario: str):
+    table = {}
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        for name, _, _ in SYSTEMS:
+            summary = json.loads((seed_dir / name / "summary.json").read_text())
+            table.setdefault(name, []).append(summary)
+    return table
+
+
+def mean(values):
+    return statistics.fmean(values)
+
+
+def row(name, speeds, paper, runs):
+    mean_vn = mean(r["mean_v_n"] for r in runs)
+    sd = statistics.pstdev([r["mean_v_n"] for r in runs])
+    min_vn = mean(r["min_v_n"] for r in runs)
+    v_c = mean(r["v_c"] for r in runs)
+    true_vn = mean(r["mean_v_n_true"] for r in runs)
+    paper_text = f"{paper[0]:.5f} / {paper[1]:.5f}" if paper else "–"
+    return f"| {name} | {speeds} | {mean_vn:.4f} ± {sd:.4f} | {min_vn:.4f} | {v_c:.4f} | {true_vn:.4f} | {paper_text} |", mean_vn
+
+
+def checks(means):
+    order = ["fast", "medium", "slow", "rotate-only", "static"]
+    lines = []
+    faster_ok = all(means[a] >= means[b] for a, b in zip(order, order[1:]))
+    lines.append(("a faster system never does worse than a slower one", faster_ok))
+    lines.append(("every dynamic system beats the static one", all(means[s] > means["static"] for s in order[:4])))
+    lines.append(("the fastest is close to the best achievable (mean v_n >= 0.95)", means["fast"] >= 0.95))
+    lines.append(("dispatching dynamic systems beat the non-dispatching baseline",
+                  all(means[s] > means["non-dispatching"] for s in order[:4])))
+    return [f"- {'holds' if ok else 'DOES NOT HOLD'}: {text}" for text, ok in lines]
+
+
+def main():
+    runs, seeds = Path(sys.argv[1]), int(sys.argv[2])
+    out = [
+        "# Results beside the papers",
+        "",
+        "Regenerate with `tools/make-results.sh` (it builds argus-sim if needed and rewrites this file).",
+        f"Every number below is the mean over seeds 1..{seeds} of the overhead-camera noise; every system of",
+        "a scenario sees the same noisy observations for a given seed. v_n is the normalized visibility of the",
+        "demand point the sensors were positioned for (docs/models.md, \"What visibility is measured at\");",
+        "v_n(true) measures the same sensors against the object's true position.",
+        "",
+    ]
+    for scenario, title in SCENARIOS:
+        table = load(runs, scenario)
+        out += [f"## {title} (`deploy/scenarios/{scenario}.yaml`)", "",
+                "| system | ẋ [m/s], α̇ [rad/s] | mean v_n | min v_n | v_c (eq 10) | mean v_n(true) | seed 001 Table 1 v_c / v_n |",
+                "|---|---|---|---|---|---|---|"]
+        means = {}
+        for name, speeds, paper in SYSTEMS:
+            text, means[name] = row(name, speeds, paper if scenario.endswith("straight") else None, table[name])
+            out.append(text)
+        out += ["", "The papers' orderings on these numbers (mean v_n):", ""] + checks(means) + [""]
+    out += [DISCUSSION]
+    print("\n".join(out))
+
+
+DISCUSSION = """## Beside the papers
+
+What the papers state, and what we see:
+
+- Seed 000 Fig. 10 (straight line): dynamic systems outperform the static one; the fast systems
+  (2.5 m/s, 2π rad/s and 0.2 m/s, π/2 rad/s) are "practically the same" and sit on the best-achievable
+  curve; limited dynamics (0.1 m/s, π/3 rad/s) "may significantly improve" effectiveness. We see the
+  same ordering. Our medium system (0.2 m/s) is further below the fastest than the paper's: its
+  initial configuration is the same hand-chosen one for every system, where the paper optimized one
+  per system (seed 001's FTM, our issue 7), and it must reach a new fusion geometry every 0.6 s.
+- Seed 000 Fig. 12 (parabola, configured for the straight line): "the faster dynamic system performs
+  almost perfectly, the slower fares somewhat worse, and all dynamic systems outperform the static
+  system", with a drop at the first demand instant for slow systems that start in the wrong place.
+  We see the same, and the drop shows in min v_n of the slow systems.
+- Seed 000 Fig. 13: dispatching systems with at least rotational capability beat the
+  non-dispatching "all the sensors, all the time" baseline; for static sensors the advantage "is not
+  apparent". Our static dispatching system and the non-dispatching one are within a few per cent
+  of each other, the baseline slightly ahead, as in the paper.
+- Seed 001 Table 1 reports v_c and v_n for optimized initial configurations and a noise-free,
+  known trajectory. Our numbers come from one hand-chosen configuration shared by all systems and
+  a noisy overhead camera, so they are lower for the slow systems and not comparable digit by
+  digit. Table 1's ratio v_c / v_n = 0.8889 in four rows is where our default weights come from
+  (w1 = 0.8, w2 = 0.0889; docs/models.md). Table 1's v_n column matches our *min* v_n reading
+  (v_c = (w1 + w2) v_n when the first demand is the worst-seen one).
+- v_n(true) is far below v_n for every system: with d = 50 a bearing error of 0.02 rad multiplies the
+  bearing variance by 250, so an overhead camera with σ = 2 cm leaves the sensors pointing past the
+  object. The papers report visibility of the predicted demand points only; we show both.
+"""
+
+if __name__ == "__main__":
+    main()
