@@ -109,7 +109,7 @@ TEST(HeuristicDispatcher, AssignsTheTopKByBestAchievableVisibility) {
   const DispatchFixture in = make_fixture("slow");
   const HeuristicDispatcher dispatcher(in.cell, s.dispatch);
   const DispatchPlan plan = dispatcher.plan(in.request());
-  const Vec3 first = to_point(in.horizon[0].mean);
+  const Demand first = in.cell.demand_at(to_point(in.horizon[0].mean), 0.6);
   std::vector<double> v(in.cell.size());
   for (size_t i = 0; i < in.cell.size(); ++i)
     v[i] = best_achievable_pose(in.cell, i, in.states[i], 0.6, first, s.dispatch.search).visibility;
@@ -136,7 +136,7 @@ TEST(HeuristicDispatcher, PrepositionsALeftOverSensorThatRanksForALaterInstant) 
     EXPECT_GE(plan.tasks[i].slot, 1);
     // It was among the top k for its instant, evaluated as seed 000 step 3 says.
     const HorizonSlot& slot = plan.slots[plan.tasks[i].slot];
-    const double own = best_achievable_pose(in.cell, i, in.states[i], slot.planned.time, to_point(slot.planned.mean),
+    const double own = best_achievable_pose(in.cell, i, in.states[i], slot.planned.time, planned_demand(in.cell, slot),
                                             s.dispatch.search).visibility;
     EXPECT_GT(own, 0.0);
   }

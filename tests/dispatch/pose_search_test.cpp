@@ -13,12 +13,15 @@ namespace {
 
 using testing::cell_of;
 
+// A demand point with nothing in the way.
+Demand clear(double x, double y) { return {Target(Vec3(x, y, 0.0)), {}}; }
+
 // S1 runs along the bottom edge (y = 0) facing +y, S3 along the top edge.
 constexpr size_t kS1 = 0, kS3 = 2;
 
 TEST(PoseSearch, BestPossiblePoseFacesTheTargetFromTheClosestRailPoint) {
   const SensorCell cell = cell_of("fast");
-  const Vec3 target(0.4, 0.5, 0.0);  // 0.5 m from the bottom rail, well beyond r* = 0.05
+  const Demand target = clear(0.4, 0.5);  // 0.5 m from the bottom rail, well beyond r* = 0.05
   const PoseChoice best = best_possible_pose(cell, kS1, target, {});
   EXPECT_NEAR(best.state.u, 0.4, 1e-3);
   EXPECT_NEAR(best.state.alpha, kPi / 2, 1e-3);
@@ -29,7 +32,7 @@ TEST(PoseSearch, BestPossiblePoseFacesTheTargetFromTheClosestRailPoint) {
 TEST(PoseSearch, BestAchievablePoseStopsAtTheReachLimit) {
   const SensorCell cell = cell_of("slow");  // 0.1 m/s, pi/3 rad/s, no acceleration limit
   const RailState now{0.1, 0.0, kPi / 2};
-  const PoseChoice best = best_achievable_pose(cell, kS1, now, 0.6, Vec3(0.4, 0.5, 0.0), {});
+  const PoseChoice best = best_achievable_pose(cell, kS1, now, 0.6, clear(0.4, 0.5), {});
   EXPECT_NEAR(best.state.u, 0.16, 1e-9);  // 0.1 + 0.1 m/s * 0.6 s, the closest it can get
   const Vec3 from = cell.sensors[kS1].rail.point(0.16);
   EXPECT_NEAR(best.state.alpha, std::atan2(0.5 - from.y(), 0.4 - from.x()), 1e-9);  // aimed
@@ -43,7 +46,7 @@ TEST(PoseSearch, MatchesADenseGridOnRandomCases) {
     const size_t sensor = trial % 4;
     const RailSensor& s = cell.sensors[sensor];
     const RailState start{unit(engine), 0.0, s.pan.lo + unit(engine) * (s.pan.hi - s.pan.lo)};
-    const Vec3 target(unit(engine), 0.875 * unit(engine), 0.0);
+    const Demand target = clear(unit(engine), 0.875 * unit(engine));
     const double dt = 0.1 + unit(engine);
     const PoseChoice found = best_achievable_pose(cell, sensor, start, dt, target, {});
     const FeasibleRegion region = feasible_region(cell, sensor, start, dt);
@@ -59,7 +62,7 @@ TEST(PoseSearch, MatchesADenseGridOnRandomCases) {
 
 TEST(JointPositioning, NeverLowersTheFusedVisibilityAndCanRaiseIt) {
   const SensorCell cell = cell_of("fast");
-  const Vec3 target(0.4, 0.75, 0.0);  // close to the top rail
+  const Demand target = clear(0.4, 0.75);  // close to the top rail
   const std::vector<size_t> members{kS3, kS3 + 1};
   std::vector<FeasibleRegion> regions{whole_range(cell, kS3), whole_range(cell, kS3 + 1)};
   std::vector<RailState> states{best_possible_pose(cell, kS3, target, {}).state,
@@ -79,7 +82,7 @@ TEST(NormalizedVisibility, BestPossibleBoundsRandomConfigurations) {
   std::mt19937_64 engine(23);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
-    const Vec3 target(0.1 + 0.8 * unit(engine), 0.1 + 0.675 * unit(engine), 0.0);
+    const Demand target = clear(0.1 + 0.8 * unit(engine), 0.1 + 0.675 * unit(engine));
     const double v_p = best_possible_visibility(cell, 3, target, {});
     for (int sample = 0; sample < 300; ++sample) {
       std::vector<RailState> states(cell.size());

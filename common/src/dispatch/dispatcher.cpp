@@ -23,6 +23,10 @@ Vec3 to_point(const VecN& mean) {
   return p;
 }
 
+Demand planned_demand(const SensorCell& cell, const HorizonSlot& slot) {
+  return cell.demand_at(to_point(slot.planned.mean), slot.planned.time);
+}
+
 std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchRequest& request,
                                            double chi_square_threshold) {
   std::vector<size_t> changed;
@@ -68,15 +72,15 @@ std::vector<size_t> rank_by_visibility(const std::vector<PoseChoice>& choices) {
 void position_fusion_subset(const SensorCell& cell, const PoseSearchOptions& search, DispatchPlan& plan,
                             const std::vector<RailState>& states, double now) {
   const HorizonSlot& slot = plan.slots.front();
-  const Vec3 point = to_point(slot.planned.mean);
+  const Demand demand = planned_demand(cell, slot);
   const double dt = slot.planned.time - now;
   std::vector<FeasibleRegion> regions;
   std::vector<RailState> goals;
   for (size_t i : plan.fusion_subset) {
     regions.push_back(feasible_region(cell, i, states[i], dt));
-    goals.push_back(best_pose_within(cell, i, regions.back().positions, regions.back().angles, point, search).state);
+    goals.push_back(best_pose_within(cell, i, regions.back().positions, regions.back().angles, demand, search).state);
   }
-  position_jointly(cell, plan.fusion_subset, regions, point, search, goals);
+  position_jointly(cell, plan.fusion_subset, regions, demand, search, goals);
   for (size_t m = 0; m < plan.fusion_subset.size(); ++m) plan.tasks[plan.fusion_subset[m]].goal = goals[m];
 }
 
@@ -95,9 +99,9 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
 
   // Assignment & positioning: rank every sensor by its best-achievable v_s of D_j.
   const double t0 = plan.slots[0].planned.time;
-  const Vec3 first_point = to_point(plan.slots[0].planned.mean);
+  const Demand first = planned_demand(cell_, plan.slots[0]);
   for (size_t i = 0; i < n; ++i)
-    choices[i] = best_achievable_pose(cell_, i, states[i], t0 - request.now, first_point, options_.search);
+    choices[i] = best_achievable_pose(cell_, i, states[i], t0 - request.now, first, options_.search);
   const std::vector<size_t> ranked = rank_by_visibility(choices);
   for (size_t r = 0; r < options_.k; ++r) {
     const size_t i = ranked[r];
@@ -111,13 +115,13 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
   size_t busy = options_.k;
   for (size_t p = 1; p < plan.slots.size() && busy < n; ++p) {
     const double tp = plan.slots[p].planned.time;
-    const Vec3 point = to_point(plan.slots[p].planned.mean);
+    const Demand demand = planned_demand(cell_, plan.slots[p]);
     for (size_t i = 0; i < n; ++i) {
       const SensorTask& task = plan.tasks[i];
       const bool has_task = task.role != Role::kIdle;
       const RailState from = has_task ? task.goal : states[i];
       const double since = has_task ? plan.slots[task.slot].planned.time : request.now;
-      choices[i] = best_achievable_pose(cell_, i, from, tp - since, point, options_.search);
+      choices[i] = best_achievable_pose(cell_, i, from, tp - since, demand, options_.search);
     }
     const std::vector<size_t> order = rank_by_visibility(choices);
     for (size_t r = 0; r < options_.k && r < n; ++r) {
@@ -138,12 +142,12 @@ int HeuristicDispatcher::replan(DispatchPlan& plan, const DispatchRequest& reque
       continue;
     }
     const HorizonSlot& slot = plan.slots[s];
-    const Vec3 point = to_point(slot.planned.mean);
+    const Demand demand = planned_demand(cell_, slot);
     for (size_t i = 0; i < cell_.size(); ++i) {
       SensorTask& task = plan.tasks[i];
       if (task.slot != static_cast<int>(s)) continue;
       task.goal = best_achievable_pose(cell_, i, (*request.states)[i], slot.planned.time - request.now,
-                                       point, options_.search).state;
+                                       demand, options_.search).state;
     }
   }
   return static_cast<int>(changed.size());

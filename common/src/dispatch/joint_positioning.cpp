@@ -20,10 +20,10 @@ std::optional<Covariance> add(std::optional<Covariance> sum, const std::optional
 }  // namespace
 
 double position_jointly(const SensorCell& cell, const std::vector<size_t>& members,
-                        const std::vector<FeasibleRegion>& regions, const Vec3& target,
+                        const std::vector<FeasibleRegion>& regions, const Demand& demand,
                         const PoseSearchOptions& options, std::vector<RailState>& states) {
   std::optional<Covariance> total;
-  for (size_t i = 0; i < members.size(); ++i) total = add(total, sensor_information(cell, members[i], states[i], target));
+  for (size_t i = 0; i < members.size(); ++i) total = add(total, sensor_information(cell, members[i], states[i], demand));
   double best = visibility_of_information(total, cell.norm);
   if (members.size() < 2) return best;
 
@@ -31,12 +31,12 @@ double position_jointly(const SensorCell& cell, const std::vector<size_t>& membe
     for (size_t i = 0; i < members.size(); ++i) {
       std::optional<Covariance> others;
       for (size_t o = 0; o < members.size(); ++o)
-        if (o != i) others = add(others, sensor_information(cell, members[o], states[o], target));
+        if (o != i) others = add(others, sensor_information(cell, members[o], states[o], demand));
       const auto fused = [&](const RailState& candidate) {
-        return visibility_of_information(add(others, sensor_information(cell, members[i], candidate, target)), cell.norm);
+        return visibility_of_information(add(others, sensor_information(cell, members[i], candidate, demand)), cell.norm);
       };
       const PoseChoice choice = best_pose_for(cell.sensors[members[i]], regions[i].positions, regions[i].angles,
-                                              target, options, fused);
+                                              demand, options, fused);
       if (choice.visibility > best) {
         best = choice.visibility;
         states[i] = choice.state;

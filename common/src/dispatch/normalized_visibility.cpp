@@ -8,20 +8,20 @@
 namespace argus {
 
 double subset_visibility(const SensorCell& cell, const std::vector<size_t>& members,
-                         const std::vector<RailState>& states, const Vec3& target) {
+                         const std::vector<RailState>& states, const Demand& demand) {
   std::vector<std::optional<Covariance>> informations;
   informations.reserve(members.size());
-  for (size_t i : members) informations.push_back(sensor_information(cell, i, states[i], target));
+  for (size_t i : members) informations.push_back(sensor_information(cell, i, states[i], demand));
   return fused_visibility_of_information(informations, cell.norm);
 }
 
-double best_possible_visibility(const SensorCell& cell, size_t k, const Vec3& target,
+double best_possible_visibility(const SensorCell& cell, size_t k, const Demand& demand,
                                 const PoseSearchOptions& options) {
   const size_t n = cell.size();
   std::vector<RailState> individual(n);
   std::vector<FeasibleRegion> regions(n);
   for (size_t i = 0; i < n; ++i) {
-    individual[i] = best_possible_pose(cell, i, target, options).state;
+    individual[i] = best_possible_pose(cell, i, demand, options).state;
     regions[i] = whole_range(cell, i);
   }
   // Walk every k-subset as a selection mask (prev_permutation from 1..10..0).
@@ -41,7 +41,7 @@ double best_possible_visibility(const SensorCell& cell, size_t k, const Vec3& ta
       member_regions.push_back(regions[i]);
       member_states.push_back(individual[i]);
     }
-    best = std::max(best, position_jointly(cell, members, member_regions, target, options, member_states));
+    best = std::max(best, position_jointly(cell, members, member_regions, demand, options, member_states));
   } while (std::prev_permutation(selected.begin(), selected.end()));
   return best;
 }

@@ -2,16 +2,17 @@
 
 namespace argus {
 
-RailState aimed_state(const RailSensor& sensor, double u, const Interval& angles, const Vec3& target) {
+RailState aimed_state(const RailSensor& sensor, double u, const Interval& angles, const Demand& demand) {
   const Vec3 position = sensor.rail.point(u);
+  const Vec3& target = demand.target.position;
   const double azimuth = std::atan2(target.y() - position.y(), target.x() - position.x());
   return {u, 0.0, std::clamp(sensor.pan.nearest(azimuth), angles.lo, angles.hi)};
 }
 
 PoseChoice best_pose_within(const SensorCell& cell, size_t sensor, const Interval& positions,
-                            const Interval& angles, const Vec3& target, const PoseSearchOptions& options) {
-  return best_pose_for(cell.sensors[sensor], positions, angles, target, options,
-                       [&](const RailState& s) { return sensor_visibility(cell, sensor, s, target); });
+                            const Interval& angles, const Demand& demand, const PoseSearchOptions& options) {
+  return best_pose_for(cell.sensors[sensor], positions, angles, demand, options,
+                       [&](const RailState& s) { return sensor_visibility(cell, sensor, s, demand); });
 }
 
 FeasibleRegion feasible_region(const SensorCell& cell, size_t sensor, const RailState& state, double dt) {
@@ -26,15 +27,15 @@ FeasibleRegion whole_range(const SensorCell& cell, size_t sensor) {
 }
 
 PoseChoice best_achievable_pose(const SensorCell& cell, size_t sensor, const RailState& state, double dt,
-                                const Vec3& target, const PoseSearchOptions& options) {
+                                const Demand& demand, const PoseSearchOptions& options) {
   const FeasibleRegion region = feasible_region(cell, sensor, state, dt);
-  return best_pose_within(cell, sensor, region.positions, region.angles, target, options);
+  return best_pose_within(cell, sensor, region.positions, region.angles, demand, options);
 }
 
-PoseChoice best_possible_pose(const SensorCell& cell, size_t sensor, const Vec3& target,
+PoseChoice best_possible_pose(const SensorCell& cell, size_t sensor, const Demand& demand,
                               const PoseSearchOptions& options) {
   const FeasibleRegion region = whole_range(cell, sensor);
-  return best_pose_within(cell, sensor, region.positions, region.angles, target, options);
+  return best_pose_within(cell, sensor, region.positions, region.angles, demand, options);
 }
 
 }  // namespace argus

@@ -2,27 +2,39 @@
 
 namespace argus {
 
-double sensor_visibility(const SensorCell& cell, size_t sensor, const RailState& state, const Vec3& target) {
+Demand SensorCell::demand_at(const Vec3& point, double time) const {
+  return {{point, target_normal}, obstacles_at(obstacles, time)};
+}
+
+namespace {
+
+bool blocked(const SensorCell& cell, const SensorPose& pose, const Demand& demand) {
+  return any_occludes(demand.obstacles, pose.position, demand.target.position, cell.dimension);
+}
+
+}  // namespace
+
+double sensor_visibility(const SensorCell& cell, size_t sensor, const RailState& state, const Demand& demand) {
   const RailSensor& s = cell.sensors[sensor];
   const SensorPose pose = s.pose(state);
-  if (any_occludes(cell.obstacles, pose.position, target, cell.dimension)) return 0.0;
-  return s.model->visibility(pose, target, cell.norm);
+  if (blocked(cell, pose, demand)) return 0.0;
+  return s.model->visibility(pose, demand.target, cell.norm);
 }
 
 std::optional<Covariance> sensor_covariance(const SensorCell& cell, size_t sensor, const RailState& state,
-                                            const Vec3& target) {
+                                            const Demand& demand) {
   const RailSensor& s = cell.sensors[sensor];
   const SensorPose pose = s.pose(state);
-  if (any_occludes(cell.obstacles, pose.position, target, cell.dimension)) return std::nullopt;
-  return s.model->covariance(pose, target);
+  if (blocked(cell, pose, demand)) return std::nullopt;
+  return s.model->covariance(pose, demand.target);
 }
 
 std::optional<Covariance> sensor_information(const SensorCell& cell, size_t sensor, const RailState& state,
-                                             const Vec3& target) {
+                                             const Demand& demand) {
   const RailSensor& s = cell.sensors[sensor];
   const SensorPose pose = s.pose(state);
-  if (any_occludes(cell.obstacles, pose.position, target, cell.dimension)) return std::nullopt;
-  return s.model->information(pose, target);
+  if (blocked(cell, pose, demand)) return std::nullopt;
+  return s.model->information(pose, demand.target);
 }
 
 }  // namespace argus

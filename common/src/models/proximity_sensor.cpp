@@ -98,8 +98,8 @@ Vec3 ProximityModel::to_cartesian(const SensorPose& pose, double range, double b
   return pose.position + range * direction;
 }
 
-std::optional<Covariance> ProximityModel::covariance(const SensorPose& pose, const Vec3& target) const {
-  const PolarGeometry g = polar_geometry(pose, target);
+std::optional<Covariance> ProximityModel::covariance(const SensorPose& pose, const Target& target) const {
+  const PolarGeometry g = polar_geometry(pose, target.position);
   if (!in_field_of_view(g)) return std::nullopt;
   VecN polar_variances(dimension_);
   polar_variances(0) = range_variance(g.range);
@@ -109,8 +109,8 @@ std::optional<Covariance> ProximityModel::covariance(const SensorPose& pose, con
   return Covariance(j * polar_variances.asDiagonal() * j.transpose());
 }
 
-std::optional<Covariance> ProximityModel::information(const SensorPose& pose, const Vec3& target) const {
-  const PolarGeometry g = polar_geometry(pose, target);
+std::optional<Covariance> ProximityModel::information(const SensorPose& pose, const Target& target) const {
+  const PolarGeometry g = polar_geometry(pose, target.position);
   if (!in_field_of_view(g)) return std::nullopt;
   const VecN lambda = principal_variances(g);
   const double cp = std::cos(g.azimuth), sp = std::sin(g.azimuth);
@@ -124,8 +124,8 @@ std::optional<Covariance> ProximityModel::information(const SensorPose& pose, co
                     e_elevation * e_elevation.transpose() / lambda(2));
 }
 
-double ProximityModel::visibility(const SensorPose& pose, const Vec3& target, MatrixNorm norm) const {
-  const PolarGeometry g = polar_geometry(pose, target);
+double ProximityModel::visibility(const SensorPose& pose, const Target& target, MatrixNorm norm) const {
+  const PolarGeometry g = polar_geometry(pose, target.position);
   if (!in_field_of_view(g)) return 0.0;
   return 1.0 / principal_norm(principal_variances(g), norm);
 }

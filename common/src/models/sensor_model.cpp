@@ -17,13 +17,13 @@ PolarGeometry polar_geometry(const SensorPose& pose, const Vec3& target) {
   return g;
 }
 
-std::optional<Covariance> SensorModel::information(const SensorPose& pose, const Vec3& target) const {
+std::optional<Covariance> SensorModel::information(const SensorPose& pose, const Target& target) const {
   const auto r = covariance(pose, target);
   if (!r) return std::nullopt;
   return Covariance(r->inverse());
 }
 
-double SensorModel::visibility(const SensorPose& pose, const Vec3& target, MatrixNorm norm) const {
+double SensorModel::visibility(const SensorPose& pose, const Target& target, MatrixNorm norm) const {
   const auto r = covariance(pose, target);
   if (!r) return 0.0;
   return 1.0 / covariance_norm(*r, norm);

@@ -51,32 +51,36 @@ void require_inside(const Scenario& s, const YamlField& field, const Vec3& p) {
   if (!inside(s, p)) field.fail("lies outside the workspace");
 }
 
-Trajectory read_trajectory(const YamlField& root, const Scenario& s) {
-  const YamlField t = root.required("trajectory");
+// A path in the trajectory syntax (type, speed and the type's points), read from `t`; `extra`
+// names keys the caller reads itself. Points must lie in the workspace when `inside`.
+Trajectory read_path(const YamlField& t, const Scenario& s, bool inside, std::initializer_list<std::string_view> extra) {
   const std::string type = t.required("type").text();
   const double speed = t.required("speed").number_above(0.0);
-  auto checked_point = [&](const char* key) {
-    const YamlField f = t.required(key);
+  auto checked_point = [&](const YamlField& f) {
     const Vec3 p = f.point(s.dimension);
-    require_inside(s, f, p);
+    if (inside) require_inside(s, f, p);
     return p;
+  };
+  auto keys = [&](std::initializer_list<std::string_view> own) {
+    std::vector<std::string_view> all{"type", "speed"};
+    all.insert(all.end(), own.begin(), own.end());
+    all.insert(all.end(), extra.begin(), extra.end());
+    return all;
   };
   try {
     if (type == "straight") {
-      t.only_keys({"type", "speed", "from", "to"});
-      return Trajectory::straight(checked_point("from"), checked_point("to"), speed);
+      t.only_keys(keys({"from", "to"}));
+      return Trajectory::straight(checked_point(t.required("from")), checked_point(t.required("to")), speed);
     }
     if (type == "parabola") {
-      t.only_keys({"type", "speed", "from", "through", "to"});
-      return Trajectory::parabola(checked_point("from"), checked_point("through"), checked_point("to"), speed);
+      t.only_keys(keys({"from", "through", "to"}));
+      return Trajectory::parabola(checked_point(t.required("from")), checked_point(t.required("through")),
+                                  checked_point(t.required("to")), speed);
     }
     if (type == "polyline") {
-      t.only_keys({"type", "speed", "waypoints"});
+      t.only_keys(keys({"waypoints"}));
       std::vector<Vec3> points;
-      for (const YamlField& w : t.required("waypoints").items()) {
-        points.push_back(w.point(s.dimension));
-        require_inside(s, w, points.back());
-      }
+      for (const YamlField& w : t.required("waypoints").items()) points.push_back(checked_point(w));
       return Trajectory(std::move(points), speed);
     }
   } catch (const ScenarioError&) {
@@ -85,6 +89,46 @@ Trajectory read_trajectory(const YamlField& root, const Scenario& s) {
     t.fail(e.what());
   }
   t.required("type").fail("unknown trajectory type '" + type + "' (expected straight, parabola or polyline)");
+}
+
+Trajectory read_trajectory(const YamlField& root, Scenario& s) {
+  const YamlField t = root.required("trajectory");
+  s.target_normal = s.dimension == 2 ? Vec3::UnitY() : Vec3::UnitZ();
+  if (auto normal = t.optional("normal")) {
+    const Vec3 n = normal->point(s.dimension);
+    if (!(n.norm() > 0.0)) normal->fail("must be a non-zero vector");
+    s.target_normal = n.normalized();
+  }
+  return read_path(t, s, true, {"normal"});
+}
+
+MovingObstacle read_obstacle(const YamlField& o, const Scenario& s) {
+  o.only_keys({"shape", "centre", "radius", "z_range", "path"});
+  MovingObstacle m;
+  Obstacle& shape = m.shape;
+  const std::string kind = o.optional("shape") ? o.required("shape").text() : (s.dimension == 2 ? "circle" : "sphere");
+  if (kind == "cylinder") {
+    if (s.dimension != 3) o.required("shape").fail("vertical cylinders need a 3-D workspace (use circle)");
+    shape.shape = ObstacleShape::kVerticalCylinder;
+    const YamlField range = o.required("z_range");
+    const std::vector<YamlField> z = range.items();
+    if (z.size() != 2) range.fail("must be [z_min, z_max]");
+    shape.z_min = z[0].number();
+    shape.z_max = z[1].number();
+    if (!(shape.z_max > shape.z_min)) range.fail("needs z_min < z_max");
+  } else if (!((kind == "circle" && s.dimension == 2) || (kind == "sphere" && s.dimension == 3))) {
+    o.required("shape").fail("unknown obstacle shape '" + kind + "' (expected " +
+                             (s.dimension == 2 ? "circle" : "sphere or cylinder") + ")");
+  }
+  shape.radius = o.required("radius").number_above(0.0);
+  if (auto path = o.optional("path")) {
+    if (o.optional("centre")) o.required("centre").fail("give either centre (static) or path (moving), not both");
+    m.path = read_path(*path, s, false, {});
+    shape.centre = m.path->position(0.0);
+  } else {
+    shape.centre = o.required("centre").point(s.dimension);
+  }
+  return m;
 }
 
 void read_overhead(const YamlField& root, Scenario& s) {
@@ -289,10 +333,7 @@ Scenario read_scenario(const YAML::Node& document, const std::string& source) {
   read_dispatch(root, s, static_cast<long>(s.sensors.size()));
 
   if (auto obstacles = root.optional("obstacles")) {
-    for (const YamlField& o : obstacles->items()) {
-      o.only_keys({"centre", "radius"});
-      s.obstacles.push_back({o.required("centre").point(s.dimension), o.required("radius").number_above(0.0)});
-    }
+    for (const YamlField& o : obstacles->items()) s.obstacles.push_back(read_obstacle(o, s));
   }
 
   const YamlField systems = root.required("systems");
@@ -336,6 +377,7 @@ SensorCell make_cell(const Scenario& scenario, const SystemSpec& system) {
   cell.dimension = scenario.dimension;
   cell.norm = scenario.norm;
   cell.obstacles = scenario.obstacles;
+  cell.target_normal = scenario.target_normal;
   for (const SensorSpec& spec : scenario.sensors) {
     cell.sensors.push_back(spec.sensor);
     Dynamics d = system.dynamics.value_or(spec.dynamics);

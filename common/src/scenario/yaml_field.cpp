@@ -49,6 +49,10 @@ std::optional<YamlField> YamlField::optional(std::string_view key) const {
 }
 
 void YamlField::only_keys(std::initializer_list<std::string_view> known) const {
+  only_keys(std::vector<std::string_view>(known));
+}
+
+void YamlField::only_keys(const std::vector<std::string_view>& known) const {
   if (!node_.IsMap()) fail("must be a mapping of keys to values");
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();

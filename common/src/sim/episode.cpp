@@ -111,11 +111,13 @@ void Episode::service(size_t demand, double now) {
   record.assigned = plan_->fusion_subset;
   const size_t k = scenario_.dispatch.k;
   const PoseSearchOptions& search = scenario_.dispatch.search;
-  record.v_f = subset_visibility(cell_, record.assigned, states_, record.planned);
-  record.v_p = best_possible_visibility(cell_, k, record.planned, search);
+  const Demand planned = cell_.demand_at(record.planned, now);
+  const Demand truth = cell_.demand_at(record.truth, now);
+  record.v_f = subset_visibility(cell_, record.assigned, states_, planned);
+  record.v_p = best_possible_visibility(cell_, k, planned, search);
   record.v_n = normalized_visibility(record.v_f, record.v_p);
-  record.v_f_true = subset_visibility(cell_, record.assigned, states_, record.truth);
-  record.v_p_true = best_possible_visibility(cell_, k, record.truth, search);
+  record.v_f_true = subset_visibility(cell_, record.assigned, states_, truth);
+  record.v_p_true = best_possible_visibility(cell_, k, truth, search);
   record.v_n_true = normalized_visibility(record.v_f_true, record.v_p_true);
   record.replans = replans_;
   result_.demands.push_back(std::move(record));
@@ -128,7 +130,7 @@ void Episode::service(size_t demand, double now) {
     s.position = pose.position;
     s.alpha = pose.alpha;
     s.role = plan_->tasks[i].role;
-    s.v_s = sensor_visibility(cell_, i, states_[i], result_.demands.back().planned);
+    s.v_s = sensor_visibility(cell_, i, states_[i], planned);
     result_.sensors.push_back(s);
   }
 }

@@ -24,6 +24,14 @@ class ArgusError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A closed interval [lo, hi].
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+  double width() const { return hi - lo; }
+  bool contains(double x) const { return x >= lo && x <= hi; }
+};
+
 constexpr double kPi = 3.14159265358979323846;
 
 // Wraps an angle to (-pi, pi].

@@ -92,5 +92,7 @@ class NonDispatcher final : public Dispatcher {
 };
 
 Vec3 to_point(const VecN& mean);
+// The demand a slot's plan is aimed at: its planned point, and the obstacles at its instant.
+Demand planned_demand(const SensorCell& cell, const HorizonSlot& slot);
 
 }  // namespace argus

@@ -15,7 +15,7 @@ namespace argus {
 // `states[i]` is the starting and, on return, the final pose of members[i], which must lie
 // in regions[i]. Returns the fused visibility reached; never lower than the start's.
 double position_jointly(const SensorCell& cell, const std::vector<size_t>& members,
-                        const std::vector<FeasibleRegion>& regions, const Vec3& target,
+                        const std::vector<FeasibleRegion>& regions, const Demand& demand,
                         const PoseSearchOptions& options, std::vector<RailState>& states);
 
 }  // namespace argus

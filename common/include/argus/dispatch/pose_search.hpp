@@ -28,15 +28,15 @@ struct PoseChoice {
 };
 
 // The pose at rail coordinate u with the axis turned toward `target` within `angles`.
-RailState aimed_state(const RailSensor& sensor, double u, const Interval& angles, const Vec3& target);
+RailState aimed_state(const RailSensor& sensor, double u, const Interval& angles, const Demand& demand);
 
 // Best pose for `score(RailState) -> double` with u in `positions`, alpha in `angles`.
 template <typename Score>
 PoseChoice best_pose_for(const RailSensor& sensor, const Interval& positions, const Interval& angles,
-                         const Vec3& target, const PoseSearchOptions& options, const Score& score) {
+                         const Demand& demand, const PoseSearchOptions& options, const Score& score) {
   auto evaluate = [&](double u) {
     PoseChoice c;
-    c.state = aimed_state(sensor, u, angles, target);
+    c.state = aimed_state(sensor, u, angles, demand);
     c.visibility = score(c.state);
     return c;
   };
@@ -77,7 +77,7 @@ PoseChoice best_pose_for(const RailSensor& sensor, const Interval& positions, co
 
 // Best single-sensor visibility v_s with u in `positions` and alpha in `angles`.
 PoseChoice best_pose_within(const SensorCell& cell, size_t sensor, const Interval& positions,
-                            const Interval& angles, const Vec3& target, const PoseSearchOptions& options);
+                            const Interval& angles, const Demand& demand, const PoseSearchOptions& options);
 
 // The region a sensor can reach from `state` within dt under its dynamics.
 struct FeasibleRegion {
@@ -90,10 +90,10 @@ FeasibleRegion whole_range(const SensorCell& cell, size_t sensor);
 
 // Best v_s reachable from `state` within dt under the sensor's dynamics.
 PoseChoice best_achievable_pose(const SensorCell& cell, size_t sensor, const RailState& state, double dt,
-                                const Vec3& target, const PoseSearchOptions& options);
+                                const Demand& demand, const PoseSearchOptions& options);
 
 // Best v_s anywhere on the rail and stage.
-PoseChoice best_possible_pose(const SensorCell& cell, size_t sensor, const Vec3& target,
+PoseChoice best_possible_pose(const SensorCell& cell, size_t sensor, const Demand& demand,
                               const PoseSearchOptions& options);
 
 }  // namespace argus

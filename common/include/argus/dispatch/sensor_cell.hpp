@@ -21,25 +21,35 @@ struct RailSensor {
   SensorPose pose(const RailState& state) const { return {rail.point(state.u), state.alpha, tilt}; }
 };
 
+// A demand point as the sensors will meet it: where the object is (and which way its marker
+// faces) and where the obstacles are at that demand instant.
+struct Demand {
+  Target target;
+  std::vector<Obstacle> obstacles;
+};
+
 struct SensorCell {
   int dimension = 2;
   std::vector<RailSensor> sensors;
   std::vector<Dynamics> dynamics;  // one per sensor, same order
-  std::vector<Obstacle> obstacles;
+  std::vector<MovingObstacle> obstacles;
+  Vec3 target_normal = Vec3::UnitZ();  // the object's marker normal (a fixed direction)
   MatrixNorm norm = MatrixNorm::kSpectral;
 
   size_t size() const { return sensors.size(); }
+  // The demand at `point` at `time`: obstacles moved to where they will be then.
+  Demand demand_at(const Vec3& point, double time) const;
 };
 
-// v_s of `target` from `state`, 0 when occluded or out of view (seed 000 eq 1).
-double sensor_visibility(const SensorCell& cell, size_t sensor, const RailState& state, const Vec3& target);
+// v_s of the demand from `state`, 0 when occluded or out of view (seed 000 eq 1).
+double sensor_visibility(const SensorCell& cell, size_t sensor, const RailState& state, const Demand& demand);
 
-// Covariance of sensor `sensor` at `state` for `target`, nothing when occluded or out of view.
+// Covariance of sensor `sensor` at `state` for the demand, nothing when occluded or out of view.
 std::optional<Covariance> sensor_covariance(const SensorCell& cell, size_t sensor, const RailState& state,
-                                            const Vec3& target);
+                                            const Demand& demand);
 
-// R^-1 of sensor `sensor` at `state` for `target`, nothing when occluded or out of view.
+// R^-1 of sensor `sensor` at `state` for the demand, nothing when occluded or out of view.
 std::optional<Covariance> sensor_information(const SensorCell& cell, size_t sensor, const RailState& state,
-                                             const Vec3& target);
+                                             const Demand& demand);
 
 }  // namespace argus

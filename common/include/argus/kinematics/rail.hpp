@@ -9,13 +9,6 @@
 
 namespace argus {
 
-struct Interval {
-  double lo = 0.0;
-  double hi = 0.0;
-  double width() const { return hi - lo; }
-  bool contains(double x) const { return x >= lo && x <= hi; }
-};
-
 // A straight rail from `from` (u = 0) to `to` (u = length()).
 struct Rail {
   Vec3 from = Vec3::Zero();

@@ -52,11 +52,11 @@ class ProximityModel final : public SensorModel {
   // Cartesian point for a measurement (r, theta, phi) taken from `pose`.
   Vec3 to_cartesian(const SensorPose& pose, double range, double bearing, double elevation) const;
 
-  std::optional<Covariance> covariance(const SensorPose& pose, const Vec3& target) const override;
+  std::optional<Covariance> covariance(const SensorPose& pose, const Target& target) const override;
   // sum_i e_i e_i^T / lambda_i over the orthonormal range/bearing/elevation directions e_i
   // and principal variances lambda_i: R^-1 without inverting R.
-  std::optional<Covariance> information(const SensorPose& pose, const Vec3& target) const override;
-  double visibility(const SensorPose& pose, const Vec3& target, MatrixNorm norm) const override;
+  std::optional<Covariance> information(const SensorPose& pose, const Target& target) const override;
+  double visibility(const SensorPose& pose, const Target& target, MatrixNorm norm) const override;
 
  private:
   ProximityParams params_;

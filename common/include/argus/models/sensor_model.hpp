@@ -18,6 +18,18 @@ struct SensorPose {
   double beta = 0.0;
 };
 
+// What a sensor looks at: the object's position and the unit normal of its marker surface
+// (the camera model of seed 002 depends on the bearing from that normal; the proximity model
+// ignores it).
+struct Target {
+  Target() = default;
+  // Implicit on purpose: a bare point is a target whose marker faces +z.
+  Target(const Vec3& where, const Vec3& facing = Vec3::UnitZ()) : position(where), normal(facing) {}
+
+  Vec3 position = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+};
+
 // Range, bearing and elevation of a target as the sensor of Fig. 2 (seed 000) sees it.
 struct PolarGeometry {
   double range = 0.0;          // r, metres
@@ -38,15 +50,15 @@ class SensorModel {
 
   // Measurement covariance R in world Cartesian coordinates, or nothing when the target
   // is outside the field of view (infinite variance).
-  virtual std::optional<Covariance> covariance(const SensorPose& pose, const Vec3& target) const = 0;
+  virtual std::optional<Covariance> covariance(const SensorPose& pose, const Target& target) const = 0;
 
   // Information matrix R^-1 (nothing outside the field of view); what fusion adds up.
   // Models override it with a form that needs no general matrix inverse.
-  virtual std::optional<Covariance> information(const SensorPose& pose, const Vec3& target) const;
+  virtual std::optional<Covariance> information(const SensorPose& pose, const Target& target) const;
 
   // Single-sensor visibility 1/||R|| of an unoccluded target (seed 000 eq 1), 0 outside the
   // field of view. Models override it with a faster equivalent of the covariance path.
-  virtual double visibility(const SensorPose& pose, const Vec3& target, MatrixNorm norm) const;
+  virtual double visibility(const SensorPose& pose, const Target& target, MatrixNorm norm) const;
 };
 
 using SensorModelPtr = std::shared_ptr<const SensorModel>;

@@ -67,7 +67,8 @@ struct Scenario {
   MatrixNorm norm = MatrixNorm::kSpectral;
   VisibilityWeights weights;
   std::vector<SensorSpec> sensors;
-  std::vector<Obstacle> obstacles;
+  std::vector<MovingObstacle> obstacles;
+  Vec3 target_normal = Vec3::UnitZ();  // unit normal of the object's marker
   std::vector<SystemSpec> systems;
 
   const SystemSpec& system(const std::string& name) const;  // throws naming the known systems

@@ -31,6 +31,7 @@ class YamlField {
   std::optional<YamlField> optional(std::string_view key) const;
   // Every key of this map must be one of `known`: catches typos such as "max_sped".
   void only_keys(std::initializer_list<std::string_view> known) const;
+  void only_keys(const std::vector<std::string_view>& known) const;
 
   std::vector<YamlField> items() const;               // elements of a sequence
   std::vector<std::pair<std::string, YamlField>> entries() const;  // key/value of a map
