@@ -3,6 +3,7 @@ add_library(argus_core
   src/core/types.cpp
   src/models/sensor_model.cpp
   src/models/proximity_sensor.cpp
+  src/models/camera.cpp
   src/visibility/matrix_norm.cpp
   src/visibility/fusion.cpp
   src/occlusion/obstacle.cpp

@@ -10,7 +10,7 @@ function(argus_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
 
-argus_test(models_test models/proximity_sensor_test.cpp)
+argus_test(models_test models/proximity_sensor_test.cpp models/camera_test.cpp)
 argus_test(visibility_test visibility/fusion_test.cpp)
 argus_test(occlusion_test occlusion/obstacle_test.cpp)
 argus_test(kinematics_test kinematics/rail_test.cpp)

@@ -1,5 +1,6 @@
 #include "argus/scenario/scenario.hpp"
 
+#include "argus/models/camera.hpp"
 #include "argus/models/proximity_sensor.hpp"
 #include "argus/scenario/yaml_field.hpp"
 
@@ -192,28 +193,61 @@ void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
   }
 }
 
+SensorModelPtr read_proximity(const YamlField& m, const Scenario& s) {
+  m.only_keys({"type", "a", "b1", "b2", "r_star", "c", "d", "theta_max", "e", "f", "phi_max"});
+  ProximityParams p;
+  p.a = m.required("a").number_above(0.0);
+  p.b1 = m.required("b1").number_at_least(0.0);
+  p.b2 = m.required("b2").number_at_least(0.0);
+  p.r_star = m.required("r_star").number_at_least(0.0);
+  p.c = m.required("c").number_above(0.0);
+  p.d = m.required("d").number_at_least(0.0);
+  const YamlField theta_max = m.required("theta_max");
+  p.theta_max = theta_max.angle();
+  if (!(p.theta_max > 0.0 && p.theta_max <= kPi)) theta_max.fail("must be in (0, pi]");
+  // Elevation constants matter in 3-D only; they default to the bearing ones.
+  p.e = m.optional("e") ? m.required("e").number_above(0.0) : p.c;
+  p.f = m.optional("f") ? m.required("f").number_at_least(0.0) : p.d;
+  p.phi_max = m.optional("phi_max") ? m.required("phi_max").angle() : std::min(p.theta_max, kPi / 2);
+  if (!(p.phi_max > 0.0 && p.phi_max <= kPi / 2)) m.required("phi_max").fail("must be in (0, pi/2]");
+  return std::make_shared<ProximityModel>(p, s.dimension);
+}
+
+// Every camera constant is optional; the defaults are CameraParams' (docs/models.md).
+SensorModelPtr read_camera(const YamlField& m, const Scenario& s) {
+  m.only_keys({"type", "position_variance", "reference_distance", "distance_exponent", "depth_ratio", "best_bearing",
+               "bearing_gain", "max_bearing", "normal_variance", "fov", "axis_gain"});
+  CameraParams p;
+  auto number = [&](const char* key, double& value) {
+    if (auto f = m.optional(key)) value = f->number();
+  };
+  auto angle = [&](const char* key, double& value) {
+    if (auto f = m.optional(key)) value = f->angle();
+  };
+  number("position_variance", p.position_variance);
+  number("reference_distance", p.reference_distance);
+  number("distance_exponent", p.distance_exponent);
+  number("depth_ratio", p.depth_ratio);
+  angle("best_bearing", p.best_bearing);
+  number("bearing_gain", p.bearing_gain);
+  angle("max_bearing", p.max_bearing);
+  number("normal_variance", p.normal_variance);
+  angle("fov", p.fov);
+  number("axis_gain", p.axis_gain);
+  if (const std::string why = p.violation(); !why.empty()) {
+    const std::string key = why.substr(0, why.find(':'));
+    (m.optional(key) ? *m.optional(key) : m).fail(why.substr(why.find(':') + 2));
+  }
+  return std::make_shared<CameraModel>(p, s.dimension);
+}
+
 std::map<std::string, SensorModelPtr> read_models(const YamlField& root, const Scenario& s) {
   std::map<std::string, SensorModelPtr> models;
   for (const auto& [name, m] : root.required("sensor_models").entries()) {
-    const std::string type = m.required("type").text();
-    if (type != "proximity") m.required("type").fail("unknown sensor model type '" + type + "' (expected proximity)");
-    m.only_keys({"type", "a", "b1", "b2", "r_star", "c", "d", "theta_max", "e", "f", "phi_max"});
-    ProximityParams p;
-    p.a = m.required("a").number_above(0.0);
-    p.b1 = m.required("b1").number_at_least(0.0);
-    p.b2 = m.required("b2").number_at_least(0.0);
-    p.r_star = m.required("r_star").number_at_least(0.0);
-    p.c = m.required("c").number_above(0.0);
-    p.d = m.required("d").number_at_least(0.0);
-    const YamlField theta_max = m.required("theta_max");
-    p.theta_max = theta_max.angle();
-    if (!(p.theta_max > 0.0 && p.theta_max <= kPi)) theta_max.fail("must be in (0, pi]");
-    // Elevation constants matter in 3-D only; they default to the bearing ones.
-    p.e = m.optional("e") ? m.required("e").number_above(0.0) : p.c;
-    p.f = m.optional("f") ? m.required("f").number_at_least(0.0) : p.d;
-    p.phi_max = m.optional("phi_max") ? m.required("phi_max").angle() : std::min(p.theta_max, kPi / 2);
-    if (!(p.phi_max > 0.0 && p.phi_max <= kPi / 2)) m.required("phi_max").fail("must be in (0, pi/2]");
-    models[name] = std::make_shared<ProximityModel>(p, s.dimension);
+    const YamlField type = m.required("type");
+    if (type.text() == "proximity") models[name] = read_proximity(m, s);
+    else if (type.text() == "camera") models[name] = read_camera(m, s);
+    else type.fail("unknown sensor model type '" + type.text() + "' (expected proximity or camera)");
   }
   if (models.empty()) root.required("sensor_models").fail("must define at least one sensor model");
   return models;

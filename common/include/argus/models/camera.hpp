@@ -1,0 +1,68 @@
+#pragma once
+// The camera of seed 002 (eqs 2-4, Appendix A): the measurement variances of the target's
+// position and surface normal depend on the camera-to-target distance d and the bearing theta
+// of the camera from the target's normal. The paper reports measured response surfaces, not
+// formulas; we use a documented parametric surface with the same findings (docs/models.md):
+//
+//   f(d, theta, phi) = (d / d0)^p * (1 + g_theta (theta - theta*)^2) * (1 + g_axis phi^2)
+//   lateral position variance   = position_variance * f          (each axis across the line of sight)
+//   depth position variance     = depth_ratio * lateral variance (along the line of sight)
+//   surface-normal variance     = normal_variance * f
+//
+// so variance grows with distance, is smallest at theta* (default 30 deg, inside the paper's
+// 20-40 deg) and grows off the optical axis (phi). Beyond max_bearing the marker is too
+// oblique, and outside the half field of view `fov` it is not in the image: not visible.
+
+#include "argus/models/sensor_model.hpp"
+
+#include <string>
+
+namespace argus {
+
+struct CameraParams {
+  double position_variance = 4e-8;  // lateral variance at d0 and theta*, m^2 (0.2 mm)
+  double reference_distance = 0.3;  // d0, m
+  double distance_exponent = 2.0;   // p
+  double depth_ratio = 4.0;         // depth / lateral variance, >= 1
+  double best_bearing = kPi / 6;    // theta*, rad
+  double bearing_gain = 4.0;        // g_theta, 1/rad^2
+  double max_bearing = 5 * kPi / 12;  // 75 deg
+  double normal_variance = 1e-3;    // rad^2 at d0 and theta*
+  double fov = kPi / 6;             // half field of view, rad
+  double axis_gain = 2.0;           // g_axis, 1/rad^2
+
+  std::string violation() const;
+};
+
+// The angles of a camera view: bearing from the marker normal and offset from the axis.
+struct CameraGeometry {
+  double distance = 0.0;
+  double bearing = 0.0;      // theta = angle(normal, direction target -> camera), eq 3
+  double off_axis = 0.0;     // phi = angle(optical axis, direction camera -> target)
+  Vec3 line_of_sight = Vec3::UnitX();  // unit vector camera -> target (eq 4's tau)
+};
+
+class CameraModel final : public SensorModel {
+ public:
+  CameraModel(const CameraParams& params, int dimension);
+
+  int dimension() const override { return dimension_; }
+  const CameraParams& params() const { return params_; }
+
+  CameraGeometry geometry(const SensorPose& pose, const Target& target) const;
+  bool sees(const CameraGeometry& g) const;
+  // f(d, theta, phi) above.
+  double variance_factor(const CameraGeometry& g) const;
+  // Surface-normal variance (for orientation fusion), infinity when not visible.
+  double normal_variance(const SensorPose& pose, const Target& target) const;
+
+  std::optional<Covariance> covariance(const SensorPose& pose, const Target& target) const override;
+  std::optional<Covariance> information(const SensorPose& pose, const Target& target) const override;
+  double visibility(const SensorPose& pose, const Target& target, MatrixNorm norm) const override;
+
+ private:
+  CameraParams params_;
+  int dimension_;
+};
+
+}  // namespace argus
