@@ -16,6 +16,10 @@ add_library(argus_core
   src/dispatch/joint_positioning.cpp
   src/dispatch/normalized_visibility.cpp
   src/dispatch/dispatcher.cpp
+  src/dispatch/sensor_search.cpp
+  src/dispatch/referee.cpp
+  src/dispatch/judge.cpp
+  src/dispatch/agent_dispatcher.cpp
   src/scenario/yaml_field.cpp
   src/scenario/scenario.cpp
   src/sim/random.cpp

@@ -77,7 +77,7 @@ sensors:
     initial: {position: 0.75, alpha: -2.9764440}
     dynamics: {max_speed: 0.1, max_rot_speed: pi/3}
 
-# Seed 001 Table 1, fastest first, then seed 000's non-dispatching baseline.
+# Seed 001 Table 1, fastest first, then seed 000's non-dispatching baseline, then seed 002's agents.
 systems:
   - name: fast
     dispatcher: heuristic
@@ -96,3 +96,12 @@ systems:
     dynamics: {max_speed: 0.0, max_rot_speed: 0}
   - name: non-dispatching
     dispatcher: non-dispatching
+  # Seed 002's multi-agent dispatcher on the same cell, with seed 000's k as a referee rule.
+  - name: fast-agents
+    dispatcher: agents
+    dynamics: {max_speed: 2.5, max_rot_speed: 2*pi}
+    agents: {rules: [at-least-one-per-instant, at-most-k-per-instant]}
+  - name: slow-agents
+    dispatcher: agents
+    dynamics: {max_speed: 0.1, max_rot_speed: pi/3}
+    agents: {rules: [at-least-one-per-instant, at-most-k-per-instant]}

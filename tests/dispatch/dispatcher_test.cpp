@@ -51,13 +51,19 @@ TEST_P(DispatcherContract, PlansAreConsistentAndFeasible) {
   const Scenario& s = straight_scenario();
   const SystemSpec& system = s.system(GetParam());
   const DispatchFixture in = make_fixture(GetParam());
-  const auto dispatcher = make_dispatcher(system.dispatcher, in.cell, s.dispatch);
+  const auto dispatcher = make_dispatcher(system, in.cell, s.dispatch);
   const DispatchPlan plan = dispatcher->plan(in.request());
 
   ASSERT_EQ(plan.tasks.size(), in.cell.size());
   ASSERT_EQ(plan.slots.size(), in.horizon.size());
-  const size_t expected = system.dispatcher == DispatcherKind::kNonDispatching ? in.cell.size() : s.dispatch.k;
-  EXPECT_EQ(plan.fusion_subset.size(), expected);
+  if (system.dispatcher == DispatcherKind::kAgents) {
+    // The referee's rules here: at least one and at most k sensors per instant.
+    EXPECT_GE(plan.fusion_subset.size(), 1u);
+    EXPECT_LE(plan.fusion_subset.size(), s.dispatch.k);
+  } else {
+    const size_t expected = system.dispatcher == DispatcherKind::kNonDispatching ? in.cell.size() : s.dispatch.k;
+    EXPECT_EQ(plan.fusion_subset.size(), expected);
+  }
   std::set<size_t> subset(plan.fusion_subset.begin(), plan.fusion_subset.end());
   EXPECT_EQ(subset.size(), plan.fusion_subset.size()) << "a sensor appears twice in the fusion subset";
   for (size_t i = 0; i < in.cell.size(); ++i) {
@@ -82,7 +88,7 @@ TEST_P(DispatcherContract, ReplanningOnlyWhenThePredictionLeavesItsRegion) {
   const Scenario& s = straight_scenario();
   const SystemSpec& system = s.system(GetParam());
   DispatchFixture in = make_fixture(GetParam());
-  const auto dispatcher = make_dispatcher(system.dispatcher, in.cell, s.dispatch);
+  const auto dispatcher = make_dispatcher(system, in.cell, s.dispatch);
   DispatchPlan plan = dispatcher->plan(in.request());
   const DispatchPlan before = plan;
 
@@ -97,7 +103,8 @@ TEST_P(DispatcherContract, ReplanningOnlyWhenThePredictionLeavesItsRegion) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedSystems, DispatcherContract,
-                         ::testing::Values("fast", "medium", "slow", "rotate-only", "static", "non-dispatching"),
+                         ::testing::Values("fast", "medium", "slow", "rotate-only", "static", "non-dispatching",
+                                           "fast-agents", "slow-agents"),
                          [](const auto& param_info) {
                            std::string name = param_info.param;
                            std::replace(name.begin(), name.end(), '-', '_');

@@ -47,15 +47,6 @@ double threshold_for(const SensorCell& cell, double confidence) {
   return chi_square_quantile(confidence, cell.dimension);
 }
 
-DispatchPlan empty_plan(const SensorCell& cell, const DispatchRequest& request) {
-  DispatchPlan plan;
-  for (size_t s = 0; s < request.horizon->size(); ++s)
-    plan.slots.push_back({request.demands[s], (*request.horizon)[s]});
-  plan.tasks.resize(cell.size());
-  for (size_t i = 0; i < cell.size(); ++i) plan.tasks[i].goal = (*request.states)[i];
-  return plan;
-}
-
 // Sensor indices ordered by visibility, highest first; ties keep the lower index first so
 // that runs are reproducible.
 std::vector<size_t> rank_by_visibility(const std::vector<PoseChoice>& choices) {
@@ -86,13 +77,33 @@ void position_fusion_subset(const SensorCell& cell, const PoseSearchOptions& sea
 
 }  // namespace
 
+DispatchPlan start_plan(const SensorCell& cell, const DispatchRequest& request) {
+  DispatchPlan plan;
+  for (size_t s = 0; s < request.horizon->size(); ++s)
+    plan.slots.push_back({request.demands[s], (*request.horizon)[s]});
+  plan.tasks.resize(cell.size());
+  for (size_t i = 0; i < cell.size(); ++i) plan.tasks[i].goal = (*request.states)[i];
+  return plan;
+}
+
+void reposition_slot(const SensorCell& cell, const PoseSearchOptions& search, DispatchPlan& plan, size_t s,
+                     const std::vector<RailState>& states, double now) {
+  const HorizonSlot& slot = plan.slots[s];
+  const Demand demand = planned_demand(cell, slot);
+  for (size_t i = 0; i < cell.size(); ++i) {
+    SensorTask& task = plan.tasks[i];
+    if (task.slot != static_cast<int>(s)) continue;
+    task.goal = best_achievable_pose(cell, i, states[i], slot.planned.time - now, demand, search).state;
+  }
+}
+
 HeuristicDispatcher::HeuristicDispatcher(const SensorCell& cell, const DispatchOptions& options)
     : cell_(cell), options_(options), threshold_(threshold_for(cell, options.replan_confidence)) {
   if (options.k == 0 || options.k > cell.size()) throw ArgusError("heuristic dispatcher: k must be in [1, n]");
 }
 
 DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
-  DispatchPlan plan = empty_plan(cell_, request);
+  DispatchPlan plan = start_plan(cell_, request);
   const auto& states = *request.states;
   const size_t n = cell_.size();
   std::vector<PoseChoice> choices(n);
@@ -137,18 +148,8 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
 int HeuristicDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request) const {
   const std::vector<size_t> changed = refresh_planned_points(plan, request, threshold_);
   for (size_t s : changed) {
-    if (s == 0) {
-      position_fusion_subset(cell_, options_.search, plan, *request.states, request.now);
-      continue;
-    }
-    const HorizonSlot& slot = plan.slots[s];
-    const Demand demand = planned_demand(cell_, slot);
-    for (size_t i = 0; i < cell_.size(); ++i) {
-      SensorTask& task = plan.tasks[i];
-      if (task.slot != static_cast<int>(s)) continue;
-      task.goal = best_achievable_pose(cell_, i, (*request.states)[i], slot.planned.time - request.now,
-                                       demand, options_.search).state;
-    }
+    if (s == 0) position_fusion_subset(cell_, options_.search, plan, *request.states, request.now);
+    else reposition_slot(cell_, options_.search, plan, s, *request.states, request.now);
   }
   return static_cast<int>(changed.size());
 }
@@ -157,7 +158,8 @@ NonDispatcher::NonDispatcher(const SensorCell& cell, const DispatchOptions& opti
     : cell_(cell), threshold_(threshold_for(cell, options.replan_confidence)) {}
 
 DispatchPlan NonDispatcher::plan(const DispatchRequest& request) const {
-  DispatchPlan plan = empty_plan(cell_, request);
+  DispatchPlan plan = start_plan(cell_, request);
+  plan.coordination = "all-sensors";
   for (size_t i = 0; i < cell_.size(); ++i) {
     plan.tasks[i].role = Role::kAssigned;
     plan.tasks[i].slot = 0;

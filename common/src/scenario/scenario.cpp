@@ -14,7 +14,12 @@
 namespace argus {
 
 std::string to_string(DispatcherKind kind) {
-  return kind == DispatcherKind::kHeuristic ? "heuristic" : "non-dispatching";
+  switch (kind) {
+    case DispatcherKind::kHeuristic: return "heuristic";
+    case DispatcherKind::kNonDispatching: return "non-dispatching";
+    case DispatcherKind::kAgents: return "agents";
+  }
+  return "unknown";
 }
 
 const SystemSpec& Scenario::system(const std::string& wanted) const {
@@ -164,7 +169,8 @@ void read_tracker(const YamlField& root, Scenario& s) {
 
 void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
   const YamlField d = root.required("dispatch");
-  d.only_keys({"k", "m", "delta", "first_demand", "demands", "positions", "refinements", "norm", "weights"});
+  d.only_keys({"k", "m", "delta", "first_demand", "demands", "positions", "refinements", "norm", "weights",
+               "horizon_weights"});
   const YamlField k = d.required("k");
   s.dispatch.k = static_cast<size_t>(k.integer_in(1, std::numeric_limits<int>::max()));
   if (static_cast<long>(s.dispatch.k) > sensor_count)
@@ -184,6 +190,16 @@ void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
     } catch (const ArgusError& e) {
       f->fail(e.what());
     }
+  }
+  if (auto w = d.optional("horizon_weights")) {
+    double total = 0.0;
+    for (const YamlField& a : w->items()) {
+      s.horizon_weights.push_back(a.number_in(0.0, 1.0));
+      total += s.horizon_weights.back();
+    }
+    if (s.horizon_weights.size() != s.schedule.m)
+      w->fail("must list m = " + std::to_string(s.schedule.m) + " weights (got " + std::to_string(s.horizon_weights.size()) + ")");
+    if (std::abs(total - 1.0) > 1e-6) w->fail("must sum to 1 (seed 002 eq 6; got " + std::to_string(total) + ")");
   }
   if (auto w = d.optional("weights")) {
     w->only_keys({"w1", "w2"});
@@ -319,15 +335,54 @@ SensorSpec read_sensor(const YamlField& f, const Scenario& s, const std::map<std
   return spec;
 }
 
+std::vector<RuleSpec> read_rules(const YamlField& f) {
+  std::vector<RuleSpec> rules;
+  for (const YamlField& r : f.items()) {
+    if (r.is_map()) {
+      r.only_keys({"min-fused-visibility"});
+      rules.push_back({RuleKind::kMinFusedVisibility, r.required("min-fused-visibility").number_above(0.0)});
+      continue;
+    }
+    const std::string name = r.text();
+    if (name == "at-least-one-per-instant") rules.push_back({RuleKind::kAtLeastOnePerInstant, 0.0});
+    else if (name == "at-most-k-per-instant") rules.push_back({RuleKind::kAtMostKPerInstant, 0.0});
+    else r.fail("unknown referee rule '" + name + "' (expected at-least-one-per-instant, at-most-k-per-instant or {min-fused-visibility: V})");
+  }
+  return rules;
+}
+
+AgentOptions read_agents(const YamlField& f, const Scenario& s) {
+  f.only_keys({"rules", "search_budget", "judge_budget", "max_depth", "prune"});
+  AgentOptions a;
+  if (auto r = f.optional("rules")) a.rules = read_rules(*r);
+  if (auto b = f.optional("search_budget")) a.search_budget = static_cast<size_t>(b->integer_in(1, 1L << 40));
+  if (auto b = f.optional("judge_budget")) a.judge_budget = static_cast<size_t>(b->integer_in(1, 1L << 40));
+  if (auto d = f.optional("max_depth")) a.judge.max_depth = static_cast<size_t>(d->integer_in(1, 1024));
+  if (auto p = f.optional("prune")) {
+    const std::string v = p->text();
+    if (v != "true" && v != "false") p->fail("must be true or false");
+    a.search.prune = v == "true";
+  }
+  (void)s;
+  return a;
+}
+
 SystemSpec read_system(const YamlField& f, const Scenario& s) {
-  f.only_keys({"name", "dispatcher", "dynamics", "initial"});
+  f.only_keys({"name", "dispatcher", "dynamics", "initial", "agents"});
   SystemSpec system;
   system.name = checked_name(f.required("name"), "system name");
   const YamlField dispatcher = f.required("dispatcher");
   const std::string kind = dispatcher.text();
   if (kind == "heuristic") system.dispatcher = DispatcherKind::kHeuristic;
   else if (kind == "non-dispatching") system.dispatcher = DispatcherKind::kNonDispatching;
-  else dispatcher.fail("unknown dispatcher '" + kind + "' (expected heuristic or non-dispatching)");
+  else if (kind == "agents") system.dispatcher = DispatcherKind::kAgents;
+  else dispatcher.fail("unknown dispatcher '" + kind + "' (expected heuristic, agents or non-dispatching)");
+  if (auto a = f.optional("agents")) {
+    if (system.dispatcher != DispatcherKind::kAgents) a->fail("only a system with dispatcher: agents takes agent options");
+    system.agents = read_agents(*a, s);
+  }
+  system.agents.search.positioning = s.dispatch.search;
+  system.agents.horizon_weights = s.horizon_weights;
   if (auto d = f.optional("dynamics")) system.dynamics = read_dynamics(*d);
   if (auto initial = f.optional("initial")) {
     for (const auto& [id, pose] : initial->entries()) {

@@ -23,7 +23,7 @@ class Episode {
         cell_(make_cell(scenario, system)),
         states_(initial_states(scenario, system)),
         tracker_(scenario.tracker),
-        dispatcher_(make_dispatcher(system.dispatcher, cell_, scenario.dispatch)),
+        dispatcher_(make_dispatcher(system, cell_, scenario.dispatch)),
         noise_(seed),
         demand_times_(demand_times(scenario)) {
     result_.system = system.name;
@@ -120,6 +120,7 @@ void Episode::service(size_t demand, double now) {
   record.v_p_true = best_possible_visibility(cell_, k, truth, search);
   record.v_n_true = normalized_visibility(record.v_f_true, record.v_p_true);
   record.replans = replans_;
+  record.coordination = plan_->coordination;
   result_.demands.push_back(std::move(record));
 
   for (size_t i = 0; i < states_.size(); ++i) {
@@ -183,9 +184,13 @@ std::vector<double> demand_times(const Scenario& scenario) {
   return times;
 }
 
-std::unique_ptr<Dispatcher> make_dispatcher(DispatcherKind kind, const SensorCell& cell,
+std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const SensorCell& cell,
                                             const DispatchOptions& options) {
-  if (kind == DispatcherKind::kNonDispatching) return std::make_unique<NonDispatcher>(cell, options);
+  switch (system.dispatcher) {
+    case DispatcherKind::kNonDispatching: return std::make_unique<NonDispatcher>(cell, options);
+    case DispatcherKind::kAgents: return std::make_unique<AgentDispatcher>(cell, options, system.agents);
+    case DispatcherKind::kHeuristic: break;
+  }
   return std::make_unique<HeuristicDispatcher>(cell, options);
 }
 

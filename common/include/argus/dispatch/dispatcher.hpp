@@ -32,6 +32,7 @@ struct DispatchPlan {
   std::vector<HorizonSlot> slots;     // slots[0] is the demand instant being serviced
   std::vector<SensorTask> tasks;      // one per sensor
   std::vector<size_t> fusion_subset;  // sensors assigned to slots[0], best first
+  std::string coordination = "heuristic";  // how the subset was agreed (the judge's outcome for agents)
 };
 
 // What a dispatcher sees: the time, the sensors' states, and the latest predictions of the
@@ -90,6 +91,14 @@ class NonDispatcher final : public Dispatcher {
   const SensorCell& cell_;
   double threshold_;
 };
+
+// A plan with one slot per horizon entry and every sensor idle, holding its current pose.
+DispatchPlan start_plan(const SensorCell& cell, const DispatchRequest& request);
+
+// Re-positions every sensor whose task is slot `s` for the slot's (new) planned demand:
+// its best-achievable pose from its current state in the time left.
+void reposition_slot(const SensorCell& cell, const PoseSearchOptions& search, DispatchPlan& plan, size_t s,
+                     const std::vector<RailState>& states, double now);
 
 Vec3 to_point(const VecN& mean);
 // The demand a slot's plan is aimed at: its planned point, and the obstacles at its instant.

@@ -3,6 +3,7 @@
 // the tracker, the dispatch parameters and the systems to compare. docs/scenarios.md
 // documents every key; load_scenario validates all of them before anything runs.
 
+#include "argus/dispatch/agent_dispatcher.hpp"
 #include "argus/dispatch/dispatcher.hpp"
 #include "argus/dispatch/sensor_cell.hpp"
 #include "argus/tracker/kalman.hpp"
@@ -16,7 +17,7 @@
 
 namespace argus {
 
-enum class DispatcherKind { kHeuristic, kNonDispatching };
+enum class DispatcherKind { kHeuristic, kNonDispatching, kAgents };
 std::string to_string(DispatcherKind kind);
 
 struct OverheadCamera {
@@ -49,6 +50,7 @@ struct SystemSpec {
   DispatcherKind dispatcher = DispatcherKind::kHeuristic;
   std::optional<Dynamics> dynamics;                  // for every sensor; else each sensor's own
   std::map<std::string, RailState> initial;          // per sensor id; else the sensor's own
+  AgentOptions agents;                               // for dispatcher: agents
 };
 
 struct Scenario {
@@ -65,6 +67,7 @@ struct Scenario {
   DemandSchedule schedule;
   DispatchOptions dispatch;
   MatrixNorm norm = MatrixNorm::kSpectral;
+  std::vector<double> horizon_weights;  // a_i of seed 002 eq 5; empty: linearly decreasing
   VisibilityWeights weights;
   std::vector<SensorSpec> sensors;
   std::vector<MovingObstacle> obstacles;

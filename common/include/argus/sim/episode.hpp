@@ -26,6 +26,7 @@ struct DemandRecord {
   double v_p_true = 0.0;
   double v_n_true = 0.0;
   int replans = 0;  // demand points replaced during the search interval
+  std::string coordination;  // how the fusion subset was agreed (judge outcome for agents)
 };
 
 struct SensorRecord {
@@ -61,7 +62,8 @@ std::vector<double> demand_times(const Scenario& scenario);
 // with the same seed sees the same noisy observations (common random numbers).
 EpisodeResult run_episode(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);
 
-std::unique_ptr<Dispatcher> make_dispatcher(DispatcherKind kind, const SensorCell& cell,
+// The dispatcher a system names, over `cell` (which must outlive it).
+std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const SensorCell& cell,
                                             const DispatchOptions& options);
 
 EpisodeSummary summarize(const std::vector<DemandRecord>& demands, const VisibilityWeights& weights);
