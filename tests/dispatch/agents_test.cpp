@@ -1,0 +1,262 @@
+#include "argus/dispatch/agent_dispatcher.hpp"
+#include "argus/dispatch/judge.hpp"
+#include "argus/dispatch/referee.hpp"
+#include "argus/dispatch/sensor_search.hpp"
+
+#include "test_cell.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <random>
+
+namespace argus {
+namespace {
+
+using testing::cell_of;
+
+// A random horizon of m demand points along a random line through the workspace.
+HorizonInput random_horizon(std::mt19937_64& engine, const SensorCell& cell, size_t m) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Vec3 a(0.1 + 0.8 * unit(engine), 0.1 + 0.675 * unit(engine), 0.0);
+  const Vec3 step(0.2 * (unit(engine) - 0.5), 0.2 * (unit(engine) - 0.5), 0.0);
+  HorizonInput h;
+  h.now = 0.0;
+  for (size_t i = 0; i < m; ++i) {
+    h.times.push_back(0.6 * static_cast<double>(i + 1));
+    h.demands.push_back(cell.demand_at(a + static_cast<double>(i) * step, h.times.back()));
+  }
+  h.weights = horizon_weights(m);
+  return h;
+}
+
+// Random start states within each sensor's limits.
+std::vector<RailState> random_states(std::mt19937_64& engine, const SensorCell& cell) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<RailState> states;
+  for (const RailSensor& s : cell.sensors)
+    states.push_back({unit(engine) * s.rail.length(), 0.0, s.pan.lo + unit(engine) * (s.pan.hi - s.pan.lo)});
+  return states;
+}
+
+TEST(SensorSearch, PruningNeverDiscardsTheFirstRanked) {
+  const SensorCell cell = cell_of("slow");
+  std::mt19937_64 engine(31);
+  SensorSearchOptions pruned, full;
+  full.prune = false;
+  size_t cut = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const size_t m = 1 + trial % 5;
+    const HorizonInput h = random_horizon(engine, cell, m);
+    const auto states = random_states(engine, cell);
+    const size_t sensor = trial % cell.size();
+    const SearchOutcome a = search_service_combinations(cell, sensor, states[sensor], h, pruned, never_stop());
+    const SearchOutcome b = search_service_combinations(cell, sensor, states[sensor], h, full, never_stop());
+    ASSERT_FALSE(a.ranked.empty());
+    ASSERT_FALSE(b.ranked.empty());
+    EXPECT_EQ(a.ranked.front().serviced, b.ranked.front().serviced) << "trial " << trial;
+    EXPECT_DOUBLE_EQ(a.ranked.front().combined, b.ranked.front().combined) << "trial " << trial;
+    EXPECT_LE(a.ranked.size(), b.ranked.size());
+    cut += a.pruned;
+  }
+  EXPECT_GT(cut, 0u) << "the pruning never fired: the test proves nothing";
+}
+
+TEST(SensorSearch, RanksByCombinedVisibilityAndEvaluatesEveryServicedInstant) {
+  const SensorCell cell = cell_of("slow");
+  std::mt19937_64 engine(5);
+  const HorizonInput h = random_horizon(engine, cell, 3);
+  const SearchOutcome out = search_service_combinations(cell, 0, {0.3, 0.0, kPi / 2}, h, {}, never_stop());
+  for (size_t r = 1; r < out.ranked.size(); ++r) EXPECT_GE(out.ranked[r - 1].combined, out.ranked[r].combined);
+  for (const ServicePlan& p : out.ranked) {
+    double combined = 0.0;
+    for (size_t i = 0; i < 3; ++i) {
+      EXPECT_EQ(p.visibilities[i] > 0.0, bool(p.serviced[i]));
+      combined += h.weights[i] * p.visibilities[i];
+    }
+    EXPECT_NEAR(p.combined, combined, 1e-9 * combined);  // eq 5
+  }
+  EXPECT_EQ(out.status, SearchStatus::kComplete);
+}
+
+TEST(SensorSearch, NeverServicesAnOccludedInstantAndIdlesOnlyWhenAllAre) {
+  SensorCell cell = cell_of("slow");
+  HorizonInput h;
+  h.times = {0.6, 1.2};
+  h.weights = horizon_weights(2);
+  // A wall of a circle between S1's rail (y = 0) and the second demand point.
+  h.demands = {cell.demand_at(Vec3(0.3, 0.3, 0.0), 0.6), cell.demand_at(Vec3(0.5, 0.5, 0.0), 1.2)};
+  h.demands[1].obstacles.push_back({ObstacleShape::kRound, Vec3(0.5, 0.3, 0.0), 0.29, 0.0, 0.0});
+  const SearchOutcome out = search_service_combinations(cell, 0, {0.3, 0.0, kPi / 2}, h, {}, never_stop());
+  ASSERT_FALSE(out.ranked.empty());
+  for (const ServicePlan& p : out.ranked) EXPECT_FALSE(p.serviced[1]);
+  EXPECT_TRUE(out.ranked.front().serviced[0]);
+  for (const ServicePlan& p : out.ranked) EXPECT_GE(p.first_serviced(), 0) << "[0, 0] while instant 1 is visible";
+
+  h.demands[0].obstacles.push_back({ObstacleShape::kRound, Vec3(0.3, 0.15, 0.0), 0.14, 0.0, 0.0});
+  const SearchOutcome blind = search_service_combinations(cell, 0, {0.3, 0.0, kPi / 2}, h, {}, never_stop());
+  ASSERT_EQ(blind.ranked.size(), 1u);
+  EXPECT_EQ(blind.ranked.front().first_serviced(), -1);  // [0, 0]: everything else is occluded
+}
+
+TEST(SensorSearch, StopsWithinItsBudgetAndKeepsTheBestSoFar) {
+  const SensorCell cell = cell_of("slow");
+  std::mt19937_64 engine(8);
+  const HorizonInput h = random_horizon(engine, cell, 6);
+  const SearchOutcome full = search_service_combinations(cell, 1, {0.5, 0.0, kPi / 2}, h, {}, never_stop());
+  const SearchOutcome cut = search_service_combinations(cell, 1, {0.5, 0.0, kPi / 2}, h, {}, step_budget(20));
+  EXPECT_EQ(cut.status, SearchStatus::kStopped);
+  EXPECT_LE(cut.nodes, 20u);
+  ASSERT_FALSE(cut.ranked.empty());  // depth-first reaches a leaf within m + 1 nodes
+  EXPECT_LE(cut.ranked.front().combined, full.ranked.front().combined);
+  EXPECT_LT(cut.ranked.size(), full.ranked.size());
+}
+
+// Three proposals of two instants each, for rule tests.
+struct Proposals {
+  std::vector<ServicePlan> plans;
+  ProposalSet set() const {
+    ProposalSet s;
+    for (const ServicePlan& p : plans) s.push_back(&p);
+    return s;
+  }
+};
+
+Proposals proposals(const std::vector<std::vector<bool>>& serviced) {
+  Proposals out;
+  for (size_t j = 0; j < serviced.size(); ++j) {
+    ServicePlan p;
+    p.sensor = j;
+    p.serviced = serviced[j];
+    p.poses.assign(serviced[j].size(), RailState{0.5, 0.0, j < 2 ? kPi / 2 : -kPi / 2});
+    p.visibilities.assign(serviced[j].size(), 1.0);
+    out.plans.push_back(p);
+  }
+  return out;
+}
+
+TEST(Referee, EachRuleReportsTheInstantsItBreaks) {
+  const SensorCell cell = cell_of("slow");
+  const std::vector<Demand> demands{cell.demand_at(Vec3(0.5, 0.4, 0.0), 0.6), cell.demand_at(Vec3(0.5, 0.5, 0.0), 1.2)};
+  const RuleContext context{&cell, &demands};
+  const Proposals p = proposals({{true, false}, {true, false}, {true, false}});
+  EXPECT_EQ(AtLeastOnePerInstant().broken_at(p.set(), context), std::vector<size_t>{1});
+  EXPECT_EQ(AtMostKPerInstant(2).broken_at(p.set(), context), std::vector<size_t>{0});
+  EXPECT_TRUE(AtMostKPerInstant(3).broken_at(p.set(), context).empty());
+  // Instant 0 is fused from three sensors aimed at x = 0.5; instant 1 from none.
+  const double fused = fused_visibility_at(p.set(), context, 0);
+  EXPECT_GT(fused, 0.0);
+  EXPECT_EQ(MinFusedVisibility(0.5 * fused).broken_at(p.set(), context), std::vector<size_t>{1});
+  EXPECT_EQ(MinFusedVisibility(2.0 * fused).broken_at(p.set(), context), (std::vector<size_t>{0, 1}));
+
+  Referee referee = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}}, 2);
+  const auto violations = referee.violations(p.set(), context);
+  ASSERT_EQ(violations.size(), 2u);
+  EXPECT_EQ(violations[0].rule, "at-least-one-per-instant");
+  EXPECT_EQ(violations[1].rule, "at-most-k-per-instant");
+  EXPECT_FALSE(referee.monotone_in_service());
+}
+
+// Brute force over every combination of ranks: the best rule-satisfying total among those
+// whose deepest rank is the shallowest that admits any (the judge's contract).
+double brute_force(const std::vector<std::vector<ServicePlan>>& ranked, const Referee& referee,
+                   const RuleContext& context, size_t& depth) {
+  const size_t n = ranked.size();
+  std::vector<size_t> r(n, 0);
+  double best = -1.0;
+  depth = 0;
+  ProposalSet set(n);
+  std::function<void(size_t)> walk = [&](size_t j) {
+    if (j == n) {
+      size_t deepest = 0;
+      double total = 0.0;
+      for (size_t i = 0; i < n; ++i) {
+        set[i] = &ranked[i][r[i]];
+        deepest = std::max(deepest, r[i] + 1);
+        total += ranked[i][r[i]].combined;
+      }
+      if (!referee.satisfied(set, context)) return;
+      if (depth == 0 || deepest < depth) {
+        depth = deepest;
+        best = total;
+      } else if (deepest == depth) {
+        best = std::max(best, total);
+      }
+      return;
+    }
+    for (r[j] = 0; r[j] < ranked[j].size(); ++r[j]) walk(j + 1);
+  };
+  walk(0);
+  return best;
+}
+
+TEST(Judge, IddfsEqualsBruteForceOnSmallCases) {
+  const SensorCell cell = cell_of("slow");
+  std::mt19937_64 engine(77);
+  const Referee referee =
+      make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}}, 2);
+  SensorSearchOptions search;
+  search.prune = false;
+  int resolved = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const size_t m = 2 + trial % 2;
+    const HorizonInput h = random_horizon(engine, cell, m);
+    const auto states = random_states(engine, cell);
+    std::vector<std::vector<ServicePlan>> ranked;
+    for (size_t j = 0; j < cell.size(); ++j)
+      ranked.push_back(search_service_combinations(cell, j, states[j], h, search, never_stop()).ranked);
+    const RankProvider provider = [&](size_t j, size_t r) -> const ServicePlan* {
+      return r <= ranked[j].size() ? &ranked[j][r - 1] : nullptr;
+    };
+    const RuleContext context{&cell, &h.demands};
+    const JudgeDecision d = judge(cell.size(), provider, referee, context, {}, never_stop());
+    size_t depth = 0;
+    const double expected = brute_force(ranked, referee, context, depth);
+    if (expected < 0.0) {
+      EXPECT_EQ(d.status, JudgeStatus::kFallbackNoSolution) << "trial " << trial;
+      continue;
+    }
+    ASSERT_NE(d.status, JudgeStatus::kFallbackNoSolution) << "trial " << trial;
+    EXPECT_NEAR(d.total_visibility, expected, 1e-9 * expected) << "trial " << trial;
+    if (d.status == JudgeStatus::kResolved) {
+      ++resolved;
+      EXPECT_EQ(d.depth, depth) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(resolved, 10) << "too few conflicts for the comparison to mean much";
+}
+
+TEST(Judge, FallsBackToFirstRanksWhenTimeRunsOut) {
+  const SensorCell cell = cell_of("slow");
+  std::mt19937_64 engine(3);
+  const HorizonInput h = random_horizon(engine, cell, 3);
+  SensorSearchOptions search;
+  search.prune = false;
+  std::vector<std::vector<ServicePlan>> ranked;
+  for (size_t j = 0; j < cell.size(); ++j)
+    ranked.push_back(search_service_combinations(cell, j, {0.5, 0.0, j < 2 ? kPi / 2 : -kPi / 2}, h, search,
+                                                 never_stop()).ranked);
+  const RankProvider provider = [&](size_t j, size_t r) -> const ServicePlan* {
+    return r <= ranked[j].size() ? &ranked[j][r - 1] : nullptr;
+  };
+  // At most two sensors per instant, while all four want every instant: a conflict that deeper
+  // ranks can resolve (each sensor must still service one of the three instants).
+  const Referee strict = make_referee({{RuleKind::kAtMostKPerInstant, 0.0}}, 2);
+  const RuleContext context{&cell, &h.demands};
+  const JudgeDecision timeout = judge(cell.size(), provider, strict, context, {}, step_budget(3));
+  EXPECT_EQ(timeout.status, JudgeStatus::kFallbackTimeout);
+  EXPECT_EQ(timeout.ranks, std::vector<size_t>(cell.size(), 1));
+  EXPECT_FALSE(timeout.violations.empty());
+  const JudgeDecision enough = judge(cell.size(), provider, strict, context, {}, never_stop());
+  EXPECT_EQ(enough.status, JudgeStatus::kResolved);
+  EXPECT_GT(enough.depth, 1u);
+
+  const Referee impossible = make_referee({{RuleKind::kMinFusedVisibility, 1e12}}, 1);
+  EXPECT_EQ(judge(cell.size(), provider, impossible, context, {}, never_stop()).status,
+            JudgeStatus::kFallbackNoSolution);
+  const Referee easy = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}}, 1);
+  EXPECT_EQ(judge(cell.size(), provider, easy, context, {}, never_stop()).status, JudgeStatus::kNoConflict);
+}
+
+}  // namespace
+}  // namespace argus
