@@ -24,3 +24,4 @@ argus_test(sim_test sim/episode_test.cpp)
 add_test(NAME argus_sim_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_sim_cli_test.sh
                  $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
+argus_test(study_test study/optimality_gap_test.cpp)

@@ -6,3 +6,7 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_subdirectory(bench)
 endif()
+
+add_executable(argus-oracle-gap oracle/main.cpp)
+argus_target_options(argus-oracle-gap)
+target_link_libraries(argus-oracle-gap PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)
