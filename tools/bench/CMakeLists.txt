@@ -2,3 +2,7 @@ add_executable(argus-bench-episode episode_bench.cpp)
 argus_target_options(argus-bench-episode)
 target_link_libraries(argus-bench-episode PRIVATE Argus::core benchmark::benchmark)
 target_compile_definitions(argus-bench-episode PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(argus-bench-agents agents_bench.cpp)
+argus_target_options(argus-bench-agents)
+target_link_libraries(argus-bench-agents PRIVATE Argus::core benchmark::benchmark)

@@ -11,7 +11,7 @@ PolarGeometry polar_geometry(const SensorPose& pose, const Vec3& target) {
   PolarGeometry g;
   g.range = d.norm();
   g.azimuth = std::atan2(d.y(), d.x());
-  g.abs_elevation = std::atan2(d.z(), std::hypot(d.x(), d.y()));
+  g.abs_elevation = d.z() == 0.0 ? 0.0 : std::atan2(d.z(), std::hypot(d.x(), d.y()));
   g.bearing = wrap_angle(g.azimuth - pose.alpha);
   g.elevation = wrap_angle(g.abs_elevation - pose.beta);
   return g;

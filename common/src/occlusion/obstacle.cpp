@@ -7,13 +7,20 @@ namespace argus {
 
 namespace {
 
-// Closest distance^2 from c to the segment [a, b] in the first `dimension` coordinates.
-double segment_distance2(const Vec3& a, const Vec3& b, const Vec3& c, int dimension) {
-  const VecN sa = head(a, dimension), sb = head(b, dimension), sc = head(c, dimension);
-  const VecN ab = sb - sa;
+// Closest distance^2 from c to the segment [a, b] (fixed-size vectors: this runs for every
+// candidate pose of every search).
+template <int D>
+double segment_distance2(const Eigen::Matrix<double, D, 1>& a, const Eigen::Matrix<double, D, 1>& b,
+                         const Eigen::Matrix<double, D, 1>& c) {
+  const Eigen::Matrix<double, D, 1> ab = b - a;
   const double length2 = ab.squaredNorm();
-  const double t = length2 > 0.0 ? std::clamp((sc - sa).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (sa + t * ab - sc).squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((c - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - c).squaredNorm();
+}
+
+double segment_distance2(const Vec3& a, const Vec3& b, const Vec3& c, int dimension) {
+  if (dimension == 2) return segment_distance2<2>(a.head<2>(), b.head<2>(), c.head<2>());
+  return segment_distance2<3>(a, b, c);
 }
 
 // The part of the segment a + t (b - a), t in [0, 1], whose x-y projection lies strictly
