@@ -3,6 +3,7 @@
 
 Standard library only. Usage: summarize.py RUNS SEEDS
 """
+import csv
 import json
 import statistics
 import sys
@@ -15,6 +16,8 @@ SYSTEMS = [  # name, (x_dot m/s, alpha_dot rad/s), seed 001 Table 1 (v_c, v_n) w
     ("rotate-only", "0, π/3", (0.55119, 0.62009)),
     ("static", "0, 0", (0.09358, 0.10528)),
     ("non-dispatching", "0, 0 (all 4 fused)", None),
+    ("fast-agents", "2.5, 2π (seed 002 agents)", None),
+    ("slow-agents", "0.1, π/3 (seed 002 agents)", None),
 ]
 SCENARIOS = [("naish2001-straight", "Straight line"), ("naish2001-parabolic", "Parabola (configured for the straight line)")]
 
@@ -76,8 +79,110 @@ def main():
             text, means[name] = row(name, speeds, paper if scenario.endswith("straight") else None, table[name])
             out.append(text)
         out += ["", "The papers' orderings on these numbers (mean v_n):", ""] + checks(means) + [""]
+    out += agents_against_heuristic(runs)
+    out += bakhtari(runs, seeds)
+    out += gap_section(runs)
     out += [DISCUSSION]
     print("\n".join(out))
+
+
+def agents_against_heuristic(runs: Path):
+    out = ["## Agent-based against heuristic dispatching on the seed 000 cell", "",
+           "Same cell, speeds and seeds; the agents' referee enforces seed 000's k as "
+           "`at-most-k-per-instant` beside seed 002's `at-least-one-per-instant`.", "",
+           "| scenario | speeds | heuristic mean v_n | agents mean v_n | heuristic min v_n | agents min v_n |",
+           "|---|---|---|---|---|---|"]
+    for scenario, title in SCENARIOS:
+        table = load(runs, scenario)
+        for heuristic, agents, speeds in (("fast", "fast-agents", "2.5, 2π"), ("slow", "slow-agents", "0.1, π/3")):
+            h, a = table[heuristic], table[agents]
+            out.append(f"| {scenario} | {speeds} | {mean(r['mean_v_n'] for r in h):.4f} | {mean(r['mean_v_n'] for r in a):.4f} | "
+                       f"{mean(r['min_v_n'] for r in h):.4f} | {mean(r['min_v_n'] for r in a):.4f} |")
+    out += ["", "The heuristic positions its fusion subset jointly for their fused visibility "
+            "(docs/models.md); each agent maximises its own visibility over the horizon, so agents "
+            "cluster where each sees best and lose what crossing lines of sight would give. The "
+            "agents' slow system is close to their fast one for the same reason.", ""]
+    return out
+
+
+def per_demand(runs: Path, scenario: str, system: str, column: str):
+    """Mean over seeds of `column` per demand instant (demands.csv)."""
+    values = {}
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        with open(seed_dir / system / "demands.csv") as f:
+            for row in csv.DictReader(f):
+                values.setdefault(int(row["demand"]), []).append(float(row[column]))
+    return [mean(values[d]) for d in sorted(values)]
+
+
+def sum_of_sensor_visibilities(runs: Path, scenario: str, system: str):
+    """Seed 002 Fig. 7's fused measure: the sum of every sensor's v_s, per demand instant."""
+    values = {}
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        sums = {}
+        with open(seed_dir / system / "sensors.csv") as f:
+            for row in csv.DictReader(f):
+                sums[int(row["demand"])] = sums.get(int(row["demand"]), 0.0) + float(row["v_s"])
+        for d, v in sums.items():
+            values.setdefault(d, []).append(v)
+    return [mean(values[d]) for d in sorted(values)]
+
+
+def bakhtari(runs: Path, seeds: int):
+    scenario = "bakhtari2008-sim"
+    systems = ["static", "slow", "fast", "fast-heuristic"]
+    out = [f"## Seed 002 simulated example (`deploy/scenarios/{scenario}.yaml`)", "",
+           f"Fused visibility per demand instant, mean over seeds 1..{seeds}: seed 002 Fig. 7 plots the sum of "
+           "the sensors' visibilities (`Σ v_s`); we also show eq 6's fused visibility `v_f` of the fusion "
+           "subset. Visibilities in 1/m².", "",
+           "| instant | " + " | ".join(f"{s} Σ v_s" for s in systems[:3]) + " | " + " | ".join(f"{s} v_f" for s in systems) + " |",
+           "|---|" + "---|" * 7]
+    sums = {s: sum_of_sensor_visibilities(runs, scenario, s) for s in systems[:3]}
+    fused = {s: per_demand(runs, scenario, s, "v_f") for s in systems}
+    for i in range(len(fused["fast"])):
+        cells = [f"{sums[s][i]:.3g}" for s in systems[:3]] + [f"{fused[s][i]:.3g}" for s in systems]
+        out.append(f"| {i + 1} | " + " | ".join(cells) + " |")
+    n = len(fused["fast"])
+    for label, data in (("Σ v_s", sums), ("v_f", fused)):
+        holds = [i + 1 for i in range(n) if data["fast"][i] >= data["slow"][i] >= data["static"][i]]
+        fails = [i + 1 for i in range(n) if i + 1 not in holds]
+        out.append("")
+        out.append(f"- {label}: fast ≥ slow ≥ static at {len(holds)} of {n} instants"
+                   + (f" (not at {', '.join(map(str, fails))})" if fails else "") + ".")
+    table = load_systems(runs, scenario, systems)
+    out += ["", "| system | mean v_n | min v_n | mean v_n(true) |", "|---|---|---|---|"]
+    for s in systems:
+        out.append(f"| {s} | {mean(r['mean_v_n'] for r in table[s]):.4f} | {mean(r['min_v_n'] for r in table[s]):.4f} | "
+                   f"{mean(r['mean_v_n_true'] for r in table[s]):.4f} |")
+    out += ["", "Seed 002 reports fused visibility higher for the dynamic systems than the static one at every "
+            "instant but the sixth (where its slow system dips) and highest for the fast system throughout; "
+            "the counts above say where ours agrees (our slow system does not dip at the sixth). Our geometry is our own (Fig. 3 is not to scale), so the magnitudes are not "
+            "comparable; `fast-heuristic` runs seed 000's heuristic on the same cameras for comparison.", ""]
+    return out
+
+
+def load_systems(runs: Path, scenario: str, systems):
+    table = {}
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        for name in systems:
+            table.setdefault(name, []).append(json.loads((seed_dir / name / "summary.json").read_text()))
+    return table
+
+
+def gap_section(runs: Path):
+    text = (runs / "gap.txt").read_text().rstrip()
+    return ["## How close the agents come to the optimum", "",
+            "`argus-oracle-gap --instances 200 --seed 1` (also run by `tools/make-results.sh`): random small "
+            "instances (proximity sensors on random edges, random dynamics, start poses, static obstacles and "
+            "straight-line horizons; rules at least one and at most n − 1 sensors per instant). The agents "
+            "search with the oracle's discretisation (6 rail positions per feasible region, no refinement, "
+            "no pruning); the judge runs without a time limit. Ratio: the judge's total visibility Σ_j v_j over "
+            "the exhaustive optimum; 'rules met': instances where the judge's decision satisfies the rules.",
+            "", "```", text, "```", "",
+            "Where the judge falls short it is for two reasons the paper accepts: each agent positions greedily, "
+            "instant after instant (the oracle may take a worse pose now for a much better one later), and the "
+            "judge stops at the first depth that satisfies the rules rather than searching deeper ranks for a "
+            "higher total.", ""]
 
 
 DISCUSSION = """## Beside the papers
