@@ -145,3 +145,66 @@ TEST(YamlField, AnglesAcceptPiExpressions) {
 
 }  // namespace
 }  // namespace argus
+
+namespace argus {
+namespace {
+
+std::string bakhtari_text() {
+  std::ifstream in(ARGUS_SOURCE_DIR "/deploy/scenarios/bakhtari2008-sim.yaml");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string bakhtari_with(const std::string& from, const std::string& to) {
+  std::string text = bakhtari_text();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test edit not found: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(Scenario, SeedTwoScenarioLoadsWithCamerasObstaclesAndAgents) {
+  const Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/bakhtari2008-sim.yaml");
+  EXPECT_EQ(s.dimension, 3);
+  EXPECT_EQ(s.sensors.size(), 4u);
+  EXPECT_EQ(s.obstacles.size(), 2u);
+  EXPECT_EQ(s.obstacles[0].shape.shape, ObstacleShape::kVerticalCylinder);
+  ASSERT_TRUE(s.obstacles[0].path.has_value());
+  EXPECT_NEAR(s.obstacles[0].path->speed(), 0.007, 1e-12);
+  EXPECT_EQ(s.system("fast").dispatcher, DispatcherKind::kAgents);
+  EXPECT_EQ(s.horizon_weights, (std::vector<double>{0.5, 0.3, 0.2}));
+  EXPECT_TRUE(s.target_normal.isApprox(Vec3::UnitZ()));
+}
+
+TEST(Scenario, SeedTwoKeysAreValidated) {
+  auto error = [](const std::string& yaml) { return error_of(yaml); };
+  EXPECT_NE(error(bakhtari_with("horizon_weights: [0.5, 0.3, 0.2]", "horizon_weights: [0.5, 0.3, 0.3]"))
+                .find("dispatch.horizon_weights: must sum to 1"),
+            std::string::npos);
+  EXPECT_NE(error(bakhtari_with("horizon_weights: [0.5, 0.3, 0.2]", "horizon_weights: [0.5, 0.5]"))
+                .find("must list m = 3 weights"),
+            std::string::npos);
+  EXPECT_NE(error(bakhtari_with("rules: [at-least-one-per-instant]}\n  - name: slow",
+                                "rules: [at-least-two]}\n  - name: slow"))
+                .find("unknown referee rule 'at-least-two'"),
+            std::string::npos);
+  EXPECT_NE(error(bakhtari_with("reference_distance: 0.4", "reference_distance: -0.4"))
+                .find("sensor_models.camera.reference_distance: must be a finite number > 0"),
+            std::string::npos);
+  EXPECT_NE(error(bakhtari_with("z_range: [0.0, 0.15]\n    path: {type: straight, from: [0.45",
+                                "z_range: [0.15, 0.0]\n    path: {type: straight, from: [0.45"))
+                .find("obstacles[0].z_range: needs z_min < z_max"),
+            std::string::npos);
+  EXPECT_NE(error(bakhtari_with("dispatcher: heuristic\n", "dispatcher: heuristic\n    agents: {max_depth: 3}\n"))
+                .find("only a system with dispatcher: agents takes agent options"),
+            std::string::npos);
+  EXPECT_NE(error(with("  - id: S1\n    model: proximity\n    rail: {from: [0.0, 0.0], to: [1.0, 0.0]}",
+                       "  - id: S1\n    model: proximity\n    rail: {from: [0.0, 0.0], to: [1.0, 0.0]}").replace(0, 0, "") +
+                  "obstacles:\n  - {shape: cylinder, radius: 0.1, centre: [0.5, 0.5], z_range: [0, 1]}\n")
+                .find("obstacles[0].shape: vertical cylinders need a 3-D workspace"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace argus
