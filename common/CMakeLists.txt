@@ -25,6 +25,7 @@ add_library(argus_core
   src/sim/random.cpp
   src/sim/episode.cpp
   src/sim/output.cpp
+  src/agents/agents.cpp
   src/study/optimality_gap.cpp
 )
 add_library(Argus::core ALIAS argus_core)

@@ -25,3 +25,4 @@ add_test(NAME argus_sim_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_sim_cli_test.sh
                  $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
 argus_test(study_test study/optimality_gap_test.cpp)
+argus_test(agents_test agents/agents_test.cpp)

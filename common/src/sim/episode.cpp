@@ -1,5 +1,7 @@
 #include "argus/sim/episode.hpp"
 
+#include "argus/agents/agents.hpp"
+
 #include "argus/dispatch/normalized_visibility.hpp"
 #include "argus/sim/random.hpp"
 
@@ -10,173 +12,13 @@
 
 namespace argus {
 
-namespace {
-
-// Events closer than this are simultaneous (demand instants and observation ticks are
-// computed from different multiples and rarely agree to the last bit).
-constexpr double kSameInstant = 1e-9;
-
-class Episode {
- public:
-  Episode(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed)
-      : scenario_(scenario),
-        cell_(make_cell(scenario, system)),
-        states_(initial_states(scenario, system)),
-        tracker_(scenario.tracker),
-        dispatcher_(make_dispatcher(system, cell_, scenario.dispatch)),
-        noise_(seed),
-        demand_times_(demand_times(scenario)) {
-    result_.system = system.name;
-  }
-
-  EpisodeResult run();
-
- private:
-  double observation_time(size_t i) const {
-    return -scenario_.overhead.lead_time + static_cast<double>(i) / scenario_.overhead.rate;
-  }
-  void move_sensors(double until);
-  void observe(double t);
-  void start_interval(size_t demand, double now);
-  void service(size_t demand, double now);
-  std::vector<PointPrediction> horizon_predictions(size_t demand, std::vector<int>& demands) const;
-  DispatchRequest request(double now, const std::vector<PointPrediction>& horizon, std::vector<int> demands) const;
-
-  const Scenario& scenario_;
-  SensorCell cell_;
-  std::vector<RailState> states_;
-  KalmanTracker tracker_;
-  std::unique_ptr<Dispatcher> dispatcher_;
-  GaussianNoise noise_;
-  std::vector<double> demand_times_;
-
-  std::optional<TrackState> track_;
-  std::optional<DispatchPlan> plan_;
-  double now_ = 0.0;
-  int replans_ = 0;
-  EpisodeResult result_;
-};
-
-void Episode::move_sensors(double until) {
-  const double h = until - now_;
-  if (plan_ && h > 0.0) {
-    for (size_t i = 0; i < states_.size(); ++i) {
-      const RailState& goal = plan_->tasks[i].goal;
-      states_[i] = advance(states_[i], goal.u, goal.alpha, cell_.dynamics[i], h);
-    }
-  }
-  now_ = until;
-}
-
-void Episode::observe(double t) {
-  const int d = scenario_.dimension;
-  VecN z = head(scenario_.trajectory.position(t), d);
-  for (int i = 0; i < d; ++i) z(i) += scenario_.overhead.noise_sigma * noise_.next();
-  track_ = track_ ? tracker_.update(tracker_.predict(*track_, t), z) : tracker_.initialize(z, t);
-}
-
-std::vector<PointPrediction> Episode::horizon_predictions(size_t demand, std::vector<int>& demands) const {
-  std::vector<PointPrediction> horizon;
-  for (size_t p = 0; p < scenario_.schedule.m && demand + p < demand_times_.size(); ++p) {
-    horizon.push_back(tracker_.predict_point(*track_, demand_times_[demand + p]));
-    demands.push_back(static_cast<int>(demand + p));
-  }
-  return horizon;
-}
-
-DispatchRequest Episode::request(double now, const std::vector<PointPrediction>& horizon,
-                                 std::vector<int> demands) const {
-  DispatchRequest r;
-  r.now = now;
-  r.states = &states_;
-  r.horizon = &horizon;
-  r.demands = std::move(demands);
-  return r;
-}
-
-void Episode::start_interval(size_t demand, double now) {
-  std::vector<int> demands;
-  const std::vector<PointPrediction> horizon = horizon_predictions(demand, demands);
-  plan_ = dispatcher_->plan(request(now, horizon, std::move(demands)));
-  replans_ = 0;
-}
-
-void Episode::service(size_t demand, double now) {
-  const HorizonSlot& slot = plan_->slots.front();
-  DemandRecord record;
-  record.demand = static_cast<int>(demand);
-  record.time = now;
-  record.truth = scenario_.trajectory.position(now);
-  record.planned = to_point(slot.planned.mean);
-  record.assigned = plan_->fusion_subset;
-  const size_t k = scenario_.dispatch.k;
-  const PoseSearchOptions& search = scenario_.dispatch.search;
-  const Demand planned = cell_.demand_at(record.planned, now);
-  const Demand truth = cell_.demand_at(record.truth, now);
-  record.v_f = subset_visibility(cell_, record.assigned, states_, planned);
-  record.v_p = best_possible_visibility(cell_, k, planned, search);
-  record.v_n = normalized_visibility(record.v_f, record.v_p);
-  record.v_f_true = subset_visibility(cell_, record.assigned, states_, truth);
-  record.v_p_true = best_possible_visibility(cell_, k, truth, search);
-  record.v_n_true = normalized_visibility(record.v_f_true, record.v_p_true);
-  record.replans = replans_;
-  record.coordination = plan_->coordination;
-  result_.demands.push_back(std::move(record));
-
-  for (size_t i = 0; i < states_.size(); ++i) {
-    SensorRecord s;
-    s.demand = static_cast<int>(demand);
-    s.sensor = i;
-    const SensorPose pose = cell_.sensors[i].pose(states_[i]);
-    s.position = pose.position;
-    s.alpha = pose.alpha;
-    s.role = plan_->tasks[i].role;
-    s.v_s = sensor_visibility(cell_, i, states_[i], planned);
-    result_.sensors.push_back(s);
-  }
-}
-
-EpisodeResult Episode::run() {
-  size_t next_observation = 0;
-  size_t next_demand = 0;
-  now_ = std::min(observation_time(0), demand_times_.front());
-  while (next_demand < demand_times_.size()) {
-    const double t_obs = observation_time(next_observation);
-    const double t_dem = demand_times_[next_demand];
-    const double t = std::min(t_obs, t_dem);
-    move_sensors(t);
-    const bool observation_due = t_obs - t < kSameInstant;
-    const bool demand_due = t_dem - t < kSameInstant;
-    if (observation_due) {
-      observe(t);
-      ++next_observation;
-    }
-    // The first interval starts with the first observation (the object is seen); a demand
-    // instant that comes before any plan is serviced from the initial configuration.
-    if (!plan_ && track_) start_interval(next_demand, t);
-    if (demand_due) {
-      if (!plan_) throw ArgusError("no observation of the object before the first demand instant");
-      service(next_demand, t);
-      ++next_demand;
-      if (next_demand < demand_times_.size()) start_interval(next_demand, t);
-    } else if (observation_due && plan_) {
-      std::vector<int> demands;
-      const std::vector<PointPrediction> horizon = horizon_predictions(next_demand, demands);
-      replans_ += dispatcher_->replan(*plan_, request(t, horizon, std::move(demands)));
-    }
-  }
-  result_.summary = summarize(result_.demands, scenario_.weights);
-  return std::move(result_);
-}
-
-}  // namespace
-
 std::vector<double> demand_times(const Scenario& scenario) {
   const DemandSchedule& s = scenario.schedule;
   int count = s.count;
   if (count == 0) {
     const double span = scenario.trajectory.duration() - s.first_demand;
-    count = span < 0.0 ? 0 : static_cast<int>(std::floor(span / s.delta + kSameInstant)) + 1;
+    // The 1e-9 s tolerance keeps an instant that lands on the path's end by rounding.
+    count = span < 0.0 ? 0 : static_cast<int>(std::floor(span / s.delta + 1e-9)) + 1;
   }
   if (count <= 0) throw ArgusError(scenario.source + ": dispatch.first_demand: comes after the object has left its path");
   std::vector<double> times(static_cast<size_t>(count));
@@ -215,7 +57,7 @@ EpisodeSummary summarize(const std::vector<DemandRecord>& demands, const Visibil
 }
 
 EpisodeResult run_episode(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed) {
-  return Episode(scenario, system, seed).run();
+  return run_in_process(scenario, system, seed);
 }
 
 }  // namespace argus

@@ -1,8 +1,8 @@
 #pragma once
 // One dispatching run of one system through a scenario, in simulated time: the world
 // (object motion, overhead observations, sensor motion under its limits), the tracker and
-// a dispatcher, stepped together. This is argus-sim's library path; it allocates per run,
-// not per step, and reads no clock.
+// a dispatcher, stepped together in lockstep rounds (argus/agents/agents.hpp). This is
+// argus-sim's library path; it reads no clock.
 
 #include "argus/dispatch/dispatcher.hpp"
 #include "argus/scenario/scenario.hpp"

@@ -1,0 +1,95 @@
+#pragma once
+// The lockstep agents of a run, transport-independent: the world (object and obstacle
+// motion, overhead observations, execution of sensor motion, the clock and the record of
+// each demand instant), the tracker/predictor, and the coordinator (the dispatcher a system
+// names). `run_in_process` wires them directly; the DDS executables wire the very same
+// objects over topics, so both give the same numbers.
+//
+// A round: the world emits a tick (time, action, observation, sensor states); the tracker
+// answers with a forecast of the horizon; the coordinator answers both with a decision; the
+// world applies it and moves on. The world advances simulated time only between rounds.
+
+#include "argus/agents/messages.hpp"
+#include "argus/scenario/scenario.hpp"
+#include "argus/sim/episode.hpp"
+#include "argus/sim/random.hpp"
+
+#include <deque>
+#include <memory>
+
+namespace argus {
+
+class WorldAgent {
+ public:
+  WorldAgent(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);
+
+  // Advances simulated time to the next round and returns its tick, or nothing once every
+  // demand instant is serviced. Throws ArgusError if called again before on_decision().
+  std::optional<TickMessage> next_tick();
+  // Applies the decision of the round last ticked; throws on a decision for another round.
+  void on_decision(const DecisionMessage& decision);
+
+  // The record of the run so far (complete once next_tick() returned nothing).
+  EpisodeResult result() const;
+  const SensorCell& cell() const { return cell_; }
+
+ private:
+  struct Pending {
+    bool service = false;  // service the current demand instant (no round)
+    RoundAction action = RoundAction::kPlan;
+    std::uint32_t window = 0;
+  };
+
+  double observation_time(size_t i) const;
+  void move_sensors(double until);
+  void schedule_step();
+  void service(size_t demand);
+
+  const Scenario& scenario_;
+  SensorCell cell_;
+  std::vector<RailState> states_;
+  GaussianNoise noise_;
+  std::vector<double> demand_times_;
+  size_t next_observation_ = 0;
+  size_t next_demand_ = 0;
+  bool observed_ = false;
+  double now_ = 0.0;
+  std::optional<Vec3> unsent_observation_;
+  std::deque<Pending> pending_;
+  std::optional<DispatchPlan> plan_;
+  std::optional<std::uint32_t> awaiting_;
+  std::uint32_t rounds_ = 0;
+  RoundAction last_action_ = RoundAction::kPlan;
+  int replans_ = 0;
+  EpisodeResult result_;
+};
+
+class TrackerAgent {
+ public:
+  explicit TrackerAgent(const Scenario& scenario);
+  // Takes the tick's observation (if any) into the track and forecasts the tick's window.
+  ForecastMessage on_tick(const TickMessage& tick);
+
+ private:
+  const Scenario& scenario_;
+  KalmanTracker tracker_;
+  std::vector<double> demand_times_;
+  std::optional<TrackState> track_;
+};
+
+class CoordinatorAgent {
+ public:
+  CoordinatorAgent(const Scenario& scenario, const SystemSpec& system);
+  // Plans or replans for the round; `forecast` must be the tick's round.
+  DecisionMessage on_round(const TickMessage& tick, const ForecastMessage& forecast);
+
+ private:
+  SensorCell cell_;
+  std::unique_ptr<Dispatcher> dispatcher_;
+  std::optional<DispatchPlan> plan_;
+};
+
+// The three agents wired directly, in one thread: argus-sim's path.
+EpisodeResult run_in_process(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);
+
+}  // namespace argus

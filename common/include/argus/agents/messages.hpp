@@ -1,0 +1,40 @@
+#pragma once
+// The messages the agents exchange, as library value types. The DDS binding (common/dds)
+// converts them to and from the IDL types of idl/argus.idl; the algorithms never see those.
+
+#include "argus/dispatch/dispatcher.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace argus {
+
+enum class RoundAction { kPlan, kReplan, kFinish };
+
+// The world's clock tick for one lockstep round.
+struct TickMessage {
+  std::uint32_t round = 0;
+  double time = 0.0;
+  RoundAction action = RoundAction::kPlan;
+  std::optional<Vec3> observation;  // the overhead frame of this instant, delivered once
+  std::uint32_t window_start = 0;   // demand index of the horizon's first instant
+  std::vector<RailState> states;    // every sensor's state at `time`
+};
+
+// The tracker's forecast of the rolling horizon for a round.
+struct ForecastMessage {
+  std::uint32_t round = 0;
+  std::uint32_t window_start = 0;
+  std::vector<PointPrediction> horizon;
+  std::vector<int> demands;  // demand index of each prediction
+};
+
+// The decision of a round: the whole plan, and how many slots replanning replaced.
+struct DecisionMessage {
+  std::uint32_t round = 0;
+  DispatchPlan plan;
+  int replanned = 0;
+};
+
+}  // namespace argus

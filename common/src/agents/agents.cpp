@@ -1,0 +1,206 @@
+#include "argus/agents/agents.hpp"
+
+#include "argus/dispatch/normalized_visibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace argus {
+
+namespace {
+
+// Events closer than this are simultaneous (demand instants and observation frames are
+// computed from different multiples and rarely agree to the last bit).
+constexpr double kSameInstant = 1e-9;
+
+}  // namespace
+
+WorldAgent::WorldAgent(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed)
+    : scenario_(scenario),
+      cell_(make_cell(scenario, system)),
+      states_(initial_states(scenario, system)),
+      noise_(seed),
+      demand_times_(demand_times(scenario)) {
+  result_.system = system.name;
+  now_ = std::min(observation_time(0), demand_times_.front());
+}
+
+double WorldAgent::observation_time(size_t i) const {
+  return -scenario_.overhead.lead_time + static_cast<double>(i) / scenario_.overhead.rate;
+}
+
+void WorldAgent::move_sensors(double until) {
+  const double h = until - now_;
+  if (plan_ && h > 0.0) {
+    for (size_t i = 0; i < states_.size(); ++i) {
+      const RailState& goal = plan_->tasks[i].goal;
+      states_[i] = advance(states_[i], goal.u, goal.alpha, cell_.dynamics[i], h);
+    }
+  }
+  now_ = until;
+}
+
+// One instant of simulated time: move, observe, and queue what the instant asks for (the
+// first interval starts with the first frame; a demand instant is serviced and the next
+// interval planned at once; any other frame triggers replanning).
+void WorldAgent::schedule_step() {
+  const double t_obs = observation_time(next_observation_);
+  const double t_dem = demand_times_[next_demand_];
+  const double t = std::min(t_obs, t_dem);
+  move_sensors(t);
+  const bool observation_due = t_obs - t < kSameInstant;
+  const bool demand_due = t_dem - t < kSameInstant;
+  if (observation_due) {
+    const int d = scenario_.dimension;
+    Vec3 z = scenario_.trajectory.position(t);
+    for (int i = 0; i < d; ++i) z(i) += scenario_.overhead.noise_sigma * noise_.next();
+    unsent_observation_ = z;
+    observed_ = true;
+    ++next_observation_;
+  }
+  const bool planned = plan_.has_value();
+  if (!planned && observed_) pending_.push_back({false, RoundAction::kPlan, static_cast<std::uint32_t>(next_demand_)});
+  if (demand_due) {
+    if (!planned && !observed_) throw ArgusError("no observation of the object before the first demand instant");
+    pending_.push_back({true, RoundAction::kPlan, 0});
+    if (next_demand_ + 1 < demand_times_.size())
+      pending_.push_back({false, RoundAction::kPlan, static_cast<std::uint32_t>(next_demand_ + 1)});
+  } else if (observation_due && planned) {
+    pending_.push_back({false, RoundAction::kReplan, static_cast<std::uint32_t>(next_demand_)});
+  }
+}
+
+std::optional<TickMessage> WorldAgent::next_tick() {
+  if (awaiting_) throw ArgusError("world: round " + std::to_string(*awaiting_) + " has no decision yet");
+  for (;;) {
+    while (pending_.empty()) {
+      if (next_demand_ >= demand_times_.size()) {
+        result_.summary = summarize(result_.demands, scenario_.weights);
+        return std::nullopt;
+      }
+      schedule_step();
+    }
+    const Pending step = pending_.front();
+    pending_.pop_front();
+    if (step.service) {
+      service(next_demand_);
+      ++next_demand_;
+      continue;
+    }
+    TickMessage tick;
+    tick.round = ++rounds_;
+    tick.time = now_;
+    tick.action = step.action;
+    tick.observation = unsent_observation_;
+    unsent_observation_.reset();
+    tick.window_start = step.window;
+    tick.states = states_;
+    awaiting_ = tick.round;
+    last_action_ = step.action;
+    return tick;
+  }
+}
+
+void WorldAgent::on_decision(const DecisionMessage& decision) {
+  if (!awaiting_ || decision.round != *awaiting_)
+    throw ArgusError("world: decision for round " + std::to_string(decision.round) + " was not asked for");
+  if (decision.plan.tasks.size() != states_.size())
+    throw ArgusError("world: decision of round " + std::to_string(decision.round) + " has " +
+                     std::to_string(decision.plan.tasks.size()) + " tasks for " + std::to_string(states_.size()) + " sensors");
+  awaiting_.reset();
+  if (last_action_ == RoundAction::kPlan) replans_ = 0;
+  else replans_ += decision.replanned;
+  plan_ = decision.plan;
+}
+
+void WorldAgent::service(size_t demand) {
+  if (!plan_) throw ArgusError("world: demand instant " + std::to_string(demand) + " has no plan");
+  const HorizonSlot& slot = plan_->slots.front();
+  DemandRecord record;
+  record.demand = static_cast<int>(demand);
+  record.time = now_;
+  record.truth = scenario_.trajectory.position(now_);
+  record.planned = to_point(slot.planned.mean);
+  record.assigned = plan_->fusion_subset;
+  const size_t k = scenario_.dispatch.k;
+  const PoseSearchOptions& search = scenario_.dispatch.search;
+  const Demand planned = cell_.demand_at(record.planned, now_);
+  const Demand truth = cell_.demand_at(record.truth, now_);
+  record.v_f = subset_visibility(cell_, record.assigned, states_, planned);
+  record.v_p = best_possible_visibility(cell_, k, planned, search);
+  record.v_n = normalized_visibility(record.v_f, record.v_p);
+  record.v_f_true = subset_visibility(cell_, record.assigned, states_, truth);
+  record.v_p_true = best_possible_visibility(cell_, k, truth, search);
+  record.v_n_true = normalized_visibility(record.v_f_true, record.v_p_true);
+  record.replans = replans_;
+  record.coordination = plan_->coordination;
+  result_.demands.push_back(std::move(record));
+
+  for (size_t i = 0; i < states_.size(); ++i) {
+    SensorRecord s;
+    s.demand = static_cast<int>(demand);
+    s.sensor = i;
+    const SensorPose pose = cell_.sensors[i].pose(states_[i]);
+    s.position = pose.position;
+    s.alpha = pose.alpha;
+    s.role = plan_->tasks[i].role;
+    s.v_s = sensor_visibility(cell_, i, states_[i], planned);
+    result_.sensors.push_back(s);
+  }
+}
+
+EpisodeResult WorldAgent::result() const { return result_; }
+
+TrackerAgent::TrackerAgent(const Scenario& scenario)
+    : scenario_(scenario), tracker_(scenario.tracker), demand_times_(demand_times(scenario)) {}
+
+ForecastMessage TrackerAgent::on_tick(const TickMessage& tick) {
+  if (tick.observation) {
+    const VecN z = head(*tick.observation, scenario_.dimension);
+    track_ = track_ ? tracker_.update(tracker_.predict(*track_, tick.time), z) : tracker_.initialize(z, tick.time);
+  }
+  if (!track_) throw ArgusError("tracker: round " + std::to_string(tick.round) + " asks for a forecast before any observation");
+  ForecastMessage forecast;
+  forecast.round = tick.round;
+  forecast.window_start = tick.window_start;
+  for (size_t p = 0; p < scenario_.schedule.m && tick.window_start + p < demand_times_.size(); ++p) {
+    forecast.horizon.push_back(tracker_.predict_point(*track_, demand_times_[tick.window_start + p]));
+    forecast.demands.push_back(static_cast<int>(tick.window_start + p));
+  }
+  return forecast;
+}
+
+CoordinatorAgent::CoordinatorAgent(const Scenario& scenario, const SystemSpec& system)
+    : cell_(make_cell(scenario, system)), dispatcher_(make_dispatcher(system, cell_, scenario.dispatch)) {}
+
+DecisionMessage CoordinatorAgent::on_round(const TickMessage& tick, const ForecastMessage& forecast) {
+  if (forecast.round != tick.round)
+    throw ArgusError("coordinator: forecast of round " + std::to_string(forecast.round) + " for tick " + std::to_string(tick.round));
+  if (tick.states.size() != cell_.size())
+    throw ArgusError("coordinator: tick of round " + std::to_string(tick.round) + " carries " +
+                     std::to_string(tick.states.size()) + " sensor states for " + std::to_string(cell_.size()) + " sensors");
+  DispatchRequest request;
+  request.now = tick.time;
+  request.states = &tick.states;
+  request.horizon = &forecast.horizon;
+  request.demands = forecast.demands;
+  DecisionMessage decision;
+  decision.round = tick.round;
+  if (tick.action == RoundAction::kPlan || !plan_) {
+    plan_ = dispatcher_->plan(request);
+  } else {
+    decision.replanned = dispatcher_->replan(*plan_, request);
+  }
+  decision.plan = *plan_;
+  return decision;
+}
+
+EpisodeResult run_in_process(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed) {
+  WorldAgent world(scenario, system, seed);
+  TrackerAgent tracker(scenario);
+  CoordinatorAgent coordinator(scenario, system);
+  while (const auto tick = world.next_tick()) world.on_decision(coordinator.on_round(*tick, tracker.on_tick(*tick)));
+  return world.result();
+}
+
+}  // namespace argus
