@@ -20,9 +20,23 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# The multi-process agents need Fast DDS and its IDL generator (tools/install-deps.sh).
+option(ARGUS_WITH_DDS "Build the DDS agents, launcher and their tests" ON)
+if(ARGUS_WITH_DDS)
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps REQUIRED)
+  find_program(FASTDDSGEN fastddsgen REQUIRED)
+endif()
+
 include(CTest)
 
+if(ARGUS_WITH_DDS)
+  add_subdirectory(idl)
+endif()
 add_subdirectory(common)
+if(ARGUS_WITH_DDS)
+  add_subdirectory(agents)
+endif()
 add_subdirectory(tools)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -34,3 +34,16 @@ target_include_directories(argus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(argus_core
   PUBLIC Eigen3::Eigen yaml-cpp
   PRIVATE nlohmann_json::nlohmann_json)
+
+# argus_dds: the DDS seam. Converts between library messages and the IDL types, owns each
+# agent's DDS entities, and runs the agents' lockstep loops over topics.
+if(ARGUS_WITH_DDS)
+  add_library(argus_dds
+    src/dds/convert.cpp
+    src/dds/node.cpp
+    src/dds/lockstep.cpp
+  )
+  add_library(Argus::dds ALIAS argus_dds)
+  argus_target_options(argus_dds)
+  target_link_libraries(argus_dds PUBLIC argus_core Argus::msgs spdlog::spdlog)
+endif()

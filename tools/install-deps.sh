@@ -9,6 +9,7 @@ packages=(
   cmake g++ ninja-build ccache pkg-config
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libfastrtps-dev fastddsgen fastdds-tools
 )
 
 missing=()

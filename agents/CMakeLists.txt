@@ -1,0 +1,10 @@
+# One thin executable per agent: flags, scenario, the library object, its DDS binding, spin.
+function(argus_agent name source)
+  add_executable(${name} ${source})
+  argus_target_options(${name})
+  target_link_libraries(${name} PRIVATE Argus::dds CLI11::CLI11 spdlog::spdlog)
+endfunction()
+
+argus_agent(argus-world world/main.cpp)
+argus_agent(argus-tracker tracker/main.cpp)
+argus_agent(argus-coordinator coordinator/main.cpp)

@@ -1,0 +1,84 @@
+#pragma once
+// What every agent executable shares: its flags, its logger, the signal handler that only
+// asks the loop to stop, and the mapping of failures to exit codes (0 done, 2 bad scenario
+// or flags, 1 anything else, 130 stopped by a signal).
+
+#include "argus/dds/lockstep.hpp"
+#include "argus/scenario/yaml_field.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <string>
+
+namespace argus::agents {
+
+struct AgentFlags {
+  std::string scenario;
+  std::string system;
+  std::uint64_t seed = 1;
+  bool seed_given = false;
+  int domain = 0;
+  std::string profile;
+  std::string log_level = "info";
+  double timeout_s = 60.0;
+};
+
+inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
+  app.add_option("--scenario", f.scenario, "Scenario YAML file (docs/scenarios.md)")->required()->check(CLI::ExistingFile);
+  app.add_option("--system", f.system, "System of the scenario to run")->required();
+  app.add_option("--seed", f.seed, "Random seed of the run; default: the scenario's")->each([&](const std::string&) { f.seed_given = true; });
+  app.add_option("--domain", f.domain, "DDS domain id, 0..232; every agent of a run uses the same")->check(CLI::Range(0, 232));
+  app.add_option("--profile", f.profile, "Fast DDS XML profile file (deploy/dds/*.xml) with participant profile 'argus'")
+      ->check(CLI::ExistingFile);
+  app.add_option("--log-level", f.log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  app.add_option("--timeout", f.timeout_s, "Seconds to wait for a peer, at start-up and for each round")
+      ->check(CLI::PositiveNumber);
+}
+
+inline std::atomic<bool>& stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+inline void install_signal_handlers() {
+  std::signal(SIGINT, [](int) { stop_requested() = true; });
+  std::signal(SIGTERM, [](int) { stop_requested() = true; });
+}
+
+inline dds::AgentConfig config_from(const AgentFlags& f, const Scenario& scenario) {
+  dds::AgentConfig c;
+  c.system = f.system;
+  c.seed = f.seed_given ? f.seed : scenario.seed;
+  c.domain = f.domain;
+  c.profile = f.profile;
+  c.timeout = std::chrono::milliseconds(static_cast<long>(f.timeout_s * 1000.0));
+  c.stop = [] { return stop_requested().load(); };
+  return c;
+}
+
+// Loads the scenario, checks the system, runs `body`, maps failures to exit codes.
+template <typename Body>
+int run_agent(const std::string& name, const AgentFlags& flags, Body body) {
+  auto log = spdlog::stderr_color_mt(name);
+  log->set_level(spdlog::level::from_str(flags.log_level));
+  install_signal_handlers();
+  try {
+    const Scenario scenario = load_scenario(flags.scenario);
+    scenario.system(flags.system);
+    body(scenario, config_from(flags, scenario), *log);
+    return 0;
+  } catch (const ScenarioError& e) {
+    log->error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return stop_requested() ? 130 : 1;
+  }
+}
+
+}  // namespace argus::agents

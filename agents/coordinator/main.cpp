@@ -1,0 +1,14 @@
+// argus-coordinator: runs the dispatcher a system names (seed 000's heuristic, the
+// non-dispatching baseline, or seed 002's agents in one process) for each round.
+
+#include "../agent_main.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"argus-coordinator: decides each round's fusion subset and sensor poses with the system's dispatcher."};
+  argus::agents::AgentFlags flags;
+  argus::agents::add_agent_flags(app, flags);
+  CLI11_PARSE(app, argc, argv);
+  return argus::agents::run_agent("argus-coordinator", flags, [](const auto& scenario, const auto& config, auto& log) {
+    argus::dds::run_coordinator(scenario, config, log);
+  });
+}

@@ -1,0 +1,24 @@
+#pragma once
+// The DDS boundary: library messages to and from the generated IDL types. Nothing past this
+// file sees a generated type. Conversions from the wire validate what they read and throw
+// ArgusError naming the message, round and field.
+
+#include "argus/agents/messages.hpp"
+
+#include "argusPubSubTypes.h"
+
+#include <string>
+
+namespace argus::dds {
+
+msg::Tick to_wire(const TickMessage& tick, const std::string& run);
+TickMessage from_wire(const msg::Tick& tick, size_t sensors);
+
+msg::Forecast to_wire(const ForecastMessage& forecast, const std::string& run);
+ForecastMessage from_wire(const msg::Forecast& forecast, int dimension);
+
+// Sensor ids name the tasks and the fusion subset on the wire.
+msg::Decision to_wire(const DecisionMessage& decision, const std::string& run, const std::vector<std::string>& ids);
+DecisionMessage from_wire(const msg::Decision& decision, const std::vector<std::string>& ids, int dimension);
+
+}  // namespace argus::dds

@@ -1,0 +1,42 @@
+#pragma once
+// The lockstep agents over DDS: each function runs one agent's loop (the library object of
+// argus/agents/agents.hpp behind its topics) until the run ends, and throws ArgusError with
+// a message naming what failed: a peer that never became ready, a round that got no answer
+// within the timeout, a malformed message. Messages of other runs are dropped and logged.
+
+#include "argus/scenario/scenario.hpp"
+
+#include <spdlog/logger.h>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace argus::dds {
+
+struct AgentConfig {
+  std::string system;
+  std::uint64_t seed = 1;
+  int domain = 0;
+  std::string profile;                   // Fast DDS XML profile file, or empty
+  std::chrono::milliseconds timeout{60000};  // longest wait for a peer, at start or per round
+  std::function<bool()> stop = [] { return false; };  // set by a signal handler
+};
+
+// Topic names (docs/protocol.md).
+inline constexpr const char* kTickTopic = "argus.tick";
+inline constexpr const char* kForecastTopic = "argus.forecast";
+inline constexpr const char* kDecisionTopic = "argus.decision";
+inline constexpr const char* kStatusTopic = "argus.status";
+
+// Identifies one run on the wire: scenario, system and seed.
+std::string run_id(const Scenario& scenario, const AgentConfig& config);
+
+// The world: waits for the tracker and coordinator, drives every round, writes
+// OUT/<system>/{demands.csv, sensors.csv, summary.json}.
+void run_world(const Scenario& scenario, const AgentConfig& config, const std::string& out_dir, spdlog::logger& log);
+void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log);
+void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log);
+
+}  // namespace argus::dds

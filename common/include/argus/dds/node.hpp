@@ -1,0 +1,124 @@
+#pragma once
+// One agent's DDS entities. `Node` owns the participant and everything in it, creates
+// entities in order, throws naming the entity that failed, and deletes them all in its
+// destructor (Fast DDS crashes if they outlive main). `Inbox` is a reader's listener that
+// queues samples for the agent's loop to wait on.
+//
+// QoS set here is what the protocol relies on and must never change (docs/protocol.md):
+// lockstep topics are RELIABLE, KEEP_ALL, VOLATILE; agent status is RELIABLE,
+// TRANSIENT_LOCAL, KEEP_LAST 1 per agent so a late joiner sees who is ready. Transports,
+// discovery and timing come from the XML profile chosen with --profile.
+
+#include "argus/core/types.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+
+namespace argus::dds {
+
+enum class Durability { kVolatile, kTransientLocal };
+
+class Node {
+ public:
+  // `profile`: a Fast DDS XML file whose participant profile "argus" sets transports and
+  // discovery; empty for Fast DDS defaults.
+  Node(int domain, const std::string& name, const std::string& profile);
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  // The topic `name` of type `PubSub` (registered once per type).
+  template <typename PubSub>
+  eprosima::fastdds::dds::Topic* topic(const std::string& name) {
+    PubSub type_support;
+    return make_topic(name, eprosima::fastdds::dds::TypeSupport(new PubSub()), type_support.getName());
+  }
+
+  eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* topic, Durability durability);
+  eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* topic, Durability durability,
+                                             eprosima::fastdds::dds::DataReaderListener* listener);
+
+ private:
+  eprosima::fastdds::dds::Topic* make_topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type,
+                                            const std::string& type_name);
+
+  std::string name_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+// Number of remote endpoints matched (readers of a writer, writers of a reader).
+int matched(eprosima::fastdds::dds::DataWriter* writer);
+int matched(eprosima::fastdds::dds::DataReader* reader);
+
+// Writes one sample; throws naming the topic when the middleware refuses it.
+template <typename T>
+void publish(eprosima::fastdds::dds::DataWriter* writer, T sample) {
+  if (!writer->write(&sample)) throw ArgusError("DDS: write on topic " + writer->get_topic()->get_name() + " failed");
+}
+
+// Queues every valid sample a reader receives.
+template <typename T>
+class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    T sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::lock_guard lock(mutex_);
+      queue_.push_back(sample);
+      arrived_.notify_all();
+    }
+  }
+
+  // Removes and returns the first queued sample `accept` says yes to, waiting until
+  // `deadline`, or until `stop` says so (checked every 50 ms). Samples it says no to stay.
+  std::optional<T> take(const std::function<bool(const T&)>& accept, std::chrono::steady_clock::time_point deadline,
+                        const std::function<bool()>& stop) {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      for (auto it = queue_.begin(); it != queue_.end(); ++it) {
+        if (!accept(*it)) continue;
+        T found = *it;
+        queue_.erase(it);
+        return found;
+      }
+      if (stop() || std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+      arrived_.wait_until(lock, std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
+    }
+  }
+
+  // Drops queued samples `reject` says yes to (another run's, a stale round's).
+  size_t discard(const std::function<bool(const T&)>& reject) {
+    std::lock_guard lock(mutex_);
+    const size_t before = queue_.size();
+    std::erase_if(queue_, reject);
+    return before - queue_.size();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable arrived_;
+  std::deque<T> queue_;
+};
+
+}  // namespace argus::dds

@@ -1,0 +1,174 @@
+#include "argus/dds/convert.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace argus::dds {
+
+namespace {
+
+msg::Vec3 wire(const Vec3& v) {
+  msg::Vec3 w;
+  w.x(v.x());
+  w.y(v.y());
+  w.z(v.z());
+  return w;
+}
+
+Vec3 local(const msg::Vec3& w) { return {w.x(), w.y(), w.z()}; }
+
+[[noreturn]] void bad(const std::string& what, std::uint32_t round, const std::string& why) {
+  throw ArgusError(what + " of round " + std::to_string(round) + ": " + why);
+}
+
+msg::DemandPrediction wire(const PointPrediction& p, int demand) {
+  msg::DemandPrediction w;
+  w.demand(static_cast<std::uint32_t>(demand));
+  w.time(p.time);
+  w.mean(wire(to_point(p.mean)));
+  std::array<double, 9> c{};
+  for (int r = 0; r < p.covariance.rows(); ++r)
+    for (int k = 0; k < p.covariance.cols(); ++k) c[static_cast<size_t>(3 * r + k)] = p.covariance(r, k);
+  w.covariance(c);
+  return w;
+}
+
+PointPrediction local(const msg::DemandPrediction& w, int dimension, const std::string& what, std::uint32_t round) {
+  PointPrediction p;
+  p.time = w.time();
+  p.mean = local(w.mean()).head(dimension);
+  p.covariance = Covariance(dimension, dimension);
+  for (int r = 0; r < dimension; ++r)
+    for (int k = 0; k < dimension; ++k) p.covariance(r, k) = w.covariance()[static_cast<size_t>(3 * r + k)];
+  if (!p.mean.allFinite() || !p.covariance.allFinite() || !std::isfinite(p.time))
+    bad(what, round, "a demand prediction holds a non-finite number");
+  return p;
+}
+
+Role role_of(const std::string& name, std::uint32_t round) {
+  if (name == "assigned") return Role::kAssigned;
+  if (name == "preassigned") return Role::kPreassigned;
+  if (name == "idle") return Role::kIdle;
+  bad("decision", round, "unknown role '" + name + "'");
+}
+
+size_t index_of(const std::vector<std::string>& ids, const std::string& id, std::uint32_t round) {
+  const auto it = std::find(ids.begin(), ids.end(), id);
+  if (it == ids.end()) bad("decision", round, "names unknown sensor '" + id + "'");
+  return static_cast<size_t>(it - ids.begin());
+}
+
+}  // namespace
+
+msg::Tick to_wire(const TickMessage& tick, const std::string& run) {
+  msg::Tick w;
+  w.run(run);
+  w.round(tick.round);
+  w.time(tick.time);
+  w.action(tick.action == RoundAction::kPlan ? msg::PLAN : tick.action == RoundAction::kReplan ? msg::REPLAN : msg::FINISH);
+  w.has_observation(tick.observation.has_value());
+  w.observation(wire(tick.observation.value_or(Vec3::Zero())));
+  w.window_start(tick.window_start);
+  std::vector<msg::RailState> states;
+  for (const RailState& s : tick.states) {
+    msg::RailState r;
+    r.u(s.u);
+    r.u_dot(s.u_dot);
+    r.alpha(s.alpha);
+    states.push_back(r);
+  }
+  w.states(states);
+  return w;
+}
+
+TickMessage from_wire(const msg::Tick& w, size_t sensors) {
+  TickMessage t;
+  t.round = w.round();
+  t.time = w.time();
+  t.action = w.action() == msg::PLAN ? RoundAction::kPlan : w.action() == msg::REPLAN ? RoundAction::kReplan : RoundAction::kFinish;
+  if (w.has_observation()) t.observation = local(w.observation());
+  t.window_start = w.window_start();
+  if (t.action != RoundAction::kFinish && w.states().size() != sensors)
+    bad("tick", t.round, "carries " + std::to_string(w.states().size()) + " sensor states for " + std::to_string(sensors) + " sensors");
+  for (const msg::RailState& r : w.states()) t.states.push_back({r.u(), r.u_dot(), r.alpha()});
+  return t;
+}
+
+msg::Forecast to_wire(const ForecastMessage& f, const std::string& run) {
+  msg::Forecast w;
+  w.run(run);
+  w.round(f.round);
+  w.window_start(f.window_start);
+  std::vector<msg::DemandPrediction> horizon;
+  for (size_t i = 0; i < f.horizon.size(); ++i) horizon.push_back(wire(f.horizon[i], f.demands[i]));
+  w.horizon(horizon);
+  return w;
+}
+
+ForecastMessage from_wire(const msg::Forecast& w, int dimension) {
+  ForecastMessage f;
+  f.round = w.round();
+  f.window_start = w.window_start();
+  if (w.horizon().empty()) bad("forecast", f.round, "has an empty horizon");
+  for (const msg::DemandPrediction& p : w.horizon()) {
+    f.horizon.push_back(local(p, dimension, "forecast", f.round));
+    f.demands.push_back(static_cast<int>(p.demand()));
+  }
+  return f;
+}
+
+msg::Decision to_wire(const DecisionMessage& d, const std::string& run, const std::vector<std::string>& ids) {
+  msg::Decision w;
+  w.run(run);
+  w.round(d.round);
+  w.coordination(d.plan.coordination);
+  std::vector<std::string> subset;
+  for (size_t i : d.plan.fusion_subset) subset.push_back(ids[i]);
+  w.fusion_subset(subset);
+  std::vector<msg::DemandPrediction> planned;
+  for (const HorizonSlot& slot : d.plan.slots) planned.push_back(wire(slot.planned, slot.demand));
+  w.planned(planned);
+  std::vector<msg::Task> tasks;
+  for (size_t i = 0; i < d.plan.tasks.size(); ++i) {
+    msg::Task t;
+    t.sensor(ids[i]);
+    t.role(to_string(d.plan.tasks[i].role));
+    t.slot(d.plan.tasks[i].slot);
+    msg::Pose goal;
+    goal.u(d.plan.tasks[i].goal.u);
+    goal.alpha(d.plan.tasks[i].goal.alpha);
+    t.goal(goal);
+    tasks.push_back(t);
+  }
+  w.tasks(tasks);
+  w.replanned(d.replanned);
+  return w;
+}
+
+DecisionMessage from_wire(const msg::Decision& w, const std::vector<std::string>& ids, int dimension) {
+  DecisionMessage d;
+  d.round = w.round();
+  d.replanned = w.replanned();
+  d.plan.coordination = w.coordination();
+  for (const msg::DemandPrediction& p : w.planned())
+    d.plan.slots.push_back({static_cast<int>(p.demand()), local(p, dimension, "decision", d.round)});
+  if (d.plan.slots.empty()) bad("decision", d.round, "plans no horizon slot");
+  d.plan.tasks.resize(ids.size());
+  std::vector<bool> seen(ids.size(), false);
+  for (const msg::Task& t : w.tasks()) {
+    const size_t i = index_of(ids, t.sensor(), d.round);
+    if (seen[i]) bad("decision", d.round, "gives sensor '" + t.sensor() + "' two tasks");
+    seen[i] = true;
+    SensorTask& task = d.plan.tasks[i];
+    task.role = role_of(t.role(), d.round);
+    task.slot = t.slot();
+    task.goal = {t.goal().u(), 0.0, t.goal().alpha()};
+    if (!std::isfinite(task.goal.u) || !std::isfinite(task.goal.alpha)) bad("decision", d.round, "a goal is not finite");
+    if (task.slot >= static_cast<int>(d.plan.slots.size())) bad("decision", d.round, "a task names a slot past the horizon");
+  }
+  if (std::find(seen.begin(), seen.end(), false) != seen.end()) bad("decision", d.round, "leaves a sensor without a task");
+  for (const std::string& id : w.fusion_subset()) d.plan.fusion_subset.push_back(index_of(ids, id, d.round));
+  return d;
+}
+
+}  // namespace argus::dds
