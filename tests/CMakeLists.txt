@@ -26,3 +26,20 @@ add_test(NAME argus_sim_cli
                  $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
 argus_test(study_test study/optimality_gap_test.cpp)
 argus_test(agents_test agents/agents_test.cpp)
+
+# Multi-process tests on loopback. Each uses its own DDS domain so they can run in parallel.
+if(ARGUS_WITH_DDS)
+  set(ARGUS_DOMAIN 101)
+  foreach(scenario naish2001-straight naish2001-parabolic bakhtari2008-sim)
+    add_test(NAME launch_equivalence_${scenario}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_equivalence_test.sh
+                     $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim>
+                     ${PROJECT_SOURCE_DIR}/deploy/scenarios/${scenario}.yaml ${ARGUS_DOMAIN})
+    set_tests_properties(launch_equivalence_${scenario} PROPERTIES TIMEOUT 900)
+    math(EXPR ARGUS_DOMAIN "${ARGUS_DOMAIN} + 1")
+  endforeach()
+  add_test(NAME launch_faults
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_faults_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE_DIR:argus-world> ${PROJECT_SOURCE_DIR} 110)
+  set_tests_properties(launch_faults PROPERTIES TIMEOUT 300)
+endif()

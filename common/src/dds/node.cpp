@@ -58,8 +58,14 @@ void set_protocol_qos(Qos& qos, Durability durability) {
     qos.history().kind = KEEP_LAST_HISTORY_QOS;
     qos.history().depth = 1;
   } else {
+    // KEEP_ALL: a lockstep round never loses a sample. A keyed topic keeps one instance per
+    // run, and Fast DDS caps an instance at 400 samples by default: raise the caps (a
+    // writer's history only holds what its readers have not acknowledged yet).
     qos.durability().kind = VOLATILE_DURABILITY_QOS;
     qos.history().kind = KEEP_ALL_HISTORY_QOS;
+    qos.resource_limits().max_instances = 16;
+    qos.resource_limits().max_samples_per_instance = 100000;
+    qos.resource_limits().max_samples = 16 * 100000;
   }
 }
 
@@ -68,6 +74,8 @@ void set_protocol_qos(Qos& qos, Durability durability) {
 DataWriter* Node::writer(Topic* topic, Durability durability) {
   DataWriterQos qos = publisher_->get_default_datawriter_qos();
   set_protocol_qos(qos, durability);
+  // Heartbeat every 50 ms (Fast DDS: 3 s), so readers acknowledge and histories drain.
+  qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50000000);
   DataWriter* w = publisher_->create_datawriter(topic, qos);
   if (!w) throw ArgusError("DDS: " + name_ + " cannot create a writer on " + topic->get_name());
   return w;

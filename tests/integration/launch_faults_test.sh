@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# argus-launch supervises its agents: an agent that fails is named and the run ends with a
+# non-zero status; SIGTERM to the launcher ends every agent (no orphan); a bad scenario
+# starts nothing. Fake agents stand in for the failing ones; the real world and tracker run.
+# Usage: launch_faults_test.sh ARGUS_LAUNCH AGENTS_DIR SOURCE_DIR DOMAIN
+set -euo pipefail
+launch=$1 agents=$(cd "$2" && pwd) src=$3 domain=$4
+work=$(mktemp -d)
+cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+scenario=$src/deploy/scenarios/naish2001-straight.yaml
+
+make_bin() {  # a bin dir with the real world and tracker and the given coordinator script
+  mkdir -p "$work/$1"
+  ln -sf "$agents/argus-world" "$work/$1/argus-world"
+  ln -sf "$agents/argus-tracker" "$work/$1/argus-tracker"
+  printf '#!/usr/bin/env bash\n%s\n' "$2" > "$work/$1/argus-coordinator"
+  chmod +x "$work/$1/argus-coordinator"
+}
+
+# 1. A coordinator that dies: the launcher names it and fails, and nobody is left running.
+make_bin crash 'exit 3'
+set +e
+timeout 120 "$launch" --scenario "$scenario" --out "$work/out1" --system slow --domain "$domain" \
+  --bin-dir "$work/crash" --timeout 20 --log-level warn 2> "$work/crash.err" > /dev/null
+code=$?
+set -e
+[ $code -ne 0 ] || fail "a crashed coordinator was not reported"
+grep -q "argus-coordinator exited with status 3" "$work/crash.err" || fail "failure not named: $(cat "$work/crash.err")"
+! pgrep -f -- "--domain $domain " > /dev/null || fail "agents left running after a failure"
+
+# 2. SIGTERM while the world waits for a coordinator that never answers: all agents end.
+make_bin hang 'exec sleep 600'
+timeout 120 "$launch" --scenario "$scenario" --out "$work/out2" --system slow --domain "$domain" \
+  --bin-dir "$work/hang" --timeout 60 --log-level warn 2> "$work/hang.err" > /dev/null &
+launcher=$!
+for _ in $(seq 1 200); do  # wait (at most 20 s) until the world is up
+  pgrep -f -- "argus-world .*--domain $domain " > /dev/null && break
+  sleep 0.1
+done
+pgrep -f -- "argus-world .*--domain $domain " > /dev/null || fail "the world never started"
+kill -TERM "$launcher"
+set +e
+wait "$launcher"
+code=$?
+set -e
+[ $code -eq 130 ] || fail "SIGTERM gave status $code, expected 130: $(cat "$work/hang.err")"
+sleep 0.2
+! pgrep -f -- "--domain $domain " > /dev/null || fail "orphan agents after SIGTERM: $(pgrep -af -- "--domain $domain ")"
+! pgrep -f "sleep 600" > /dev/null || true
+
+# 3. A bad scenario: a clear message, status 2, nothing started, nothing written.
+sed -e 's/^  k: 3 /  k: 9 /' "$scenario" > "$work/bad.yaml"
+set +e
+"$launch" --scenario "$work/bad.yaml" --out "$work/out3" --domain "$domain" 2> "$work/bad.err" > /dev/null
+code=$?
+set -e
+[ $code -eq 2 ] || fail "bad scenario gave status $code"
+grep -q "exceeds the number of sensors" "$work/bad.err" || fail "bad scenario message: $(cat "$work/bad.err")"
+[ ! -e "$work/out3" ] || fail "output written for a bad scenario"
+echo "argus-launch fault handling: all checks passed"

@@ -1,0 +1,64 @@
+#pragma once
+// A group of child processes started together and supervised together: if one fails, or
+// the launcher is asked to stop, the rest are terminated (SIGTERM, then SIGKILL after a
+// grace period), so no orphan is left behind.
+
+#include <chrono>
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace argus::launch {
+
+struct Child {
+  std::string name;
+  pid_t pid = -1;
+  int exit_code = -1;  // set once reaped; 128 + signal when killed by one
+};
+
+struct GroupOutcome {
+  bool ok = false;
+  bool interrupted = false;  // a stop was requested
+  std::string failure;       // which child failed and how
+};
+
+class ProcessGroup {
+ public:
+  ProcessGroup() = default;
+  ~ProcessGroup();  // terminates whatever still runs
+  ProcessGroup(const ProcessGroup&) = delete;
+  ProcessGroup& operator=(const ProcessGroup&) = delete;
+
+  // Starts `argv[0]` (a path) with `argv`; throws std::runtime_error if it cannot.
+  void start(const std::string& name, const std::vector<std::string>& argv);
+
+  // Waits until every child has exited 0 (ok), one fails (the others are terminated), or
+  // `stop_requested()` turns true (all are terminated).
+  template <typename StopRequested>
+  GroupOutcome wait(StopRequested stop_requested) {
+    for (;;) {
+      if (stop_requested()) {
+        terminate_all();
+        return {false, true, "stopped by a signal"};
+      }
+      if (const auto failed = reap(); !failed.empty()) {
+        terminate_all();
+        return {false, false, failed};
+      }
+      if (all_done()) return {true, false, ""};
+      pause_briefly();
+    }
+  }
+
+  void terminate_all(std::chrono::milliseconds grace = std::chrono::milliseconds(3000));
+  const std::vector<Child>& children() const { return children_; }
+
+ private:
+  std::string reap();  // reaps exited children; describes the first failure, if any
+  bool all_done() const;
+  static void pause_briefly();
+
+  std::vector<Child> children_;
+};
+
+}  // namespace argus::launch
