@@ -43,3 +43,9 @@ if(ARGUS_WITH_DDS)
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE_DIR:argus-world> ${PROJECT_SOURCE_DIR} 110)
   set_tests_properties(launch_faults PROPERTIES TIMEOUT 300)
 endif()
+if(ARGUS_WITH_DDS)
+  add_test(NAME multihost_netns
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/multihost_test.sh
+                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:argus-world> $<TARGET_FILE:argus-sim> 120)
+  set_tests_properties(multihost_netns PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()

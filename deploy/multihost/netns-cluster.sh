@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Runs one system of a scenario across three "hosts": Linux network namespaces joined by veth
+# links to a bridge, as seed 002's three computers (world; tracker; coordinator). The agents
+# talk over UDPv4 only (deploy/dds/udp-only.xml): the shared-memory transport would cross
+# namespaces on one machine. Needs root and iproute2. The namespaces, links and bridge are the
+# run's own, named after its process id, and removed on exit.
+#
+# Usage: deploy/multihost/netns-cluster.sh SCENARIO SYSTEM OUT_DIR [SEED] [DOMAIN] [BIN_DIR]
+#   BIN_DIR holds argus-world, argus-tracker, argus-coordinator (default: build/agents).
+# Environment: ARGUS_NETNS_TIMEOUT (s, default 30) bounds every wait for a peer;
+#   ARGUS_NETNS_CUT=1 leaves the links off the bridge, so the hosts cannot reach each other
+#   (the test uses it to show the run really goes over the links).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+scenario=$1 system=$2 out=$3 seed=${4:-1} domain=${5:-60} bin=${6:-$root/build/agents}
+profile=$root/deploy/dds/udp-only.xml
+tag=a$$
+hosts=(world tracker coordinator)
+hub=argus-hub-$tag
+
+cleanup() {
+  for h in "${hosts[@]}"; do ip netns del "argus-$h-$tag" 2>/dev/null || true; done
+  ip netns del "$hub" 2>/dev/null || true
+}
+trap cleanup EXIT
+
+# The hub namespace holds the bridge; each host gets a veth pair into it and a link-local
+# address (169.254.77.0/24, nothing outside this machine), lo up and a multicast route for
+# DDS discovery.
+ip netns add "$hub"
+ip -n "$hub" link add br0 type bridge
+ip -n "$hub" link set br0 up
+i=1
+for h in "${hosts[@]}"; do
+  ns=argus-$h-$tag
+  ip netns add "$ns"
+  ip link add "v$i-$tag" netns "$ns" type veth peer name "p$i-$tag" netns "$hub"
+  if [ "${ARGUS_NETNS_CUT:-0}" = 1 ]; then ip -n "$hub" link set "p$i-$tag" up
+  else ip -n "$hub" link set "p$i-$tag" master br0 up; fi
+  ip -n "$ns" addr add "169.254.77.$i/24" dev "v$i-$tag"
+  ip -n "$ns" link set lo up
+  ip -n "$ns" link set "v$i-$tag" up
+  ip -n "$ns" route add 224.0.0.0/4 dev "v$i-$tag"
+  i=$((i + 1))
+done
+
+args=(--scenario "$scenario" --system "$system" --seed "$seed" --domain "$domain" --profile "$profile"
+      --timeout "${ARGUS_NETNS_TIMEOUT:-30}" --log-level warn)
+ip netns exec "argus-world-$tag" "$bin/argus-world" "${args[@]}" --out "$out" & world=$!
+ip netns exec "argus-tracker-$tag" "$bin/argus-tracker" "${args[@]}" & tracker=$!
+ip netns exec "argus-coordinator-$tag" "$bin/argus-coordinator" "${args[@]}" & coordinator=$!
+status=0
+for pid in $world $tracker $coordinator; do wait "$pid" || status=1; done
+[ $status -eq 0 ] || { echo "netns-cluster: an agent failed" >&2; exit 1; }
+echo "netns-cluster: $system done across ${#hosts[@]} network namespaces; results in $out/$system"
