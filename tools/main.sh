@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job of the README: installs what is missing, builds, runs the default scenario
-# (every system of deploy/scenarios/naish2001-straight.yaml) and prints each system's
-# visibility. Usage: tools/main.sh [OUT_DIR]   (default: runs/main)
+# (every system of deploy/scenarios/naish2001-straight.yaml) as the multi-process cluster on
+# loopback (argus-launch: argus-world, argus-tracker and argus-coordinator per system, over
+# DDS) and prints each system's visibility.
+# Usage: tools/main.sh [OUT_DIR] (default: runs/main). ARGUS_DOMAIN picks the DDS domain (7).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/runs/main}
@@ -9,7 +11,8 @@ out=${1:-$root/runs/main}
 "$root/tools/build.sh"
 scenario=$root/deploy/scenarios/naish2001-straight.yaml
 echo
-echo "Running $scenario"
-"$root/build/tools/argus-sim" --scenario "$scenario" --out "$out" --log-level warn
+echo "Running $scenario as a local DDS cluster"
+"$root/build/tools/argus-launch" --scenario "$scenario" --out "$out" --domain "${ARGUS_DOMAIN:-7}" \
+  --profile "$root/deploy/dds/loopback.xml" --log-level warn
 echo
 echo "Results: $out/<system>/{demands.csv,sensors.csv,summary.json}"
