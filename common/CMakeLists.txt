@@ -26,6 +26,7 @@ add_library(argus_core
   src/sim/episode.cpp
   src/sim/output.cpp
   src/agents/agents.cpp
+  src/agents/seed002_agents.cpp
   src/study/optimality_gap.cpp
 )
 add_library(Argus::core ALIAS argus_core)

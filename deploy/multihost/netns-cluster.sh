@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Runs one system of a scenario across three "hosts": Linux network namespaces joined by veth
-# links to a bridge, as seed 002's three computers (world; tracker; coordinator). The agents
+# links to a bridge, as seed 002's three computers: the sensor agents on one; the referee and
+# judge (or the coordinator, for a system not dispatched by agents) on another; the tracker
+# and the world on the third. The agents
 # talk over UDPv4 only (deploy/dds/udp-only.xml): the shared-memory transport would cross
 # namespaces on one machine. Needs root and iproute2. The namespaces, links and bridge are the
 # run's own, named after its process id, and removed on exit.
@@ -15,7 +17,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 scenario=$1 system=$2 out=$3 seed=${4:-1} domain=${5:-60} bin=${6:-$root/build/agents}
 profile=$root/deploy/dds/udp-only.xml
 tag=a$$
-hosts=(world tracker coordinator)
+hosts=(sensors deciders tracking)
 hub=argus-hub-$tag
 
 cleanup() {
@@ -44,12 +46,22 @@ for h in "${hosts[@]}"; do
   i=$((i + 1))
 done
 
-args=(--scenario "$scenario" --system "$system" --seed "$seed" --domain "$domain" --profile "$profile"
-      --timeout "${ARGUS_NETNS_TIMEOUT:-30}" --log-level warn)
-ip netns exec "argus-world-$tag" "$bin/argus-world" "${args[@]}" --out "$out" & world=$!
-ip netns exec "argus-tracker-$tag" "$bin/argus-tracker" "${args[@]}" & tracker=$!
-ip netns exec "argus-coordinator-$tag" "$bin/argus-coordinator" "${args[@]}" & coordinator=$!
+# The launcher says which agents the run needs (--print-commands); each goes to the host of
+# its role.
+launch=${ARGUS_LAUNCH:-$root/build/tools/argus-launch}
+pids=()
+while read -r role command; do
+  case $role in
+    sensor) host=sensors ;;
+    referee | judge | coordinator) host=deciders ;;
+    *) host=tracking ;;
+  esac
+  # shellcheck disable=SC2086  # the launcher's arguments contain no spaces
+  ip netns exec "argus-$host-$tag" $command & pids+=($!)
+done < <("$launch" --print-commands --scenario "$scenario" --system "$system" --out "$out" --seed "$seed" \
+           --domain "$domain" --profile "$profile" --timeout "${ARGUS_NETNS_TIMEOUT:-30}" --log-level warn --bin-dir "$bin")
+[ ${#pids[@]} -gt 0 ] || { echo "netns-cluster: the launcher named no agents" >&2; exit 1; }
 status=0
-for pid in $world $tracker $coordinator; do wait "$pid" || status=1; done
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 [ $status -eq 0 ] || { echo "netns-cluster: an agent failed" >&2; exit 1; }
 echo "netns-cluster: $system done across ${#hosts[@]} network namespaces; results in $out/$system"

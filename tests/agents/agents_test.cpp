@@ -37,3 +37,57 @@ TEST(Agents, TrackerNeedsAnObservationFirst) {
 
 }  // namespace
 }  // namespace argus
+
+#include "argus/agents/seed002_agents.hpp"
+#include "argus/sim/output.hpp"
+
+namespace argus {
+namespace {
+
+// World, tracker, one agent per sensor, referee and judge wired by hand, the way the DDS
+// processes wire them: the same numbers as the coordinator running AgentDispatcher.
+EpisodeResult run_separate_agents(const Scenario& s, const SystemSpec& system, std::uint64_t seed) {
+  WorldAgent world(s, system, seed);
+  TrackerAgent tracker(s);
+  std::vector<SensorAgent> sensors;
+  for (size_t j = 0; j < s.sensors.size(); ++j) sensors.emplace_back(s, system, j);
+  const RefereeAgent referee(s, system);
+  JudgeAgent judge(s, system);
+  while (const auto tick = world.next_tick()) {
+    const ForecastMessage forecast = tracker.on_tick(*tick);
+    if (tick->action == RoundAction::kReplan) {
+      world.on_decision(judge.replan(*tick, forecast));
+      continue;
+    }
+    ProposalSet first;
+    for (SensorAgent& a : sensors) {
+      a.deliberate(*tick, forecast);
+      first.push_back(a.ranked(1));
+    }
+    const bool conflict = !referee.check(*tick, forecast, first).empty();
+    const RankProvider ranks = [&](size_t j, size_t r) { return sensors[j].ranked(r); };
+    world.on_decision(judge.decide(*tick, forecast, ranks, conflict));
+  }
+  return world.result();
+}
+
+TEST(Seed002Agents, SeparateRolesMatchTheAgentDispatcher) {
+  for (const char* name : {"naish2001-straight", "bakhtari2008-sim"}) {
+    const Scenario s = shipped(name);
+    for (const SystemSpec& system : s.systems) {
+      if (system.dispatcher != DispatcherKind::kAgents) continue;
+      EXPECT_EQ(demands_csv(run_episode(s, system, 2), s), demands_csv(run_separate_agents(s, system, 2), s))
+          << name << " " << system.name;
+    }
+  }
+}
+
+TEST(Seed002Agents, RolesRefuseSystemsThatAreNotAgentBased) {
+  const Scenario s = shipped("naish2001-straight");
+  EXPECT_THROW(SensorAgent(s, s.system("slow"), 0), ArgusError);
+  EXPECT_THROW(JudgeAgent(s, s.system("fast")), ArgusError);
+  EXPECT_THROW(SensorAgent(s, s.system("slow-agents"), 9), ArgusError);
+}
+
+}  // namespace
+}  // namespace argus

@@ -1,6 +1,7 @@
-// argus-launch: the whole local cluster of a run as separate processes (argus-world,
-// argus-tracker, argus-coordinator over DDS), one system after another; writes the same
-// result files as argus-sim and prints the same table.
+// argus-launch: the whole local cluster of a run as separate processes over DDS, one system
+// after another: argus-world and argus-tracker, then argus-coordinator (heuristic and
+// non-dispatching systems) or one argus-sensor per sensor with argus-referee and argus-judge
+// (systems dispatched by agents). Writes the same result files as argus-sim.
 
 #include "process_group.hpp"
 
@@ -35,6 +36,7 @@ struct LaunchFlags {
   std::string log_level = "info";
   double timeout_s = 60.0;
   std::string bin_dir;
+  bool print_commands = false;
 };
 
 // The agents sit in ../agents beside this executable's tools/ directory in a build tree.
@@ -52,6 +54,35 @@ std::vector<std::string> agent_args(const std::string& exe, const LaunchFlags& f
     a.push_back(f.profile);
   }
   return a;
+}
+
+struct AgentCommand {
+  std::string role;  // world, tracker, coordinator, sensor, referee, judge
+  std::string name;  // for messages
+  std::vector<std::string> argv;
+};
+
+// The processes of one system's run: the world and tracker, then the coordinator or, for a
+// system dispatched by agents (seed 002), one sensor agent per sensor, the referee and judge.
+std::vector<AgentCommand> cluster_of(const argus::Scenario& scenario, const LaunchFlags& f, const std::string& bin,
+                                     const std::string& system, std::uint64_t seed) {
+  std::vector<AgentCommand> out;
+  std::vector<std::string> world = agent_args(bin + "/argus-world", f, system, seed);
+  world.insert(world.end(), {"--out", f.out});
+  out.push_back({"world", "argus-world", world});
+  out.push_back({"tracker", "argus-tracker", agent_args(bin + "/argus-tracker", f, system, seed)});
+  if (scenario.system(system).dispatcher != argus::DispatcherKind::kAgents) {
+    out.push_back({"coordinator", "argus-coordinator", agent_args(bin + "/argus-coordinator", f, system, seed)});
+    return out;
+  }
+  for (const auto& sensor : scenario.sensors) {
+    std::vector<std::string> args = agent_args(bin + "/argus-sensor", f, system, seed);
+    args.insert(args.end(), {"--id", sensor.sensor.id});
+    out.push_back({"sensor", "argus-sensor --id " + sensor.sensor.id, args});
+  }
+  out.push_back({"referee", "argus-referee", agent_args(bin + "/argus-referee", f, system, seed)});
+  out.push_back({"judge", "argus-judge", agent_args(bin + "/argus-judge", f, system, seed)});
+  return out;
 }
 
 void print_table(const fs::path& out, const std::vector<std::string>& systems) {
@@ -81,7 +112,9 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", f.log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--timeout", f.timeout_s, "Seconds an agent waits for a peer, at start-up and per round")->check(CLI::PositiveNumber);
-  app.add_option("--bin-dir", f.bin_dir, "Directory holding argus-world, argus-tracker, argus-coordinator");
+  app.add_option("--bin-dir", f.bin_dir, "Directory holding the agent executables (argus-world, argus-tracker, ...)");
+  app.add_flag("--print-commands", f.print_commands,
+               "Print each agent's role and command line (one per line) instead of running them");
   CLI11_PARSE(app, argc, argv);
 
   auto log = spdlog::stderr_color_mt("argus-launch");
@@ -97,13 +130,18 @@ int main(int argc, char** argv) {
     const std::uint64_t seed = f.seed.value_or(scenario.seed);
     const std::string bin = f.bin_dir.empty() ? default_bin_dir() : f.bin_dir;
     for (const std::string& system : systems) {
-      log->info("{}: starting argus-world, argus-tracker, argus-coordinator on domain {}", system, f.domain);
+      const std::vector<AgentCommand> commands = cluster_of(scenario, f, bin, system, seed);
+      if (f.print_commands) {
+        for (const AgentCommand& c : commands) {
+          std::printf("%s", c.role.c_str());
+          for (const std::string& a : c.argv) std::printf(" %s", a.c_str());
+          std::printf("\n");
+        }
+        continue;
+      }
       argus::launch::ProcessGroup group;
-      std::vector<std::string> world = agent_args(bin + "/argus-world", f, system, seed);
-      world.insert(world.end(), {"--out", f.out});
-      group.start("argus-world", world);
-      group.start("argus-tracker", agent_args(bin + "/argus-tracker", f, system, seed));
-      group.start("argus-coordinator", agent_args(bin + "/argus-coordinator", f, system, seed));
+      for (const AgentCommand& c : commands) group.start(c.name, c.argv);
+      log->info("{}: {} agent processes on domain {}", system, group.children().size(), f.domain);
       const auto outcome = group.wait([] { return g_stop.load(); });
       if (outcome.interrupted) {
         log->error("{}: stopped by a signal; every agent was terminated", system);
@@ -114,7 +152,7 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-    print_table(f.out, systems);
+    if (!f.print_commands) print_table(f.out, systems);
     return 0;
   } catch (const argus::ScenarioError& e) {
     log->error("{}", e.what());

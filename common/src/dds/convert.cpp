@@ -171,4 +171,65 @@ DecisionMessage from_wire(const msg::Decision& w, const std::vector<std::string>
   return d;
 }
 
+msg::Proposal to_wire(const ServicePlan* plan, const std::string& sensor, const std::string& run, std::uint32_t round,
+                      std::uint32_t rank) {
+  msg::Proposal w;
+  w.sensor(sensor);
+  w.run(run);
+  w.round(round);
+  w.rank(rank);
+  w.exhausted(plan == nullptr);
+  if (!plan) return w;
+  std::vector<bool> serviced(plan->serviced.begin(), plan->serviced.end());
+  w.serviced(serviced);
+  std::vector<msg::Pose> poses;
+  for (const RailState& p : plan->poses) {
+    msg::Pose pose;
+    pose.u(p.u);
+    pose.alpha(p.alpha);
+    poses.push_back(pose);
+  }
+  w.poses(poses);
+  w.visibilities(plan->visibilities);
+  w.combined(plan->combined);
+  return w;
+}
+
+std::optional<ServicePlan> from_wire(const msg::Proposal& w, size_t sensor, size_t instants) {
+  if (w.exhausted()) return std::nullopt;
+  const std::string what = "proposal of sensor " + w.sensor() + " rank " + std::to_string(w.rank());
+  if (w.serviced().size() != instants || w.poses().size() != instants || w.visibilities().size() != instants)
+    bad(what, w.round(), "does not cover the " + std::to_string(instants) + " instants of the horizon");
+  ServicePlan p;
+  p.sensor = sensor;
+  p.serviced.assign(w.serviced().begin(), w.serviced().end());
+  for (const msg::Pose& pose : w.poses()) p.poses.push_back({pose.u(), 0.0, pose.alpha()});
+  p.visibilities = w.visibilities();
+  p.combined = w.combined();
+  for (size_t i = 0; i < instants; ++i) {
+    if (!std::isfinite(p.poses[i].u) || !std::isfinite(p.poses[i].alpha) || !std::isfinite(p.visibilities[i]) ||
+        p.visibilities[i] < 0.0)
+      bad(what, w.round(), "holds a non-finite or negative number");
+  }
+  if (!std::isfinite(p.combined)) bad(what, w.round(), "has a non-finite combined visibility");
+  return p;
+}
+
+msg::Verdict to_wire(const std::vector<Violation>& violations, const std::string& run, std::uint32_t round) {
+  msg::Verdict w;
+  w.run(run);
+  w.round(round);
+  w.satisfied(violations.empty());
+  std::vector<msg::RuleViolation> out;
+  for (const Violation& v : violations) {
+    msg::RuleViolation r;
+    r.rule(v.rule);
+    std::vector<std::uint32_t> at(v.instants.begin(), v.instants.end());
+    r.instants(at);
+    out.push_back(r);
+  }
+  w.violations(out);
+  return w;
+}
+
 }  // namespace argus::dds

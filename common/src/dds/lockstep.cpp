@@ -1,10 +1,13 @@
 #include "argus/dds/lockstep.hpp"
 
 #include "argus/agents/agents.hpp"
+#include "argus/agents/seed002_agents.hpp"
 #include "argus/dds/convert.hpp"
 #include "argus/dds/node.hpp"
+#include "argus/scenario/yaml_field.hpp"
 #include "argus/sim/output.hpp"
 
+#include <deque>
 #include <set>
 #include <thread>
 
@@ -63,6 +66,34 @@ void drop_foreign(Inbox<T>& inbox, const std::string& run, spdlog::logger& log, 
 
 }  // namespace
 
+std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& system) {
+  std::vector<std::string> peers{"tracker"};
+  if (system.dispatcher != DispatcherKind::kAgents) {
+    peers.push_back("coordinator");
+    return peers;
+  }
+  for (const SensorSpec& s : scenario.sensors) peers.push_back("sensor:" + s.sensor.id);
+  peers.push_back("referee");
+  peers.push_back("judge");
+  return peers;
+}
+
+namespace {
+
+bool agent_based(const Scenario& scenario, const AgentConfig& config) {
+  return scenario.system(config.system).dispatcher == DispatcherKind::kAgents;
+}
+
+// Readers of the world's ticks: every peer (the referee too: it needs to know which rounds plan).
+int tick_readers(const Scenario& scenario, const AgentConfig& config) {
+  return static_cast<int>(peers_of(scenario, scenario.system(config.system)).size());
+}
+
+// Readers of the tracker's forecasts: every peer but the tracker itself.
+int forecast_readers(const Scenario& scenario, const AgentConfig& config) { return tick_readers(scenario, config) - 1; }
+
+}  // namespace
+
 std::string run_id(const Scenario& scenario, const AgentConfig& config) {
   return scenario.name + "/" + config.system + "/" + std::to_string(config.seed);
 }
@@ -81,17 +112,18 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   announce(status, "world", run, "starting");
 
   std::set<std::string> ready;
-  for (const char* agent : {"tracker", "coordinator"}) {
+  for (const std::string& agent : peers_of(scenario, system)) {
     while (!ready.count(agent)) {
       const msg::AgentStatus s = take_or_throw<msg::AgentStatus>(
           statuses, [&](const msg::AgentStatus& m) { return m.run() == run && m.state() == "ready"; }, config,
-          std::string("the ") + agent + " to report ready for run " + run);
+          "the " + agent + " agent to report ready for run " + run);
       ready.insert(s.agent());
       log.info("{} is ready", s.agent());
     }
   }
-  wait_until([&] { return matched(ticks) >= 2 && matched(decision_reader) >= 1; }, config,
-             "the tracker and coordinator to match the tick and decision topics");
+  const int readers = tick_readers(scenario, config);
+  wait_until([&] { return matched(ticks) >= readers && matched(decision_reader) >= 1; }, config,
+             "every agent to match the tick and decision topics");
 
   WorldAgent world(scenario, system, config.seed);
   std::uint32_t rounds = 0;
@@ -100,7 +132,8 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
     drop_foreign(decisions, run, log, "decision");
     const msg::Decision d = take_or_throw<msg::Decision>(
         decisions, [&](const msg::Decision& m) { return m.run() == run && m.round() == tick->round; }, config,
-        "the coordinator's decision for round " + std::to_string(tick->round));
+        std::string(agent_based(scenario, config) ? "the judge's" : "the coordinator's") + " decision for round " +
+            std::to_string(tick->round));
     world.on_decision(from_wire(d, ids, scenario.dimension));
     rounds = tick->round;
   }
@@ -123,8 +156,9 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   DataWriter* forecasts = node.writer(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile);
   DataWriter* status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
   DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
-  wait_until([&] { return matched(forecasts) >= 1 && matched(tick_reader) >= 1; }, config,
-             "the coordinator and world to match the forecast and tick topics");
+  const int readers = forecast_readers(scenario, config);
+  wait_until([&] { return matched(forecasts) >= readers && matched(tick_reader) >= 1; }, config,
+             "the dispatching agents and the world to match the forecast and tick topics");
   announce(status, "tracker", run, "ready");
 
   TrackerAgent tracker(scenario);
@@ -171,6 +205,208 @@ void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog
     publish(decisions, to_wire(coordinator.on_round(tick, from_wire(f, scenario.dimension)), run, ids));
   }
   announce(status, "coordinator", run, "finished");
+  log.info("run {} done", run);
+  decisions->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+}
+
+namespace {
+
+// Waits for the tick of the next round and the tracker's forecast for it.
+std::optional<std::pair<TickMessage, ForecastMessage>> next_round(Inbox<msg::Tick>& ticks, Inbox<msg::Forecast>& forecasts,
+                                                                  const Scenario& scenario, const std::string& run,
+                                                                  const AgentConfig& config, spdlog::logger& log) {
+  drop_foreign(ticks, run, log, "tick");
+  drop_foreign(forecasts, run, log, "forecast");
+  const msg::Tick wire = take_or_throw<msg::Tick>(ticks, [&](const msg::Tick& m) { return m.run() == run; }, config,
+                                                  "the world's next tick");
+  const TickMessage tick = from_wire(wire, scenario.sensors.size());
+  if (tick.action == RoundAction::kFinish) return std::nullopt;
+  const msg::Forecast f = take_or_throw<msg::Forecast>(
+      forecasts, [&](const msg::Forecast& m) { return m.run() == run && m.round() == tick.round; }, config,
+      "the tracker's forecast for round " + std::to_string(tick.round));
+  return std::make_pair(tick, from_wire(f, scenario.dimension));
+}
+
+size_t sensor_index(const Scenario& scenario, const std::string& id) {
+  for (size_t j = 0; j < scenario.sensors.size(); ++j)
+    if (scenario.sensors[j].sensor.id == id) return j;
+  throw ScenarioError(scenario.source + ": sensors: no sensor with id '" + id + "'");
+}
+
+}  // namespace
+
+void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::string& sensor_id, spdlog::logger& log) {
+  const size_t me = sensor_index(scenario, sensor_id);
+  SensorAgent agent(scenario, scenario.system(config.system), me);
+  const std::string run = run_id(scenario, config);
+  const std::string name = "sensor:" + sensor_id;
+  Inbox<msg::Tick> ticks;
+  Inbox<msg::Forecast> forecasts;
+  Inbox<msg::RankRequest> requests;
+  Node node(config.domain, "argus-sensor-" + sensor_id, config.profile);
+  DataWriter* proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
+  DataWriter* status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
+  DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
+  DataReader* forecast_reader =
+      node.reader(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile, &forecasts);
+  DataReader* request_reader =
+      node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
+  wait_until([&] {
+    return matched(proposals) >= 2 && matched(tick_reader) >= 1 && matched(forecast_reader) >= 1 && matched(request_reader) >= 1;
+  }, config, "the referee, judge, world and tracker to match " + name + "'s topics");
+  announce(status, name, run, "ready");
+
+  const auto mine = [&](const msg::RankRequest& r) { return r.run() == run && r.sensor() == sensor_id; };
+  const auto next_tick_queued = [&](const msg::Tick& m) { return m.run() == run; };
+  while (const auto round = next_round(ticks, forecasts, scenario, run, config, log)) {
+    const auto& [tick, forecast] = *round;
+    if (tick.action != RoundAction::kPlan) continue;
+    agent.deliberate(tick, forecast);
+    publish(proposals, to_wire(agent.ranked(1), sensor_id, run, tick.round, 1));
+    // Answer the judge's requests for deeper ranks until the world moves on.
+    const auto deadline = Clock::now() + config.timeout;
+    while (!ticks.has(next_tick_queued)) {
+      if (Clock::now() >= deadline) throw ArgusError("timed out after the proposals of round " + std::to_string(tick.round));
+      const auto request = requests.take(mine, Clock::now() + std::chrono::milliseconds(2), config.stop);
+      if (config.stop()) throw ArgusError("stopped while serving round " + std::to_string(tick.round));
+      if (!request) continue;
+      if (request->round() != tick.round) {
+        log.warn("ignored a rank request for round {} during round {}", request->round(), tick.round);
+        continue;
+      }
+      publish(proposals, to_wire(agent.ranked(request->rank()), sensor_id, run, tick.round, request->rank()));
+    }
+  }
+  announce(status, name, run, "finished");
+  log.info("run {} done", run);
+  proposals->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+}
+
+namespace {
+
+// The first-ranked proposal of every sensor for `round`.
+std::vector<std::optional<ServicePlan>> first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scenario,
+                                                        const std::string& run, std::uint32_t round, size_t instants,
+                                                        const AgentConfig& config) {
+  std::vector<std::optional<ServicePlan>> first(scenario.sensors.size());
+  for (size_t j = 0; j < first.size(); ++j) {
+    const std::string& id = scenario.sensors[j].sensor.id;
+    const msg::Proposal p = take_or_throw<msg::Proposal>(
+        inbox, [&](const msg::Proposal& m) { return m.run() == run && m.round() == round && m.sensor() == id && m.rank() == 1; },
+        config, "sensor " + id + "'s first-ranked proposal for round " + std::to_string(round));
+    first[j] = from_wire(p, j, instants);
+  }
+  return first;
+}
+
+ProposalSet pointers(const std::vector<std::optional<ServicePlan>>& plans) {
+  ProposalSet set;
+  for (const auto& p : plans) set.push_back(p ? &*p : nullptr);
+  return set;
+}
+
+}  // namespace
+
+void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
+  const RefereeAgent referee(scenario, scenario.system(config.system));
+  const std::string run = run_id(scenario, config);
+  Inbox<msg::Tick> ticks;
+  Inbox<msg::Forecast> forecasts;
+  Inbox<msg::Proposal> proposals;
+  Node node(config.domain, "argus-referee", config.profile);
+  DataWriter* verdicts = node.writer(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile);
+  DataWriter* status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
+  DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
+  DataReader* forecast_reader =
+      node.reader(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile, &forecasts);
+  DataReader* proposal_reader =
+      node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
+  const int sensors = static_cast<int>(scenario.sensors.size());
+  wait_until([&] {
+    return matched(verdicts) >= 1 && matched(tick_reader) >= 1 && matched(forecast_reader) >= 1 &&
+           matched(proposal_reader) >= sensors;
+  }, config, "the judge, world, tracker and every sensor agent to match the referee's topics");
+  announce(status, "referee", run, "ready");
+
+  while (const auto round = next_round(ticks, forecasts, scenario, run, config, log)) {
+    const auto& [tick, forecast] = *round;
+    // Deeper ranks go to the judge; the referee watches first choices only.
+    proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round || m.rank() > 1; });
+    if (tick.action != RoundAction::kPlan) continue;
+    const auto first = first_proposals(proposals, scenario, run, tick.round, forecast.horizon.size(), config);
+    const std::vector<Violation> violations = referee.check(tick, forecast, pointers(first));
+    for (const Violation& v : violations) log.debug("round {}: rule {} broken", tick.round, v.rule);
+    publish(verdicts, to_wire(violations, run, tick.round));
+  }
+  announce(status, "referee", run, "finished");
+  log.info("run {} done", run);
+  verdicts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+}
+
+void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
+  JudgeAgent judge(scenario, scenario.system(config.system));
+  const std::string run = run_id(scenario, config);
+  const std::vector<std::string> ids = sensor_ids(scenario);
+  Inbox<msg::Tick> ticks;
+  Inbox<msg::Forecast> forecasts;
+  Inbox<msg::Proposal> proposals;
+  Inbox<msg::Verdict> verdicts;
+  Node node(config.domain, "argus-judge", config.profile);
+  DataWriter* decisions = node.writer(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile);
+  DataWriter* requests = node.writer(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile);
+  DataWriter* status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
+  DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
+  DataReader* forecast_reader =
+      node.reader(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile, &forecasts);
+  DataReader* proposal_reader =
+      node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
+  DataReader* verdict_reader = node.reader(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile, &verdicts);
+  const int sensors = static_cast<int>(ids.size());
+  wait_until([&] {
+    return matched(decisions) >= 1 && matched(requests) >= sensors && matched(tick_reader) >= 1 &&
+           matched(forecast_reader) >= 1 && matched(proposal_reader) >= sensors && matched(verdict_reader) >= 1;
+  }, config, "the world, tracker, referee and every sensor agent to match the judge's topics");
+  announce(status, "judge", run, "ready");
+
+  while (const auto round = next_round(ticks, forecasts, scenario, run, config, log)) {
+    const auto& [tick, forecast] = *round;
+    proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round; });
+    verdicts.discard([&](const msg::Verdict& m) { return m.run() != run || m.round() < tick.round; });
+    if (tick.action != RoundAction::kPlan) {
+      publish(decisions, to_wire(judge.replan(tick, forecast), run, ids));
+      continue;
+    }
+    const size_t instants = forecast.horizon.size();
+    // A deque per sensor: the judge keeps pointers to plans while more ranks arrive.
+    std::vector<std::deque<std::optional<ServicePlan>>> cache(ids.size());
+    auto first = first_proposals(proposals, scenario, run, tick.round, instants, config);
+    for (size_t j = 0; j < first.size(); ++j) cache[j].push_back(std::move(first[j]));
+    const msg::Verdict verdict = take_or_throw<msg::Verdict>(
+        verdicts, [&](const msg::Verdict& m) { return m.run() == run && m.round() == tick.round; }, config,
+        "the referee's verdict for round " + std::to_string(tick.round));
+    // Deeper ranks are asked for one by one, as the IDDFS reaches them (seed 002 Fig. 1).
+    const RankProvider ranks = [&](size_t j, size_t r) -> const ServicePlan* {
+      auto& known = cache[j];
+      while (known.size() < r) {
+        if (!known.empty() && !known.back()) return nullptr;  // that sensor has no more
+        const std::uint32_t rank = static_cast<std::uint32_t>(known.size() + 1);
+        msg::RankRequest request;
+        request.sensor(ids[j]);
+        request.run(run);
+        request.round(tick.round);
+        request.rank(rank);
+        publish(requests, request);
+        const msg::Proposal p = take_or_throw<msg::Proposal>(
+            proposals, [&](const msg::Proposal& m) {
+              return m.run() == run && m.round() == tick.round && m.sensor() == ids[j] && m.rank() == rank;
+            }, config, "sensor " + ids[j] + "'s proposal of rank " + std::to_string(rank));
+        known.push_back(from_wire(p, j, instants));
+      }
+      return known[r - 1] ? &*known[r - 1] : nullptr;
+    };
+    publish(decisions, to_wire(judge.decide(tick, forecast, ranks, !verdict.satisfied()), run, ids));
+  }
+  announce(status, "judge", run, "finished");
   log.info("run {} done", run);
   decisions->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }

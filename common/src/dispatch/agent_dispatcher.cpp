@@ -35,27 +35,27 @@ AgentDispatcher::AgentDispatcher(const SensorCell& cell, const DispatchOptions& 
       threshold_(chi_square_quantile(dispatch.replan_confidence, cell.dimension)) {
   // Pruning drops combinations that service fewer instants: a rule such as "at most k" may
   // need exactly those, so the agents search everything then.
-  agents_.search.prune = agents_.search.prune && referee_.monotone_in_service();
+  agents_.search.prune = effective_prune(agents_, referee_);
 }
 
-DispatchPlan AgentDispatcher::plan(const DispatchRequest& request) const {
-  DispatchPlan plan = start_plan(cell_, request);
-  const HorizonInput horizon = horizon_of(cell_, plan, request.now, agents_.horizon_weights);
+bool effective_prune(const AgentOptions& agents, const Referee& referee) {
+  return agents.search.prune && referee.monotone_in_service();
+}
 
-  // Each sensor agent deliberates on its own, within its budget.
-  std::vector<SearchOutcome> outcomes;
-  for (size_t j = 0; j < cell_.size(); ++j)
-    outcomes.push_back(search_service_combinations(cell_, j, (*request.states)[j], horizon, agents_.search,
-                                                   step_budget(agents_.search_budget)));
-  const RankProvider ranks = [&](size_t j, size_t r) -> const ServicePlan* {
-    return r <= outcomes[j].ranked.size() ? &outcomes[j].ranked[r - 1] : nullptr;
-  };
-  const RuleContext context{&cell_, &horizon.demands};
-  const JudgeDecision decision =
-      judge(cell_.size(), ranks, referee_, context, agents_.judge, step_budget(agents_.judge_budget));
+SearchOutcome deliberate(const SensorCell& cell, size_t sensor, const RailState& state, const HorizonInput& horizon,
+                         const AgentOptions& agents) {
+  return search_service_combinations(cell, sensor, state, horizon, agents.search, step_budget(agents.search_budget));
+}
+
+JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, const RankProvider& ranks,
+                        const Referee& referee, const AgentOptions& agents) {
+  const RuleContext context{&cell, &horizon.demands};
+  return judge(cell.size(), ranks, referee, context, agents.judge, step_budget(agents.judge_budget));
+}
+
+void apply_decision(const SensorCell& cell, const RankProvider& ranks, const JudgeDecision& decision, DispatchPlan& plan) {
   plan.coordination = to_string(decision.status);
-
-  for (size_t j = 0; j < cell_.size(); ++j) {
+  for (size_t j = 0; j < cell.size(); ++j) {
     const ServicePlan* chosen = ranks(j, decision.ranks[j]);
     if (!chosen) continue;
     const int first = chosen->first_serviced();
@@ -69,12 +69,30 @@ DispatchPlan AgentDispatcher::plan(const DispatchRequest& request) const {
   std::stable_sort(plan.fusion_subset.begin(), plan.fusion_subset.end(), [&](size_t a, size_t b) {
     return ranks(a, decision.ranks[a])->visibilities[0] > ranks(b, decision.ranks[b])->visibilities[0];
   });
+}
+
+DispatchPlan AgentDispatcher::plan(const DispatchRequest& request) const {
+  DispatchPlan plan = start_plan(cell_, request);
+  const HorizonInput horizon = horizon_of(cell_, plan, request.now, agents_.horizon_weights);
+  // Each sensor agent deliberates on its own, within its budget; then referee and judge.
+  std::vector<SearchOutcome> outcomes;
+  for (size_t j = 0; j < cell_.size(); ++j)
+    outcomes.push_back(deliberate(cell_, j, (*request.states)[j], horizon, agents_));
+  const RankProvider ranks = [&](size_t j, size_t r) -> const ServicePlan* {
+    return r <= outcomes[j].ranked.size() ? &outcomes[j].ranked[r - 1] : nullptr;
+  };
+  apply_decision(cell_, ranks, arbitrate(cell_, horizon, ranks, referee_, agents_), plan);
   return plan;
 }
 
 int AgentDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request) const {
-  const std::vector<size_t> changed = refresh_planned_points(plan, request, threshold_);
-  for (size_t s : changed) reposition_slot(cell_, dispatch_.search, plan, s, *request.states, request.now);
+  return replan_individually(cell_, dispatch_.search, threshold_, plan, request);
+}
+
+int replan_individually(const SensorCell& cell, const PoseSearchOptions& search, double threshold, DispatchPlan& plan,
+                        const DispatchRequest& request) {
+  const std::vector<size_t> changed = refresh_planned_points(plan, request, threshold);
+  for (size_t s : changed) reposition_slot(cell, search, plan, s, *request.states, request.now);
   return static_cast<int>(changed.size());
 }
 

@@ -4,6 +4,7 @@
 // ArgusError naming the message, round and field.
 
 #include "argus/agents/messages.hpp"
+#include "argus/dispatch/referee.hpp"
 
 #include "argusPubSubTypes.h"
 
@@ -20,5 +21,13 @@ ForecastMessage from_wire(const msg::Forecast& forecast, int dimension);
 // Sensor ids name the tasks and the fusion subset on the wire.
 msg::Decision to_wire(const DecisionMessage& decision, const std::string& run, const std::vector<std::string>& ids);
 DecisionMessage from_wire(const msg::Decision& decision, const std::vector<std::string>& ids, int dimension);
+
+// A sensor agent's r-th ranked plan of a round; `plan` null means it has no such rank.
+msg::Proposal to_wire(const ServicePlan* plan, const std::string& sensor, const std::string& run, std::uint32_t round,
+                      std::uint32_t rank);
+// Nothing for an exhausted proposal; throws on one that does not fit the horizon of m instants.
+std::optional<ServicePlan> from_wire(const msg::Proposal& proposal, size_t sensor, size_t instants);
+
+msg::Verdict to_wire(const std::vector<Violation>& violations, const std::string& run, std::uint32_t round);
 
 }  // namespace argus::dds

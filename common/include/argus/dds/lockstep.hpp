@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace argus::dds {
 
@@ -29,6 +30,14 @@ inline constexpr const char* kTickTopic = "argus.tick";
 inline constexpr const char* kForecastTopic = "argus.forecast";
 inline constexpr const char* kDecisionTopic = "argus.decision";
 inline constexpr const char* kStatusTopic = "argus.status";
+inline constexpr const char* kProposalTopic = "argus.proposal";
+inline constexpr const char* kRankRequestTopic = "argus.rank_request";
+inline constexpr const char* kVerdictTopic = "argus.verdict";
+
+// The agents a run needs besides the world: the tracker, and either the coordinator or, for
+// a system dispatched by agents, one sensor agent per sensor ("sensor:ID"), the referee and
+// the judge.
+std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& system);
 
 // Identifies one run on the wire: scenario, system and seed.
 std::string run_id(const Scenario& scenario, const AgentConfig& config);
@@ -38,5 +47,9 @@ std::string run_id(const Scenario& scenario, const AgentConfig& config);
 void run_world(const Scenario& scenario, const AgentConfig& config, const std::string& out_dir, spdlog::logger& log);
 void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log);
 void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log);
+// Seed 002's agents as separate processes (systems with dispatcher: agents).
+void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::string& sensor_id, spdlog::logger& log);
+void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log);
+void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log);
 
 }  // namespace argus::dds

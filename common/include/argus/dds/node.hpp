@@ -21,6 +21,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -105,6 +106,11 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
       if (stop() || std::chrono::steady_clock::now() >= deadline) return std::nullopt;
       arrived_.wait_until(lock, std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
     }
+  }
+
+  bool has(const std::function<bool(const T&)>& accept) {
+    std::lock_guard lock(mutex_);
+    return std::any_of(queue_.begin(), queue_.end(), accept);
   }
 
   // Drops queued samples `reject` says yes to (another run's, a stale round's).

@@ -52,4 +52,20 @@ class AgentDispatcher final : public Dispatcher {
 HorizonInput horizon_of(const SensorCell& cell, const DispatchPlan& plan, double now,
                         const std::vector<double>& weights);
 
+// The pieces of a round, shared by AgentDispatcher and the separate sensor, referee and
+// judge processes, so both give the same numbers:
+// one sensor agent's search within its budget;
+SearchOutcome deliberate(const SensorCell& cell, size_t sensor, const RailState& state, const HorizonInput& horizon,
+                         const AgentOptions& agents);
+// the judge over the agents' ranked proposals within its budget;
+JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, const RankProvider& ranks,
+                        const Referee& referee, const AgentOptions& agents);
+// the chosen proposals turned into tasks and the fusion subset of `plan`;
+void apply_decision(const SensorCell& cell, const RankProvider& ranks, const JudgeDecision& decision, DispatchPlan& plan);
+// replanning: each sensor re-positioned alone for its slot's new demand point.
+int replan_individually(const SensorCell& cell, const PoseSearchOptions& search, double threshold, DispatchPlan& plan,
+                        const DispatchRequest& request);
+// Whether the agents may prune: only when every rule is monotone in service.
+bool effective_prune(const AgentOptions& agents, const Referee& referee);
+
 }  // namespace argus

@@ -1,0 +1,14 @@
+// argus-referee: checks the sensor agents' first-ranked proposals against the external rules
+// (seed 002) and tells the judge when they conflict.
+
+#include "../agent_main.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"argus-referee: checks each round's first-ranked proposals against the system's rules (seed 002)."};
+  argus::agents::AgentFlags flags;
+  argus::agents::add_agent_flags(app, flags);
+  CLI11_PARSE(app, argc, argv);
+  return argus::agents::run_agent("argus-referee", flags, [](const auto& scenario, const auto& config, auto& log) {
+    argus::dds::run_referee(scenario, config, log);
+  });
+}

@@ -1,0 +1,65 @@
+#pragma once
+// Seed 002's agents as separate roles, each a transport-independent object: one sensor
+// agent per sensor (its 2^m search and its ranked plans), the referee (external rules over
+// the first-ranked proposals) and the judge (IDDFS over deeper ranks, and replanning). They
+// call the same functions AgentDispatcher composes in one process, so a run with them as
+// separate processes gives the same numbers as the coordinator running AgentDispatcher.
+
+#include "argus/agents/messages.hpp"
+#include "argus/scenario/scenario.hpp"
+
+namespace argus {
+
+// The horizon of a round as every agent reconstructs it from the tick and the forecast.
+HorizonInput round_horizon(const SensorCell& cell, const TickMessage& tick, const ForecastMessage& forecast,
+                           const std::vector<double>& weights);
+
+class SensorAgent {
+ public:
+  SensorAgent(const Scenario& scenario, const SystemSpec& system, size_t sensor);
+  // A PLAN round: search this sensor's service combinations from its state in the tick.
+  void deliberate(const TickMessage& tick, const ForecastMessage& forecast);
+  std::uint32_t round() const { return round_; }
+  // The r-th ranked plan of the last deliberation (r >= 1), or nullptr past the last.
+  const ServicePlan* ranked(size_t rank) const;
+  size_t sensor() const { return sensor_; }
+
+ private:
+  SensorCell cell_;
+  size_t sensor_;
+  AgentOptions agents_;
+  SearchOutcome outcome_;
+  std::uint32_t round_ = 0;
+};
+
+class RefereeAgent {
+ public:
+  RefereeAgent(const Scenario& scenario, const SystemSpec& system);
+  std::vector<Violation> check(const TickMessage& tick, const ForecastMessage& forecast, const ProposalSet& first) const;
+
+ private:
+  SensorCell cell_;
+  AgentOptions agents_;
+  Referee referee_;
+};
+
+class JudgeAgent {
+ public:
+  JudgeAgent(const Scenario& scenario, const SystemSpec& system);
+  // A PLAN round: when the referee found a conflict, IDDFS over the ranks `ranks` provides;
+  // otherwise the first-ranked proposals stand.
+  DecisionMessage decide(const TickMessage& tick, const ForecastMessage& forecast, const RankProvider& ranks,
+                         bool conflict);
+  // A REPLAN round: each sensor re-positioned alone for its slot's new demand point.
+  DecisionMessage replan(const TickMessage& tick, const ForecastMessage& forecast);
+
+ private:
+  SensorCell cell_;
+  AgentOptions agents_;
+  Referee referee_;
+  PoseSearchOptions search_;
+  double threshold_;
+  std::optional<DispatchPlan> plan_;
+};
+
+}  // namespace argus
