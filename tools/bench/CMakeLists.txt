@@ -6,3 +6,9 @@ target_compile_definitions(argus-bench-episode PRIVATE ARGUS_SOURCE_DIR="${PROJE
 add_executable(argus-bench-agents agents_bench.cpp)
 argus_target_options(argus-bench-agents)
 target_link_libraries(argus-bench-agents PRIVATE Argus::core benchmark::benchmark)
+
+if(ARGUS_WITH_DDS)
+  add_executable(argus-bench-pingpong dds_pingpong.cpp)
+  argus_target_options(argus-bench-pingpong)
+  target_link_libraries(argus-bench-pingpong PRIVATE Argus::dds CLI11::CLI11)
+endif()

@@ -85,6 +85,13 @@ std::vector<AgentCommand> cluster_of(const argus::Scenario& scenario, const Laun
   return out;
 }
 
+// Each agent's exit status and peak resident memory, beside the result files.
+void write_agent_report(const fs::path& path, const std::vector<argus::launch::Child>& children) {
+  nlohmann::ordered_json agents = nlohmann::json::array();
+  for (const auto& c : children) agents.push_back({{"agent", c.name}, {"exit", c.exit_code}, {"max_rss_kb", c.max_rss_kb}});
+  std::ofstream(path) << agents.dump(2) << "\n";
+}
+
 void print_table(const fs::path& out, const std::vector<std::string>& systems) {
   std::printf("%-18s %8s %9s %9s %9s %12s\n", "system", "demands", "mean v_n", "min v_n", "v_c", "mean v_n(true)");
   for (const std::string& s : systems) {
@@ -151,6 +158,7 @@ int main(int argc, char** argv) {
         log->error("{}: {}; the other agents were terminated", system, outcome.failure);
         return 1;
       }
+      write_agent_report(fs::path(f.out) / system / "agents.json", group.children());
     }
     if (!f.print_commands) print_table(f.out, systems);
     return 0;

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <spawn.h>
 #include <stdexcept>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -30,8 +31,10 @@ std::string ProcessGroup::reap() {
   for (Child& c : children_) {
     if (c.exit_code >= 0) continue;
     int status = 0;
-    const pid_t r = waitpid(c.pid, &status, WNOHANG);
+    rusage usage{};
+    const pid_t r = wait4(c.pid, &status, WNOHANG, &usage);
     if (r != c.pid) continue;
+    c.max_rss_kb = usage.ru_maxrss;
     c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (c.exit_code != 0 && failure.empty()) {
       failure = c.name + (WIFEXITED(status) ? " exited with status " + std::to_string(c.exit_code)

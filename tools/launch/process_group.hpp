@@ -14,6 +14,7 @@ struct Child {
   std::string name;
   pid_t pid = -1;
   int exit_code = -1;  // set once reaped; 128 + signal when killed by one
+  long max_rss_kb = 0;  // peak resident set size, from the kernel when reaped
 };
 
 struct GroupOutcome {

@@ -7,7 +7,10 @@
 #include "argus/scenario/yaml_field.hpp"
 #include "argus/sim/output.hpp"
 
+#include <algorithm>
 #include <deque>
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <thread>
 
@@ -62,6 +65,16 @@ template <typename T>
 void drop_foreign(Inbox<T>& inbox, const std::string& run, spdlog::logger& log, const char* topic) {
   const size_t dropped = inbox.discard([&](const T& m) { return m.run() != run; });
   if (dropped) log.warn("dropped {} {} message(s) of another run", dropped, topic);
+}
+
+// Wall-clock round latencies of a lockstep run, beside (not inside) the result files: they
+// differ from run to run, the results do not.
+void write_round_timing(const std::filesystem::path& path, std::vector<double> us) {
+  std::sort(us.begin(), us.end());
+  auto at = [&](double q) { return us.empty() ? 0.0 : us[std::min(us.size() - 1, static_cast<size_t>(q * static_cast<double>(us.size())))]; };
+  std::ofstream out(path);
+  out << "{\n  \"rounds\": " << us.size() << ",\n  \"median_us\": " << at(0.5) << ",\n  \"p99_us\": " << at(0.99)
+      << ",\n  \"max_us\": " << (us.empty() ? 0.0 : us.back()) << "\n}\n";
 }
 
 }  // namespace
@@ -127,13 +140,16 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
 
   WorldAgent world(scenario, system, config.seed);
   std::uint32_t rounds = 0;
+  std::vector<double> latencies_us;  // tick published -> decision taken, per round
   while (const auto tick = world.next_tick()) {
+    const auto sent = Clock::now();
     publish(ticks, to_wire(*tick, run));
     drop_foreign(decisions, run, log, "decision");
     const msg::Decision d = take_or_throw<msg::Decision>(
         decisions, [&](const msg::Decision& m) { return m.run() == run && m.round() == tick->round; }, config,
         std::string(agent_based(scenario, config) ? "the judge's" : "the coordinator's") + " decision for round " +
             std::to_string(tick->round));
+    latencies_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent).count());
     world.on_decision(from_wire(d, ids, scenario.dimension));
     rounds = tick->round;
   }
@@ -142,6 +158,7 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   finish.action = RoundAction::kFinish;
   publish(ticks, to_wire(finish, run));
   write_results(out_dir, scenario, {world.result()}, config.seed);
+  write_round_timing(std::filesystem::path(out_dir) / config.system / "timing.json", latencies_us);
   log.info("run {} done: {} rounds, results in {}", run, rounds, out_dir);
   announce(status, "world", run, "finished");
   // Let the FINISH tick reach both agents before the participant goes away.

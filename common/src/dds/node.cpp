@@ -53,19 +53,25 @@ namespace {
 template <typename Qos>
 void set_protocol_qos(Qos& qos, Durability durability) {
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  // Instances are keyed by agent or sensor name: Fast DDS's default of 10 instances per
+  // reader would silently drop the status of the 11th agent.
+  constexpr int kInstances = 1024;
   if (durability == Durability::kTransientLocal) {
     qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
     qos.history().kind = KEEP_LAST_HISTORY_QOS;
     qos.history().depth = 1;
+    qos.resource_limits().max_instances = kInstances;
+    qos.resource_limits().max_samples_per_instance = 1;
+    qos.resource_limits().max_samples = kInstances;
   } else {
-    // KEEP_ALL: a lockstep round never loses a sample. A keyed topic keeps one instance per
-    // run, and Fast DDS caps an instance at 400 samples by default: raise the caps (a
-    // writer's history only holds what its readers have not acknowledged yet).
+    // KEEP_ALL: a lockstep round never loses a sample. Fast DDS caps an instance at 400
+    // samples by default: raise the caps (a writer's history only holds what its readers
+    // have not acknowledged yet, so this bounds nothing that grows).
     qos.durability().kind = VOLATILE_DURABILITY_QOS;
     qos.history().kind = KEEP_ALL_HISTORY_QOS;
-    qos.resource_limits().max_instances = 16;
-    qos.resource_limits().max_samples_per_instance = 100000;
-    qos.resource_limits().max_samples = 16 * 100000;
+    qos.resource_limits().max_instances = kInstances;
+    qos.resource_limits().max_samples_per_instance = 10000;
+    qos.resource_limits().max_samples = kInstances * 10000;
   }
 }
 

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Decision-round latency of the lockstep DDS cluster beside a bare Fast DDS ping-pong measured
+# in the same run, and every agent's peak memory. Rounds are timed by argus-world (tick
+# published -> decision received, OUT/<system>/timing.json); memory by argus-launch from the
+# kernel (OUT/<system>/agents.json). Cells: the 4-sensor seed-000 cell with m = 3, and a
+# 16-sensor cell with m = 6 made here. Prints a markdown table.
+# Usage: tools/bench/round-bench.sh [DOMAIN]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+domain=${1:-95}
+build=$root/build
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+profile=$root/deploy/dds/loopback.xml
+
+# 16 sensors, four per edge, m = 6, from the seed-000 scenario.
+python3 - "$root/deploy/scenarios/naish2001-straight.yaml" "$work/cell16.yaml" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+head, rest = text.split("\nsensors:\n", 1)
+systems = rest[rest.index("\n# Seed 001 Table 1"):]
+head = head.replace("name: naish2001-straight", "name: cell16-m6").replace("  m: 3  ", "  m: 6  ")
+edges = [("[0.0, 0.0]", "[1.0, 0.0]", "[0, pi]", "pi/2"), ("[0.0, 0.875]", "[1.0, 0.875]", "[-pi, 0]", "-pi/2")]
+sensors = []
+for i in range(16):
+    a, b, pan, alpha = edges[i % 2]
+    sensors.append(f"  - id: S{i + 1}\n    model: proximity\n    rail: {{from: {a}, to: {b}}}\n    pan: {pan}\n"
+                   f"    initial: {{position: {0.05 + 0.9 * (i // 2) / 7:.4f}, alpha: {alpha}}}\n"
+                   f"    dynamics: {{max_speed: 0.1, max_rot_speed: pi/3}}")
+open(sys.argv[2], "w").write(head + "\nsensors:\n" + "\n".join(sensors) + "\n" + systems)
+PY
+
+pingpong=$("$build/tools/bench/argus-bench-pingpong" --domain "$domain" --profile "$profile")
+ping_median=$(python3 -c "import json,sys; print(json.loads(sys.argv[1])['median_us'])" "$pingpong")
+echo "ping-pong (same run): $pingpong" >&2
+
+echo "| cell | system | rounds | median round | p99 round | median / ping-pong | largest agent RSS |"
+echo "|---|---|---|---|---|---|---|"
+for cell in "$root/deploy/scenarios/naish2001-straight.yaml:n = 4, m = 3" "$work/cell16.yaml:n = 16, m = 6"; do
+  scenario=${cell%%:*} label=${cell#*:}
+  for system in fast fast-agents; do
+    "$build/tools/argus-launch" --scenario "$scenario" --out "$work/out" --system "$system" --domain "$domain" \
+      --profile "$profile" --log-level warn > /dev/null
+    python3 - "$work/out/$system" "$label" "$system" "$ping_median" <<'PY'
+import json, sys
+d, label, system, ping = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+t = json.load(open(f"{d}/timing.json"))
+rss = max(a["max_rss_kb"] for a in json.load(open(f"{d}/agents.json")))
+print(f"| {label} | {system} | {t['rounds']} | {t['median_us']:.0f} µs | {t['p99_us']:.0f} µs | "
+      f"{t['median_us'] / ping:.2f} | {rss / 1024:.1f} MB |")
+PY
+  done
+done
+echo
+echo "Bare ping-pong round trip in the same run: median ${ping_median} µs."
