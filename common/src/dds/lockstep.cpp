@@ -77,6 +77,41 @@ void write_round_timing(const std::filesystem::path& path, std::vector<double> u
       << ",\n  \"max_us\": " << (us.empty() ? 0.0 : us.back()) << "\n}\n";
 }
 
+// The rounds as a dispatching agent hears them: the world's ticks and the tracker's forecasts.
+// Declare it before the Node it attaches to: its inboxes must outlive the readers.
+struct RoundFeed {
+  Inbox<msg::Tick> ticks;
+  Inbox<msg::Forecast> forecasts;
+  DataReader* tick_reader = nullptr;
+  DataReader* forecast_reader = nullptr;
+
+  void attach(Node& node) {
+    tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
+    forecast_reader = node.reader(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile, &forecasts);
+  }
+  bool connected() const { return matched(tick_reader) >= 1 && matched(forecast_reader) >= 1; }
+};
+
+DataWriter* status_writer(Node& node) {
+  return node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
+}
+
+// Waits for the tick of the next round and the tracker's forecast for it.
+std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& feed, const Scenario& scenario,
+                                                                  const std::string& run, const AgentConfig& config,
+                                                                  spdlog::logger& log) {
+  drop_foreign(feed.ticks, run, log, "tick");
+  drop_foreign(feed.forecasts, run, log, "forecast");
+  const msg::Tick wire = take_or_throw<msg::Tick>(feed.ticks, [&](const msg::Tick& m) { return m.run() == run; }, config,
+                                                  "the world's next tick");
+  const TickMessage tick = from_wire(wire, scenario.sensors.size());
+  if (tick.action == RoundAction::kFinish) return std::nullopt;
+  const msg::Forecast f = take_or_throw<msg::Forecast>(
+      feed.forecasts, [&](const msg::Forecast& m) { return m.run() == run && m.round() == tick.round; }, config,
+      "the tracker's forecast for round " + std::to_string(tick.round));
+  return std::make_pair(tick, from_wire(f, scenario.dimension));
+}
+
 }  // namespace
 
 std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& system) {
@@ -119,7 +154,7 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   Inbox<msg::AgentStatus> statuses;
   Node node(config.domain, "argus-world", config.profile);
   DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
-  DataWriter* status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
+  DataWriter* status = status_writer(node);
   DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
   node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
   announce(status, "world", run, "starting");
@@ -171,7 +206,7 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   Inbox<msg::Tick> ticks;
   Node node(config.domain, "argus-tracker", config.profile);
   DataWriter* forecasts = node.writer(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile);
-  DataWriter* status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
+  DataWriter* status = status_writer(node);
   DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
   const int readers = forecast_readers(scenario, config);
   wait_until([&] { return matched(forecasts) >= readers && matched(tick_reader) >= 1; }, config,
@@ -196,53 +231,24 @@ void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog
   const SystemSpec& system = scenario.system(config.system);
   const std::string run = run_id(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
-  Inbox<msg::Tick> ticks;
-  Inbox<msg::Forecast> forecasts;
+  RoundFeed feed;
   Node node(config.domain, "argus-coordinator", config.profile);
   DataWriter* decisions = node.writer(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile);
-  DataWriter* status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
-  DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
-  DataReader* forecast_reader =
-      node.reader(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile, &forecasts);
-  wait_until([&] { return matched(decisions) >= 1 && matched(tick_reader) >= 1 && matched(forecast_reader) >= 1; }, config,
+  DataWriter* status = status_writer(node);
+  feed.attach(node);
+  wait_until([&] { return matched(decisions) >= 1 && feed.connected(); }, config,
              "the world and tracker to match the decision, tick and forecast topics");
   announce(status, "coordinator", run, "ready");
 
   CoordinatorAgent coordinator(scenario, system);
-  for (;;) {
-    drop_foreign(ticks, run, log, "tick");
-    drop_foreign(forecasts, run, log, "forecast");
-    const msg::Tick wire = take_or_throw<msg::Tick>(ticks, [&](const msg::Tick& m) { return m.run() == run; }, config,
-                                                    "the world's next tick");
-    const TickMessage tick = from_wire(wire, scenario.sensors.size());
-    if (tick.action == RoundAction::kFinish) break;
-    const msg::Forecast f = take_or_throw<msg::Forecast>(
-        forecasts, [&](const msg::Forecast& m) { return m.run() == run && m.round() == tick.round; }, config,
-        "the tracker's forecast for round " + std::to_string(tick.round));
-    publish(decisions, to_wire(coordinator.on_round(tick, from_wire(f, scenario.dimension)), run, ids));
-  }
+  while (const auto round = next_round(feed, scenario, run, config, log))
+    publish(decisions, to_wire(coordinator.on_round(round->first, round->second), run, ids));
   announce(status, "coordinator", run, "finished");
   log.info("run {} done", run);
   decisions->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }
 
 namespace {
-
-// Waits for the tick of the next round and the tracker's forecast for it.
-std::optional<std::pair<TickMessage, ForecastMessage>> next_round(Inbox<msg::Tick>& ticks, Inbox<msg::Forecast>& forecasts,
-                                                                  const Scenario& scenario, const std::string& run,
-                                                                  const AgentConfig& config, spdlog::logger& log) {
-  drop_foreign(ticks, run, log, "tick");
-  drop_foreign(forecasts, run, log, "forecast");
-  const msg::Tick wire = take_or_throw<msg::Tick>(ticks, [&](const msg::Tick& m) { return m.run() == run; }, config,
-                                                  "the world's next tick");
-  const TickMessage tick = from_wire(wire, scenario.sensors.size());
-  if (tick.action == RoundAction::kFinish) return std::nullopt;
-  const msg::Forecast f = take_or_throw<msg::Forecast>(
-      forecasts, [&](const msg::Forecast& m) { return m.run() == run && m.round() == tick.round; }, config,
-      "the tracker's forecast for round " + std::to_string(tick.round));
-  return std::make_pair(tick, from_wire(f, scenario.dimension));
-}
 
 size_t sensor_index(const Scenario& scenario, const std::string& id) {
   for (size_t j = 0; j < scenario.sensors.size(); ++j)
@@ -257,32 +263,28 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   SensorAgent agent(scenario, scenario.system(config.system), me);
   const std::string run = run_id(scenario, config);
   const std::string name = "sensor:" + sensor_id;
-  Inbox<msg::Tick> ticks;
-  Inbox<msg::Forecast> forecasts;
+  RoundFeed feed;
   Inbox<msg::RankRequest> requests;
   Node node(config.domain, "argus-sensor-" + sensor_id, config.profile);
   DataWriter* proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
-  DataWriter* status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
-  DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
-  DataReader* forecast_reader =
-      node.reader(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile, &forecasts);
+  DataWriter* status = status_writer(node);
+  feed.attach(node);
   DataReader* request_reader =
       node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
-  wait_until([&] {
-    return matched(proposals) >= 2 && matched(tick_reader) >= 1 && matched(forecast_reader) >= 1 && matched(request_reader) >= 1;
-  }, config, "the referee, judge, world and tracker to match " + name + "'s topics");
+  wait_until([&] { return matched(proposals) >= 2 && feed.connected() && matched(request_reader) >= 1; }, config,
+             "the referee, judge, world and tracker to match " + name + "'s topics");
   announce(status, name, run, "ready");
 
   const auto mine = [&](const msg::RankRequest& r) { return r.run() == run && r.sensor() == sensor_id; };
   const auto next_tick_queued = [&](const msg::Tick& m) { return m.run() == run; };
-  while (const auto round = next_round(ticks, forecasts, scenario, run, config, log)) {
+  while (const auto round = next_round(feed, scenario, run, config, log)) {
     const auto& [tick, forecast] = *round;
     if (tick.action != RoundAction::kPlan) continue;
     agent.deliberate(tick, forecast);
     publish(proposals, to_wire(agent.ranked(1), sensor_id, run, tick.round, 1));
     // Answer the judge's requests for deeper ranks until the world moves on.
     const auto deadline = Clock::now() + config.timeout;
-    while (!ticks.has(next_tick_queued)) {
+    while (!feed.ticks.has(next_tick_queued)) {
       if (Clock::now() >= deadline) throw ArgusError("timed out after the proposals of round " + std::to_string(tick.round));
       const auto request = requests.take(mine, Clock::now() + std::chrono::milliseconds(2), config.stop);
       if (config.stop()) throw ArgusError("stopped while serving round " + std::to_string(tick.round));
@@ -327,25 +329,20 @@ ProposalSet pointers(const std::vector<std::optional<ServicePlan>>& plans) {
 void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const RefereeAgent referee(scenario, scenario.system(config.system));
   const std::string run = run_id(scenario, config);
-  Inbox<msg::Tick> ticks;
-  Inbox<msg::Forecast> forecasts;
+  RoundFeed feed;
   Inbox<msg::Proposal> proposals;
   Node node(config.domain, "argus-referee", config.profile);
   DataWriter* verdicts = node.writer(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile);
-  DataWriter* status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
-  DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
-  DataReader* forecast_reader =
-      node.reader(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile, &forecasts);
+  DataWriter* status = status_writer(node);
+  feed.attach(node);
   DataReader* proposal_reader =
       node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
   const int sensors = static_cast<int>(scenario.sensors.size());
-  wait_until([&] {
-    return matched(verdicts) >= 1 && matched(tick_reader) >= 1 && matched(forecast_reader) >= 1 &&
-           matched(proposal_reader) >= sensors;
-  }, config, "the judge, world, tracker and every sensor agent to match the referee's topics");
+  wait_until([&] { return matched(verdicts) >= 1 && feed.connected() && matched(proposal_reader) >= sensors; }, config,
+             "the judge, world, tracker and every sensor agent to match the referee's topics");
   announce(status, "referee", run, "ready");
 
-  while (const auto round = next_round(ticks, forecasts, scenario, run, config, log)) {
+  while (const auto round = next_round(feed, scenario, run, config, log)) {
     const auto& [tick, forecast] = *round;
     // Deeper ranks go to the judge; the referee watches first choices only.
     proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round || m.rank() > 1; });
@@ -364,28 +361,25 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
   JudgeAgent judge(scenario, scenario.system(config.system));
   const std::string run = run_id(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
-  Inbox<msg::Tick> ticks;
-  Inbox<msg::Forecast> forecasts;
+  RoundFeed feed;
   Inbox<msg::Proposal> proposals;
   Inbox<msg::Verdict> verdicts;
   Node node(config.domain, "argus-judge", config.profile);
   DataWriter* decisions = node.writer(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile);
   DataWriter* requests = node.writer(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile);
-  DataWriter* status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
-  DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
-  DataReader* forecast_reader =
-      node.reader(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile, &forecasts);
+  DataWriter* status = status_writer(node);
+  feed.attach(node);
   DataReader* proposal_reader =
       node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
   DataReader* verdict_reader = node.reader(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile, &verdicts);
   const int sensors = static_cast<int>(ids.size());
   wait_until([&] {
-    return matched(decisions) >= 1 && matched(requests) >= sensors && matched(tick_reader) >= 1 &&
-           matched(forecast_reader) >= 1 && matched(proposal_reader) >= sensors && matched(verdict_reader) >= 1;
+    return matched(decisions) >= 1 && matched(requests) >= sensors && feed.connected() &&
+           matched(proposal_reader) >= sensors && matched(verdict_reader) >= 1;
   }, config, "the world, tracker, referee and every sensor agent to match the judge's topics");
   announce(status, "judge", run, "ready");
 
-  while (const auto round = next_round(ticks, forecasts, scenario, run, config, log)) {
+  while (const auto round = next_round(feed, scenario, run, config, log)) {
     const auto& [tick, forecast] = *round;
     proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round; });
     verdicts.discard([&](const msg::Verdict& m) { return m.run() != run || m.round() < tick.round; });
