@@ -50,3 +50,9 @@ if(ARGUS_WITH_DDS)
   set_tests_properties(multihost_netns PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 argus_test(deploy_test deploy/compose_test.cpp)
+if(TARGET argus-report)
+  add_test(NAME argus_report
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.sh
+                   $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-report> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(argus_report PROPERTIES TIMEOUT 300)
+endif()

@@ -16,3 +16,13 @@ if(ARGUS_WITH_DDS)
   argus_target_options(argus-launch)
   target_link_libraries(argus-launch PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 endif()
+
+# argus-report: OpenCV draws the workspace, Debian's matplotlib the charts.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio)
+if(OpenCV_FOUND)
+  add_executable(argus-report report/main.cpp report/report.cpp)
+  argus_target_options(argus-report)
+  target_link_libraries(argus-report PRIVATE Argus::core ${OpenCV_LIBS} CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+  target_include_directories(argus-report SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(argus-report PRIVATE ARGUS_CHARTS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/charts.py")
+endif()

@@ -447,7 +447,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
   }
   if (!document.IsMap()) throw ScenarioError(source_name + ": (top level): must be a mapping of keys to values");
   try {
-    return read_scenario(document, source_name);
+    Scenario s = read_scenario(document, source_name);
+    s.text = yaml_text;
+    return s;
   } catch (const YAML::Exception& e) {
     throw ScenarioError(source_name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

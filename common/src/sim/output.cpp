@@ -83,6 +83,10 @@ void write_results(const std::filesystem::path& out_dir, const Scenario& scenari
                    const std::vector<EpisodeResult>& results, std::uint64_t seed) {
   namespace fs = std::filesystem;
   fs::create_directories(out_dir);
+  // The scenario beside its results, so a report or a rerun needs nothing else.
+  const fs::path scenario_copy = out_dir / "scenario.yaml";
+  write_file(out_dir / ".scenario.yaml.partial", scenario.text);
+  fs::rename(out_dir / ".scenario.yaml.partial", scenario_copy);
   for (const EpisodeResult& result : results) {
     const SystemSpec& system = scenario.system(result.system);
     const fs::path final_dir = out_dir / result.system;

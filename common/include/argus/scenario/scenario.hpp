@@ -57,6 +57,7 @@ struct Scenario {
   std::string name;
   std::string description;
   std::string source;  // file it was read from
+  std::string text;    // the YAML as read, copied beside the results for provenance
   std::uint64_t seed = 1;
   int dimension = 2;
   Vec3 workspace_min = Vec3::Zero();

@@ -1,5 +1,6 @@
 #pragma once
-// The result files of a run, shared by argus-sim and (later) argus-launch:
+// The result files of a run, shared by argus-sim and argus-launch:
+//   DIR/scenario.yaml (the scenario as read) and, per system,
 //   DIR/<system>/demands.csv, DIR/<system>/sensors.csv, DIR/<system>/summary.json.
 // Numbers are printed with a fixed format so that equal runs give byte-identical files.
 

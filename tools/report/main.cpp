@@ -1,0 +1,116 @@
+// argus-report: the report of one or more run directories (as argus-sim or argus-launch
+// write them): charts by matplotlib, workspace snapshots and animations by OpenCV,
+// report.html beside them.
+
+#include "report.hpp"
+
+#include "argus/scenario/yaml_field.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using argus::report::RunDirectory;
+
+std::string tag_of(const RunDirectory& run, size_t index) { return std::to_string(index + 1) + "-" + run.scenario.name; }
+
+nlohmann::json chart_data(const std::vector<RunDirectory>& runs) {
+  nlohmann::json data = {{"runs", nlohmann::json::array()}};
+  for (size_t r = 0; r < runs.size(); ++r) {
+    nlohmann::json systems = nlohmann::json::array();
+    for (const auto& s : runs[r].systems) {
+      nlohmann::json sys = {{"name", s.name}, {"demand", {}}, {"v_n", {}}, {"v_f", {}}, {"v_n_true", {}}, {"sensor_v_s", nlohmann::json::object()}};
+      for (const auto& d : s.demands) {
+        sys["demand"].push_back(d.demand);
+        sys["v_n"].push_back(d.v_n);
+        sys["v_f"].push_back(std::max(d.v_f, 1e-9));  // log axis
+        sys["v_n_true"].push_back(d.v_n_true);
+      }
+      for (const auto& row : s.sensors) sys["sensor_v_s"][row.sensor].push_back(std::max(row.v_s, 1e-9));
+      systems.push_back(sys);
+    }
+    data["runs"].push_back({{"tag", tag_of(runs[r], r)}, {"title", runs[r].scenario.name}, {"systems", systems}});
+  }
+  return data;
+}
+
+std::vector<std::string> draw_charts(const std::vector<RunDirectory>& runs, const fs::path& out, const std::string& python) {
+  const fs::path data = out / "report-data.json";
+  std::ofstream(data) << chart_data(runs).dump();
+  const fs::path names = out / "report-charts.txt";
+  const std::string command = "'" + python + "' '" + ARGUS_CHARTS_SCRIPT + "' '" + data.string() + "' '" + out.string() +
+                              "' > '" + names.string() + "'";
+  if (std::system(command.c_str()) != 0) throw argus::ArgusError("the chart script failed: " + command);
+  std::vector<std::string> charts;
+  std::ifstream in(names);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) charts.push_back(line);
+  fs::remove(names);
+  return charts;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"argus-report: charts, workspace snapshots and an animation of one or more runs, in report.html.\n"
+               "Example: argus-report runs/main   (writes runs/main/report.html)"};
+  std::vector<std::string> dirs;
+  std::string out, python = "/usr/bin/python3", log_level = "info";
+  int snapshots = 3;
+  bool no_animation = false;
+  app.add_option("DIR", dirs, "Run directories (each holds scenario.yaml and one sub-directory per system)")
+      ->required()->check(CLI::ExistingDirectory);
+  app.add_option("--out", out, "Where report.html and its figures go; default: the first DIR");
+  app.add_option("--snapshots", snapshots, "Workspace snapshots per system, spread over the run")->check(CLI::Range(1, 50));
+  app.add_flag("--no-animation", no_animation, "Skip the animations");
+  app.add_option("--python", python, "Python with matplotlib (Debian's python3-matplotlib)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  CLI11_PARSE(app, argc, argv);
+  auto log = spdlog::stderr_color_mt("argus-report");
+  log->set_level(spdlog::level::from_str(log_level));
+  try {
+    std::vector<RunDirectory> runs;
+    for (const std::string& d : dirs) runs.push_back(argus::report::load_run(d));
+    const fs::path target = out.empty() ? fs::path(dirs.front()) : fs::path(out);
+    fs::create_directories(target);
+    argus::report::Figures figures;
+    figures.charts = draw_charts(runs, target, python);
+    for (size_t r = 0; r < runs.size(); ++r) {
+      for (const auto& s : runs[r].systems) {
+        const size_t n = s.demands.size();
+        for (int k = 0; k < std::min<int>(snapshots, static_cast<int>(n)); ++k) {
+          const size_t j = snapshots == 1 ? 0 : static_cast<size_t>(k) * (n - 1) / static_cast<size_t>(snapshots - 1);
+          const std::string file = tag_of(runs[r], r) + "-" + s.name + "-demand" + std::to_string(s.demands[j].demand) + ".png";
+          argus::report::draw_snapshot(runs[r], s, j, target / file);
+          figures.snapshots.emplace_back(runs[r].scenario.name + " / " + s.name + ", demand " + std::to_string(s.demands[j].demand), file);
+        }
+        if (no_animation) continue;
+        const std::string video = tag_of(runs[r], r) + "-" + s.name + ".webm";
+        if (argus::report::write_animation(runs[r], s, target / video))
+          figures.animations.emplace_back(runs[r].scenario.name + " / " + s.name + ": one frame per demand instant", video);
+        else
+          log->warn("OpenCV cannot encode WebM here: no animation of {}", s.name);
+      }
+    }
+    const fs::path html = target / "report.html";
+    argus::report::write_html(html, runs, figures);
+    std::cout << argus::report::text_summary(runs) << "Report: " << fs::absolute(html).string() << "\n";
+    return 0;
+  } catch (const argus::ScenarioError& e) {
+    log->error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return 1;
+  }
+}
