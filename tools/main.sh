@@ -18,4 +18,4 @@ echo "Running $scenario as a local DDS cluster"
 echo
 echo "Results: $out/<system>/{demands.csv,sensors.csv,summary.json}"
 echo
-"$root/build/tools/argus-report" "$out" --log-level warn 2> /dev/null
+"$root/build/tools/argus-report" "$out" --log-level warn

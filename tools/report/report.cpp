@@ -4,6 +4,7 @@
 #include "argus/models/proximity_sensor.hpp"
 #include "argus/occlusion/obstacle.hpp"
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -179,6 +180,8 @@ void draw_snapshot(const RunDirectory& run, const SystemRun& system, size_t dema
 }
 
 bool write_animation(const RunDirectory& run, const SystemRun& system, const fs::path& webm) {
+  // OpenCV's FFmpeg backend warns that 'VP80' is not WebM's own tag, then encodes VP8 anyway.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   const cv::Mat first = render(run, system, 0);
   cv::VideoWriter video(webm.string(), cv::VideoWriter::fourcc('V', 'P', '8', '0'), 2.0, first.size());
   if (!video.isOpened()) return false;
