@@ -66,11 +66,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> dirs;
   std::string out, python = "/usr/bin/python3", log_level = "info";
   int snapshots = 3;
+  std::vector<int> at;
   bool no_animation = false;
   app.add_option("DIR", dirs, "Run directories (each holds scenario.yaml and one sub-directory per system)")
       ->required()->check(CLI::ExistingDirectory);
   app.add_option("--out", out, "Where report.html and its figures go; default: the first DIR");
   app.add_option("--snapshots", snapshots, "Workspace snapshots per system, spread over the run")->check(CLI::Range(1, 50));
+  app.add_option("--at", at, "Snapshot these demand instants (indices as in demands.csv) instead of --snapshots spread ones")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-animation", no_animation, "Skip the animations");
   app.add_option("--python", python, "Python with matplotlib (Debian's python3-matplotlib)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
@@ -88,8 +91,13 @@ int main(int argc, char** argv) {
     for (size_t r = 0; r < runs.size(); ++r) {
       for (const auto& s : runs[r].systems) {
         const size_t n = s.demands.size();
-        for (int k = 0; k < std::min<int>(snapshots, static_cast<int>(n)); ++k) {
-          const size_t j = snapshots == 1 ? 0 : static_cast<size_t>(k) * (n - 1) / static_cast<size_t>(snapshots - 1);
+        std::vector<size_t> chosen;
+        for (int demand : at)
+          if (static_cast<size_t>(demand) < n) chosen.push_back(static_cast<size_t>(demand));
+          else log->warn("{} / {} has no demand instant {}", runs[r].scenario.name, s.name, demand);
+        for (int k = 0; at.empty() && k < std::min<int>(snapshots, static_cast<int>(n)); ++k)
+          chosen.push_back(snapshots == 1 ? 0 : static_cast<size_t>(k) * (n - 1) / static_cast<size_t>(snapshots - 1));
+        for (const size_t j : chosen) {
           const std::string file = tag_of(runs[r], r) + "-" + s.name + "-demand" + std::to_string(s.demands[j].demand) + ".png";
           argus::report::draw_snapshot(runs[r], s, j, target / file);
           figures.snapshots.emplace_back(runs[r].scenario.name + " / " + s.name + ", demand " + std::to_string(s.demands[j].demand), file);
