@@ -25,6 +25,7 @@ struct AgentFlags {
   std::string profile;
   std::string log_level = "info";
   double timeout_s = 60.0;
+  std::string clock = "lockstep";
 };
 
 inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
@@ -38,6 +39,10 @@ inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--timeout", f.timeout_s, "Seconds to wait for a peer, at start-up and for each round")
       ->check(CLI::PositiveNumber);
+  app.add_option("--clock", f.clock,
+                 "lockstep (simulated time, every round waits for its decision) or realtime (wall clock; late "
+                 "proposals are left out); every agent of a run uses the same")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
 }
 
 inline std::atomic<bool>& stop_requested() {
@@ -57,6 +62,7 @@ inline dds::AgentConfig config_from(const AgentFlags& f, const Scenario& scenari
   c.domain = f.domain;
   c.profile = f.profile;
   c.timeout = std::chrono::milliseconds(static_cast<long>(f.timeout_s * 1000.0));
+  c.clock = f.clock == "realtime" ? dds::ClockMode::kRealtime : dds::ClockMode::kLockstep;
   c.stop = [] { return stop_requested().load(); };
   return c;
 }

@@ -56,3 +56,9 @@ if(TARGET argus-report)
                    $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-report> ${PROJECT_SOURCE_DIR})
   set_tests_properties(argus_report PROPERTIES TIMEOUT 300)
 endif()
+if(ARGUS_WITH_DDS)
+  add_test(NAME realtime_fault
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/realtime_fault_test.sh
+                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 125)
+  set_tests_properties(realtime_fault PROPERTIES TIMEOUT 300)
+endif()

@@ -48,7 +48,7 @@ std::vector<std::string> agent_args(const std::string& exe, const LaunchFlags& f
                                     std::uint64_t seed) {
   std::vector<std::string> a{exe, "--scenario", f.scenario, "--system", system, "--seed", std::to_string(seed),
                              "--domain", std::to_string(f.domain), "--log-level", f.log_level,
-                             "--timeout", std::to_string(f.timeout_s)};
+                             "--timeout", std::to_string(f.timeout_s), "--clock", f.clock};
   if (!f.profile.empty()) {
     a.push_back("--profile");
     a.push_back(f.profile);
@@ -112,8 +112,10 @@ int main(int argc, char** argv) {
   app.add_option("--out", f.out, "Output directory; one sub-directory per system")->required();
   app.add_option("--system", f.systems, "Run only this system (repeatable); default: every system");
   app.add_option("--seed", f.seed, "Random seed; default: the scenario's");
-  app.add_option("--clock", f.clock, "lockstep: simulated time, each round waits for its decision")
-      ->check(CLI::IsMember({"lockstep"}));
+  app.add_option("--clock", f.clock,
+                 "lockstep: simulated time, each round waits for its decision (results equal argus-sim's); "
+                 "realtime: wall clock, late proposals are left out and a lost sensor agent does not stop the run")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--domain", f.domain, "DDS domain id, 0..232; use a different one per concurrent run")->check(CLI::Range(0, 232));
   app.add_option("--profile", f.profile, "Fast DDS XML profile file for every agent (deploy/dds/)")->check(CLI::ExistingFile);
   app.add_option("--log-level", f.log_level, "trace, debug, info, warn, error or off")
@@ -136,6 +138,7 @@ int main(int argc, char** argv) {
     for (const auto& s : systems) scenario.system(s);  // every name must exist before anything starts
     const std::uint64_t seed = f.seed.value_or(scenario.seed);
     const std::string bin = f.bin_dir.empty() ? default_bin_dir() : f.bin_dir;
+    bool lost_any = false;
     for (const std::string& system : systems) {
       const std::vector<AgentCommand> commands = cluster_of(scenario, f, bin, system, seed);
       if (f.print_commands) {
@@ -149,7 +152,10 @@ int main(int argc, char** argv) {
       argus::launch::ProcessGroup group;
       for (const AgentCommand& c : commands) group.start(c.name, c.argv);
       log->info("{}: {} agent processes on domain {}", system, group.children().size(), f.domain);
-      const auto outcome = group.wait([] { return g_stop.load(); });
+      // In real time a sensor agent may die without stopping the run: the judge leaves it out.
+      const bool realtime = f.clock == "realtime";
+      const auto outcome = group.wait([] { return g_stop.load(); },
+                                      [&](const std::string& name) { return realtime && name.rfind("argus-sensor", 0) == 0; });
       if (outcome.interrupted) {
         log->error("{}: stopped by a signal; every agent was terminated", system);
         return 130;
@@ -159,9 +165,13 @@ int main(int argc, char** argv) {
         return 1;
       }
       write_agent_report(fs::path(f.out) / system / "agents.json", group.children());
+      for (const std::string& lost : outcome.lost) {
+        log->error("{}: {}; the run went on without it", system, lost);
+        lost_any = true;
+      }
     }
     if (!f.print_commands) print_table(f.out, systems);
-    return 0;
+    return lost_any ? 3 : 0;  // finished, but an agent was lost on the way
   } catch (const argus::ScenarioError& e) {
     log->error("{}", e.what());
     return 2;

@@ -26,8 +26,8 @@ void ProcessGroup::start(const std::string& name, const std::vector<std::string>
   children_.push_back({name, pid, -1});
 }
 
-std::string ProcessGroup::reap() {
-  std::string failure;
+std::vector<std::pair<std::string, std::string>> ProcessGroup::reap() {
+  std::vector<std::pair<std::string, std::string>> failures;
   for (Child& c : children_) {
     if (c.exit_code >= 0) continue;
     int status = 0;
@@ -36,12 +36,12 @@ std::string ProcessGroup::reap() {
     if (r != c.pid) continue;
     c.max_rss_kb = usage.ru_maxrss;
     c.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (c.exit_code != 0 && failure.empty()) {
-      failure = c.name + (WIFEXITED(status) ? " exited with status " + std::to_string(c.exit_code)
-                                            : " was killed by signal " + std::to_string(WTERMSIG(status)));
+    if (c.exit_code != 0) {
+      failures.emplace_back(c.name, WIFEXITED(status) ? "exited with status " + std::to_string(c.exit_code)
+                                                      : "was killed by signal " + std::to_string(WTERMSIG(status)));
     }
   }
-  return failure;
+  return failures;
 }
 
 bool ProcessGroup::all_done() const {

@@ -21,6 +21,7 @@ struct GroupOutcome {
   bool ok = false;
   bool interrupted = false;  // a stop was requested
   std::string failure;       // which child failed and how
+  std::vector<std::string> lost;  // expendable children that failed, and how
 };
 
 class ProcessGroup {
@@ -34,19 +35,28 @@ class ProcessGroup {
   void start(const std::string& name, const std::vector<std::string>& argv);
 
   // Waits until every child has exited 0 (ok), one fails (the others are terminated), or
-  // `stop_requested()` turns true (all are terminated).
-  template <typename StopRequested>
-  GroupOutcome wait(StopRequested stop_requested) {
+  // `stop_requested()` turns true (all are terminated). A child `expendable(name)` says yes
+  // to may fail without ending the group: it is listed in `lost`.
+  template <typename StopRequested, typename Expendable>
+  GroupOutcome wait(StopRequested stop_requested, Expendable expendable) {
+    GroupOutcome outcome;
     for (;;) {
       if (stop_requested()) {
         terminate_all();
-        return {false, true, "stopped by a signal"};
+        return {false, true, "stopped by a signal", outcome.lost};
       }
-      if (const auto failed = reap(); !failed.empty()) {
+      for (const auto& [name, how] : reap()) {
+        if (expendable(name)) {
+          outcome.lost.push_back(name + " " + how);
+          continue;
+        }
         terminate_all();
-        return {false, false, failed};
+        return {false, false, name + " " + how, outcome.lost};
       }
-      if (all_done()) return {true, false, ""};
+      if (all_done()) {
+        outcome.ok = true;
+        return outcome;
+      }
       pause_briefly();
     }
   }
@@ -55,7 +65,8 @@ class ProcessGroup {
   const std::vector<Child>& children() const { return children_; }
 
  private:
-  std::string reap();  // reaps exited children; describes the first failure, if any
+  // Reaps exited children; returns each newly failed one's name and how it failed.
+  std::vector<std::pair<std::string, std::string>> reap();
   bool all_done() const;
   static void pause_briefly();
 

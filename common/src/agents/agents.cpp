@@ -72,6 +72,15 @@ void WorldAgent::schedule_step() {
 
 std::optional<TickMessage> WorldAgent::next_tick() {
   if (awaiting_) throw ArgusError("world: round " + std::to_string(*awaiting_) + " has no decision yet");
+  return tick_without_waiting();
+}
+
+double WorldAgent::next_event_time() const {
+  if (!pending_.empty() || next_demand_ >= demand_times_.size()) return now_;
+  return std::min(observation_time(next_observation_), demand_times_[next_demand_]);
+}
+
+std::optional<TickMessage> WorldAgent::tick_without_waiting() {
   for (;;) {
     while (pending_.empty()) {
       if (next_demand_ >= demand_times_.size()) {
@@ -97,6 +106,7 @@ std::optional<TickMessage> WorldAgent::next_tick() {
     tick.states = states_;
     awaiting_ = tick.round;
     last_action_ = step.action;
+    if (step.action == RoundAction::kPlan) last_plan_round_ = tick.round;
     return tick;
   }
 }
@@ -108,13 +118,41 @@ void WorldAgent::on_decision(const DecisionMessage& decision) {
     throw ArgusError("world: decision of round " + std::to_string(decision.round) + " has " +
                      std::to_string(decision.plan.tasks.size()) + " tasks for " + std::to_string(states_.size()) + " sensors");
   awaiting_.reset();
-  if (last_action_ == RoundAction::kPlan) replans_ = 0;
-  else replans_ += decision.replanned;
+  if (last_action_ == RoundAction::kPlan) {
+    replans_ = 0;
+    left_out_ = decision.left_out;  // who is left out is decided with the interval's plan
+  } else {
+    replans_ += decision.replanned;
+  }
   plan_ = decision.plan;
+  applied_round_ = decision.round;
+}
+
+bool WorldAgent::offer_decision(const DecisionMessage& decision) {
+  // A decision older than the latest plan, or than what is applied, belongs to the past.
+  if (decision.round < last_plan_round_ || decision.round <= applied_round_) return false;
+  if (decision.plan.tasks.size() != states_.size())
+    throw ArgusError("world: decision of round " + std::to_string(decision.round) + " has " +
+                     std::to_string(decision.plan.tasks.size()) + " tasks for " + std::to_string(states_.size()) + " sensors");
+  if (decision.round == last_plan_round_) {
+    replans_ = 0;
+    left_out_ = decision.left_out;  // who is left out is decided with the interval's plan
+  } else {
+    replans_ += decision.replanned;
+  }
+  plan_ = decision.plan;
+  applied_round_ = decision.round;
+  awaiting_.reset();
+  return true;
 }
 
 void WorldAgent::service(size_t demand) {
   if (!plan_) throw ArgusError("world: demand instant " + std::to_string(demand) + " has no plan");
+  if (plan_->slots.front().demand != static_cast<int>(demand)) {
+    // Real time: the decision for this instant did not arrive in time. Nobody was assigned.
+    record_missed(demand);
+    return;
+  }
   const HorizonSlot& slot = plan_->slots.front();
   DemandRecord record;
   record.demand = static_cast<int>(demand);
@@ -134,6 +172,9 @@ void WorldAgent::service(size_t demand) {
   record.v_n_true = normalized_visibility(record.v_f_true, record.v_p_true);
   record.replans = replans_;
   record.coordination = plan_->coordination;
+  for (const auto& [sensor, why] : left_out_)
+    record.left_out += (record.left_out.empty() ? "" : "; ") + cell_.sensors[sensor].id + ": " + why;
+  std::replace(record.left_out.begin(), record.left_out.end(), ',', ' ');  // one CSV cell
   result_.demands.push_back(std::move(record));
 
   for (size_t i = 0; i < states_.size(); ++i) {
@@ -146,6 +187,23 @@ void WorldAgent::service(size_t demand) {
     s.role = plan_->tasks[i].role;
     s.v_s = sensor_visibility(cell_, i, states_[i], planned);
     result_.sensors.push_back(s);
+  }
+}
+
+void WorldAgent::record_missed(size_t demand) {
+  DemandRecord record;
+  record.demand = static_cast<int>(demand);
+  record.time = now_;
+  record.truth = scenario_.trajectory.position(now_);
+  record.planned = record.truth;
+  const Demand truth = cell_.demand_at(record.truth, now_);
+  record.v_p = record.v_p_true = best_possible_visibility(cell_, scenario_.dispatch.k, truth, scenario_.dispatch.search);
+  record.coordination = "missed";
+  record.left_out = "no decision for this demand instant arrived in time";
+  result_.demands.push_back(record);
+  for (size_t i = 0; i < states_.size(); ++i) {
+    const SensorPose pose = cell_.sensors[i].pose(states_[i]);
+    result_.sensors.push_back({static_cast<int>(demand), i, pose.position, pose.alpha, Role::kIdle, 0.0});
   }
 }
 

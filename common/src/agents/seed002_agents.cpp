@@ -35,8 +35,12 @@ SensorAgent::SensorAgent(const Scenario& scenario, const SystemSpec& system, siz
 }
 
 void SensorAgent::deliberate(const TickMessage& tick, const ForecastMessage& forecast) {
+  deliberate(tick, forecast, step_budget(agents_.search_budget));
+}
+
+void SensorAgent::deliberate(const TickMessage& tick, const ForecastMessage& forecast, const StopPredicate& deadline) {
   const HorizonInput horizon = round_horizon(cell_, tick, forecast, agents_.horizon_weights);
-  outcome_ = argus::deliberate(cell_, sensor_, tick.states.at(sensor_), horizon, agents_);
+  outcome_ = argus::deliberate(cell_, sensor_, tick.states.at(sensor_), horizon, agents_, deadline);
   round_ = tick.round;
 }
 
@@ -61,17 +65,23 @@ JudgeAgent::JudgeAgent(const Scenario& scenario, const SystemSpec& system)
 
 DecisionMessage JudgeAgent::decide(const TickMessage& tick, const ForecastMessage& forecast, const RankProvider& ranks,
                                    bool conflict) {
+  return decide(tick, forecast, ranks, conflict, step_budget(agents_.judge_budget), {});
+}
+
+DecisionMessage JudgeAgent::decide(const TickMessage& tick, const ForecastMessage& forecast, const RankProvider& ranks,
+                                   bool conflict, const StopPredicate& deadline,
+                                   const std::vector<std::pair<size_t, std::string>>& left_out) {
   DispatchPlan plan = start_plan(cell_, request_of(tick, forecast));
   const HorizonInput horizon = horizon_of(cell_, plan, tick.time, agents_.horizon_weights);
   JudgeDecision decision;
   if (conflict) {
-    decision = arbitrate(cell_, horizon, ranks, referee_, agents_);
+    decision = arbitrate(cell_, horizon, ranks, referee_, agents_, deadline);
   } else {
     decision.ranks.assign(cell_.size(), 1);  // the referee found the first choices lawful
   }
   apply_decision(cell_, ranks, decision, plan);
   plan_ = plan;
-  return {tick.round, plan, 0};
+  return {tick.round, plan, 0, left_out};
 }
 
 DecisionMessage JudgeAgent::replan(const TickMessage& tick, const ForecastMessage& forecast) {

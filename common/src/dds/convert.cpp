@@ -142,6 +142,14 @@ msg::Decision to_wire(const DecisionMessage& d, const std::string& run, const st
   }
   w.tasks(tasks);
   w.replanned(d.replanned);
+  std::vector<msg::LeftOut> left_out;
+  for (const auto& [sensor, why] : d.left_out) {
+    msg::LeftOut l;
+    l.sensor(ids[sensor]);
+    l.reason(why);
+    left_out.push_back(l);
+  }
+  w.left_out(left_out);
   return w;
 }
 
@@ -168,6 +176,7 @@ DecisionMessage from_wire(const msg::Decision& w, const std::vector<std::string>
   }
   if (std::find(seen.begin(), seen.end(), false) != seen.end()) bad("decision", d.round, "leaves a sensor without a task");
   for (const std::string& id : w.fusion_subset()) d.plan.fusion_subset.push_back(index_of(ids, id, d.round));
+  for (const msg::LeftOut& l : w.left_out()) d.left_out.emplace_back(index_of(ids, l.sensor(), d.round), l.reason());
   return d;
 }
 

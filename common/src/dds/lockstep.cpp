@@ -92,6 +92,13 @@ struct RoundFeed {
   bool connected() const { return matched(tick_reader) >= 1 && matched(forecast_reader) >= 1; }
 };
 
+// Real-time budgets, as shares of the demand spacing Δ: sensor agents deliberate for 20 %,
+// the judge waits for first proposals until 40 % and searches ranks until 70 %, so that a
+// decision is out well before the next demand instant.
+Clock::duration share_of_delta(const Scenario& scenario, double share) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share * scenario.schedule.delta));
+}
+
 DataWriter* status_writer(Node& node) {
   return node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
 }
@@ -142,6 +149,41 @@ int forecast_readers(const Scenario& scenario, const AgentConfig& config) { retu
 
 }  // namespace
 
+namespace {
+
+// Real time: simulated time follows the wall clock from the first event; a tick goes out at
+// each event whatever the agents are doing, and decisions are applied when they arrive.
+std::uint32_t run_world_in_real_time(WorldAgent& world, DataWriter* ticks, Inbox<msg::Decision>& decisions,
+                                     const std::string& run, const std::vector<std::string>& ids,
+                                     const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
+  const auto start = Clock::now();
+  const double t0 = world.next_event_time();
+  std::uint32_t rounds = 0, applied = 0, stale = 0;
+  auto apply_arrived = [&] {
+    while (auto d = decisions.take([&](const msg::Decision& m) { return m.run() == run; }, Clock::now(), config.stop)) {
+      (world.offer_decision(from_wire(*d, ids, scenario.dimension)) ? applied : stale) += 1;
+    }
+  };
+  for (;;) {
+    const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(world.next_event_time() - t0));
+    while (Clock::now() < due) {
+      if (config.stop()) throw ArgusError("stopped during the run");
+      decisions.take([](const msg::Decision&) { return false; }, std::min(due, Clock::now() + std::chrono::milliseconds(1)),
+                     config.stop);  // sleep, waking for arrivals
+      apply_arrived();
+    }
+    apply_arrived();
+    const auto tick = world.tick_without_waiting();
+    if (!tick) break;
+    publish(ticks, to_wire(*tick, run));
+    rounds = tick->round;
+  }
+  log.info("real time: {} rounds, {} decisions applied, {} arrived too late", rounds, applied, stale);
+  return rounds;
+}
+
+}  // namespace
+
 std::string run_id(const Scenario& scenario, const AgentConfig& config) {
   return scenario.name + "/" + config.system + "/" + std::to_string(config.seed);
 }
@@ -176,7 +218,12 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   WorldAgent world(scenario, system, config.seed);
   std::uint32_t rounds = 0;
   std::vector<double> latencies_us;  // tick published -> decision taken, per round
-  while (const auto tick = world.next_tick()) {
+  if (config.clock == ClockMode::kRealtime) {
+    rounds = run_world_in_real_time(world, ticks, decisions, run, ids, scenario, config, log);
+  }
+  while (config.clock == ClockMode::kLockstep) {
+    const auto tick = world.next_tick();
+    if (!tick) break;
     const auto sent = Clock::now();
     publish(ticks, to_wire(*tick, run));
     drop_foreign(decisions, run, log, "decision");
@@ -280,7 +327,8 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   while (const auto round = next_round(feed, scenario, run, config, log)) {
     const auto& [tick, forecast] = *round;
     if (tick.action != RoundAction::kPlan) continue;
-    agent.deliberate(tick, forecast);
+    if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.2)));
+    else agent.deliberate(tick, forecast);
     publish(proposals, to_wire(agent.ranked(1), sensor_id, run, tick.round, 1));
     // Answer the judge's requests for deeper ranks until the world moves on.
     const auto deadline = Clock::now() + config.timeout;
@@ -303,17 +351,30 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
 
 namespace {
 
-// The first-ranked proposal of every sensor for `round`.
-std::vector<std::optional<ServicePlan>> first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scenario,
-                                                        const std::string& run, std::uint32_t round, size_t instants,
-                                                        const AgentConfig& config) {
-  std::vector<std::optional<ServicePlan>> first(scenario.sensors.size());
-  for (size_t j = 0; j < first.size(); ++j) {
+struct FirstProposals {
+  std::vector<std::optional<ServicePlan>> plans;           // one per sensor
+  std::vector<std::pair<size_t, std::string>> left_out;    // real time: who missed the deadline
+};
+
+// The first-ranked proposal of every sensor for `round`. In lockstep every sensor must answer
+// (within the timeout); in real time whoever has not answered by `deadline` is left out.
+FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scenario, const std::string& run,
+                               std::uint32_t round, size_t instants, const AgentConfig& config,
+                               Clock::time_point deadline) {
+  FirstProposals first;
+  first.plans.resize(scenario.sensors.size());
+  for (size_t j = 0; j < first.plans.size(); ++j) {
     const std::string& id = scenario.sensors[j].sensor.id;
-    const msg::Proposal p = take_or_throw<msg::Proposal>(
-        inbox, [&](const msg::Proposal& m) { return m.run() == run && m.round() == round && m.sensor() == id && m.rank() == 1; },
-        config, "sensor " + id + "'s first-ranked proposal for round " + std::to_string(round));
-    first[j] = from_wire(p, j, instants);
+    const auto mine = [&](const msg::Proposal& m) { return m.run() == run && m.round() == round && m.sensor() == id && m.rank() == 1; };
+    if (config.clock == ClockMode::kRealtime) {
+      if (const auto p = inbox.take(mine, deadline, config.stop)) first.plans[j] = from_wire(*p, j, instants);
+      else first.left_out.emplace_back(j, "no proposal by the deadline");
+      continue;
+    }
+    first.plans[j] = from_wire(take_or_throw<msg::Proposal>(inbox, mine, config,
+                                                            "sensor " + id + "'s first-ranked proposal for round " +
+                                                                std::to_string(round)),
+                               j, instants);
   }
   return first;
 }
@@ -347,8 +408,9 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
     // Deeper ranks go to the judge; the referee watches first choices only.
     proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round || m.rank() > 1; });
     if (tick.action != RoundAction::kPlan) continue;
-    const auto first = first_proposals(proposals, scenario, run, tick.round, forecast.horizon.size(), config);
-    const std::vector<Violation> violations = referee.check(tick, forecast, pointers(first));
+    const auto first = first_proposals(proposals, scenario, run, tick.round, forecast.horizon.size(), config,
+                                       Clock::now() + share_of_delta(scenario, 0.35));
+    const std::vector<Violation> violations = referee.check(tick, forecast, pointers(first.plans));
     for (const Violation& v : violations) log.debug("round {}: rule {} broken", tick.round, v.rule);
     publish(verdicts, to_wire(violations, run, tick.round));
   }
@@ -390,11 +452,19 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
     const size_t instants = forecast.horizon.size();
     // A deque per sensor: the judge keeps pointers to plans while more ranks arrive.
     std::vector<std::deque<std::optional<ServicePlan>>> cache(ids.size());
-    auto first = first_proposals(proposals, scenario, run, tick.round, instants, config);
-    for (size_t j = 0; j < first.size(); ++j) cache[j].push_back(std::move(first[j]));
-    const msg::Verdict verdict = take_or_throw<msg::Verdict>(
-        verdicts, [&](const msg::Verdict& m) { return m.run() == run && m.round() == tick.round; }, config,
-        "the referee's verdict for round " + std::to_string(tick.round));
+    const bool realtime = config.clock == ClockMode::kRealtime;
+    const auto round_start = Clock::now();
+    auto first = first_proposals(proposals, scenario, run, tick.round, instants, config, round_start + share_of_delta(scenario, 0.4));
+    for (size_t j = 0; j < first.plans.size(); ++j) cache[j].push_back(std::move(first.plans[j]));
+    for (const auto& [j, why] : first.left_out) log.warn("round {}: {} left out: {}", tick.round, ids[j], why);
+    const auto search_deadline = round_start + share_of_delta(scenario, 0.7);
+    const auto verdict_matches = [&](const msg::Verdict& m) { return m.run() == run && m.round() == tick.round; };
+    std::optional<msg::Verdict> verdict;
+    if (realtime) verdict = verdicts.take(verdict_matches, search_deadline, config.stop);
+    else verdict = take_or_throw<msg::Verdict>(verdicts, verdict_matches, config,
+                                               "the referee's verdict for round " + std::to_string(tick.round));
+    if (!verdict) log.warn("round {}: no verdict from the referee in time; the judge searches anyway", tick.round);
+    const bool conflict = !verdict || !verdict->satisfied();
     // Deeper ranks are asked for one by one, as the IDDFS reaches them (seed 002 Fig. 1).
     const RankProvider ranks = [&](size_t j, size_t r) -> const ServicePlan* {
       auto& known = cache[j];
@@ -407,15 +477,24 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
         request.round(tick.round);
         request.rank(rank);
         publish(requests, request);
-        const msg::Proposal p = take_or_throw<msg::Proposal>(
-            proposals, [&](const msg::Proposal& m) {
-              return m.run() == run && m.round() == tick.round && m.sensor() == ids[j] && m.rank() == rank;
-            }, config, "sensor " + ids[j] + "'s proposal of rank " + std::to_string(rank));
-        known.push_back(from_wire(p, j, instants));
+        const auto match = [&](const msg::Proposal& m) {
+          return m.run() == run && m.round() == tick.round && m.sensor() == ids[j] && m.rank() == rank;
+        };
+        if (realtime) {
+          const auto p = proposals.take(match, search_deadline, config.stop);
+          known.push_back(p ? from_wire(*p, j, instants) : std::nullopt);  // a late rank counts as none
+          continue;
+        }
+        known.push_back(from_wire(take_or_throw<msg::Proposal>(proposals, match, config,
+                                                               "sensor " + ids[j] + "'s proposal of rank " + std::to_string(rank)),
+                                  j, instants));
       }
       return known[r - 1] ? &*known[r - 1] : nullptr;
     };
-    publish(decisions, to_wire(judge.decide(tick, forecast, ranks, !verdict.satisfied()), run, ids));
+    const DecisionMessage decision =
+        realtime ? judge.decide(tick, forecast, ranks, conflict, [&] { return Clock::now() >= search_deadline; }, first.left_out)
+                 : judge.decide(tick, forecast, ranks, conflict);
+    publish(decisions, to_wire(decision, run, ids));
   }
   announce(status, "judge", run, "finished");
   log.info("run {} done", run);

@@ -44,13 +44,23 @@ bool effective_prune(const AgentOptions& agents, const Referee& referee) {
 
 SearchOutcome deliberate(const SensorCell& cell, size_t sensor, const RailState& state, const HorizonInput& horizon,
                          const AgentOptions& agents) {
-  return search_service_combinations(cell, sensor, state, horizon, agents.search, step_budget(agents.search_budget));
+  return deliberate(cell, sensor, state, horizon, agents, step_budget(agents.search_budget));
+}
+
+SearchOutcome deliberate(const SensorCell& cell, size_t sensor, const RailState& state, const HorizonInput& horizon,
+                         const AgentOptions& agents, const StopPredicate& should_stop) {
+  return search_service_combinations(cell, sensor, state, horizon, agents.search, should_stop);
 }
 
 JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, const RankProvider& ranks,
                         const Referee& referee, const AgentOptions& agents) {
+  return arbitrate(cell, horizon, ranks, referee, agents, step_budget(agents.judge_budget));
+}
+
+JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, const RankProvider& ranks,
+                        const Referee& referee, const AgentOptions& agents, const StopPredicate& should_stop) {
   const RuleContext context{&cell, &horizon.demands};
-  return judge(cell.size(), ranks, referee, context, agents.judge, step_budget(agents.judge_budget));
+  return judge(cell.size(), ranks, referee, context, agents.judge, should_stop);
 }
 
 void apply_decision(const SensorCell& cell, const RankProvider& ranks, const JudgeDecision& decision, DispatchPlan& plan) {

@@ -33,13 +33,13 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 
 std::string demands_csv(const EpisodeResult& result, const Scenario& scenario) {
   std::ostringstream out;
-  out << "demand,t,true_x,true_y,true_z,pred_x,pred_y,pred_z,assigned,v_f,v_p,v_n,v_f_true,v_p_true,v_n_true,replans,coordination\n";
+  out << "demand,t,true_x,true_y,true_z,pred_x,pred_y,pred_z,assigned,v_f,v_p,v_n,v_f_true,v_p_true,v_n_true,replans,coordination,left_out\n";
   for (const DemandRecord& d : result.demands) {
     out << d.demand << ',' << num(d.time) << ',' << num(d.truth.x()) << ',' << num(d.truth.y()) << ','
         << num(d.truth.z()) << ',' << num(d.planned.x()) << ',' << num(d.planned.y()) << ','
         << num(d.planned.z()) << ',' << sensor_list(d.assigned, scenario) << ',' << num(d.v_f) << ','
         << num(d.v_p) << ',' << num(d.v_n) << ',' << num(d.v_f_true) << ',' << num(d.v_p_true) << ','
-        << num(d.v_n_true) << ',' << d.replans << ',' << d.coordination << '\n';
+        << num(d.v_n_true) << ',' << d.replans << ',' << d.coordination << ',' << d.left_out << '\n';
   }
   return out.str();
 }

@@ -29,6 +29,14 @@ class WorldAgent {
   // Applies the decision of the round last ticked; throws on a decision for another round.
   void on_decision(const DecisionMessage& decision);
 
+  // Real time: the simulated time of the next event (frame or demand instant), to sleep
+  // until; `tick_without_waiting` is next_tick() without the lockstep wait for a decision,
+  // and `offer_decision` applies a decision that arrives whenever it arrives, unless a newer
+  // plan has superseded its round (then it returns false).
+  double next_event_time() const;
+  std::optional<TickMessage> tick_without_waiting();
+  bool offer_decision(const DecisionMessage& decision);
+
   // The record of the run so far (complete once next_tick() returned nothing).
   EpisodeResult result() const;
   const SensorCell& cell() const { return cell_; }
@@ -44,6 +52,7 @@ class WorldAgent {
   void move_sensors(double until);
   void schedule_step();
   void service(size_t demand);
+  void record_missed(size_t demand);
 
   const Scenario& scenario_;
   SensorCell cell_;
@@ -59,6 +68,9 @@ class WorldAgent {
   std::optional<DispatchPlan> plan_;
   std::optional<std::uint32_t> awaiting_;
   std::uint32_t rounds_ = 0;
+  std::uint32_t last_plan_round_ = 0;   // round of the latest PLAN tick
+  std::uint32_t applied_round_ = 0;     // round of the latest decision applied
+  std::vector<std::pair<size_t, std::string>> left_out_;  // of the plan in force
   RoundAction last_action_ = RoundAction::kPlan;
   int replans_ = 0;
   EpisodeResult result_;

@@ -35,6 +35,7 @@ struct DecisionMessage {
   std::uint32_t round = 0;
   DispatchPlan plan;
   int replanned = 0;
+  std::vector<std::pair<size_t, std::string>> left_out;  // sensor index, why (real time)
 };
 
 }  // namespace argus

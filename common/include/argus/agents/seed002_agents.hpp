@@ -17,8 +17,10 @@ HorizonInput round_horizon(const SensorCell& cell, const TickMessage& tick, cons
 class SensorAgent {
  public:
   SensorAgent(const Scenario& scenario, const SystemSpec& system, size_t sensor);
-  // A PLAN round: search this sensor's service combinations from its state in the tick.
+  // A PLAN round: search this sensor's service combinations from its state in the tick,
+  // within the step budget (lockstep) or until `deadline` says stop (real time).
   void deliberate(const TickMessage& tick, const ForecastMessage& forecast);
+  void deliberate(const TickMessage& tick, const ForecastMessage& forecast, const StopPredicate& deadline);
   std::uint32_t round() const { return round_; }
   // The r-th ranked plan of the last deliberation (r >= 1), or nullptr past the last.
   const ServicePlan* ranked(size_t rank) const;
@@ -50,6 +52,11 @@ class JudgeAgent {
   // otherwise the first-ranked proposals stand.
   DecisionMessage decide(const TickMessage& tick, const ForecastMessage& forecast, const RankProvider& ranks,
                          bool conflict);
+  // Real time: the IDDFS stops at `deadline`; `left_out` names sensors whose proposal did not
+  // come (they get no task this round) and why.
+  DecisionMessage decide(const TickMessage& tick, const ForecastMessage& forecast, const RankProvider& ranks,
+                         bool conflict, const StopPredicate& deadline,
+                         const std::vector<std::pair<size_t, std::string>>& left_out);
   // A REPLAN round: each sensor re-positioned alone for its slot's new demand point.
   DecisionMessage replan(const TickMessage& tick, const ForecastMessage& forecast);
 

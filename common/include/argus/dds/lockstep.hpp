@@ -16,7 +16,13 @@
 
 namespace argus::dds {
 
+enum class ClockMode {
+  kLockstep,  // simulated time; the world waits for every round's decision
+  kRealtime,  // wall clock; rounds that miss their deadlines are left out, the run goes on
+};
+
 struct AgentConfig {
+  ClockMode clock = ClockMode::kLockstep;
   std::string system;
   std::uint64_t seed = 1;
   int domain = 0;

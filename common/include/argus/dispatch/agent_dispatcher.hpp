@@ -57,9 +57,14 @@ HorizonInput horizon_of(const SensorCell& cell, const DispatchPlan& plan, double
 // one sensor agent's search within its budget;
 SearchOutcome deliberate(const SensorCell& cell, size_t sensor, const RailState& state, const HorizonInput& horizon,
                          const AgentOptions& agents);
+// the same under a caller's limit (a real-time deadline) instead of the step budget;
+SearchOutcome deliberate(const SensorCell& cell, size_t sensor, const RailState& state, const HorizonInput& horizon,
+                         const AgentOptions& agents, const StopPredicate& should_stop);
 // the judge over the agents' ranked proposals within its budget;
 JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, const RankProvider& ranks,
                         const Referee& referee, const AgentOptions& agents);
+JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, const RankProvider& ranks,
+                        const Referee& referee, const AgentOptions& agents, const StopPredicate& should_stop);
 // the chosen proposals turned into tasks and the fusion subset of `plan`;
 void apply_decision(const SensorCell& cell, const RankProvider& ranks, const JudgeDecision& decision, DispatchPlan& plan);
 // replanning: each sensor re-positioned alone for its slot's new demand point.

@@ -27,6 +27,7 @@ struct DemandRecord {
   double v_n_true = 0.0;
   int replans = 0;  // demand points replaced during the search interval
   std::string coordination;  // how the fusion subset was agreed (judge outcome for agents)
+  std::string left_out;      // sensors the decision left out, and why ("S2: no proposal by ...")
 };
 
 struct SensorRecord {
