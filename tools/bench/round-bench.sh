@@ -53,3 +53,37 @@ PY
 done
 echo
 echo "Bare ping-pong round trip in the same run: median ${ping_median} µs."
+
+# Real time: Δ = 10 ms (100 demand instants per second, frames every 5 ms, 300 instants) and
+# Δ = 50 ms (20 per second, frames every 25 ms, 60 instants). A demand instant whose decision
+# did not arrive in time shows as coordination "missed" in demands.csv.
+make_fast() {  # OUT DELTA RATE COUNT
+  python3 - "$root/deploy/scenarios/naish2001-straight.yaml" "$1" "$2" "$3" "$4" <<'PY'
+import sys
+text = open(sys.argv[1]).read()
+delta, rate, count = sys.argv[3], sys.argv[4], sys.argv[5]
+text = text.replace("name: naish2001-straight", "name: naish2001-realtime")
+text = text.replace("  rate: 20  ", f"  rate: {rate} ").replace("  delta: 0.6  ", f"  delta: {delta} ")
+text = text.replace("  first_demand: 0.6 ", f"  first_demand: {delta}\n  demands: {count}\n ")
+open(sys.argv[2], "w").write(text)
+PY
+}
+make_fast "$work/rt100.yaml" 0.01 200 300
+make_fast "$work/rt20.yaml" 0.05 40 60
+echo
+echo "| real time | system | demand instants | missed | largest agent RSS |"
+echo "|---|---|---|---|---|"
+for run in "rt100:fast:Δ = 10 ms (100/s)" "rt100:fast-agents:Δ = 10 ms (100/s)" "rt20:fast-agents:Δ = 50 ms (20/s)"; do
+  cell=${run%%:*} rest=${run#*:}; system=${rest%%:*} label=${rest#*:}
+  status=0
+  "$build/tools/argus-launch" --scenario "$work/$cell.yaml" --out "$work/$cell" --system "$system" --clock realtime \
+    --domain "$domain" --profile "$profile" --log-level warn > /dev/null 2>&1 || status=$?
+  python3 - "$work/$cell/$system" "$system" "$status" "$label" <<'PY'
+import csv, json, sys
+d, system, status, label = sys.argv[1:5]
+rows = list(csv.DictReader(open(f"{d}/demands.csv")))
+missed = sum(r["coordination"] == "missed" for r in rows)
+rss = max(a["max_rss_kb"] for a in json.load(open(f"{d}/agents.json")))
+print(f"| {label} | {system} | {len(rows)} | {missed} | {rss / 1024:.1f} MB |" + ("" if status == "0" else f" (launcher status {status})"))
+PY
+done

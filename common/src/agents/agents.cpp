@@ -147,9 +147,9 @@ bool WorldAgent::offer_decision(const DecisionMessage& decision) {
 }
 
 void WorldAgent::service(size_t demand) {
-  if (!plan_) throw ArgusError("world: demand instant " + std::to_string(demand) + " has no plan");
-  if (plan_->slots.front().demand != static_cast<int>(demand)) {
-    // Real time: the decision for this instant did not arrive in time. Nobody was assigned.
+  if (!plan_ || plan_->slots.front().demand != static_cast<int>(demand)) {
+    // Real time: the decision for this instant did not arrive in time (in lockstep it always
+    // has). Nobody was assigned.
     record_missed(demand);
     return;
   }

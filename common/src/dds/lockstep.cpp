@@ -92,9 +92,10 @@ struct RoundFeed {
   bool connected() const { return matched(tick_reader) >= 1 && matched(forecast_reader) >= 1; }
 };
 
-// Real-time budgets, as shares of the demand spacing Δ: sensor agents deliberate for 20 %,
-// the judge waits for first proposals until 40 % and searches ranks until 70 %, so that a
-// decision is out well before the next demand instant.
+// Real-time budgets, as shares of the demand spacing Δ counted from when an agent takes up
+// the round: sensor agents deliberate for 10 %, the referee and the judge wait for first
+// proposals until 20 %, the judge searches ranks until 40 %, so that a decision is out well
+// before the demand instant even when the agents start the round late.
 Clock::duration share_of_delta(const Scenario& scenario, double share) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share * scenario.schedule.delta));
 }
@@ -109,8 +110,15 @@ std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& fee
                                                                   spdlog::logger& log) {
   drop_foreign(feed.ticks, run, log, "tick");
   drop_foreign(feed.forecasts, run, log, "forecast");
-  const msg::Tick wire = take_or_throw<msg::Tick>(feed.ticks, [&](const msg::Tick& m) { return m.run() == run; }, config,
-                                                  "the world's next tick");
+  const auto ours = [&](const msg::Tick& m) { return m.run() == run; };
+  msg::Tick wire = take_or_throw<msg::Tick>(feed.ticks, ours, config, "the world's next tick");
+  // Real time: an agent that has fallen behind skips replanning rounds a newer tick has
+  // overtaken (their decisions would arrive too late to matter); planning rounds it never skips.
+  while (config.clock == ClockMode::kRealtime && wire.action() == msg::REPLAN && feed.ticks.has(ours)) {
+    const std::uint32_t skipped = wire.round();
+    feed.forecasts.discard([&](const msg::Forecast& m) { return m.round() == skipped; });
+    wire = take_or_throw<msg::Tick>(feed.ticks, ours, config, "the world's next tick");
+  }
   const TickMessage tick = from_wire(wire, scenario.sensors.size());
   if (tick.action == RoundAction::kFinish) return std::nullopt;
   const msg::Forecast f = take_or_throw<msg::Forecast>(
@@ -327,7 +335,7 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   while (const auto round = next_round(feed, scenario, run, config, log)) {
     const auto& [tick, forecast] = *round;
     if (tick.action != RoundAction::kPlan) continue;
-    if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.2)));
+    if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.1)));
     else agent.deliberate(tick, forecast);
     publish(proposals, to_wire(agent.ranked(1), sensor_id, run, tick.round, 1));
     // Answer the judge's requests for deeper ranks until the world moves on.
@@ -409,7 +417,7 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
     proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round || m.rank() > 1; });
     if (tick.action != RoundAction::kPlan) continue;
     const auto first = first_proposals(proposals, scenario, run, tick.round, forecast.horizon.size(), config,
-                                       Clock::now() + share_of_delta(scenario, 0.35));
+                                       Clock::now() + share_of_delta(scenario, 0.2));
     const std::vector<Violation> violations = referee.check(tick, forecast, pointers(first.plans));
     for (const Violation& v : violations) log.debug("round {}: rule {} broken", tick.round, v.rule);
     publish(verdicts, to_wire(violations, run, tick.round));
@@ -454,10 +462,10 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
     std::vector<std::deque<std::optional<ServicePlan>>> cache(ids.size());
     const bool realtime = config.clock == ClockMode::kRealtime;
     const auto round_start = Clock::now();
-    auto first = first_proposals(proposals, scenario, run, tick.round, instants, config, round_start + share_of_delta(scenario, 0.4));
+    auto first = first_proposals(proposals, scenario, run, tick.round, instants, config, round_start + share_of_delta(scenario, 0.2));
     for (size_t j = 0; j < first.plans.size(); ++j) cache[j].push_back(std::move(first.plans[j]));
     for (const auto& [j, why] : first.left_out) log.warn("round {}: {} left out: {}", tick.round, ids[j], why);
-    const auto search_deadline = round_start + share_of_delta(scenario, 0.7);
+    const auto search_deadline = round_start + share_of_delta(scenario, 0.4);
     const auto verdict_matches = [&](const msg::Verdict& m) { return m.run() == run && m.round() == tick.round; };
     std::optional<msg::Verdict> verdict;
     if (realtime) verdict = verdicts.take(verdict_matches, search_deadline, config.stop);
