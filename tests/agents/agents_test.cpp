@@ -91,3 +91,45 @@ TEST(Seed002Agents, RolesRefuseSystemsThatAreNotAgentBased) {
 
 }  // namespace
 }  // namespace argus
+
+namespace argus {
+namespace {
+
+TEST(Seed002Agents, JudgeLeavesOutAProposalTheSensorCannotCarryOut) {
+  const Scenario s = shipped("naish2001-straight");
+  const SystemSpec& system = s.system("slow-agents");
+  WorldAgent world(s, system, 1);
+  TrackerAgent tracker(s);
+  const auto tick = world.next_tick();
+  ASSERT_TRUE(tick.has_value());
+  const ForecastMessage forecast = tracker.on_tick(*tick);
+  std::vector<std::optional<ServicePlan>> first;
+  for (size_t j = 0; j < s.sensors.size(); ++j) {
+    SensorAgent agent(s, system, j);
+    agent.deliberate(*tick, forecast);
+    first.emplace_back(*agent.ranked(1));
+  }
+  const JudgeAgent judge(s, system);
+  std::vector<std::pair<size_t, std::string>> left_out;
+  judge.screen(*tick, forecast, first, left_out);
+  EXPECT_TRUE(left_out.empty()) << "the agents' own plans are feasible";
+
+  // S2 (0.1 m/s) claims it will be 0.5 m further along its rail at the first instant, 0.6 s on.
+  const int instant = first[1]->first_serviced();
+  ASSERT_GE(instant, 0);
+  first[1]->poses[static_cast<size_t>(instant)].u -= 0.5;
+  judge.screen(*tick, forecast, first, left_out);
+  ASSERT_EQ(left_out.size(), 1u);
+  EXPECT_EQ(left_out[0].first, 1u);
+  EXPECT_NE(left_out[0].second.find("infeasible proposal: offers rail position"), std::string::npos) << left_out[0].second;
+  EXPECT_FALSE(first[1].has_value());
+
+  // The round still ends in a decision, which says who was left out.
+  const RankProvider ranks = [&](size_t j, size_t r) -> const ServicePlan* { return r == 1 && first[j] ? &*first[j] : nullptr; };
+  const DecisionMessage d = JudgeAgent(s, system).decide(*tick, forecast, ranks, true, left_out);
+  EXPECT_EQ(d.left_out, left_out);
+  EXPECT_EQ(d.plan.tasks[1].role, Role::kIdle);
+}
+
+}  // namespace
+}  // namespace argus

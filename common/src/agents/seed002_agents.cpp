@@ -58,14 +58,47 @@ std::vector<Violation> RefereeAgent::check(const TickMessage& tick, const Foreca
   return referee_.violations(first, {&cell_, &horizon.demands});
 }
 
+std::string infeasibility(const SensorCell& cell, size_t sensor, const RailState& state, const HorizonInput& horizon,
+                          const ServicePlan& plan) {
+  constexpr double kSlack = 1e-9;
+  RailState from = state;
+  double since = horizon.now;
+  for (size_t i = 0; i < plan.serviced.size(); ++i) {
+    if (!plan.serviced[i]) continue;
+    const FeasibleRegion region = feasible_region(cell, sensor, from, horizon.times[i] - since);
+    const RailState& pose = plan.poses[i];
+    if (pose.u < region.positions.lo - kSlack || pose.u > region.positions.hi + kSlack)
+      return "offers rail position " + std::to_string(pose.u) + " m at instant " + std::to_string(i) + ", out of reach [" +
+             std::to_string(region.positions.lo) + ", " + std::to_string(region.positions.hi) + "]";
+    if (pose.alpha < region.angles.lo - kSlack || pose.alpha > region.angles.hi + kSlack)
+      return "offers pan " + std::to_string(pose.alpha) + " rad at instant " + std::to_string(i) + ", out of reach";
+    from = {pose.u, 0.0, pose.alpha};
+    since = horizon.times[i];
+  }
+  return "";
+}
+
+void JudgeAgent::screen(const TickMessage& tick, const ForecastMessage& forecast,
+                        std::vector<std::optional<ServicePlan>>& first,
+                        std::vector<std::pair<size_t, std::string>>& left_out) const {
+  const HorizonInput horizon = round_horizon(cell_, tick, forecast, agents_.horizon_weights);
+  for (size_t j = 0; j < first.size(); ++j) {
+    if (!first[j]) continue;
+    if (const std::string why = infeasibility(cell_, j, tick.states.at(j), horizon, *first[j]); !why.empty()) {
+      left_out.emplace_back(j, "infeasible proposal: " + why);
+      first[j].reset();
+    }
+  }
+}
+
 JudgeAgent::JudgeAgent(const Scenario& scenario, const SystemSpec& system)
     : cell_(make_cell(scenario, system)), agents_(options_of(system)),
       referee_(make_referee(agents_.rules, scenario.dispatch.k)), search_(scenario.dispatch.search),
       threshold_(chi_square_quantile(scenario.dispatch.replan_confidence, cell_.dimension)) {}
 
 DecisionMessage JudgeAgent::decide(const TickMessage& tick, const ForecastMessage& forecast, const RankProvider& ranks,
-                                   bool conflict) {
-  return decide(tick, forecast, ranks, conflict, step_budget(agents_.judge_budget), {});
+                                   bool conflict, const std::vector<std::pair<size_t, std::string>>& left_out) {
+  return decide(tick, forecast, ranks, conflict, step_budget(agents_.judge_budget), left_out);
 }
 
 DecisionMessage JudgeAgent::decide(const TickMessage& tick, const ForecastMessage& forecast, const RankProvider& ranks,

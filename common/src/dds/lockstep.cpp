@@ -374,15 +374,23 @@ FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scen
   for (size_t j = 0; j < first.plans.size(); ++j) {
     const std::string& id = scenario.sensors[j].sensor.id;
     const auto mine = [&](const msg::Proposal& m) { return m.run() == run && m.round() == round && m.sensor() == id && m.rank() == 1; };
+    std::optional<msg::Proposal> p;
     if (config.clock == ClockMode::kRealtime) {
-      if (const auto p = inbox.take(mine, deadline, config.stop)) first.plans[j] = from_wire(*p, j, instants);
-      else first.left_out.emplace_back(j, "no proposal by the deadline");
-      continue;
+      p = inbox.take(mine, deadline, config.stop);
+      if (!p) {
+        first.left_out.emplace_back(j, "no proposal by the deadline");
+        continue;
+      }
+    } else {
+      // Lockstep never drops a live agent's answer: a silent one fails the run after the timeout.
+      p = take_or_throw<msg::Proposal>(inbox, mine, config, "sensor " + id + "'s first-ranked proposal for round " +
+                                                               std::to_string(round));
     }
-    first.plans[j] = from_wire(take_or_throw<msg::Proposal>(inbox, mine, config,
-                                                            "sensor " + id + "'s first-ranked proposal for round " +
-                                                                std::to_string(round)),
-                               j, instants);
+    try {
+      first.plans[j] = from_wire(*p, j, instants);
+    } catch (const ArgusError& e) {
+      first.left_out.emplace_back(j, std::string("malformed proposal: ") + e.what());
+    }
   }
   return first;
 }
@@ -463,6 +471,7 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
     const bool realtime = config.clock == ClockMode::kRealtime;
     const auto round_start = Clock::now();
     auto first = first_proposals(proposals, scenario, run, tick.round, instants, config, round_start + share_of_delta(scenario, 0.2));
+    judge.screen(tick, forecast, first.plans, first.left_out);
     for (size_t j = 0; j < first.plans.size(); ++j) cache[j].push_back(std::move(first.plans[j]));
     for (const auto& [j, why] : first.left_out) log.warn("round {}: {} left out: {}", tick.round, ids[j], why);
     const auto search_deadline = round_start + share_of_delta(scenario, 0.4);
@@ -501,7 +510,7 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
     };
     const DecisionMessage decision =
         realtime ? judge.decide(tick, forecast, ranks, conflict, [&] { return Clock::now() >= search_deadline; }, first.left_out)
-                 : judge.decide(tick, forecast, ranks, conflict);
+                 : judge.decide(tick, forecast, ranks, conflict, first.left_out);
     publish(decisions, to_wire(decision, run, ids));
   }
   announce(status, "judge", run, "finished");

@@ -45,18 +45,28 @@ class RefereeAgent {
   Referee referee_;
 };
 
+// Empty when the sensor can reach every pose `plan` offers, each serviced instant from the
+// pose of the last (from `state` at the horizon's start); otherwise why not.
+std::string infeasibility(const SensorCell& cell, size_t sensor, const RailState& state, const HorizonInput& horizon,
+                          const ServicePlan& plan);
+
 class JudgeAgent {
  public:
   JudgeAgent(const Scenario& scenario, const SystemSpec& system);
   // A PLAN round: when the referee found a conflict, IDDFS over the ranks `ranks` provides;
   // otherwise the first-ranked proposals stand.
   DecisionMessage decide(const TickMessage& tick, const ForecastMessage& forecast, const RankProvider& ranks,
-                         bool conflict);
+                         bool conflict, const std::vector<std::pair<size_t, std::string>>& left_out = {});
   // Real time: the IDDFS stops at `deadline`; `left_out` names sensors whose proposal did not
   // come (they get no task this round) and why.
   DecisionMessage decide(const TickMessage& tick, const ForecastMessage& forecast, const RankProvider& ranks,
                          bool conflict, const StopPredicate& deadline,
                          const std::vector<std::pair<size_t, std::string>>& left_out);
+  // Drops (to nullopt) first-ranked proposals a sensor cannot carry out, adding each to
+  // `left_out` with the reason: a judge does not take a sensor's word for its reach.
+  void screen(const TickMessage& tick, const ForecastMessage& forecast, std::vector<std::optional<ServicePlan>>& first,
+              std::vector<std::pair<size_t, std::string>>& left_out) const;
+
   // A REPLAN round: each sensor re-positioned alone for its slot's new demand point.
   DecisionMessage replan(const TickMessage& tick, const ForecastMessage& forecast);
 
