@@ -114,27 +114,21 @@ std::optional<TickMessage> WorldAgent::tick_without_waiting() {
 void WorldAgent::on_decision(const DecisionMessage& decision) {
   if (!awaiting_ || decision.round != *awaiting_)
     throw ArgusError("world: decision for round " + std::to_string(decision.round) + " was not asked for");
-  if (decision.plan.tasks.size() != states_.size())
-    throw ArgusError("world: decision of round " + std::to_string(decision.round) + " has " +
-                     std::to_string(decision.plan.tasks.size()) + " tasks for " + std::to_string(states_.size()) + " sensors");
-  awaiting_.reset();
-  if (last_action_ == RoundAction::kPlan) {
-    replans_ = 0;
-    left_out_ = decision.left_out;  // who is left out is decided with the interval's plan
-  } else {
-    replans_ += decision.replanned;
-  }
-  plan_ = decision.plan;
-  applied_round_ = decision.round;
+  apply(decision, last_action_ == RoundAction::kPlan);
 }
 
 bool WorldAgent::offer_decision(const DecisionMessage& decision) {
   // A decision older than the latest plan, or than what is applied, belongs to the past.
   if (decision.round < last_plan_round_ || decision.round <= applied_round_) return false;
+  apply(decision, decision.round == last_plan_round_);
+  return true;
+}
+
+void WorldAgent::apply(const DecisionMessage& decision, bool plans_interval) {
   if (decision.plan.tasks.size() != states_.size())
     throw ArgusError("world: decision of round " + std::to_string(decision.round) + " has " +
                      std::to_string(decision.plan.tasks.size()) + " tasks for " + std::to_string(states_.size()) + " sensors");
-  if (decision.round == last_plan_round_) {
+  if (plans_interval) {
     replans_ = 0;
     left_out_ = decision.left_out;  // who is left out is decided with the interval's plan
   } else {
@@ -143,7 +137,6 @@ bool WorldAgent::offer_decision(const DecisionMessage& decision) {
   plan_ = decision.plan;
   applied_round_ = decision.round;
   awaiting_.reset();
-  return true;
 }
 
 void WorldAgent::service(size_t demand) {
@@ -237,11 +230,7 @@ DecisionMessage CoordinatorAgent::on_round(const TickMessage& tick, const Foreca
   if (tick.states.size() != cell_.size())
     throw ArgusError("coordinator: tick of round " + std::to_string(tick.round) + " carries " +
                      std::to_string(tick.states.size()) + " sensor states for " + std::to_string(cell_.size()) + " sensors");
-  DispatchRequest request;
-  request.now = tick.time;
-  request.states = &tick.states;
-  request.horizon = &forecast.horizon;
-  request.demands = forecast.demands;
+  const DispatchRequest request = request_of(tick, forecast);
   DecisionMessage decision;
   decision.round = tick.round;
   if (tick.action == RoundAction::kPlan || !plan_) {
@@ -251,6 +240,15 @@ DecisionMessage CoordinatorAgent::on_round(const TickMessage& tick, const Foreca
   }
   decision.plan = *plan_;
   return decision;
+}
+
+DispatchRequest request_of(const TickMessage& tick, const ForecastMessage& forecast) {
+  DispatchRequest r;
+  r.now = tick.time;
+  r.states = &tick.states;
+  r.horizon = &forecast.horizon;
+  r.demands = forecast.demands;
+  return r;
 }
 
 EpisodeResult run_in_process(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed) {

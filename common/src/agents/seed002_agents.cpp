@@ -1,19 +1,11 @@
 #include "argus/agents/seed002_agents.hpp"
 
+#include "argus/agents/agents.hpp"
 #include "argus/tracker/chi_square.hpp"
 
 namespace argus {
 
 namespace {
-
-DispatchRequest request_of(const TickMessage& tick, const ForecastMessage& forecast) {
-  DispatchRequest r;
-  r.now = tick.time;
-  r.states = &tick.states;
-  r.horizon = &forecast.horizon;
-  r.demands = forecast.demands;
-  return r;
-}
 
 AgentOptions options_of(const SystemSpec& system) {
   if (system.dispatcher != DispatcherKind::kAgents)

@@ -51,6 +51,7 @@ class WorldAgent {
   double observation_time(size_t i) const;
   void move_sensors(double until);
   void schedule_step();
+  void apply(const DecisionMessage& decision, bool plans_interval);
   void service(size_t demand);
   void record_missed(size_t demand);
 
@@ -100,6 +101,10 @@ class CoordinatorAgent {
   std::unique_ptr<Dispatcher> dispatcher_;
   std::optional<DispatchPlan> plan_;
 };
+
+// What a dispatcher sees of a round: its time, the sensors' states and the forecast. Points
+// into `tick` and `forecast`, which must outlive it.
+DispatchRequest request_of(const TickMessage& tick, const ForecastMessage& forecast);
 
 // The three agents wired directly, in one thread: argus-sim's path.
 EpisodeResult run_in_process(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);
