@@ -102,12 +102,14 @@ msg::Forecast to_wire(const ForecastMessage& f, const std::string& run) {
   std::vector<msg::DemandPrediction> horizon;
   for (size_t i = 0; i < f.horizon.size(); ++i) horizon.push_back(wire(f.horizon[i], f.demands[i]));
   w.horizon(horizon);
+  w.published_ns(f.published_ns);
   return w;
 }
 
 ForecastMessage from_wire(const msg::Forecast& w, int dimension) {
   ForecastMessage f;
   f.round = w.round();
+  f.published_ns = w.published_ns();
   f.window_start = w.window_start();
   if (w.horizon().empty()) bad("forecast", f.round, "has an empty horizon");
   for (const msg::DemandPrediction& p : w.horizon()) {

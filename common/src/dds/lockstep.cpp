@@ -7,8 +7,12 @@
 #include "argus/scenario/yaml_field.hpp"
 #include "argus/sim/output.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <deque>
+#include <map>
+#include <mutex>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -19,6 +23,37 @@ namespace argus::dds {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// steady_clock is CLOCK_MONOTONIC on Linux: one clock for every process of a host, so a
+// latency measured across two processes there is meaningful (not across hosts).
+std::uint64_t monotonic_ns() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count());
+}
+
+// Arrival time of each round's decision at this agent, taken in the listener, not when the
+// agent's loop gets to it.
+class DecisionArrivals final : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit DecisionArrivals(std::string run) : run_(std::move(run)) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    msg::Decision d;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&d, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || d.run() != run_) continue;
+      std::lock_guard lock(mutex_);
+      arrivals_.emplace(d.round(), monotonic_ns());
+    }
+  }
+  std::map<std::uint32_t, std::uint64_t> arrivals() {
+    std::lock_guard lock(mutex_);
+    return arrivals_;
+  }
+
+ private:
+  std::string run_;
+  std::mutex mutex_;
+  std::map<std::uint32_t, std::uint64_t> arrivals_;
+};
 using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::DataWriter;
 
@@ -67,14 +102,49 @@ void drop_foreign(Inbox<T>& inbox, const std::string& run, spdlog::logger& log, 
   if (dropped) log.warn("dropped {} {} message(s) of another run", dropped, topic);
 }
 
-// Wall-clock round latencies of a lockstep run, beside (not inside) the result files: they
-// differ from run to run, the results do not.
-void write_round_timing(const std::filesystem::path& path, std::vector<double> us) {
+double quantile(std::vector<double> us, double q) {
+  if (us.empty()) return 0.0;
   std::sort(us.begin(), us.end());
-  auto at = [&](double q) { return us.empty() ? 0.0 : us[std::min(us.size() - 1, static_cast<size_t>(q * static_cast<double>(us.size())))]; };
-  std::ofstream out(path);
-  out << "{\n  \"rounds\": " << us.size() << ",\n  \"median_us\": " << at(0.5) << ",\n  \"p99_us\": " << at(0.99)
-      << ",\n  \"max_us\": " << (us.empty() ? 0.0 : us.back()) << "\n}\n";
+  return us[std::min(us.size() - 1, static_cast<size_t>(q * static_cast<double>(us.size())))];
+}
+
+// For a system dispatched by agents: per round, forecast published -> decision received by
+// every sensor agent (the slowest of them), from the latencies each reports when it finishes.
+std::vector<double> decision_to_every_sensor(Inbox<msg::AgentStatus>& statuses, const Scenario& scenario,
+                                             const SystemSpec& system, const std::string& run, const AgentConfig& config) {
+  if (system.dispatcher != DispatcherKind::kAgents) return {};
+  std::map<std::string, double> slowest;
+  size_t reported = 0;
+  for (const SensorSpec& s : scenario.sensors) {
+    const std::string agent = "sensor:" + s.sensor.id;
+    const auto done = statuses.take([&](const msg::AgentStatus& m) { return m.run() == run && m.agent() == agent && m.state() == "finished"; },
+                                    Clock::now() + std::chrono::seconds(3), config.stop);
+    if (!done) continue;  // a lost sensor agent reports nothing
+    ++reported;
+    const nlohmann::json latencies = nlohmann::json::parse(done->detail());
+    for (auto it = latencies.begin(); it != latencies.end(); ++it)
+      slowest[it.key()] = std::max(slowest[it.key()], it.value().get<double>());
+  }
+  std::vector<double> out;
+  if (reported == 0) return out;
+  for (const auto& [round, us] : slowest) out.push_back(us);
+  return out;
+}
+
+// Wall-clock round latencies, beside (not inside) the result files: they differ from run to
+// run, the results do not.
+void write_round_timing(const std::filesystem::path& path, const std::vector<double>& us, const std::vector<double>& sensors_us) {
+  nlohmann::ordered_json j;
+  j["rounds"] = us.size();
+  j["median_us"] = quantile(us, 0.5);
+  j["p99_us"] = quantile(us, 0.99);
+  j["max_us"] = us.empty() ? 0.0 : *std::max_element(us.begin(), us.end());
+  if (!sensors_us.empty()) {
+    j["forecast_to_every_sensor_rounds"] = sensors_us.size();
+    j["forecast_to_every_sensor_median_us"] = quantile(sensors_us, 0.5);
+    j["forecast_to_every_sensor_p99_us"] = quantile(sensors_us, 0.99);
+  }
+  std::ofstream(path) << j.dump(2) << "\n";
 }
 
 // The rounds as a dispatching agent hears them: the world's ticks and the tracker's forecasts.
@@ -248,7 +318,8 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   finish.action = RoundAction::kFinish;
   publish(ticks, to_wire(finish, run));
   write_results(out_dir, scenario, {world.result()}, config.seed);
-  write_round_timing(std::filesystem::path(out_dir) / config.system / "timing.json", latencies_us);
+  write_round_timing(std::filesystem::path(out_dir) / config.system / "timing.json", latencies_us,
+                     decision_to_every_sensor(statuses, scenario, system, run, config));
   log.info("run {} done: {} rounds, results in {}", run, rounds, out_dir);
   announce(status, "world", run, "finished");
   // Let the FINISH tick reach both agents before the participant goes away.
@@ -275,7 +346,9 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
                                                     "the world's next tick");
     const TickMessage tick = from_wire(wire, scenario.sensors.size());
     if (tick.action == RoundAction::kFinish) break;
-    publish(forecasts, to_wire(tracker.on_tick(tick), run));
+    ForecastMessage forecast = tracker.on_tick(tick);
+    forecast.published_ns = monotonic_ns();
+    publish(forecasts, to_wire(forecast, run));
   }
   announce(status, "tracker", run, "finished");
   log.info("run {} done", run);
@@ -320,12 +393,15 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   const std::string name = "sensor:" + sensor_id;
   RoundFeed feed;
   Inbox<msg::RankRequest> requests;
+  DecisionArrivals arrivals(run);
+  std::map<std::uint32_t, std::uint64_t> forecast_published;
   Node node(config.domain, "argus-sensor-" + sensor_id, config.profile);
   DataWriter* proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
   feed.attach(node);
   DataReader* request_reader =
       node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
+  node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &arrivals);
   wait_until([&] { return matched(proposals) >= 2 && feed.connected() && matched(request_reader) >= 1; }, config,
              "the referee, judge, world and tracker to match " + name + "'s topics");
   announce(status, name, run, "ready");
@@ -334,6 +410,7 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   const auto next_tick_queued = [&](const msg::Tick& m) { return m.run() == run; };
   while (const auto round = next_round(feed, scenario, run, config, log)) {
     const auto& [tick, forecast] = *round;
+    forecast_published[tick.round] = forecast.published_ns;
     if (tick.action != RoundAction::kPlan) continue;
     if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.1)));
     else agent.deliberate(tick, forecast);
@@ -352,7 +429,12 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
       publish(proposals, to_wire(agent.ranked(request->rank()), sensor_id, run, tick.round, request->rank()));
     }
   }
-  announce(status, name, run, "finished");
+  // Forecast published -> decision received here, per round, for the world's timing file.
+  nlohmann::json latencies = nlohmann::json::object();
+  for (const auto& [r, arrived] : arrivals.arrivals())
+    if (const auto f = forecast_published.find(r); f != forecast_published.end() && f->second > 0 && arrived > f->second)
+      latencies[std::to_string(r)] = static_cast<double>(arrived - f->second) / 1000.0;
+  announce(status, name, run, "finished", latencies.dump());
   log.info("run {} done", run);
   proposals->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }

@@ -28,6 +28,7 @@ struct ForecastMessage {
   std::uint32_t window_start = 0;
   std::vector<PointPrediction> horizon;
   std::vector<int> demands;  // demand index of each prediction
+  std::uint64_t published_ns = 0;  // monotonic clock when the tracker published it; timing only
 };
 
 // The decision of a round: the whole plan, and how many slots replanning replaced.
