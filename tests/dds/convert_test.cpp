@@ -1,0 +1,90 @@
+// The DDS boundary checks what arrives: a message that does not fit the run is refused with
+// the round and the reason, never half-applied.
+
+#include "argus/dds/convert.hpp"
+
+#include <gtest/gtest.h>
+
+namespace argus::dds {
+namespace {
+
+const std::vector<std::string> kIds{"S1", "S2"};
+
+DecisionMessage two_sensor_decision() {
+  DecisionMessage d;
+  d.round = 7;
+  PointPrediction p;
+  p.mean = VecN::Zero(2);
+  p.covariance = Covariance::Identity(2, 2);
+  p.time = 0.6;
+  d.plan.slots.push_back({0, p});
+  d.plan.tasks = {{Role::kAssigned, 0, {0.1, 0.0, 1.0}}, {Role::kIdle, -1, {0.2, 0.0, 2.0}}};
+  d.plan.fusion_subset = {0};
+  d.plan.coordination = "resolved";
+  d.left_out = {{1, "no proposal by the deadline"}};
+  return d;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ArgusError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Convert, DecisionRoundTrips) {
+  const DecisionMessage d = from_wire(to_wire(two_sensor_decision(), "run", kIds), kIds, 2);
+  EXPECT_EQ(d.round, 7u);
+  EXPECT_EQ(d.plan.fusion_subset, std::vector<size_t>{0});
+  EXPECT_EQ(d.plan.tasks[0].role, Role::kAssigned);
+  EXPECT_DOUBLE_EQ(d.plan.tasks[1].goal.alpha, 2.0);
+  EXPECT_EQ(d.left_out, two_sensor_decision().left_out);
+  EXPECT_EQ(d.plan.coordination, "resolved");
+}
+
+TEST(Convert, BadDecisionsAreRefusedWithRoundAndReason) {
+  msg::Decision w = to_wire(two_sensor_decision(), "run", kIds);
+  auto tasks = w.tasks();
+  tasks[1].sensor("S9");
+  w.tasks(tasks);
+  EXPECT_NE(error_of([&] { from_wire(w, kIds, 2); }).find("decision of round 7: names unknown sensor 'S9'"), std::string::npos);
+  tasks[1].sensor("S1");
+  w.tasks(tasks);
+  EXPECT_NE(error_of([&] { from_wire(w, kIds, 2); }).find("gives sensor 'S1' two tasks"), std::string::npos);
+  tasks.pop_back();
+  w.tasks(tasks);
+  EXPECT_NE(error_of([&] { from_wire(w, kIds, 2); }).find("leaves a sensor without a task"), std::string::npos);
+  w = to_wire(two_sensor_decision(), "run", kIds);
+  tasks = w.tasks();
+  tasks[0].role("boss");
+  w.tasks(tasks);
+  EXPECT_NE(error_of([&] { from_wire(w, kIds, 2); }).find("unknown role 'boss'"), std::string::npos);
+}
+
+TEST(Convert, BadTicksForecastsAndProposalsAreRefused) {
+  TickMessage tick;
+  tick.round = 3;
+  tick.states = {RailState{}, RailState{}};
+  EXPECT_NE(error_of([&] { from_wire(to_wire(tick, "run"), 3); }).find("tick of round 3: carries 2 sensor states for 3 sensors"),
+            std::string::npos);
+  msg::Forecast empty;
+  empty.round(4);
+  EXPECT_NE(error_of([&] { from_wire(empty, 2); }).find("forecast of round 4: has an empty horizon"), std::string::npos);
+
+  ServicePlan plan;
+  plan.serviced = {true, false};
+  plan.poses = {RailState{0.1, 0.0, 1.0}, RailState{0.1, 0.0, 1.0}};
+  plan.visibilities = {5.0, 0.0};
+  plan.combined = 2.5;
+  msg::Proposal p = to_wire(&plan, "S1", "run", 5, 1);
+  EXPECT_TRUE(from_wire(p, 0, 2).has_value());
+  EXPECT_NE(error_of([&] { from_wire(p, 0, 3); }).find("does not cover the 3 instants"), std::string::npos);
+  p.visibilities({std::nan(""), 0.0});
+  EXPECT_NE(error_of([&] { from_wire(p, 0, 2); }).find("non-finite or negative"), std::string::npos);
+  EXPECT_FALSE(from_wire(to_wire(nullptr, "S1", "run", 5, 9), 0, 2).has_value());  // exhausted
+}
+
+}  // namespace
+}  // namespace argus::dds
