@@ -4,12 +4,13 @@
 #include "argus/models/proximity_sensor.hpp"
 #include "argus/occlusion/obstacle.hpp"
 
-#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <cstdio>
+#include <fcntl.h>
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
@@ -173,6 +174,31 @@ cv::Mat render(const RunDirectory& run, const SystemRun& system, size_t index) {
   return image;
 }
 
+// Sends this process's stderr to /dev/null for its lifetime.
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(dup(STDERR_FILENO)) {
+    std::fflush(stderr);
+    const int null = open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      dup2(null, STDERR_FILENO);
+      close(null);
+    }
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      dup2(saved_, STDERR_FILENO);
+      close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
 }  // namespace
 
 void draw_snapshot(const RunDirectory& run, const SystemRun& system, size_t demand, const fs::path& png) {
@@ -180,10 +206,14 @@ void draw_snapshot(const RunDirectory& run, const SystemRun& system, size_t dema
 }
 
 bool write_animation(const RunDirectory& run, const SystemRun& system, const fs::path& webm) {
-  // OpenCV's FFmpeg backend warns that 'VP80' is not WebM's own tag, then encodes VP8 anyway.
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   const cv::Mat first = render(run, system, 0);
-  cv::VideoWriter video(webm.string(), cv::VideoWriter::fourcc('V', 'P', '8', '0'), 2.0, first.size());
+  cv::VideoWriter video;
+  {
+    // OpenCV's FFmpeg backend prints (with fprintf, past its own log levels) that 'VP80' is not
+    // a WebM tag, then encodes VP8 as asked; keep that line off the user's terminal.
+    QuietStderr quiet;
+    video.open(webm.string(), cv::VideoWriter::fourcc('V', 'P', '8', '0'), 2.0, first.size());
+  }
   if (!video.isOpened()) return false;
   for (size_t j = 0; j < system.demands.size(); ++j) video.write(j == 0 ? first : render(run, system, j));
   return true;
