@@ -28,6 +28,7 @@ add_library(argus_core
   src/agents/agents.cpp
   src/agents/seed002_agents.cpp
   src/study/optimality_gap.cpp
+  src/optimize/flexible_tolerance.cpp
 )
 add_library(Argus::core ALIAS argus_core)
 argus_target_options(argus_core)
