@@ -29,6 +29,7 @@ add_library(argus_core
   src/agents/seed002_agents.cpp
   src/study/optimality_gap.cpp
   src/optimize/flexible_tolerance.cpp
+  src/optimize/initial_configuration.cpp
 )
 add_library(Argus::core ALIAS argus_core)
 argus_target_options(argus_core)

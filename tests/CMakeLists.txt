@@ -66,4 +66,8 @@ if(ARGUS_WITH_DDS)
   argus_test(dds_test dds/convert_test.cpp)
   target_link_libraries(dds_test PRIVATE Argus::dds)
 endif()
-argus_test(optimize_test optimize/flexible_tolerance_test.cpp)
+argus_test(optimize_test optimize/flexible_tolerance_test.cpp optimize/initial_configuration_test.cpp)
+add_test(NAME argus_optimize_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_optimize_test.sh
+                 $<TARGET_FILE:argus-optimize> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(argus_optimize_cli PROPERTIES TIMEOUT 300)

@@ -26,3 +26,7 @@ if(OpenCV_FOUND)
   target_include_directories(argus-report SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_compile_definitions(argus-report PRIVATE ARGUS_CHARTS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/charts.py")
 endif()
+
+add_executable(argus-optimize optimize/main.cpp)
+argus_target_options(argus-optimize)
+target_link_libraries(argus-optimize PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)

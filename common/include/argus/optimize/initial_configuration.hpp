@@ -1,0 +1,49 @@
+#pragma once
+// Seed 001's off-line initial configuration: choose every sensor's initial rail position and
+// pan angle to maximise the configuration visibility over one expected trajectory,
+//   v_c = w1 min_i (v_n)_i + w2 (v_n)_1            (eqs 7/10, normalized),
+// or over several weighted by their probabilities, sum_j P_j (v_c)_j (eq 9), with a full
+// dispatching simulation (run_episode) in the loop, searched by the Flexible Tolerance Method.
+
+#include "argus/optimize/flexible_tolerance.hpp"
+#include "argus/scenario/scenario.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace argus {
+
+struct WeightedTrajectory {
+  Trajectory trajectory;
+  double probability = 1.0;
+  std::string source;  // where it came from, for messages
+};
+
+struct InitialConfigurationProblem {
+  const Scenario* scenario = nullptr;
+  std::string system;
+  std::vector<WeightedTrajectory> trajectories;  // empty: the scenario's own, probability 1
+  std::uint64_t seed = 1;
+
+  // Empty when valid; otherwise what is wrong (unknown system, probabilities not summing to 1).
+  std::string violation() const;
+};
+
+// x = [u_1, alpha_1, ..., u_n, alpha_n] for the scenario's sensors, in order.
+Eigen::VectorXd initial_vector(const Scenario& scenario, const SystemSpec& system);
+Eigen::VectorXd lower_bounds(const Scenario& scenario);
+Eigen::VectorXd upper_bounds(const Scenario& scenario);
+
+// sum_j P_j (v_c)_j of the system started from `x` (positions and angles clamped to their
+// limits: the search may step a tolerance outside them).
+double configuration_visibility(const InitialConfigurationProblem& problem, const Eigen::VectorXd& x);
+
+FtmResult optimize_initial_configuration(const InitialConfigurationProblem& problem, const FtmOptions& options,
+                                         const FtmProgress& progress = {});
+
+// The scenario's YAML with `system`'s initial poses set to `x`, ready for argus-sim and
+// argus-launch (comments are not kept).
+std::string scenario_with_initial(const Scenario& scenario, const std::string& system, const Eigen::VectorXd& x);
+
+}  // namespace argus

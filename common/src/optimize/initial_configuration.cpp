@@ -1,0 +1,128 @@
+#include "argus/optimize/initial_configuration.hpp"
+
+#include "argus/sim/episode.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <future>
+
+namespace argus {
+
+using Eigen::VectorXd;
+
+std::string InitialConfigurationProblem::violation() const {
+  if (!scenario) return "no scenario";
+  bool known = false;
+  for (const SystemSpec& s : scenario->systems) known = known || s.name == system;
+  if (!known) return "no system named '" + system + "' in " + scenario->source;
+  if (trajectories.empty()) return "";
+  double total = 0.0;
+  for (const WeightedTrajectory& t : trajectories) {
+    if (!(t.probability >= 0.0 && t.probability <= 1.0)) return t.source + ": probability must be in [0, 1]";
+    total += t.probability;
+  }
+  if (std::abs(total - 1.0) > 1e-9) return "trajectory probabilities sum to " + std::to_string(total) + ", not 1 (seed 001 eq 9)";
+  return "";
+}
+
+VectorXd initial_vector(const Scenario& scenario, const SystemSpec& system) {
+  const std::vector<RailState> states = initial_states(scenario, system);
+  VectorXd x(2 * static_cast<long>(states.size()));
+  for (size_t i = 0; i < states.size(); ++i) {
+    x(2 * static_cast<long>(i)) = states[i].u;
+    x(2 * static_cast<long>(i) + 1) = states[i].alpha;
+  }
+  return x;
+}
+
+VectorXd lower_bounds(const Scenario& scenario) {
+  VectorXd lo(2 * static_cast<long>(scenario.sensors.size()));
+  for (size_t i = 0; i < scenario.sensors.size(); ++i) {
+    lo(2 * static_cast<long>(i)) = 0.0;
+    lo(2 * static_cast<long>(i) + 1) = scenario.sensors[i].sensor.pan.lo;
+  }
+  return lo;
+}
+
+VectorXd upper_bounds(const Scenario& scenario) {
+  VectorXd hi(2 * static_cast<long>(scenario.sensors.size()));
+  for (size_t i = 0; i < scenario.sensors.size(); ++i) {
+    hi(2 * static_cast<long>(i)) = scenario.sensors[i].sensor.rail.length();
+    hi(2 * static_cast<long>(i) + 1) = scenario.sensors[i].sensor.pan.hi;
+  }
+  return hi;
+}
+
+namespace {
+
+Scenario configured(const Scenario& base, const std::string& system, const VectorXd& x) {
+  Scenario s = base;
+  const VectorXd lo = lower_bounds(base), hi = upper_bounds(base);
+  for (SystemSpec& spec : s.systems) {
+    if (spec.name != system) continue;
+    for (size_t i = 0; i < s.sensors.size(); ++i) {
+      const long k = 2 * static_cast<long>(i);
+      spec.initial[s.sensors[i].sensor.id] = {std::clamp(x(k), lo(k), hi(k)), 0.0, std::clamp(x(k + 1), lo(k + 1), hi(k + 1))};
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+double configuration_visibility(const InitialConfigurationProblem& problem, const VectorXd& x) {
+  const Scenario s = configured(*problem.scenario, problem.system, x);
+  const SystemSpec& system = s.system(problem.system);
+  if (problem.trajectories.empty()) return run_episode(s, system, problem.seed).summary.v_c;
+  // Each trajectory's simulation on its own thread: the two cores share the work.
+  std::vector<std::future<double>> parts;
+  for (const WeightedTrajectory& t : problem.trajectories) {
+    parts.push_back(std::async(std::launch::async, [&s, &system, &t, seed = problem.seed] {
+      Scenario one = s;
+      one.trajectory = t.trajectory;
+      return t.probability * run_episode(one, one.system(system.name), seed).summary.v_c;
+    }));
+  }
+  double total = 0.0;
+  for (auto& p : parts) total += p.get();
+  return total;
+}
+
+FtmResult optimize_initial_configuration(const InitialConfigurationProblem& problem, const FtmOptions& options,
+                                         const FtmProgress& progress) {
+  if (const std::string why = problem.violation(); !why.empty()) throw ArgusError("initial configuration: " + why);
+  const Scenario& s = *problem.scenario;
+  ConstrainedProblem p;
+  p.objective = [&](const VectorXd& x) { return -configuration_visibility(problem, x); };  // FTM minimises
+  p.lower = lower_bounds(s);
+  p.upper = upper_bounds(s);
+  const VectorXd x0 = initial_vector(s, s.system(problem.system));
+  if (infeasibility(p, x0) > 0.0) throw ArgusError("initial configuration: the start lies outside the rails' or stages' limits");
+  FtmResult r = minimize_flexible_tolerance(p, x0, options, progress);
+  r.value = -r.value;
+  return r;
+}
+
+std::string scenario_with_initial(const Scenario& scenario, const std::string& system, const VectorXd& x) {
+  const Scenario s = configured(scenario, system, x);
+  YAML::Node root = YAML::Load(scenario.text);
+  for (auto spec : root["systems"]) {
+    if (spec["name"].as<std::string>() != system) continue;
+    YAML::Node initial(YAML::NodeType::Map);
+    for (const auto& [id, state] : s.system(system).initial) {
+      YAML::Node pose;
+      pose["position"] = state.u;
+      pose["alpha"] = state.alpha;
+      initial[id] = pose;
+    }
+    spec["initial"] = initial;
+  }
+  YAML::Emitter out;
+  out.SetDoublePrecision(10);
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace argus

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# argus-optimize end to end: the written scenario loads and carries the optimised initial
+# poses, the search improves on the given configuration and is deterministic for a seed, and
+# bad input (probabilities not summing to 1, an unknown system) is refused.
+set -euo pipefail
+opt=$1 sim=$2 src=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+scenario=$src/deploy/scenarios/naish2001-straight.yaml
+
+"$opt" --scenario "$scenario" --system slow --out "$work/a.yaml" --max-evaluations 150 --log-level warn > "$work/a.txt" 2> /dev/null
+"$opt" --scenario "$scenario" --system slow --out "$work/b.yaml" --max-evaluations 150 --log-level warn > /dev/null 2>&1
+cmp -s "$work/a.yaml" "$work/b.yaml" || fail "two runs with one seed wrote different scenarios"
+python3 - "$work/a.txt" <<'PY' || fail "the search did not improve v_c: $(cat "$work/a.txt")"
+import re, sys
+found, given = map(float, re.search(r"v_c ([0-9.]+) \(given configuration ([0-9.]+)\)", open(sys.argv[1]).read()).groups())
+assert found > given, (found, given)
+PY
+"$sim" --scenario "$work/a.yaml" --system slow --out "$work/run" --log-level warn > /dev/null || fail "argus-sim cannot run the written scenario"
+grep -q "initial:" "$work/a.yaml" || fail "no initial poses written"
+
+set +e
+"$opt" --scenario "$scenario" --system slow --out "$work/c.yaml" --trajectory "$scenario:0.7" \
+  --trajectory "$src/deploy/scenarios/naish2001-parabolic.yaml:0.2" 2> "$work/bad.err" > /dev/null
+code=$?
+set -e
+[ $code -eq 2 ] || fail "probabilities summing to 0.9 gave status $code"
+grep -q "sum to 0.9" "$work/bad.err" || fail "message: $(cat "$work/bad.err")"
+[ ! -e "$work/c.yaml" ] || fail "output written for bad input"
+set +e
+"$opt" --scenario "$scenario" --system turbo --out "$work/d.yaml" 2> "$work/bad2.err" > /dev/null
+code=$?
+set -e
+[ $code -eq 2 ] && grep -q "no system named 'turbo'" "$work/bad2.err" || fail "unknown system: $code $(cat "$work/bad2.err")"
+echo "argus-optimize: all checks passed"

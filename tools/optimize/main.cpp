@@ -1,0 +1,98 @@
+// argus-optimize: seed 001's initial configuration. Searches every sensor's initial rail
+// position and pan angle with the Flexible Tolerance Method, a dispatching simulation of the
+// system in the loop, and writes the scenario with the configuration found.
+
+#include "argus/optimize/initial_configuration.hpp"
+#include "argus/scenario/yaml_field.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+// "FILE:PROBABILITY": the trajectory of scenario FILE, observed with that probability.
+argus::WeightedTrajectory parse_trajectory(const std::string& spec) {
+  const auto colon = spec.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
+    throw argus::ScenarioError("--trajectory " + spec + ": expected FILE:PROBABILITY");
+  const std::string file = spec.substr(0, colon);
+  double p = 0.0;
+  try {
+    p = std::stod(spec.substr(colon + 1));
+  } catch (const std::exception&) {
+    throw argus::ScenarioError("--trajectory " + spec + ": the probability is not a number");
+  }
+  return {argus::load_scenario(file).trajectory, p, file};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"argus-optimize: the initial configuration of a system (seed 001), by the Flexible Tolerance Method\n"
+               "over dispatching simulations. Example:\n"
+               "  argus-optimize --scenario deploy/scenarios/naish2001-straight.yaml --system slow --out runs/slow.yaml"};
+  std::string scenario_file, system, out, log_level = "info";
+  std::vector<std::string> trajectories;
+  std::uint64_t seed = 1;
+  argus::FtmOptions options;
+  options.initial_size = 0.1;
+  options.tolerance = 1e-4;
+  options.max_evaluations = 3000;
+  app.add_option("--scenario", scenario_file, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  app.add_option("--trajectory", trajectories,
+                 "FILE:PROBABILITY, repeatable: optimise over these scenarios' trajectories weighted by probability "
+                 "(they must sum to 1); default: the scenario's own trajectory");
+  app.add_option("--system", system, "System whose initial poses are optimised")->required();
+  app.add_option("--out", out, "Scenario file to write, with the optimised initial poses")->required();
+  app.add_option("--seed", seed, "Seed of the simulations' observation noise (the search is deterministic for it)");
+  app.add_option("--max-evaluations", options.max_evaluations, "Simulations at most")->check(CLI::PositiveNumber);
+  app.add_option("--initial-size", options.initial_size, "Edge of the initial polyhedron (m and rad)")->check(CLI::PositiveNumber);
+  app.add_option("--tolerance", options.tolerance, "Stop when the flexible tolerance falls below this")->check(CLI::PositiveNumber);
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  CLI11_PARSE(app, argc, argv);
+  auto log = spdlog::stderr_color_mt("argus-optimize");
+  log->set_level(spdlog::level::from_str(log_level));
+  try {
+    const argus::Scenario scenario = argus::load_scenario(scenario_file);
+    argus::InitialConfigurationProblem problem{&scenario, system, {}, seed};
+    for (const std::string& t : trajectories) problem.trajectories.push_back(parse_trajectory(t));
+    if (const std::string why = problem.violation(); !why.empty()) throw argus::ScenarioError(why);
+    const double start_value = argus::configuration_visibility(problem, argus::initial_vector(scenario, scenario.system(system)));
+    log->info("{} / {}: {} parameters, v_c of the given configuration {:.5f}", scenario.name, system,
+              2 * scenario.sensors.size(), start_value);
+    const auto started = std::chrono::steady_clock::now();
+    int last_report = 0;
+    const auto progress = [&](const argus::FtmResult& r) {
+      if (r.evaluations - last_report < 50) return true;
+      last_report = r.evaluations;
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      const double left = elapsed / r.evaluations * (options.max_evaluations - r.evaluations);
+      std::fprintf(stderr, "\riteration %5d  best v_c %.5f  evaluations %5d  tolerance %.2e  at most %.0f s left   ",
+                   r.iterations, -r.value, r.evaluations, r.tolerance, left);
+      return true;
+    };
+    const argus::FtmResult r = argus::optimize_initial_configuration(problem, options, progress);
+    std::fprintf(stderr, "\n");
+    const std::filesystem::path target(out);
+    if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+    const std::filesystem::path partial = target.string() + ".partial";
+    std::ofstream(partial) << argus::scenario_with_initial(scenario, system, r.x);
+    std::filesystem::rename(partial, target);
+    std::printf("v_c %.5f (given configuration %.5f) after %d simulations: %s\nwrote %s\n", r.value, start_value,
+                r.evaluations, r.message.c_str(), out.c_str());
+    return 0;
+  } catch (const argus::ScenarioError& e) {
+    log->error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return 1;
+  }
+}
