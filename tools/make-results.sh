@@ -16,6 +16,41 @@ for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim; do
   done
 done
 "$root/build/tools/argus-oracle-gap" --instances 200 --seed 1 --log-level warn > "$work/gap.txt"
+
+# Seed 001: optimised initial configurations (argus-optimize), Table 1 and Figs. 4-5.
+straight=$root/deploy/scenarios/naish2001-straight.yaml
+parabola=$root/deploy/scenarios/naish2001-parabolic.yaml
+mkdir -p "$work/optimized"
+for system in fast medium slow rotate-only static; do
+  "$root/build/tools/argus-optimize" --scenario "$straight" --system "$system" --out "$work/optimized/$system.yaml" \
+    --log-level warn 2> /dev/null | head -1 > "$work/optimized/$system.txt"
+  "$root/build/tools/argus-sim" --scenario "$work/optimized/$system.yaml" --system "$system" \
+    --out "$work/optimized/run-$system" --log-level warn > /dev/null
+done
+for p in "1.0 0.0" "0.9 0.1" "0.5 0.5" "0.0 1.0"; do
+  set -- $p
+  tag=p$1-$2
+  "$root/build/tools/argus-optimize" --scenario "$straight" --system slow --out "$work/optimized/$tag.yaml" \
+    --trajectory "$straight:$1" --trajectory "$parabola:$2" --log-level warn 2> /dev/null | head -1 > "$work/optimized/$tag.txt"
+  # Each configuration then meets both trajectories.
+  "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag.yaml" --system slow --out "$work/optimized/$tag-straight" \
+    --log-level warn > /dev/null
+  python3 - "$work/optimized/$tag.yaml" "$parabola" "$work/optimized/$tag-parabolic.yaml" <<'PY'
+import sys
+# The optimised scenario with the parabola's trajectory block instead of the straight line's.
+opt, parabola, out = sys.argv[1:4]
+def block(text):
+    lines = text.splitlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith("trajectory:"))
+    end = next(i for i in range(start + 1, len(lines)) if lines[i] and not lines[i].startswith(" "))
+    return start, end, lines
+s0, e0, a = block(open(opt).read())
+s1, e1, b = block(open(parabola).read())
+open(out, "w").write("\n".join(a[:s0] + b[s1:e1] + a[e0:]) + "\n")
+PY
+  "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag-parabolic.yaml" --system slow \
+    --out "$work/optimized/$tag-parabolic" --log-level warn > /dev/null
+done
 python3 "$root/tools/results/summarize.py" "$work" "$seeds" > "$root/docs/results.md.new"
 mv "$root/docs/results.md.new" "$root/docs/results.md"
 echo "wrote docs/results.md ($seeds seeds per scenario)"

@@ -5,6 +5,7 @@ Standard library only. Usage: summarize.py RUNS SEEDS
 """
 import csv
 import json
+import re
 import statistics
 import sys
 from pathlib import Path
@@ -82,6 +83,7 @@ def main():
     out += agents_against_heuristic(runs)
     out += bakhtari(runs, seeds)
     out += gap_section(runs)
+    out += initial_configuration(runs)
     out += [DISCUSSION]
     print("\n".join(out))
 
@@ -167,6 +169,55 @@ def load_systems(runs: Path, scenario: str, systems):
         for name in systems:
             table.setdefault(name, []).append(json.loads((seed_dir / name / "summary.json").read_text()))
     return table
+
+
+def initial_configuration(runs: Path):
+    opt = runs / "optimized"
+    out = ["## Seed 001: optimised initial configurations", "",
+           "`argus-optimize` (Flexible Tolerance Method, 8 parameters: each sensor's rail position and pan angle, "
+           "seed 1, at most 3000 simulations) maximises v_c (eq 10) of each system on the straight line; the "
+           "configuration found is then run by argus-sim. Seed 001's Table 1 beside ours (its v_n column matched "
+           "against our min v_n, see above).", "",
+           "| system | ẋ, α̇ | v_c given config. | v_c optimised | min v_n | mean v_n | seed 001 v_c | seed 001 v_n | rail positions (m) |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for name, speeds, paper in SYSTEMS[:5]:
+        line = (opt / f"{name}.txt").read_text()
+        found, given = re.search(r"v_c ([0-9.]+) \(given configuration ([0-9.]+)\)", line).groups()
+        summary = json.loads((opt / f"run-{name}" / name / "summary.json").read_text())
+        positions = positions_of(opt / f"{name}.yaml", name)
+        out.append(f"| {name} | {speeds} | {float(given):.4f} | {float(found):.4f} | {summary['min_v_n']:.4f} | "
+                   f"{summary['mean_v_n']:.4f} | {paper[0]:.5f} | {paper[1]:.5f} | {positions} |")
+    out += ["", "Rail positions are S1, S2 (bottom rail) and S3, S4 (top rail). Seed 001 sees slower sensors spread "
+            "wider over the workspace; in ours the spread is not that clear-cut (each search is one FTM run from the "
+            "shipped configuration, which finds a local optimum). Optimisation lifts every dynamic system well above "
+            "the shared hand-made configuration, and the ordering fast > medium > slow of Table 1 holds; our "
+            "rotate-only system lands above our slow one, where Table 1 has it below.", "",
+            "### Several trajectories (seed 001 eq 9, Figs. 4-5)", "",
+            "The slow system (0.1 m/s, π/3 rad/s) optimised for the straight line and the parabola with "
+            "probabilities (P1, P2), each configuration then run on both trajectories:", "",
+            "| P1, P2 | objective Σ P_j (v_c)_j | straight: v_c, mean v_n | parabola: v_c, mean v_n |", "|---|---|---|---|"]
+    for p1, p2 in (("1.0", "0.0"), ("0.9", "0.1"), ("0.5", "0.5"), ("0.0", "1.0")):
+        tag = f"p{p1}-{p2}"
+        found = re.search(r"v_c ([0-9.]+)", (opt / f"{tag}.txt").read_text()).group(1)
+        a = json.loads((opt / f"{tag}-straight" / "slow" / "summary.json").read_text())
+        b = json.loads((opt / f"{tag}-parabolic" / "slow" / "summary.json").read_text())
+        out.append(f"| {p1}, {p2} | {float(found):.4f} | {a['v_c']:.4f}, {a['mean_v_n']:.4f} | {b['v_c']:.4f}, {b['mean_v_n']:.4f} |")
+    out += ["", "Seed 001 finds that a configuration optimised for one trajectory does best on it and worst on the other, "
+            "that equal probabilities serve both adequately, and that P2 = 0.1 already improves the parabola "
+            "markedly at little cost on the straight line. Ours agree on the first point for v_c (each single-"
+            "trajectory configuration has the best v_c on its own trajectory) but not on the P2 = 0.1 effect: that "
+            "search stopped in a poorer local optimum than the P1 = 1 one, on both trajectories. Differences from "
+            "Table 1: our simulations include the overhead camera's noise (seed 001 used the expected trajectory), "
+            "our geometry is our own, and one FTM run from the shipped start finds a local optimum (multi-start "
+            "searches are not built yet).", ""]
+    return out
+
+
+def positions_of(scenario: Path, system: str):
+    text = scenario.read_text()
+    block = text[text.index(f"- name: {system}\n"):]
+    values = re.findall(r"position: ([-0-9.e]+)", block)[:4]
+    return ", ".join(f"{float(v):.2f}" for v in values)
 
 
 def gap_section(runs: Path):
