@@ -2,6 +2,7 @@
 // Target (issue 2): a 20-demand episode in under 20 ms on one core. The straight-line
 // scenario is slowed to 0.1 m/s so that the object stays on its path for 20 demand instants.
 
+#include "argus/optimize/initial_configuration.hpp"
 #include "argus/scenario/scenario.hpp"
 #include "argus/sim/episode.hpp"
 
@@ -32,6 +33,20 @@ BENCHMARK_CAPTURE(BM_Episode, fast, "fast")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Episode, slow, "slow")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Episode, static, "static")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Episode, non_dispatching, "non-dispatching")->Unit(benchmark::kMillisecond);
+
+// One objective evaluation of argus-optimize: the shipped straight-line scenario (9 demand
+// instants), one system, one simulation; and the two-trajectory objective (two simulations on
+// two threads).
+void BM_ConfigurationObjective(benchmark::State& state) {
+  const argus::Scenario s = argus::load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml");
+  const argus::Scenario parabola = argus::load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-parabolic.yaml");
+  argus::InitialConfigurationProblem p{&s, "slow", {}, 1};
+  if (state.range(0) == 2) p.trajectories = {{s.trajectory, 0.5, "straight"}, {parabola.trajectory, 0.5, "parabola"}};
+  const Eigen::VectorXd x = argus::initial_vector(s, s.system("slow"));
+  for (auto _ : state) benchmark::DoNotOptimize(argus::configuration_visibility(p, x));
+  state.counters["evaluations_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ConfigurationObjective)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
