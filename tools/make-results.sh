@@ -6,7 +6,9 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seeds=${1:-20}
-[ -x "$root/build/tools/argus-sim" ] && [ -x "$root/build/tools/argus-oracle-gap" ] || "$root/tools/build.sh"
+for tool in tools/argus-sim tools/argus-oracle-gap tools/argus-optimize tools/argus-report tools/bench/argus-ftm-compare; do
+  [ -x "$root/build/$tool" ] || { "$root/tools/build.sh"; break; }
+done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim; do
@@ -50,6 +52,13 @@ open(out, "w").write("\n".join(a[:s0] + b[s1:e1] + a[e0:]) + "\n")
 PY
   "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag-parabolic.yaml" --system slow \
     --out "$work/optimized/$tag-parabolic" --log-level warn > /dev/null
+done
+"$root/build/tools/bench/argus-ftm-compare" > "$work/ftm.md"
+# Snapshots of the optimised configurations at the first demand instant (seed 000 Fig. 8 style).
+mkdir -p "$root/docs/figures"
+for system in medium slow rotate-only static; do
+  "$root/build/tools/argus-report" "$work/optimized/run-$system" --at 0 --no-animation --log-level warn > /dev/null
+  cp "$work/optimized/run-$system/1-naish2001-straight-$system-demand0.png" "$root/docs/figures/initial-$system.png"
 done
 python3 "$root/tools/results/summarize.py" "$work" "$seeds" > "$root/docs/results.md.new"
 mv "$root/docs/results.md.new" "$root/docs/results.md"

@@ -12,3 +12,7 @@ if(ARGUS_WITH_DDS)
   argus_target_options(argus-bench-pingpong)
   target_link_libraries(argus-bench-pingpong PRIVATE Argus::dds CLI11::CLI11)
 endif()
+
+add_executable(argus-ftm-compare ftm_compare.cpp)
+argus_target_options(argus-ftm-compare)
+target_link_libraries(argus-ftm-compare PRIVATE Argus::core)

@@ -187,11 +187,19 @@ def initial_configuration(runs: Path):
         positions = positions_of(opt / f"{name}.yaml", name)
         out.append(f"| {name} | {speeds} | {float(given):.4f} | {float(found):.4f} | {summary['min_v_n']:.4f} | "
                    f"{summary['mean_v_n']:.4f} | {paper[0]:.5f} | {paper[1]:.5f} | {positions} |")
+    out += ["", "Configurations found, at the first demand instant (drawn by `argus-report --at 0`):", ""]
+    out += [f"![{n}](figures/initial-{n}.png)" for n in ("medium", "slow", "rotate-only", "static")]
     out += ["", "Rail positions are S1, S2 (bottom rail) and S3, S4 (top rail). Seed 001 sees slower sensors spread "
             "wider over the workspace; in ours the spread is not that clear-cut (each search is one FTM run from the "
             "shipped configuration, which finds a local optimum). Optimisation lifts every dynamic system well above "
             "the shared hand-made configuration, and the ordering fast > medium > slow of Table 1 holds; our "
             "rotate-only system lands above our slow one, where Table 1 has it below.", "",
+            "### The optimizer on standard problems", "",
+            "`argus-ftm-compare`: the Flexible Tolerance Method beside a penalty Nelder-Mead (f + weight T², "
+            "twice FTM's iterations) on problems with known optima from Himmelblau (1972). FTM ends feasible to "
+            "1e-7; the penalty method trades feasibility against f through its weight.", ""]
+    out += (runs / "ftm.md").read_text().rstrip().splitlines()
+    out += ["",
             "### Several trajectories (seed 001 eq 9, Figs. 4-5)", "",
             "The slow system (0.1 m/s, π/3 rad/s) optimised for the straight line and the parabola with "
             "probabilities (P1, P2), each configuration then run on both trajectories:", "",
