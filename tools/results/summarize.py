@@ -190,8 +190,8 @@ def initial_configuration(runs: Path):
     out += ["", "Configurations found, at the first demand instant (drawn by `argus-report --at 0`):", ""]
     out += [f"![{n}](figures/initial-{n}.png)" for n in ("medium", "slow", "rotate-only", "static")]
     out += ["", "Rail positions are S1, S2 (bottom rail) and S3, S4 (top rail). Seed 001 sees slower sensors spread "
-            "wider over the workspace; in ours the spread is not that clear-cut (each search is one FTM run from the "
-            "shipped configuration, which finds a local optimum). Optimisation lifts every dynamic system well above "
+            "wider over the workspace; in ours the spread is not that clear-cut (each search is two FTM runs, from the "
+            "shipped configuration and from its mirror image, and FTM finds local optima). Optimisation lifts every dynamic system well above "
             "the shared hand-made configuration, and the ordering fast > medium > slow of Table 1 holds; our "
             "rotate-only system lands above our slow one, where Table 1 has it below.", "",
             "### The optimizer on standard problems", "",
@@ -216,8 +216,8 @@ def initial_configuration(runs: Path):
             "trajectory configuration has the best v_c on its own trajectory) but not on the P2 = 0.1 effect: that "
             "search stopped in a poorer local optimum than the P1 = 1 one, on both trajectories. Differences from "
             "Table 1: our simulations include the overhead camera's noise (seed 001 used the expected trajectory), "
-            "our geometry is our own, and one FTM run from the shipped start finds a local optimum (multi-start "
-            "searches are not built yet).", ""]
+            "our geometry is our own, and FTM from two starts (the shipped configuration and its mirror image) still "
+            "finds local optima; more starts would be the next step.", ""]
     return out
 
 

@@ -91,7 +91,8 @@ double configuration_visibility(const InitialConfigurationProblem& problem, cons
 }
 
 FtmResult optimize_initial_configuration(const InitialConfigurationProblem& problem, const FtmOptions& options,
-                                         const FtmProgress& progress) {
+                                         const FtmProgress& progress, int starts) {
+  if (starts < 1) throw ArgusError("initial configuration: starts must be >= 1");
   if (const std::string why = problem.violation(); !why.empty()) throw ArgusError("initial configuration: " + why);
   const Scenario& s = *problem.scenario;
   ConstrainedProblem p;
@@ -100,9 +101,26 @@ FtmResult optimize_initial_configuration(const InitialConfigurationProblem& prob
   p.upper = upper_bounds(s);
   const VectorXd x0 = initial_vector(s, s.system(problem.system));
   if (infeasibility(p, x0) > 0.0) throw ArgusError("initial configuration: the start lies outside the rails' or stages' limits");
-  FtmResult r = minimize_flexible_tolerance(p, x0, options, progress);
-  r.value = -r.value;
-  return r;
+  const VectorXd mirror = p.lower + p.upper - x0;
+  std::vector<std::future<FtmResult>> searches;
+  for (int k = 0; k < starts; ++k) {
+    const double w = starts == 1 ? 0.0 : static_cast<double>(k) / (starts - 1);  // 0: given, 1: mirror
+    const VectorXd start = (1.0 - w) * x0 + w * mirror;
+    searches.push_back(std::async(std::launch::async, [&p, &options, start, report = k == 0 ? progress : FtmProgress{}] {
+      return minimize_flexible_tolerance(p, start, options, report);
+    }));
+  }
+  FtmResult best;
+  int evaluations = 0;
+  for (size_t k = 0; k < searches.size(); ++k) {
+    FtmResult r = searches[k].get();
+    evaluations += r.evaluations;
+    if (k == 0 || r.value < best.value) best = std::move(r);
+  }
+  best.value = -best.value;
+  best.evaluations = evaluations;
+  best.message += " (best of " + std::to_string(starts) + " starts)";
+  return best;
 }
 
 std::string scenario_with_initial(const Scenario& scenario, const std::string& system, const VectorXd& x) {

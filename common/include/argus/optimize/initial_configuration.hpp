@@ -39,8 +39,13 @@ Eigen::VectorXd upper_bounds(const Scenario& scenario);
 // limits: the search may step a tolerance outside them).
 double configuration_visibility(const InitialConfigurationProblem& problem, const Eigen::VectorXd& x);
 
+// Runs `starts` FTM searches side by side, one per thread (so both cores evaluate
+// simulations), and keeps the best: from the system's given configuration, from its mirror
+// image (u -> L - u, alpha -> lo + hi - alpha), and from points between them. FTM finds a local
+// optimum; several starts find better ones. Deterministic: the winner is the best value, ties to
+// the earlier start. `progress` sees the first search only.
 FtmResult optimize_initial_configuration(const InitialConfigurationProblem& problem, const FtmOptions& options,
-                                         const FtmProgress& progress = {});
+                                         const FtmProgress& progress = {}, int starts = 2);
 
 // The scenario's YAML with `system`'s initial poses set to `x`, ready for argus-sim and
 // argus-launch (comments are not kept).
