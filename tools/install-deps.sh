@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev fastddsgen fastdds-tools
   libopencv-dev python3-matplotlib chromium
+  iproute2 procps python3
 )
 
 missing=()
