@@ -1,8 +1,8 @@
 #pragma once
 // What every agent executable shares: its flags, its logger, the signal handler that only
-// asks the loop to stop, and the mapping of failures to exit codes (0 done, 2 bad scenario
-// or flags, 1 anything else, 130 stopped by a signal).
+// asks the loop to stop, and guarded_main's mapping of failures to exit statuses.
 
+#include "argus/app/exit_status.hpp"
 #include "argus/dds/lockstep.hpp"
 #include "argus/scenario/yaml_field.hpp"
 
@@ -73,18 +73,15 @@ int run_agent(const std::string& name, const AgentFlags& flags, Body body) {
   auto log = spdlog::stderr_color_mt(name);
   log->set_level(spdlog::level::from_str(flags.log_level));
   install_signal_handlers();
-  try {
-    const Scenario scenario = load_scenario(flags.scenario);
-    scenario.system(flags.system);
-    body(scenario, config_from(flags, scenario), *log);
-    return 0;
-  } catch (const ScenarioError& e) {
-    log->error("{}", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
-    return stop_requested() ? 130 : 1;
-  }
+  return guarded_main(
+      *log,
+      [&] {
+        const Scenario scenario = load_scenario(flags.scenario);
+        scenario.system(flags.system);
+        body(scenario, config_from(flags, scenario), *log);
+        return kExitOk;
+      },
+      [] { return stop_requested().load(); });
 }
 
 }  // namespace argus::agents

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <unistd.h>
 #include <map>
 
 namespace argus {
@@ -76,6 +78,19 @@ TEST(Episode, FasterSystemsSeeBetterAndTheFastestIsNearTheBest) {
     EXPECT_GT(mean["rotate-only"], mean["static"]) << name;
     EXPECT_GT(mean["rotate-only"], mean["non-dispatching"]) << name;
   }
+}
+
+TEST(Output, SummaryJsonReadsBackAsWritten) {
+  const Scenario& s = scenario("naish2001-straight");
+  const std::vector<EpisodeResult> results = run_systems(s, {"slow"}, 4);
+  const auto dir = std::filesystem::temp_directory_path() / ("argus-summary-" + std::to_string(::getpid()));
+  write_results(dir, s, results, 4);
+  const SummaryRow row = read_summary(dir / "slow" / "summary.json");
+  EXPECT_EQ(summary_table({row}), summary_table(results));
+  EXPECT_EQ(row.demands, results[0].demands.size());
+  EXPECT_EQ(row.summary.replans, results[0].summary.replans);
+  std::filesystem::remove_all(dir);
+  EXPECT_THROW(read_summary(dir / "missing.json"), ArgusError);
 }
 
 TEST(Episode, SummaryFollowsEquation10) {

@@ -6,7 +6,9 @@
 #include "process_group.hpp"
 
 #include "argus/scenario/yaml_field.hpp"
-#include "argus/sim/episode.hpp"
+#include "argus/sim/output.hpp"
+
+#include "argus/app/exit_status.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -93,13 +95,9 @@ void write_agent_report(const fs::path& path, const std::vector<argus::launch::C
 }
 
 void print_table(const fs::path& out, const std::vector<std::string>& systems) {
-  std::printf("%-18s %8s %9s %9s %9s %12s\n", "system", "demands", "mean v_n", "min v_n", "v_c", "mean v_n(true)");
-  for (const std::string& s : systems) {
-    std::ifstream in(out / s / "summary.json");
-    const auto j = nlohmann::json::parse(in);
-    std::printf("%-18s %8d %9.4f %9.4f %9.4f %12.4f\n", s.c_str(), j["demands"].get<int>(), j["mean_v_n"].get<double>(),
-                j["min_v_n"].get<double>(), j["v_c"].get<double>(), j["mean_v_n_true"].get<double>());
-  }
+  std::vector<argus::SummaryRow> rows;
+  for (const std::string& s : systems) rows.push_back(argus::read_summary(out / s / "summary.json"));
+  std::printf("%s", argus::summary_table(rows).c_str());
 }
 
 }  // namespace
@@ -130,53 +128,49 @@ int main(int argc, char** argv) {
   log->set_level(spdlog::level::from_str(f.log_level));
   std::signal(SIGINT, [](int) { g_stop = true; });
   std::signal(SIGTERM, [](int) { g_stop = true; });
-  try {
-    const argus::Scenario scenario = argus::load_scenario(f.scenario);
-    std::vector<std::string> systems = f.systems;
-    if (systems.empty())
-      for (const auto& s : scenario.systems) systems.push_back(s.name);
-    for (const auto& s : systems) scenario.system(s);  // every name must exist before anything starts
-    const std::uint64_t seed = f.seed.value_or(scenario.seed);
-    const std::string bin = f.bin_dir.empty() ? default_bin_dir() : f.bin_dir;
-    bool lost_any = false;
-    for (const std::string& system : systems) {
-      const std::vector<AgentCommand> commands = cluster_of(scenario, f, bin, system, seed);
-      if (f.print_commands) {
-        for (const AgentCommand& c : commands) {
-          std::printf("%s", c.role.c_str());
-          for (const std::string& a : c.argv) std::printf(" %s", a.c_str());
-          std::printf("\n");
+  return argus::guarded_main(
+      *log,
+      [&] {
+        const argus::Scenario scenario = argus::load_scenario(f.scenario);
+        std::vector<std::string> systems = f.systems;
+        if (systems.empty())
+          for (const auto& s : scenario.systems) systems.push_back(s.name);
+        for (const auto& s : systems) scenario.system(s);  // every name must exist before anything starts
+        const std::uint64_t seed = f.seed.value_or(scenario.seed);
+        const std::string bin = f.bin_dir.empty() ? default_bin_dir() : f.bin_dir;
+        bool lost_any = false;
+        for (const std::string& system : systems) {
+          const std::vector<AgentCommand> commands = cluster_of(scenario, f, bin, system, seed);
+          if (f.print_commands) {
+            for (const AgentCommand& c : commands) {
+              std::printf("%s", c.role.c_str());
+              for (const std::string& a : c.argv) std::printf(" %s", a.c_str());
+              std::printf("\n");
+            }
+            continue;
+          }
+          argus::launch::ProcessGroup group;
+          for (const AgentCommand& c : commands) group.start(c.name, c.argv);
+          log->info("{}: {} agent processes on domain {}", system, group.children().size(), f.domain);
+          // In real time a sensor agent may die without stopping the run: the judge leaves it out.
+          const bool realtime = f.clock == "realtime";
+          const auto outcome = group.wait([] { return g_stop.load(); },
+                                          [&](const std::string& name) { return realtime && name.rfind("argus-sensor", 0) == 0; });
+          if (outcome.interrupted) {
+            log->error("{}: stopped by a signal; every agent was terminated", system);
+            return argus::kExitInterrupted;
+          }
+          if (!outcome.ok) {
+            log->error("{}: {}; the other agents were terminated", system, outcome.failure);
+            return argus::kExitFailure;
+          }
+          write_agent_report(fs::path(f.out) / system / "agents.json", group.children());
+          for (const std::string& lost : outcome.lost) {
+            log->error("{}: {}; the run went on without it", system, lost);
+            lost_any = true;
+          }
         }
-        continue;
-      }
-      argus::launch::ProcessGroup group;
-      for (const AgentCommand& c : commands) group.start(c.name, c.argv);
-      log->info("{}: {} agent processes on domain {}", system, group.children().size(), f.domain);
-      // In real time a sensor agent may die without stopping the run: the judge leaves it out.
-      const bool realtime = f.clock == "realtime";
-      const auto outcome = group.wait([] { return g_stop.load(); },
-                                      [&](const std::string& name) { return realtime && name.rfind("argus-sensor", 0) == 0; });
-      if (outcome.interrupted) {
-        log->error("{}: stopped by a signal; every agent was terminated", system);
-        return 130;
-      }
-      if (!outcome.ok) {
-        log->error("{}: {}; the other agents were terminated", system, outcome.failure);
-        return 1;
-      }
-      write_agent_report(fs::path(f.out) / system / "agents.json", group.children());
-      for (const std::string& lost : outcome.lost) {
-        log->error("{}: {}; the run went on without it", system, lost);
-        lost_any = true;
-      }
-    }
-    if (!f.print_commands) print_table(f.out, systems);
-    return lost_any ? 3 : 0;  // finished, but an agent was lost on the way
-  } catch (const argus::ScenarioError& e) {
-    log->error("{}", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
-    return 1;
-  }
+        if (!f.print_commands) print_table(f.out, systems);
+        return lost_any ? argus::kExitAgentLost : argus::kExitOk;
+      }, [] { return g_stop.load(); });
 }

@@ -2,6 +2,7 @@
 // position and pan angle with the Flexible Tolerance Method, a dispatching simulation of the
 // system in the loop, and writes the scenario with the configuration found.
 
+#include "argus/app/exit_status.hpp"
 #include "argus/optimize/initial_configuration.hpp"
 #include "argus/scenario/yaml_field.hpp"
 
@@ -59,40 +60,36 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   auto log = spdlog::stderr_color_mt("argus-optimize");
   log->set_level(spdlog::level::from_str(log_level));
-  try {
-    const argus::Scenario scenario = argus::load_scenario(scenario_file);
-    argus::InitialConfigurationProblem problem{&scenario, system, {}, seed};
-    for (const std::string& t : trajectories) problem.trajectories.push_back(parse_trajectory(t));
-    if (const std::string why = problem.violation(); !why.empty()) throw argus::ScenarioError(why);
-    const double start_value = argus::configuration_visibility(problem, argus::initial_vector(scenario, scenario.system(system)));
-    log->info("{} / {}: {} parameters, v_c of the given configuration {:.5f}", scenario.name, system,
-              2 * scenario.sensors.size(), start_value);
-    const auto started = std::chrono::steady_clock::now();
-    int last_report = 0;
-    const auto progress = [&](const argus::FtmResult& r) {
-      if (r.evaluations - last_report < 50) return true;
-      last_report = r.evaluations;
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      const double left = elapsed / r.evaluations * (options.max_evaluations - r.evaluations);
-      std::fprintf(stderr, "\riteration %5d  best v_c %.5f  evaluations %5d  tolerance %.2e  at most %.0f s left   ",
-                   r.iterations, -r.value, r.evaluations, r.tolerance, left);
-      return true;
-    };
-    const argus::FtmResult r = argus::optimize_initial_configuration(problem, options, progress);
-    std::fprintf(stderr, "\n");
-    const std::filesystem::path target(out);
-    if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-    const std::filesystem::path partial = target.string() + ".partial";
-    std::ofstream(partial) << argus::scenario_with_initial(scenario, system, r.x);
-    std::filesystem::rename(partial, target);
-    std::printf("v_c %.5f (given configuration %.5f) after %d simulations: %s\nwrote %s\n", r.value, start_value,
-                r.evaluations, r.message.c_str(), out.c_str());
-    return 0;
-  } catch (const argus::ScenarioError& e) {
-    log->error("{}", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
-    return 1;
-  }
+  return argus::guarded_main(
+      *log,
+      [&] {
+        const argus::Scenario scenario = argus::load_scenario(scenario_file);
+        argus::InitialConfigurationProblem problem{&scenario, system, {}, seed};
+        for (const std::string& t : trajectories) problem.trajectories.push_back(parse_trajectory(t));
+        if (const std::string why = problem.violation(); !why.empty()) throw argus::ScenarioError(why);
+        const double start_value = argus::configuration_visibility(problem, argus::initial_vector(scenario, scenario.system(system)));
+        log->info("{} / {}: {} parameters, v_c of the given configuration {:.5f}", scenario.name, system,
+                  2 * scenario.sensors.size(), start_value);
+        const auto started = std::chrono::steady_clock::now();
+        int last_report = 0;
+        const auto progress = [&](const argus::FtmResult& r) {
+          if (r.evaluations - last_report < 50) return true;
+          last_report = r.evaluations;
+          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+          const double left = elapsed / r.evaluations * (options.max_evaluations - r.evaluations);
+          std::fprintf(stderr, "\riteration %5d  best v_c %.5f  evaluations %5d  tolerance %.2e  at most %.0f s left   ",
+                       r.iterations, -r.value, r.evaluations, r.tolerance, left);
+          return true;
+        };
+        const argus::FtmResult r = argus::optimize_initial_configuration(problem, options, progress);
+        std::fprintf(stderr, "\n");
+        const std::filesystem::path target(out);
+        if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+        const std::filesystem::path partial = target.string() + ".partial";
+        std::ofstream(partial) << argus::scenario_with_initial(scenario, system, r.x);
+        std::filesystem::rename(partial, target);
+        std::printf("v_c %.5f (given configuration %.5f) after %d simulations: %s\nwrote %s\n", r.value, start_value,
+                    r.evaluations, r.message.c_str(), out.c_str());
+        return argus::kExitOk;
+      });
 }

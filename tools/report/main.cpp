@@ -6,6 +6,8 @@
 
 #include "argus/scenario/yaml_field.hpp"
 
+#include "argus/app/exit_status.hpp"
+
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -81,44 +83,40 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   auto log = spdlog::stderr_color_mt("argus-report");
   log->set_level(spdlog::level::from_str(log_level));
-  try {
-    std::vector<RunDirectory> runs;
-    for (const std::string& d : dirs) runs.push_back(argus::report::load_run(d));
-    const fs::path target = out.empty() ? fs::path(dirs.front()) : fs::path(out);
-    fs::create_directories(target);
-    argus::report::Figures figures;
-    figures.charts = draw_charts(runs, target, python);
-    for (size_t r = 0; r < runs.size(); ++r) {
-      for (const auto& s : runs[r].systems) {
-        const size_t n = s.demands.size();
-        std::vector<size_t> chosen;
-        for (int demand : at)
-          if (static_cast<size_t>(demand) < n) chosen.push_back(static_cast<size_t>(demand));
-          else log->warn("{} / {} has no demand instant {}", runs[r].scenario.name, s.name, demand);
-        for (int k = 0; at.empty() && k < std::min<int>(snapshots, static_cast<int>(n)); ++k)
-          chosen.push_back(snapshots == 1 ? 0 : static_cast<size_t>(k) * (n - 1) / static_cast<size_t>(snapshots - 1));
-        for (const size_t j : chosen) {
-          const std::string file = tag_of(runs[r], r) + "-" + s.name + "-demand" + std::to_string(s.demands[j].demand) + ".png";
-          argus::report::draw_snapshot(runs[r], s, j, target / file);
-          figures.snapshots.emplace_back(runs[r].scenario.name + " / " + s.name + ", demand " + std::to_string(s.demands[j].demand), file);
+  return argus::guarded_main(
+      *log,
+      [&] {
+        std::vector<RunDirectory> runs;
+        for (const std::string& d : dirs) runs.push_back(argus::report::load_run(d));
+        const fs::path target = out.empty() ? fs::path(dirs.front()) : fs::path(out);
+        fs::create_directories(target);
+        argus::report::Figures figures;
+        figures.charts = draw_charts(runs, target, python);
+        for (size_t r = 0; r < runs.size(); ++r) {
+          for (const auto& s : runs[r].systems) {
+            const size_t n = s.demands.size();
+            std::vector<size_t> chosen;
+            for (int demand : at)
+              if (static_cast<size_t>(demand) < n) chosen.push_back(static_cast<size_t>(demand));
+              else log->warn("{} / {} has no demand instant {}", runs[r].scenario.name, s.name, demand);
+            for (int k = 0; at.empty() && k < std::min<int>(snapshots, static_cast<int>(n)); ++k)
+              chosen.push_back(snapshots == 1 ? 0 : static_cast<size_t>(k) * (n - 1) / static_cast<size_t>(snapshots - 1));
+            for (const size_t j : chosen) {
+              const std::string file = tag_of(runs[r], r) + "-" + s.name + "-demand" + std::to_string(s.demands[j].demand) + ".png";
+              argus::report::draw_snapshot(runs[r], s, j, target / file);
+              figures.snapshots.emplace_back(runs[r].scenario.name + " / " + s.name + ", demand " + std::to_string(s.demands[j].demand), file);
+            }
+            if (no_animation) continue;
+            const std::string video = tag_of(runs[r], r) + "-" + s.name + ".webm";
+            if (argus::report::write_animation(runs[r], s, target / video))
+              figures.animations.emplace_back(runs[r].scenario.name + " / " + s.name + ": one frame per demand instant", video);
+            else
+              log->warn("OpenCV cannot encode WebM here: no animation of {}", s.name);
+          }
         }
-        if (no_animation) continue;
-        const std::string video = tag_of(runs[r], r) + "-" + s.name + ".webm";
-        if (argus::report::write_animation(runs[r], s, target / video))
-          figures.animations.emplace_back(runs[r].scenario.name + " / " + s.name + ": one frame per demand instant", video);
-        else
-          log->warn("OpenCV cannot encode WebM here: no animation of {}", s.name);
-      }
-    }
-    const fs::path html = target / "report.html";
-    argus::report::write_html(html, runs, figures);
-    std::cout << argus::report::text_summary(runs) << "Report: " << fs::absolute(html).string() << "\n";
-    return 0;
-  } catch (const argus::ScenarioError& e) {
-    log->error("{}", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
-    return 1;
-  }
+        const fs::path html = target / "report.html";
+        argus::report::write_html(html, runs, figures);
+        std::cout << argus::report::text_summary(runs) << "Report: " << fs::absolute(html).string() << "\n";
+        return 0;
+      });
 }

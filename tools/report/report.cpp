@@ -3,6 +3,7 @@
 #include "argus/models/camera.hpp"
 #include "argus/models/proximity_sensor.hpp"
 #include "argus/occlusion/obstacle.hpp"
+#include "argus/sim/output.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -278,15 +279,9 @@ void write_html(const fs::path& html, const std::vector<RunDirectory>& runs, con
 std::string text_summary(const std::vector<RunDirectory>& runs) {
   std::ostringstream out;
   for (const RunDirectory& run : runs) {
-    out << run.scenario.name << "\n";
-    char line[160];
-    std::snprintf(line, sizeof line, "  %-18s %9s %9s\n", "system", "mean v_n", "min v_n");
-    out << line;
-    for (const SystemRun& s : run.systems) {
-      std::snprintf(line, sizeof line, "  %-18s %9.4f %9.4f\n", s.name.c_str(), s.summary.value("mean_v_n", 0.0),
-                    s.summary.value("min_v_n", 0.0));
-      out << line;
-    }
+    std::vector<SummaryRow> rows;
+    for (const SystemRun& s : run.systems) rows.push_back(read_summary(run.path / s.name / "summary.json"));
+    out << run.scenario.name << "\n" << summary_table(rows);
   }
   return out.str();
 }

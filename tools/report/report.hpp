@@ -66,7 +66,7 @@ struct Figures {
 // report.html: summary tables, charts, snapshots and animations (names relative to it).
 void write_html(const std::filesystem::path& html, const std::vector<RunDirectory>& runs, const Figures& figures);
 
-// Short text table: each run's systems with mean and min v_n.
+// Each run's systems with mean and min v_n and v_c (argus-sim's table).
 std::string text_summary(const std::vector<RunDirectory>& runs);
 
 }  // namespace argus::report

@@ -5,6 +5,8 @@
 #include "argus/sim/episode.hpp"
 #include "argus/sim/output.hpp"
 
+#include "argus/app/exit_status.hpp"
+
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -46,21 +48,17 @@ int main(int argc, char** argv) {
 
   auto log = spdlog::stderr_color_mt("argus-sim");
   log->set_level(spdlog::level::from_str(flags.log_level));
-  try {
-    const argus::Scenario scenario = argus::load_scenario(flags.scenario);
-    const std::uint64_t seed = flags.seed.value_or(scenario.seed);
-    log->info("scenario {} ({} sensors, {} systems), seed {}", scenario.name, scenario.sensors.size(),
-              scenario.systems.size(), seed);
-    const auto results = argus::run_systems(scenario, flags.systems, seed);
-    argus::write_results(flags.out, scenario, results, seed);
-    log->info("wrote {} system(s) to {}", results.size(), flags.out);
-    std::cout << argus::summary_table(results);
-    return 0;
-  } catch (const argus::ScenarioError& e) {
-    log->error("{}", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
-    return 1;
-  }
+  return argus::guarded_main(
+      *log,
+      [&] {
+        const argus::Scenario scenario = argus::load_scenario(flags.scenario);
+        const std::uint64_t seed = flags.seed.value_or(scenario.seed);
+        log->info("scenario {} ({} sensors, {} systems), seed {}", scenario.name, scenario.sensors.size(),
+                  scenario.systems.size(), seed);
+        const auto results = argus::run_systems(scenario, flags.systems, seed);
+        argus::write_results(flags.out, scenario, results, seed);
+        log->info("wrote {} system(s) to {}", results.size(), flags.out);
+        std::cout << argus::summary_table(results);
+        return 0;
+      });
 }

@@ -105,18 +105,47 @@ void write_results(const std::filesystem::path& out_dir, const Scenario& scenari
 
 namespace argus {
 
-std::string summary_table(const std::vector<EpisodeResult>& results) {
+SummaryRow summary_row(const EpisodeResult& result) { return {result.system, result.demands.size(), result.summary}; }
+
+SummaryRow read_summary(const std::filesystem::path& summary_json) {
+  std::ifstream in(summary_json);
+  if (!in) throw ArgusError(summary_json.string() + ": cannot open");
+  try {
+    const auto j = nlohmann::json::parse(in);
+    SummaryRow row;
+    row.system = j.at("system").get<std::string>();
+    row.demands = j.at("demands").get<size_t>();
+    row.summary.mean_v_n = j.at("mean_v_n").get<double>();
+    row.summary.min_v_n = j.at("min_v_n").get<double>();
+    row.summary.v_c = j.at("v_c").get<double>();
+    row.summary.mean_v_f = j.at("mean_v_f").get<double>();
+    row.summary.mean_v_n_true = j.at("mean_v_n_true").get<double>();
+    row.summary.min_v_n_true = j.at("min_v_n_true").get<double>();
+    row.summary.replans = j.at("replans").get<int>();
+    return row;
+  } catch (const nlohmann::json::exception& e) {
+    throw ArgusError(summary_json.string() + ": " + e.what());
+  }
+}
+
+std::string summary_table(const std::vector<SummaryRow>& rows) {
   std::ostringstream out;
   char line[160];
   std::snprintf(line, sizeof line, "%-18s %8s %9s %9s %9s %12s\n", "system", "demands", "mean v_n", "min v_n",
                 "v_c", "mean v_n(true)");
   out << line;
-  for (const EpisodeResult& r : results) {
-    std::snprintf(line, sizeof line, "%-18s %8zu %9.4f %9.4f %9.4f %12.4f\n", r.system.c_str(), r.demands.size(),
+  for (const SummaryRow& r : rows) {
+    std::snprintf(line, sizeof line, "%-18s %8zu %9.4f %9.4f %9.4f %12.4f\n", r.system.c_str(), r.demands,
                   r.summary.mean_v_n, r.summary.min_v_n, r.summary.v_c, r.summary.mean_v_n_true);
     out << line;
   }
   return out.str();
+}
+
+std::string summary_table(const std::vector<EpisodeResult>& results) {
+  std::vector<SummaryRow> rows;
+  for (const EpisodeResult& r : results) rows.push_back(summary_row(r));
+  return summary_table(rows);
 }
 
 }  // namespace argus

@@ -28,7 +28,18 @@ void write_results(const std::filesystem::path& out_dir, const Scenario& scenari
 
 namespace argus {
 
+// One line of the summary table: what summary.json holds of a system's run.
+struct SummaryRow {
+  std::string system;
+  size_t demands = 0;
+  EpisodeSummary summary;
+};
+SummaryRow summary_row(const EpisodeResult& result);
+// Reads DIR/<system>/summary.json back (as argus-launch's agents wrote it); throws naming the file.
+SummaryRow read_summary(const std::filesystem::path& summary_json);
+
 // A plain-text table of each system's mean and min normalized visibility and v_c.
+std::string summary_table(const std::vector<SummaryRow>& rows);
 std::string summary_table(const std::vector<EpisodeResult>& results);
 
 }  // namespace argus
