@@ -27,9 +27,13 @@ add_library(argus_core
   src/sim/output.cpp
   src/agents/agents.cpp
   src/agents/seed002_agents.cpp
+  src/agents/fusion_agent.cpp
   src/study/optimality_gap.cpp
   src/optimize/flexible_tolerance.cpp
   src/optimize/initial_configuration.cpp
+  src/fusion/optimal_region.cpp
+  src/fusion/measurement.cpp
+  src/fusion/fuse.cpp
 )
 add_library(Argus::core ALIAS argus_core)
 argus_target_options(argus_core)

@@ -53,7 +53,11 @@ EpisodeResult run_separate_agents(const Scenario& s, const SystemSpec& system, s
   for (size_t j = 0; j < s.sensors.size(); ++j) sensors.emplace_back(s, system, j);
   const RefereeAgent referee(s, system);
   JudgeAgent judge(s, system);
-  while (const auto tick = world.next_tick()) {
+  FusionAgent fusion(s);
+  for (;;) {
+    const auto tick = world.next_tick();
+    fuse_pending_readings(world, fusion);
+    if (!tick) break;
     const ForecastMessage forecast = tracker.on_tick(*tick);
     if (tick->action == RoundAction::kReplan) {
       world.on_decision(judge.replan(*tick, forecast));

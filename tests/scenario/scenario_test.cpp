@@ -206,5 +206,37 @@ TEST(Scenario, SeedTwoKeysAreValidated) {
             std::string::npos);
 }
 
+TEST(Scenario, FusionAndFaultsAreReadAndValidated) {
+  const std::string faults =
+      "fusion: {method: information, interval_sigmas: 2.5}\n"
+      "faults:\n"
+      "  - {sensor: S2, kind: bias, from: 1.5, offset: [0.05, 0.0]}\n"
+      "  - {sensor: S3, kind: outliers, from: 0, probability: 0.3, sigma: 0.1}\n"
+      "  - {sensor: S4, kind: stuck, from: 2}\n";
+  const Scenario s = parse_scenario(shipped_text() + faults, "faults.yaml");
+  EXPECT_EQ(s.fusion.method, FusionMethod::kInformation);
+  EXPECT_DOUBLE_EQ(s.fusion.interval_sigmas, 2.5);
+  ASSERT_EQ(s.faults.size(), 3u);
+  EXPECT_EQ(s.faults[0].sensor, 1u);
+  EXPECT_EQ(s.faults[0].kind, FaultKind::kBias);
+  EXPECT_DOUBLE_EQ(s.faults[0].offset.x(), 0.05);
+  EXPECT_DOUBLE_EQ(s.faults[1].probability, 0.3);
+  EXPECT_EQ(s.faults[2].kind, FaultKind::kStuck);
+
+  const auto fault = [](const std::string& line) { return error_of(shipped_text() + "faults:\n  - " + line + "\n"); };
+  EXPECT_NE(fault("{sensor: S9, kind: stuck, from: 0}").find("faults[0].sensor: unknown sensor id 'S9'"), std::string::npos);
+  EXPECT_NE(fault("{sensor: S1, kind: melted, from: 0}").find("unknown fault kind 'melted'"), std::string::npos);
+  EXPECT_NE(fault("{sensor: S1, kind: outliers, from: 0, probability: 1.5, sigma: 0.1}").find("faults[0].probability"),
+            std::string::npos);
+  EXPECT_NE(fault("{sensor: S1, kind: bias, from: .nan, offset: [0, 0]}").find("faults[0].from"), std::string::npos);
+  EXPECT_NE(fault("{sensor: S1, kind: stuck, from: 0, offset: [0, 0]}").find("faults[0].offset: unknown key"), std::string::npos);
+  EXPECT_NE(error_of(shipped_text() + "faults:\n  - {sensor: S1, kind: stuck, from: 0}\n  - {sensor: S1, kind: stuck, from: 1}\n")
+                .find("faults[1].sensor: sensor 'S1' already has a fault"),
+            std::string::npos);
+  EXPECT_NE(error_of(shipped_text() + "fusion: {method: median}\n").find("fusion.method: unknown fusion method 'median'"),
+            std::string::npos);
+  EXPECT_NE(error_of(shipped_text() + "fusion: {interval_sigmas: 0}\n").find("fusion.interval_sigmas"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace argus

@@ -106,3 +106,42 @@ TEST(Episode, SummaryFollowsEquation10) {
 
 }  // namespace
 }  // namespace argus
+
+namespace argus {
+namespace {
+
+// The bakhtari cell with faults appended to its text (top-level keys may come in any order).
+Scenario bakhtari_with(const std::string& extra) {
+  const Scenario& base = scenario("bakhtari2008-sim");
+  return parse_scenario(base.text + extra, "bakhtari-faults.yaml");
+}
+
+TEST(Episode, EveryServicedInstantIsMeasuredAndFusedByBothMethods) {
+  const Scenario& s = scenario("bakhtari2008-sim");
+  const EpisodeResult r = run_episode(s, s.system("fast"), 1);
+  for (const DemandRecord& d : r.demands) {
+    EXPECT_GT(d.measured, 0u);
+    ASSERT_TRUE(d.error_information && d.error_optimal_region);
+    EXPECT_LT(d.error_information->position, 0.01);  // cameras at sub-millimetre accuracy
+    ASSERT_TRUE(d.error_optimal_region->orientation.has_value());
+    EXPECT_LT(*d.error_optimal_region->orientation, 0.2);
+    EXPECT_TRUE(d.guaranteed);
+  }
+  EXPECT_EQ(r.summary.optimal_region.fused, r.demands.size());
+}
+
+// A biased camera of four: Optimal Region flags it and keeps its error near the sound run's,
+// inverse-covariance fusion follows the bias.
+TEST(Episode, OneBiasedSensorOfFourIsToleratedByOptimalRegionOnly) {
+  const Scenario s = bakhtari_with("faults:\n  - {sensor: C2, kind: bias, from: 0, offset: [0.02, -0.02, 0.01]}\n");
+  const EpisodeResult sound = run_episode(scenario("bakhtari2008-sim"), s.system("fast"), 1);
+  const EpisodeResult faulty = run_episode(s, s.system("fast"), 1);
+  EXPECT_LT(faulty.summary.optimal_region.mean_e_position, 2.0 * sound.summary.optimal_region.mean_e_position + 1e-3);
+  EXPECT_GT(faulty.summary.information.mean_e_position, 5.0 * faulty.summary.optimal_region.mean_e_position);
+  bool flagged = false;
+  for (const DemandRecord& d : faulty.demands) flagged = flagged || d.inconsistent.find("C2") != std::string::npos;
+  EXPECT_TRUE(flagged);
+}
+
+}  // namespace
+}  // namespace argus

@@ -20,6 +20,7 @@ WorldAgent::WorldAgent(const Scenario& scenario, const SystemSpec& system, std::
       cell_(make_cell(scenario, system)),
       states_(initial_states(scenario, system)),
       noise_(seed),
+      readings_sim_(cell_, scenario.faults, seed),
       demand_times_(demand_times(scenario)) {
   result_.system = system.name;
   now_ = std::min(observation_time(0), demand_times_.front());
@@ -168,6 +169,7 @@ void WorldAgent::service(size_t demand) {
   for (const auto& [sensor, why] : left_out_)
     record.left_out += (record.left_out.empty() ? "" : "; ") + cell_.sensors[sensor].id + ": " + why;
   std::replace(record.left_out.begin(), record.left_out.end(), ',', ' ');  // one CSV cell
+  take_readings_at(record);
   result_.demands.push_back(std::move(record));
 
   for (size_t i = 0; i < states_.size(); ++i) {
@@ -181,6 +183,58 @@ void WorldAgent::service(size_t demand) {
     s.v_s = sensor_visibility(cell_, i, states_[i], planned);
     result_.sensors.push_back(s);
   }
+}
+
+void WorldAgent::take_readings_at(DemandRecord& record) {
+  const Demand truth = cell_.demand_at(record.truth, now_);
+  ReadingsMessage message;
+  message.demand = record.demand;
+  message.time = now_;
+  for (size_t i : record.assigned) {
+    // A sensor that cannot see the object (occluded, out of view) has nothing to report.
+    if (sensor_visibility(cell_, i, states_[i], truth) <= 0.0) continue;
+    message.readings.push_back(readings_sim_.read(i, states_[i], truth.target, record.demand, now_));
+  }
+  record.measured = message.readings.size();
+  if (!message.readings.empty()) readings_.push_back(std::move(message));
+}
+
+std::optional<ReadingsMessage> WorldAgent::take_readings() {
+  if (readings_.empty()) return std::nullopt;
+  ReadingsMessage next = std::move(readings_.front());
+  readings_.pop_front();
+  return next;
+}
+
+namespace {
+
+std::string sensor_reasons(const SensorCell& cell, const std::vector<std::pair<size_t, std::string>>& reasons) {
+  std::string out;
+  for (const auto& [sensor, why] : reasons) out += (out.empty() ? "" : "; ") + cell.sensors[sensor].id + ": " + why;
+  std::replace(out.begin(), out.end(), ',', ' ');  // one CSV cell
+  return out;
+}
+
+}  // namespace
+
+void WorldAgent::on_fused(const FusedMessage& fused) {
+  const auto record = std::find_if(result_.demands.begin(), result_.demands.end(),
+                                   [&](const DemandRecord& d) { return d.demand == fused.demand; });
+  if (record == result_.demands.end())
+    throw ArgusError("world: fused estimate for demand instant " + std::to_string(fused.demand) + ", which it has not serviced");
+  const Target truth(record->truth, cell_.target_normal);
+  for (const Estimate& e : fused.estimates) {
+    const EstimationError error = estimation_error(e, truth, cell_.dimension);
+    if (e.method == FusionMethod::kInformation) {
+      record->error_information = error;
+    } else {
+      record->error_optimal_region = error;
+      record->guaranteed = e.guaranteed;
+      record->inconsistent.clear();
+      for (size_t s : e.inconsistent) record->inconsistent += (record->inconsistent.empty() ? "" : ";") + cell_.sensors[s].id;
+    }
+  }
+  record->rejected = sensor_reasons(cell_, fused.rejected);
 }
 
 void WorldAgent::record_missed(size_t demand) {
@@ -200,7 +254,11 @@ void WorldAgent::record_missed(size_t demand) {
   }
 }
 
-EpisodeResult WorldAgent::result() const { return result_; }
+EpisodeResult WorldAgent::result() const {
+  EpisodeResult r = result_;
+  r.summary = summarize(r.demands, scenario_.weights);  // fused estimates may land after the last tick
+  return r;
+}
 
 TrackerAgent::TrackerAgent(const Scenario& scenario)
     : scenario_(scenario), tracker_(scenario.tracker), demand_times_(demand_times(scenario)) {}
@@ -251,11 +309,28 @@ DispatchRequest request_of(const TickMessage& tick, const ForecastMessage& forec
   return r;
 }
 
+FusedMessage measure_and_fuse(const SensorCell& cell, FusionAgent& fusion, const ReadingsMessage& readings) {
+  fusion.expect(readings);
+  // An unusable measurement is turned away with its reason, which the fused message carries.
+  for (const Reading& r : readings.readings) fusion.offer(to_world(cell.sensors[r.sensor], cell.dimension, r));
+  return fusion.fuse(readings.demand);
+}
+
+void fuse_pending_readings(WorldAgent& world, FusionAgent& fusion) {
+  while (const auto readings = world.take_readings()) world.on_fused(measure_and_fuse(world.cell(), fusion, *readings));
+}
+
 EpisodeResult run_in_process(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed) {
   WorldAgent world(scenario, system, seed);
   TrackerAgent tracker(scenario);
   CoordinatorAgent coordinator(scenario, system);
-  while (const auto tick = world.next_tick()) world.on_decision(coordinator.on_round(*tick, tracker.on_tick(*tick)));
+  FusionAgent fusion(scenario);
+  for (;;) {
+    const auto tick = world.next_tick();
+    fuse_pending_readings(world, fusion);
+    if (!tick) break;
+    world.on_decision(coordinator.on_round(*tick, tracker.on_tick(*tick)));
+  }
   return world.result();
 }
 

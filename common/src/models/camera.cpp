@@ -82,6 +82,12 @@ std::optional<Covariance> CameraModel::covariance(const SensorPose& pose, const 
   return line_of_sight_matrix(g.line_of_sight, params_.depth_ratio * lateral, lateral, dimension_);
 }
 
+Covariance CameraModel::accuracy(const SensorPose& pose, const Target& target) const {
+  const CameraGeometry g = geometry(pose, target);
+  const double lateral = params_.position_variance * variance_factor(g);
+  return line_of_sight_matrix(g.line_of_sight, params_.depth_ratio * lateral, lateral, dimension_);
+}
+
 std::optional<Covariance> CameraModel::information(const SensorPose& pose, const Target& target) const {
   const CameraGeometry g = geometry(pose, target);
   if (!sees(g)) return std::nullopt;

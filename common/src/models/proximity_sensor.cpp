@@ -109,6 +109,16 @@ std::optional<Covariance> ProximityModel::covariance(const SensorPose& pose, con
   return Covariance(j * polar_variances.asDiagonal() * j.transpose());
 }
 
+Covariance ProximityModel::accuracy(const SensorPose& pose, const Target& target) const {
+  const PolarGeometry g = polar_geometry(pose, target.position);
+  VecN polar_variances(dimension_);
+  polar_variances(0) = range_variance(g.range);
+  polar_variances(1) = params_.c + params_.d * g.bearing * g.bearing;
+  if (dimension_ == 3) polar_variances(2) = params_.e + params_.f * g.elevation * g.elevation;
+  const Covariance j = jacobian(g);
+  return Covariance(j * polar_variances.asDiagonal() * j.transpose());
+}
+
 std::optional<Covariance> ProximityModel::information(const SensorPose& pose, const Target& target) const {
   const PolarGeometry g = polar_geometry(pose, target.position);
   if (!in_field_of_view(g)) return std::nullopt;

@@ -29,4 +29,13 @@ double SensorModel::visibility(const SensorPose& pose, const Target& target, Mat
   return 1.0 / covariance_norm(*r, norm);
 }
 
+Eigen::Matrix3d head_frame(double alpha, double beta) {
+  const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+  Eigen::Matrix3d r;
+  r.col(0) = Vec3(cb * ca, cb * sa, sb);
+  r.col(1) = Vec3(-sa, ca, 0.0);
+  r.col(2) = Vec3(-sb * ca, -sb * sa, cb);
+  return r;
+}
+
 }  // namespace argus

@@ -303,7 +303,7 @@ std::string checked_name(const YamlField& f, const char* what) {
 }
 
 SensorSpec read_sensor(const YamlField& f, const Scenario& s, const std::map<std::string, SensorModelPtr>& models) {
-  f.only_keys({"id", "model", "rail", "pan", "tilt", "initial", "dynamics"});
+  f.only_keys({"id", "model", "rail", "pan", "tilt", "rotation_offset", "initial", "dynamics"});
   SensorSpec spec;
   RailSensor& sensor = spec.sensor;
   sensor.id = checked_name(f.required("id"), "sensor id");
@@ -330,9 +330,66 @@ SensorSpec read_sensor(const YamlField& f, const Scenario& s, const std::map<std
     sensor.tilt = tilt->angle();
     if (s.dimension == 2 && sensor.tilt != 0.0) tilt->fail("must be 0 in a planar workspace");
   }
+  if (auto offset = f.optional("rotation_offset")) sensor.rotation_offset = offset->point(s.dimension);
   spec.initial = read_initial(f.required("initial"), sensor);
   spec.dynamics = read_dynamics(f.required("dynamics"));
   return spec;
+}
+
+void read_fusion(const YamlField& root, Scenario& s) {
+  const auto f = root.optional("fusion");
+  if (!f) return;
+  f->only_keys({"method", "interval_sigmas"});
+  if (auto m = f->optional("method")) {
+    const std::string method = m->text();
+    if (method == "information") s.fusion.method = FusionMethod::kInformation;
+    else if (method == "optimal-region") s.fusion.method = FusionMethod::kOptimalRegion;
+    else m->fail("unknown fusion method '" + method + "' (expected optimal-region or information)");
+  }
+  if (auto k = f->optional("interval_sigmas")) s.fusion.interval_sigmas = k->number_above(0.0);
+}
+
+size_t sensor_named(const YamlField& f, const Scenario& s) {
+  const std::string id = f.text();
+  for (size_t i = 0; i < s.sensors.size(); ++i)
+    if (s.sensors[i].sensor.id == id) return i;
+  f.fail("unknown sensor id '" + id + "'");
+}
+
+SensorFault read_fault(const YamlField& f, const Scenario& s) {
+  SensorFault fault;
+  fault.sensor = sensor_named(f.required("sensor"), s);
+  fault.from = f.required("from").number();
+  const YamlField kind = f.required("kind");
+  const std::string k = kind.text();
+  if (k == "bias") {
+    f.only_keys({"sensor", "kind", "from", "offset"});
+    fault.kind = FaultKind::kBias;
+    fault.offset = f.required("offset").point(s.dimension);
+  } else if (k == "stuck") {
+    f.only_keys({"sensor", "kind", "from"});
+    fault.kind = FaultKind::kStuck;
+  } else if (k == "outliers") {
+    f.only_keys({"sensor", "kind", "from", "probability", "sigma"});
+    fault.kind = FaultKind::kOutliers;
+    fault.probability = f.required("probability").number_in(0.0, 1.0);
+    fault.sigma = f.required("sigma").number_above(0.0);
+  } else {
+    kind.fail("unknown fault kind '" + k + "' (expected bias, stuck or outliers)");
+  }
+  return fault;
+}
+
+void read_faults(const YamlField& root, Scenario& s) {
+  const auto faults = root.optional("faults");
+  if (!faults) return;
+  std::set<size_t> faulty;
+  for (const YamlField& f : faults->items()) {
+    const SensorFault fault = read_fault(f, s);
+    if (!faulty.insert(fault.sensor).second)
+      f.required("sensor").fail("sensor '" + s.sensors[fault.sensor].sensor.id + "' already has a fault");
+    s.faults.push_back(fault);
+  }
 }
 
 std::vector<RuleSpec> read_rules(const YamlField& f) {
@@ -399,7 +456,7 @@ SystemSpec read_system(const YamlField& f, const Scenario& s) {
 Scenario read_scenario(const YAML::Node& document, const std::string& source) {
   const YamlField root(document, "", source);
   root.only_keys({"name", "description", "seed", "workspace", "trajectory", "overhead", "tracker", "dispatch",
-                  "sensor_models", "sensors", "obstacles", "systems"});
+                  "sensor_models", "sensors", "obstacles", "fusion", "faults", "systems"});
   Scenario s;
   s.source = source;
   s.name = checked_name(root.required("name"), "scenario name");
@@ -424,6 +481,8 @@ Scenario read_scenario(const YAML::Node& document, const std::string& source) {
   if (auto obstacles = root.optional("obstacles")) {
     for (const YamlField& o : obstacles->items()) s.obstacles.push_back(read_obstacle(o, s));
   }
+  read_fusion(root, s);
+  read_faults(root, s);
 
   const YamlField systems = root.required("systems");
   std::set<std::string> names;

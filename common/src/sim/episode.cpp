@@ -36,8 +36,35 @@ std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const Sens
   return std::make_unique<HeuristicDispatcher>(cell, options);
 }
 
+namespace {
+
+void add_error(ErrorSummary& s, const std::optional<EstimationError>& e) {
+  if (!e) return;
+  ++s.fused;
+  s.mean_e_position += e->position;
+  s.max_e_position = std::max(s.max_e_position, e->position);
+  if (e->orientation) {
+    s.mean_e_orientation = s.mean_e_orientation.value_or(0.0) + *e->orientation;
+    s.max_e_orientation = std::max(s.max_e_orientation.value_or(0.0), *e->orientation);
+  }
+}
+
+void finish_errors(ErrorSummary& s) {
+  if (s.fused == 0) return;
+  s.mean_e_position /= static_cast<double>(s.fused);
+  if (s.mean_e_orientation) *s.mean_e_orientation /= static_cast<double>(s.fused);
+}
+
+}  // namespace
+
 EpisodeSummary summarize(const std::vector<DemandRecord>& demands, const VisibilityWeights& weights) {
   EpisodeSummary s;
+  for (const DemandRecord& d : demands) {
+    add_error(s.information, d.error_information);
+    add_error(s.optimal_region, d.error_optimal_region);
+  }
+  finish_errors(s.information);
+  finish_errors(s.optimal_region);
   if (demands.empty()) return s;
   s.min_v_n = s.min_v_n_true = std::numeric_limits<double>::infinity();
   for (const DemandRecord& d : demands) {

@@ -23,6 +23,23 @@ std::string sensor_list(const std::vector<size_t>& members, const Scenario& scen
   return out;
 }
 
+// An empty cell for what was not estimated.
+std::string maybe(const std::optional<double>& v) { return v ? num(*v) : ""; }
+
+std::string error_cells(const std::optional<EstimationError>& e) {
+  return e ? num(e->position) + ',' + maybe(e->orientation) : std::string(",");
+}
+
+nlohmann::ordered_json error_json(const ErrorSummary& e) {
+  nlohmann::ordered_json j;
+  j["fused"] = e.fused;
+  j["mean_e_position"] = e.mean_e_position;
+  j["max_e_position"] = e.max_e_position;
+  j["mean_e_orientation"] = e.mean_e_orientation ? nlohmann::ordered_json(*e.mean_e_orientation) : nullptr;
+  j["max_e_orientation"] = e.max_e_orientation ? nlohmann::ordered_json(*e.max_e_orientation) : nullptr;
+  return j;
+}
+
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -33,13 +50,18 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 
 std::string demands_csv(const EpisodeResult& result, const Scenario& scenario) {
   std::ostringstream out;
-  out << "demand,t,true_x,true_y,true_z,pred_x,pred_y,pred_z,assigned,v_f,v_p,v_n,v_f_true,v_p_true,v_n_true,replans,coordination,left_out\n";
+  out << "demand,t,true_x,true_y,true_z,pred_x,pred_y,pred_z,assigned,v_f,v_p,v_n,v_f_true,v_p_true,v_n_true,replans,coordination,left_out,"
+         "measured,e_position_information,e_orientation_information,e_position_optimal_region,"
+         "e_orientation_optimal_region,or_guaranteed,inconsistent,rejected\n";
   for (const DemandRecord& d : result.demands) {
     out << d.demand << ',' << num(d.time) << ',' << num(d.truth.x()) << ',' << num(d.truth.y()) << ','
         << num(d.truth.z()) << ',' << num(d.planned.x()) << ',' << num(d.planned.y()) << ','
         << num(d.planned.z()) << ',' << sensor_list(d.assigned, scenario) << ',' << num(d.v_f) << ','
         << num(d.v_p) << ',' << num(d.v_n) << ',' << num(d.v_f_true) << ',' << num(d.v_p_true) << ','
-        << num(d.v_n_true) << ',' << d.replans << ',' << d.coordination << ',' << d.left_out << '\n';
+        << num(d.v_n_true) << ',' << d.replans << ',' << d.coordination << ',' << d.left_out << ',' << d.measured
+        << ',' << error_cells(d.error_information) << ',' << error_cells(d.error_optimal_region) << ','
+        << (d.error_optimal_region ? (d.guaranteed ? "yes" : "no") : "") << ',' << d.inconsistent << ','
+        << d.rejected << '\n';
   }
   return out.str();
 }
@@ -76,6 +98,13 @@ std::string summary_json(const EpisodeResult& result, const Scenario& scenario, 
   j["mean_v_n_true"] = s.mean_v_n_true;
   j["min_v_n_true"] = s.min_v_n_true;
   j["replans"] = s.replans;
+  // Estimation errors (seed 002 eqs 20-21) of the method the scenario selects, then of both.
+  const ErrorSummary& chosen = scenario.fusion.method == FusionMethod::kInformation ? s.information : s.optimal_region;
+  j["fusion_method"] = to_string(scenario.fusion.method);
+  j["mean_e_position"] = chosen.mean_e_position;
+  j["max_e_position"] = chosen.max_e_position;
+  j["errors"]["information"] = error_json(s.information);
+  j["errors"]["optimal-region"] = error_json(s.optimal_region);
   return j.dump(2) + "\n";
 }
 

@@ -9,6 +9,7 @@
 // answers with a forecast of the horizon; the coordinator answers both with a decision; the
 // world applies it and moves on. The world advances simulated time only between rounds.
 
+#include "argus/agents/fusion_agent.hpp"
 #include "argus/agents/messages.hpp"
 #include "argus/scenario/scenario.hpp"
 #include "argus/sim/episode.hpp"
@@ -37,7 +38,16 @@ class WorldAgent {
   std::optional<TickMessage> tick_without_waiting();
   bool offer_decision(const DecisionMessage& decision);
 
-  // The record of the run so far (complete once next_tick() returned nothing).
+  // Readings the world took at a demand instant it serviced since last asked (the fusion
+  // subset's members that see the object). In lockstep the caller hands them to the sensor
+  // agents and gives the fused estimates back through on_fused() before the next tick.
+  std::optional<ReadingsMessage> take_readings();
+  // Records the errors of the fused estimates of a serviced instant (the post-process
+  // evaluation of seed 002 §4.2). Throws ArgusError for an instant the world has no record of.
+  void on_fused(const FusedMessage& fused);
+
+  // The record of the run so far (complete once next_tick() returned nothing and every
+  // reading's estimate is in).
   EpisodeResult result() const;
   const SensorCell& cell() const { return cell_; }
 
@@ -54,11 +64,14 @@ class WorldAgent {
   void apply(const DecisionMessage& decision, bool plans_interval);
   void service(size_t demand);
   void record_missed(size_t demand);
+  void take_readings_at(DemandRecord& record);
 
   const Scenario& scenario_;
   SensorCell cell_;
   std::vector<RailState> states_;
   GaussianNoise noise_;
+  ReadingSimulator readings_sim_;
+  std::deque<ReadingsMessage> readings_;
   std::vector<double> demand_times_;
   size_t next_observation_ = 0;
   size_t next_demand_ = 0;
@@ -106,7 +119,13 @@ class CoordinatorAgent {
 // into `tick` and `forecast`, which must outlive it.
 DispatchRequest request_of(const TickMessage& tick, const ForecastMessage& forecast);
 
-// The three agents wired directly, in one thread: argus-sim's path.
+// The sensor agents' and the data-fusion agent's part of a demand instant, wired directly:
+// every reading to the world frame by its sensor, then fused.
+FusedMessage measure_and_fuse(const SensorCell& cell, FusionAgent& fusion, const ReadingsMessage& readings);
+// Hands every reading the world has taken to measure_and_fuse and the estimates back.
+void fuse_pending_readings(WorldAgent& world, FusionAgent& fusion);
+
+// The agents wired directly, in one thread: argus-sim's path.
 EpisodeResult run_in_process(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);
 
 }  // namespace argus

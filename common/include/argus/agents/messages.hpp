@@ -3,6 +3,8 @@
 // converts them to and from the IDL types of idl/argus.idl; the algorithms never see those.
 
 #include "argus/dispatch/dispatcher.hpp"
+#include "argus/fusion/fuse.hpp"
+#include "argus/fusion/measurement.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -37,6 +39,23 @@ struct DecisionMessage {
   DispatchPlan plan;
   int replanned = 0;
   std::vector<std::pair<size_t, std::string>> left_out;  // sensor index, why (real time)
+};
+
+// The world's readings at a demand instant: one per member of the fusion subset that sees
+// the object, in the subset's order. Each sensor agent turns its own into a measurement; the
+// data-fusion agent learns from it whose measurements to wait for.
+struct ReadingsMessage {
+  int demand = 0;
+  double time = 0.0;
+  std::vector<Reading> readings;
+};
+
+// The data-fusion agent's estimates of a demand instant, one per method (information first),
+// and the measurements it turned away. No estimate when no usable measurement arrived.
+struct FusedMessage {
+  int demand = 0;
+  std::vector<Estimate> estimates;
+  std::vector<std::pair<size_t, std::string>> rejected;  // sensor index, why
 };
 
 }  // namespace argus

@@ -17,8 +17,17 @@ struct RailSensor {
   AngleLimits pan;
   double tilt = 0.0;  // fixed elevation beta of the axis (3-D), rad
   SensorModelPtr model;
+  // Where the sensing centre sits in the head frame, measured from the pan axis (seed 002
+  // Appendix C: a camera's frame and its rotation axis need not coincide). Visibility is
+  // planned at the axis; readings are taken from the sensing centre.
+  Vec3 rotation_offset = Vec3::Zero();
 
   SensorPose pose(const RailState& state) const { return {rail.point(state.u), state.alpha, tilt}; }
+  SensorPose sensing_pose(const RailState& state) const {
+    SensorPose p = pose(state);
+    p.position += head_frame(p.alpha, p.beta) * rotation_offset;
+    return p;
+  }
 };
 
 // A demand point as the sensors will meet it: where the object is (and which way its marker

@@ -57,6 +57,7 @@ class CameraModel final : public SensorModel {
   double normal_variance(const SensorPose& pose, const Target& target) const;
 
   std::optional<Covariance> covariance(const SensorPose& pose, const Target& target) const override;
+  Covariance accuracy(const SensorPose& pose, const Target& target) const override;
   std::optional<Covariance> information(const SensorPose& pose, const Target& target) const override;
   double visibility(const SensorPose& pose, const Target& target, MatrixNorm norm) const override;
 

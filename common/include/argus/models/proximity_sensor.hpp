@@ -53,6 +53,7 @@ class ProximityModel final : public SensorModel {
   Vec3 to_cartesian(const SensorPose& pose, double range, double bearing, double elevation) const;
 
   std::optional<Covariance> covariance(const SensorPose& pose, const Target& target) const override;
+  Covariance accuracy(const SensorPose& pose, const Target& target) const override;
   // sum_i e_i e_i^T / lambda_i over the orthonormal range/bearing/elevation directions e_i
   // and principal variances lambda_i: R^-1 without inverting R.
   std::optional<Covariance> information(const SensorPose& pose, const Target& target) const override;

@@ -41,6 +41,11 @@ struct PolarGeometry {
 
 PolarGeometry polar_geometry(const SensorPose& pose, const Vec3& target);
 
+// The sensor head's frame in world coordinates, as columns: x along the axis (pan alpha,
+// elevation beta), y to its left in the world x-y plane, z = x cross y (up when beta = 0).
+// Readings in a sensor's own frame are expressed in it (docs/models.md, "Measurements").
+Eigen::Matrix3d head_frame(double alpha, double beta);
+
 class SensorModel {
  public:
   virtual ~SensorModel() = default;
@@ -51,6 +56,11 @@ class SensorModel {
   // Measurement covariance R in world Cartesian coordinates, or nothing when the target
   // is outside the field of view (infinite variance).
   virtual std::optional<Covariance> covariance(const SensorPose& pose, const Target& target) const = 0;
+
+  // The a-priori accuracy of a reading of `target` taken from `pose`: the model's covariance
+  // with the field-of-view cut lifted (the variance formulas where they are finite). A sensor
+  // agent states it for the point it measured, which noise can carry just outside its view.
+  virtual Covariance accuracy(const SensorPose& pose, const Target& target) const = 0;
 
   // Information matrix R^-1 (nothing outside the field of view); what fusion adds up.
   // Models override it with a form that needs no general matrix inverse.

@@ -6,6 +6,7 @@
 #include "argus/dispatch/agent_dispatcher.hpp"
 #include "argus/dispatch/dispatcher.hpp"
 #include "argus/dispatch/sensor_cell.hpp"
+#include "argus/fusion/fuse.hpp"
 #include "argus/tracker/kalman.hpp"
 #include "argus/world/trajectory.hpp"
 
@@ -73,6 +74,8 @@ struct Scenario {
   std::vector<SensorSpec> sensors;
   std::vector<MovingObstacle> obstacles;
   Vec3 target_normal = Vec3::UnitZ();  // unit normal of the object's marker
+  FusionOptions fusion;
+  std::vector<SensorFault> faults;     // at most one per sensor
   std::vector<SystemSpec> systems;
 
   const SystemSpec& system(const std::string& name) const;  // throws naming the known systems

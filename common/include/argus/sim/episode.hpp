@@ -5,6 +5,7 @@
 // argus-sim's library path; it reads no clock.
 
 #include "argus/dispatch/dispatcher.hpp"
+#include "argus/fusion/fuse.hpp"
 #include "argus/scenario/scenario.hpp"
 
 #include <cstdint>
@@ -28,6 +29,14 @@ struct DemandRecord {
   int replans = 0;  // demand points replaced during the search interval
   std::string coordination;  // how the fusion subset was agreed (judge outcome for agents)
   std::string left_out;      // sensors the decision left out, and why ("S2: no proposal by ...")
+  // Data fusion (seed 002 §4.1): readings taken, the errors of each method's estimate
+  // (eqs 20-21; nothing when no measurement was fused), and Optimal Region's verdict.
+  size_t measured = 0;
+  std::optional<EstimationError> error_information;
+  std::optional<EstimationError> error_optimal_region;
+  bool guaranteed = false;   // Optimal Region found n - n_f intervals meeting on every axis
+  std::string inconsistent;  // sensors whose intervals missed Optimal Region's region
+  std::string rejected;      // measurements the fusion agent turned away, and why
 };
 
 struct SensorRecord {
@@ -39,6 +48,15 @@ struct SensorRecord {
   double v_s = 0.0;  // single-sensor visibility of the planned point (eq 1)
 };
 
+// Estimation errors of one fusion method over the instants it fused.
+struct ErrorSummary {
+  size_t fused = 0;
+  double mean_e_position = 0.0;
+  double max_e_position = 0.0;
+  std::optional<double> mean_e_orientation;  // when normals are estimated
+  std::optional<double> max_e_orientation;
+};
+
 struct EpisodeSummary {
   double mean_v_n = 0.0;
   double min_v_n = 0.0;
@@ -47,6 +65,8 @@ struct EpisodeSummary {
   double mean_v_n_true = 0.0;
   double min_v_n_true = 0.0;
   int replans = 0;
+  ErrorSummary information;
+  ErrorSummary optimal_region;
 };
 
 struct EpisodeResult {

@@ -11,10 +11,10 @@ namespace argus {
 class GaussianNoise {
  public:
   explicit GaussianNoise(std::uint64_t seed) : engine_(seed) {}
-  double next();  // N(0, 1)
+  double next();          // N(0, 1)
+  double uniform_open();  // in (0, 1)
 
  private:
-  double uniform_open();  // in (0, 1)
   std::mt19937_64 engine_;
   double spare_ = 0.0;
   bool has_spare_ = false;

@@ -1,0 +1,49 @@
+#pragma once
+// Fusing the measurements of a demand instant into one estimate of the object's pose:
+// inverse-covariance (information) fusion, seed 000 eq 6a, and the fault-tolerant
+// Optimal-Region fusion of seed 002 eqs 16-19 applied axis by axis. Estimation errors of
+// eqs 20-21.
+
+#include "argus/fusion/measurement.hpp"
+#include "argus/fusion/optimal_region.hpp"
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace argus {
+
+enum class FusionMethod { kInformation, kOptimalRegion };
+std::string to_string(FusionMethod method);
+
+struct FusionOptions {
+  FusionMethod method = FusionMethod::kOptimalRegion;  // the estimate a system reports first
+  // delta of eq 16 as a multiple of the standard deviation the sensor states for the axis.
+  double interval_sigmas = 3.0;
+};
+
+struct Estimate {
+  FusionMethod method = FusionMethod::kInformation;
+  Vec3 position = Vec3::Zero();
+  std::optional<Vec3> normal;       // when the measurements carry normals
+  bool guaranteed = true;           // Optimal Region: every axis found n - n_f intervals meeting
+  std::vector<size_t> inconsistent; // sensors whose interval missed the region on some axis
+};
+
+// x = (sum R_i^-1)^-1 sum R_i^-1 z_i; the normal as the inverse-variance weighted mean
+// direction. Throws ArgusError for no measurement.
+Estimate information_fusion(std::span<const Measurement> measurements, int dimension);
+
+// Per axis (x, y[, z], and each normal component), intervals z_i +- interval_sigmas sigma_i,
+// fused with the largest n_f < n/2. Throws ArgusError for no measurement.
+Estimate optimal_region_fusion(std::span<const Measurement> measurements, int dimension, double interval_sigmas);
+
+struct EstimationError {
+  double position = 0.0;                  // e_position, eq 20, m
+  std::optional<double> orientation;      // e_orientation, eq 21, rad (when normals are estimated)
+};
+
+EstimationError estimation_error(const Estimate& estimate, const Target& truth, int dimension);
+
+}  // namespace argus

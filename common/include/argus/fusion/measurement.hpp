@@ -1,0 +1,77 @@
+#pragma once
+// Measurements of the object at a demand instant (seed 002 §4.1, Appendix C).
+//
+// The world simulates what each physical sensor reports in its own head frame (head_frame()):
+// a proximity sensor its range, bearing and elevation (seed 000 Fig. 2), a camera the marker's
+// position and surface normal. Noise is drawn from the sensor model's covariance at the true
+// pose, and faults (bias, stuck, outliers) act from a given time. The sensor agent turns the
+// reading into the world frame from its own pose, sensing centre offset included, and states
+// its accuracy there; that is what the data-fusion agent fuses.
+
+#include "argus/dispatch/sensor_cell.hpp"
+#include "argus/sim/random.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace argus {
+
+enum class FaultKind { kBias, kStuck, kOutliers };
+std::string to_string(FaultKind kind);
+
+// A sensor that goes wrong from `from` (simulated seconds) on.
+struct SensorFault {
+  size_t sensor = 0;
+  FaultKind kind = FaultKind::kBias;
+  double from = 0.0;
+  Vec3 offset = Vec3::Zero();  // bias: the object is read as if it were displaced by this, m
+  double probability = 0.0;    // outliers: chance that a reading is one
+  double sigma = 0.0;          // outliers: per-axis standard deviation of the displacement, m
+};
+
+// What a sensor reports in its head frame, with its joint encoders at the time.
+struct Reading {
+  size_t sensor = 0;
+  int demand = 0;
+  double time = 0.0;
+  RailState state;             // the sensor's configuration when it read
+  Vec3 values = Vec3::Zero();  // proximity: (range, bearing, elevation); camera: position
+  std::optional<Vec3> normal;  // camera: the marker's unit normal in the head frame
+};
+
+// A reading in world coordinates with the accuracy the sensor claims for it.
+struct Measurement {
+  size_t sensor = 0;
+  int demand = 0;
+  double time = 0.0;
+  Vec3 position = Vec3::Zero();
+  Covariance covariance;             // dimension x dimension
+  std::optional<Vec3> normal;        // unit, world frame
+  double normal_variance = 0.0;      // rad^2 per direction across the normal
+};
+
+// Simulates the readings at the demand instants: draws the noise of every reading in the same
+// order whatever the faults are, so a faulty run differs from a sound one by its faults only.
+class ReadingSimulator {
+ public:
+  ReadingSimulator(const SensorCell& cell, std::vector<SensorFault> faults, std::uint64_t seed);
+
+  // Sensor `sensor` at `state` reads the object at `truth` (position and marker normal).
+  Reading read(size_t sensor, const RailState& state, const Target& truth, int demand, double time);
+
+ private:
+  Vec3 sensed_values(size_t sensor, const SensorPose& pose, const Target& truth, std::optional<Vec3>& normal);
+
+  const SensorCell& cell_;
+  std::vector<SensorFault> faults_;
+  GaussianNoise noise_;
+  std::vector<std::optional<Reading>> last_sound_;  // per sensor: what a stuck sensor repeats
+};
+
+// The sensor agent's part: the reading in world coordinates from the sensor's pose at the
+// reading (rotation-centre offset included), with the model's accuracy at the measured point.
+// Throws ArgusError for a reading of another sensor kind or a non-finite value.
+Measurement to_world(const RailSensor& sensor, int dimension, const Reading& reading);
+
+}  // namespace argus

@@ -1,0 +1,80 @@
+#include "argus/agents/fusion_agent.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+
+namespace argus {
+
+FusionAgent::FusionAgent(const Scenario& scenario) : scenario_(scenario) {}
+
+void FusionAgent::expect(const ReadingsMessage& readings) {
+  if (readings.demand <= fused_up_to_ || open_.count(readings.demand))
+    throw ArgusError("fusion: readings of demand instant " + std::to_string(readings.demand) + " arrived twice");
+  Open& open = open_[readings.demand];
+  for (const Reading& r : readings.readings) open.expected.insert(r.sensor);
+}
+
+namespace {
+
+std::optional<std::string> unusable(const Measurement& m, int dimension) {
+  if (!m.position.allFinite() || !m.covariance.allFinite() || (m.normal && !m.normal->allFinite()) ||
+      !std::isfinite(m.normal_variance))
+    return "a value is not a finite number";
+  if (m.covariance.rows() != dimension || m.covariance.cols() != dimension)
+    return "covariance is not " + std::to_string(dimension) + " x " + std::to_string(dimension);
+  if (m.covariance.llt().info() != Eigen::Success) return "covariance is not positive definite";
+  if (m.normal && !(m.normal_variance > 0.0)) return "normal variance is not > 0";
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> FusionAgent::offer(const Measurement& m) {
+  if (m.demand <= fused_up_to_ && !open_.count(m.demand))
+    return "stale demand instant " + std::to_string(m.demand) + " (already fused)";
+  const auto it = open_.find(m.demand);
+  if (it == open_.end()) return "demand instant " + std::to_string(m.demand) + " has no readings";
+  Open& open = it->second;
+  const std::string who = m.sensor < scenario_.sensors.size() ? scenario_.sensors[m.sensor].sensor.id : std::to_string(m.sensor);
+  if (!open.expected.count(m.sensor)) return "sensor " + who + " did not read at demand instant " + std::to_string(m.demand);
+  if (open.arrived.count(m.sensor)) return "second measurement of sensor " + who;
+  if (auto why = unusable(m, scenario_.dimension)) {
+    open.rejected.emplace_back(m.sensor, *why);
+    open.expected.erase(m.sensor);  // it answered, unusably: do not wait for it
+    return why;
+  }
+  open.arrived.emplace(m.sensor, m);
+  return std::nullopt;
+}
+
+std::vector<size_t> FusionAgent::missing(int demand) const {
+  std::vector<size_t> out;
+  const auto it = open_.find(demand);
+  if (it == open_.end()) return out;
+  for (size_t s : it->second.expected)
+    if (!it->second.arrived.count(s)) out.push_back(s);
+  return out;
+}
+
+bool FusionAgent::complete(int demand) const { return open_.count(demand) && missing(demand).empty(); }
+
+FusedMessage FusionAgent::fuse(int demand, const std::string& missing_reason) {
+  const auto it = open_.find(demand);
+  if (it == open_.end()) throw ArgusError("fusion: demand instant " + std::to_string(demand) + " is not open");
+  FusedMessage out;
+  out.demand = demand;
+  for (size_t s : missing(demand)) it->second.rejected.emplace_back(s, missing_reason);
+  out.rejected = it->second.rejected;
+  std::vector<Measurement> measurements;
+  for (const auto& [sensor, m] : it->second.arrived) measurements.push_back(m);
+  if (!measurements.empty()) {
+    out.estimates.push_back(information_fusion(measurements, scenario_.dimension));
+    out.estimates.push_back(optimal_region_fusion(measurements, scenario_.dimension, scenario_.fusion.interval_sigmas));
+  }
+  open_.erase(it);
+  fused_up_to_ = std::max(fused_up_to_, demand);
+  return out;
+}
+
+}  // namespace argus

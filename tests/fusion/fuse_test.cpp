@@ -1,0 +1,133 @@
+#include "argus/fusion/fuse.hpp"
+
+#include "argus/agents/fusion_agent.hpp"
+#include "argus/models/camera.hpp"
+#include "argus/models/proximity_sensor.hpp"
+#include "argus/scenario/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace argus {
+namespace {
+
+Measurement at(size_t sensor, const Vec3& p, double sigma, int dimension = 2) {
+  Measurement m;
+  m.sensor = sensor;
+  m.position = p;
+  m.covariance = Covariance::Identity(dimension, dimension) * sigma * sigma;
+  return m;
+}
+
+TEST(InformationFusion, WeighsByInverseCovariance) {
+  const std::vector<Measurement> ms{at(0, {0.0, 0.0, 0.0}, 1.0), at(1, {3.0, 0.0, 0.0}, std::sqrt(0.5))};
+  const Estimate e = information_fusion(ms, 2);
+  EXPECT_NEAR(e.position.x(), 2.0, 1e-12);  // weights 1 and 2
+  EXPECT_NEAR(e.position.y(), 0.0, 1e-12);
+  EXPECT_FALSE(e.normal.has_value());
+}
+
+// Sound sensors read the object at the origin within their stated accuracy; the faulty one is
+// the most precise and biased, the case where inverse-covariance fusion follows it.
+std::vector<Measurement> four_with_faulty(size_t faulty) {
+  std::vector<Measurement> ms{at(0, {0.010, -0.005, 0}, 0.01), at(1, {-0.008, 0.004, 0}, 0.01),
+                              at(2, {0.004, 0.009, 0}, 0.01), at(3, {-0.006, -0.007, 0}, 0.01)};
+  for (size_t i = 0; i < faulty; ++i) ms[i] = at(i, {0.20 + 0.3 * static_cast<double>(i), 0.15, 0}, 0.002);
+  return ms;
+}
+
+// The bound of the sound sensors on one axis: the hull of their 3-sigma intervals.
+Interval sound_bound(const std::vector<Measurement>& ms, size_t faulty, int axis) {
+  Interval b{1e9, -1e9};
+  for (size_t i = faulty; i < ms.size(); ++i) {
+    const double d = 3.0 * std::sqrt(ms[i].covariance(axis, axis));
+    b = {std::min(b.lo, ms[i].position(axis) - d), std::max(b.hi, ms[i].position(axis) + d)};
+  }
+  return b;
+}
+
+TEST(OptimalRegionFusion, OneFaultyOfFourStaysWithinTheSoundSensors) {
+  const auto ms = four_with_faulty(1);
+  const Estimate robust = optimal_region_fusion(ms, 2, 3.0);
+  const Estimate plain = information_fusion(ms, 2);
+  EXPECT_TRUE(robust.guaranteed);
+  ASSERT_EQ(robust.inconsistent, std::vector<size_t>{0});
+  for (int a = 0; a < 2; ++a) EXPECT_TRUE(sound_bound(ms, 1, a).contains(robust.position(a))) << "axis " << a;
+  EXPECT_FALSE(sound_bound(ms, 1, 0).contains(plain.position.x()));
+  EXPECT_LT(estimation_error(robust, Target(Vec3::Zero()), 2).position, 0.03);
+  EXPECT_GT(estimation_error(plain, Target(Vec3::Zero()), 2).position, 0.1);
+}
+
+TEST(OptimalRegionFusion, TwoFaultyOfFourSaysTheBoundIsGone) {
+  const Estimate robust = optimal_region_fusion(four_with_faulty(2), 2, 3.0);
+  EXPECT_FALSE(robust.guaranteed);
+}
+
+TEST(OptimalRegionFusion, FusesNormalsAndRefusesBadInput) {
+  std::vector<Measurement> ms{at(0, Vec3::Zero(), 0.01, 3), at(1, Vec3::Zero(), 0.01, 3), at(2, Vec3::Zero(), 0.01, 3)};
+  const Vec3 n = Vec3(0.0, -1.0, 1.0).normalized();
+  for (Measurement& m : ms) m.normal = n, m.normal_variance = 1e-3;
+  const Estimate e = optimal_region_fusion(ms, 3, 3.0);
+  ASSERT_TRUE(e.normal.has_value());
+  EXPECT_NEAR(estimation_error(e, Target(Vec3::Zero(), n), 3).orientation.value(), 0.0, 1e-9);
+  EXPECT_THROW(optimal_region_fusion({}, 2, 3.0), ArgusError);
+  EXPECT_THROW(information_fusion({}, 2), ArgusError);
+  EXPECT_THROW(optimal_region_fusion(ms, 3, 0.0), ArgusError);
+}
+
+const Scenario& straight() {
+  static const Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml");
+  return s;
+}
+
+ReadingsMessage readings_of(int demand, std::initializer_list<size_t> sensors) {
+  ReadingsMessage r;
+  r.demand = demand;
+  for (size_t s : sensors) r.readings.push_back({s, demand, 0.0, {}, Vec3::Zero(), std::nullopt});
+  return r;
+}
+
+Measurement of(size_t sensor, int demand) {
+  Measurement m = at(sensor, {0.5, 0.5, 0.0}, 0.01);
+  m.demand = demand;
+  return m;
+}
+
+TEST(FusionAgent, RejectsBadMeasurementsWithAReason) {
+  FusionAgent agent(straight());
+  agent.expect(readings_of(0, {0, 1, 2}));
+  EXPECT_FALSE(agent.offer(of(0, 0)).has_value());
+  Measurement nan = of(1, 0);
+  nan.position.x() = std::nan("");
+  EXPECT_NE(agent.offer(nan).value().find("not a finite number"), std::string::npos);
+  EXPECT_NE(agent.offer(of(3, 0)).value().find("did not read"), std::string::npos);
+  EXPECT_NE(agent.offer(of(0, 0)).value().find("second measurement"), std::string::npos);
+  EXPECT_NE(agent.offer(of(2, 5)).value().find("has no readings"), std::string::npos);
+  Measurement singular = of(2, 0);
+  singular.covariance(0, 0) = -1.0;
+  EXPECT_NE(agent.offer(singular).value().find("positive definite"), std::string::npos);
+  EXPECT_TRUE(agent.complete(0));  // every sensor answered, two of them unusably
+  const FusedMessage fused = agent.fuse(0);
+  EXPECT_EQ(fused.estimates.size(), 2u);
+  EXPECT_EQ(fused.rejected.size(), 2u);
+  EXPECT_NE(agent.offer(of(1, 0)).value().find("stale"), std::string::npos);
+  EXPECT_THROW(agent.expect(readings_of(0, {0})), ArgusError);
+}
+
+TEST(FusionAgent, FusesWhatArrivedAndNamesTheMissing) {
+  FusionAgent agent(straight());
+  agent.expect(readings_of(3, {0, 1, 2}));
+  EXPECT_FALSE(agent.offer(of(1, 3)).has_value());
+  EXPECT_FALSE(agent.complete(3));
+  EXPECT_EQ(agent.missing(3), (std::vector<size_t>{0, 2}));
+  const FusedMessage fused = agent.fuse(3, "no measurement by the deadline");
+  EXPECT_EQ(fused.estimates.size(), 2u);
+  ASSERT_EQ(fused.rejected.size(), 2u);
+  EXPECT_EQ(fused.rejected[0].second, "no measurement by the deadline");
+  agent.expect(readings_of(4, {0}));
+  EXPECT_TRUE(agent.fuse(4).estimates.empty());
+}
+
+}  // namespace
+}  // namespace argus
