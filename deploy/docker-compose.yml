@@ -31,3 +31,38 @@ services:
     ipc: host
     entrypoint: [argus-coordinator]
     command: *run
+  sensor-S1:
+    image: argus:latest
+    depends_on: [world]
+    network_mode: host
+    ipc: host
+    entrypoint: [argus-sensor, --id, S1]
+    command: *run
+  sensor-S2:
+    image: argus:latest
+    depends_on: [world]
+    network_mode: host
+    ipc: host
+    entrypoint: [argus-sensor, --id, S2]
+    command: *run
+  sensor-S3:
+    image: argus:latest
+    depends_on: [world]
+    network_mode: host
+    ipc: host
+    entrypoint: [argus-sensor, --id, S3]
+    command: *run
+  sensor-S4:
+    image: argus:latest
+    depends_on: [world]
+    network_mode: host
+    ipc: host
+    entrypoint: [argus-sensor, --id, S4]
+    command: *run
+  fusion:
+    image: argus:latest
+    depends_on: [world]
+    network_mode: host
+    ipc: host
+    entrypoint: [argus-fusion]
+    command: *run

@@ -66,6 +66,15 @@ endif()
 if(ARGUS_WITH_DDS)
   argus_test(dds_test dds/convert_test.cpp)
   target_link_libraries(dds_test PRIVATE Argus::dds)
+  # argus-fusion as a process fed by hand (DDS domain 130).
+  add_executable(fusion_process_test dds/fusion_process_test.cpp)
+  argus_target_options(fusion_process_test)
+  target_link_libraries(fusion_process_test PRIVATE Argus::dds GTest::gtest GTest::gtest_main)
+  target_compile_definitions(fusion_process_test PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             ARGUS_FUSION_EXE="$<TARGET_FILE:argus-fusion>")
+  add_dependencies(fusion_process_test argus-fusion)
+  add_test(NAME fusion_process COMMAND fusion_process_test)
+  set_tests_properties(fusion_process PROPERTIES TIMEOUT 120)
 endif()
 argus_test(optimize_test optimize/flexible_tolerance_test.cpp optimize/initial_configuration_test.cpp)
 add_test(NAME argus_optimize_cli

@@ -1,10 +1,13 @@
-// argus-sensor: one sensor agent of seed 002 (its 2^m service-combination search, its ranked
-// proposals, answers to the judge's rank requests). One process per sensor.
+// argus-sensor: the agent of one sensor, one process per sensor. In every system it turns the
+// sensor's readings into world-frame measurements for the data-fusion agent; in a system
+// dispatched by agents (seed 002) it also runs the 2^m service-combination search, offers its
+// ranked proposals and answers the judge's rank requests.
 
 #include "../agent_main.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"argus-sensor: the agent of one sensor (seed 002); run one per sensor of a system dispatched by agents."};
+  CLI::App app{"argus-sensor: the agent of one sensor; run one per sensor. It reports the sensor's measurements in world "
+               "coordinates and, in a system dispatched by agents (seed 002), proposes the sensor's service plans."};
   argus::agents::AgentFlags flags;
   std::string id;
   argus::agents::add_agent_flags(app, flags);

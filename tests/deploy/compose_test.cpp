@@ -2,6 +2,8 @@
 // reading them: one service per agent, each running the agent executable the launcher runs
 // with the flags the agents accept, on files that exist in the repository.
 
+#include "argus/scenario/scenario.hpp"
+
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -24,8 +26,19 @@ TEST(Compose, OneServicePerAgentWithTheLaunchersFlags) {
   const YAML::Node compose = YAML::LoadFile((kSource / "deploy/docker-compose.yml").string());
   const YAML::Node services = compose["services"];
   ASSERT_TRUE(services.IsMap());
-  const std::map<std::string, std::string> agents{{"world", "argus-world"}, {"tracker", "argus-tracker"},
-                                                  {"coordinator", "argus-coordinator"}};
+  // The agents argus-launch starts for a heuristic system: world, tracker, coordinator, one
+  // sensor agent per sensor of the scenario, and the data-fusion agent.
+  std::map<std::string, std::string> agents{{"world", "argus-world"}, {"tracker", "argus-tracker"},
+                                            {"coordinator", "argus-coordinator"}, {"fusion", "argus-fusion"}};
+  const std::string named = flag_value(services["world"]["command"], "--scenario");
+  const argus::Scenario scenario = argus::load_scenario((kSource / named).string());
+  for (const argus::SensorSpec& spec : scenario.sensors) {
+    const std::string service = "sensor-" + spec.sensor.id;
+    agents[service] = "argus-sensor";
+    ASSERT_TRUE(services[service].IsMap()) << "no service for sensor " << spec.sensor.id;
+    EXPECT_EQ(flag_value(services[service]["entrypoint"], "--id"), spec.sensor.id) << service;
+  }
+  EXPECT_EQ(services.size(), agents.size()) << "one service per agent, no more";
   std::set<std::string> runs;
   for (const auto& [service, executable] : agents) {
     const YAML::Node s = services[service];

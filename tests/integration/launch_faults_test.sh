@@ -11,10 +11,9 @@ trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 scenario=$src/deploy/scenarios/naish2001-straight.yaml
 
-make_bin() {  # a bin dir with the real world and tracker and the given coordinator script
+make_bin() {  # a bin dir with the real agents but for the given coordinator script
   mkdir -p "$work/$1"
-  ln -sf "$agents/argus-world" "$work/$1/argus-world"
-  ln -sf "$agents/argus-tracker" "$work/$1/argus-tracker"
+  for agent in argus-world argus-tracker argus-sensor argus-fusion; do ln -sf "$agents/$agent" "$work/$1/$agent"; done
   printf '#!/usr/bin/env bash\n%s\n' "$2" > "$work/$1/argus-coordinator"
   chmod +x "$work/$1/argus-coordinator"
 }

@@ -1,7 +1,7 @@
 // argus-launch: the whole local cluster of a run as separate processes over DDS, one system
-// after another: argus-world and argus-tracker, then argus-coordinator (heuristic and
-// non-dispatching systems) or one argus-sensor per sensor with argus-referee and argus-judge
-// (systems dispatched by agents). Writes the same result files as argus-sim.
+// after another: argus-world, argus-tracker, argus-coordinator (heuristic and non-dispatching
+// systems) or argus-referee and argus-judge (systems dispatched by agents), one argus-sensor
+// per sensor, and argus-fusion. Writes the same result files as argus-sim.
 
 #include "process_group.hpp"
 
@@ -59,31 +59,33 @@ std::vector<std::string> agent_args(const std::string& exe, const LaunchFlags& f
 }
 
 struct AgentCommand {
-  std::string role;  // world, tracker, coordinator, sensor, referee, judge
+  std::string role;  // world, tracker, coordinator, sensor, referee, judge, fusion
   std::string name;  // for messages
   std::vector<std::string> argv;
 };
 
-// The processes of one system's run: the world and tracker, then the coordinator or, for a
-// system dispatched by agents (seed 002), one sensor agent per sensor, the referee and judge.
+// The processes of one system's run: the world and tracker, the coordinator (unless agents
+// dispatch the system), one sensor agent per sensor, the referee and judge (when agents
+// dispatch it), and the data-fusion agent.
 std::vector<AgentCommand> cluster_of(const argus::Scenario& scenario, const LaunchFlags& f, const std::string& bin,
                                      const std::string& system, std::uint64_t seed) {
+  const bool by_agents = scenario.system(system).dispatcher == argus::DispatcherKind::kAgents;
   std::vector<AgentCommand> out;
   std::vector<std::string> world = agent_args(bin + "/argus-world", f, system, seed);
   world.insert(world.end(), {"--out", f.out});
   out.push_back({"world", "argus-world", world});
   out.push_back({"tracker", "argus-tracker", agent_args(bin + "/argus-tracker", f, system, seed)});
-  if (scenario.system(system).dispatcher != argus::DispatcherKind::kAgents) {
-    out.push_back({"coordinator", "argus-coordinator", agent_args(bin + "/argus-coordinator", f, system, seed)});
-    return out;
-  }
+  if (!by_agents) out.push_back({"coordinator", "argus-coordinator", agent_args(bin + "/argus-coordinator", f, system, seed)});
   for (const auto& sensor : scenario.sensors) {
     std::vector<std::string> args = agent_args(bin + "/argus-sensor", f, system, seed);
     args.insert(args.end(), {"--id", sensor.sensor.id});
     out.push_back({"sensor", "argus-sensor --id " + sensor.sensor.id, args});
   }
-  out.push_back({"referee", "argus-referee", agent_args(bin + "/argus-referee", f, system, seed)});
-  out.push_back({"judge", "argus-judge", agent_args(bin + "/argus-judge", f, system, seed)});
+  if (by_agents) {
+    out.push_back({"referee", "argus-referee", agent_args(bin + "/argus-referee", f, system, seed)});
+    out.push_back({"judge", "argus-judge", agent_args(bin + "/argus-judge", f, system, seed)});
+  }
+  out.push_back({"fusion", "argus-fusion", agent_args(bin + "/argus-fusion", f, system, seed)});
   return out;
 }
 

@@ -243,4 +243,146 @@ msg::Verdict to_wire(const std::vector<Violation>& violations, const std::string
   return w;
 }
 
+namespace {
+
+size_t sensor_of(const std::vector<std::string>& ids, const std::string& id, const std::string& what) {
+  const auto it = std::find(ids.begin(), ids.end(), id);
+  if (it == ids.end()) throw ArgusError(what + ": unknown sensor '" + id + "'");
+  return static_cast<size_t>(it - ids.begin());
+}
+
+const std::string& id_of(const std::vector<std::string>& ids, size_t sensor) {
+  if (sensor >= ids.size()) throw ArgusError("no sensor with index " + std::to_string(sensor));
+  return ids[sensor];
+}
+
+std::string instant(const char* what, std::uint32_t demand) {
+  return std::string(what) + " of demand instant " + std::to_string(demand);
+}
+
+}  // namespace
+
+msg::Readings to_wire(const ReadingsMessage& readings, const std::string& run, const std::vector<std::string>& ids) {
+  msg::Readings w;
+  w.run(run);
+  w.demand(static_cast<std::uint32_t>(readings.demand));
+  w.time(readings.time);
+  std::vector<msg::SensorReading> out;
+  for (const Reading& r : readings.readings) {
+    msg::SensorReading x;
+    x.sensor(id_of(ids, r.sensor));
+    msg::RailState state;
+    state.u(r.state.u);
+    state.u_dot(r.state.u_dot);
+    state.alpha(r.state.alpha);
+    x.state(state);
+    x.values(wire(r.values));
+    x.has_normal(r.normal.has_value());
+    x.normal(wire(r.normal.value_or(Vec3::Zero())));
+    out.push_back(x);
+  }
+  w.readings(out);
+  return w;
+}
+
+ReadingsMessage from_wire(const msg::Readings& w, const std::vector<std::string>& ids) {
+  const std::string what = instant("readings", w.demand());
+  ReadingsMessage m;
+  m.demand = static_cast<int>(w.demand());
+  m.time = w.time();
+  if (!std::isfinite(m.time)) throw ArgusError(what + ": time is not a finite number");
+  for (const msg::SensorReading& x : w.readings()) {
+    Reading r;
+    r.sensor = sensor_of(ids, x.sensor(), what);
+    r.demand = m.demand;
+    r.time = m.time;
+    r.state = {x.state().u(), x.state().u_dot(), x.state().alpha()};
+    r.values = local(x.values());
+    if (x.has_normal()) r.normal = local(x.normal());
+    m.readings.push_back(r);
+  }
+  return m;
+}
+
+msg::Measurement to_wire(const Measurement& m, const std::string& run, const std::vector<std::string>& ids) {
+  msg::Measurement w;
+  w.sensor(id_of(ids, m.sensor));
+  w.run(run);
+  w.demand(static_cast<std::uint32_t>(m.demand));
+  w.time(m.time);
+  w.position(wire(m.position));
+  std::array<double, 9> c{};
+  for (int r = 0; r < m.covariance.rows(); ++r)
+    for (int k = 0; k < m.covariance.cols(); ++k) c[static_cast<size_t>(3 * r + k)] = m.covariance(r, k);
+  w.covariance(c);
+  w.has_normal(m.normal.has_value());
+  w.normal(wire(m.normal.value_or(Vec3::Zero())));
+  w.normal_variance(m.normal_variance);
+  return w;
+}
+
+Measurement from_wire(const msg::Measurement& w, const std::vector<std::string>& ids, int dimension) {
+  Measurement m;
+  m.sensor = sensor_of(ids, w.sensor(), instant("measurement", w.demand()));
+  m.demand = static_cast<int>(w.demand());
+  m.time = w.time();
+  m.position = local(w.position());
+  m.covariance = Covariance(dimension, dimension);
+  for (int r = 0; r < dimension; ++r)
+    for (int k = 0; k < dimension; ++k) m.covariance(r, k) = w.covariance()[static_cast<size_t>(3 * r + k)];
+  if (w.has_normal()) m.normal = local(w.normal());
+  m.normal_variance = w.normal_variance();
+  return m;
+}
+
+msg::FusedEstimate to_wire(const FusedMessage& fused, const std::string& run, const std::vector<std::string>& ids) {
+  msg::FusedEstimate w;
+  w.run(run);
+  w.demand(static_cast<std::uint32_t>(fused.demand));
+  std::vector<msg::MethodEstimate> estimates;
+  for (const Estimate& e : fused.estimates) {
+    msg::MethodEstimate x;
+    x.method(to_string(e.method));
+    x.position(wire(e.position));
+    x.has_normal(e.normal.has_value());
+    x.normal(wire(e.normal.value_or(Vec3::Zero())));
+    x.guaranteed(e.guaranteed);
+    std::vector<std::string> inconsistent;
+    for (size_t s : e.inconsistent) inconsistent.push_back(id_of(ids, s));
+    x.inconsistent(inconsistent);
+    estimates.push_back(x);
+  }
+  w.estimates(estimates);
+  std::vector<msg::Rejection> rejected;
+  for (const auto& [s, why] : fused.rejected) {
+    msg::Rejection r;
+    r.sensor(id_of(ids, s));
+    r.reason(why);
+    rejected.push_back(r);
+  }
+  w.rejected(rejected);
+  return w;
+}
+
+FusedMessage from_wire(const msg::FusedEstimate& w, const std::vector<std::string>& ids) {
+  const std::string what = instant("fused estimate", w.demand());
+  FusedMessage f;
+  f.demand = static_cast<int>(w.demand());
+  for (const msg::MethodEstimate& x : w.estimates()) {
+    Estimate e;
+    if (x.method() == "information") e.method = FusionMethod::kInformation;
+    else if (x.method() == "optimal-region") e.method = FusionMethod::kOptimalRegion;
+    else throw ArgusError(what + ": unknown method '" + x.method() + "'");
+    e.position = local(x.position());
+    if (x.has_normal()) e.normal = local(x.normal());
+    if (!e.position.allFinite() || (e.normal && !e.normal->allFinite()))
+      throw ArgusError(what + ": an estimate holds a non-finite number");
+    e.guaranteed = x.guaranteed();
+    for (const std::string& id : x.inconsistent()) e.inconsistent.push_back(sensor_of(ids, id, what));
+    f.estimates.push_back(e);
+  }
+  for (const msg::Rejection& r : w.rejected()) f.rejected.emplace_back(sensor_of(ids, r.sensor(), what), r.reason());
+  return f;
+}
+
 }  // namespace argus::dds

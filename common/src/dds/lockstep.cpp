@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <deque>
 #include <map>
 #include <mutex>
@@ -201,13 +202,14 @@ std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& fee
 
 std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& system) {
   std::vector<std::string> peers{"tracker"};
-  if (system.dispatcher != DispatcherKind::kAgents) {
-    peers.push_back("coordinator");
-    return peers;
-  }
+  const bool by_agents = system.dispatcher == DispatcherKind::kAgents;
+  if (!by_agents) peers.push_back("coordinator");
   for (const SensorSpec& s : scenario.sensors) peers.push_back("sensor:" + s.sensor.id);
-  peers.push_back("referee");
-  peers.push_back("judge");
+  if (by_agents) {
+    peers.push_back("referee");
+    peers.push_back("judge");
+  }
+  peers.push_back("fusion");
   return peers;
 }
 
@@ -217,22 +219,86 @@ bool agent_based(const Scenario& scenario, const AgentConfig& config) {
   return scenario.system(config.system).dispatcher == DispatcherKind::kAgents;
 }
 
-// Readers of the world's ticks: every peer (the referee too: it needs to know which rounds plan).
+// Readers of the world's ticks: every peer (the referee too: it needs to know which rounds
+// plan; the data-fusion agent only for the end of the run).
 int tick_readers(const Scenario& scenario, const AgentConfig& config) {
   return static_cast<int>(peers_of(scenario, scenario.system(config.system)).size());
 }
 
-// Readers of the tracker's forecasts: every peer but the tracker itself.
-int forecast_readers(const Scenario& scenario, const AgentConfig& config) { return tick_readers(scenario, config) - 1; }
+// Readers of the tracker's forecasts: every peer but the tracker itself and the data-fusion agent.
+int forecast_readers(const Scenario& scenario, const AgentConfig& config) { return tick_readers(scenario, config) - 2; }
+
+// Readers of the world's readings: every sensor agent and the data-fusion agent.
+int readings_readers(const Scenario& scenario) { return static_cast<int>(scenario.sensors.size()) + 1; }
 
 }  // namespace
 
 namespace {
 
+// The world's side of data fusion: it publishes the readings of each serviced demand instant
+// and records the data-fusion agent's estimates. In lockstep it waits for each estimate before
+// the run goes on, so the errors are part of the deterministic result; in real time it takes
+// them as they come, and an instant whose estimate never arrives has no errors recorded.
+// Declare it before the Node it attaches to: its inbox must outlive the reader.
+struct FusionLink {
+  Inbox<msg::FusedEstimate> fused;
+  DataWriter* readings = nullptr;
+  DataReader* fused_reader = nullptr;
+  std::set<int> outstanding;  // demand instants published, estimate not yet in
+
+  void attach(Node& node) {
+    readings = node.writer(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile);
+    fused_reader = node.reader(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile, &fused);
+  }
+  bool connected(const Scenario& scenario) const {
+    return matched(readings) >= readings_readers(scenario) && matched(fused_reader) >= 1;
+  }
+  void publish_readings(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids) {
+    while (const auto r = world.take_readings()) {
+      publish(readings, to_wire(*r, run, ids));
+      outstanding.insert(r->demand);
+    }
+  }
+  // Records every estimate that has arrived; true when one did.
+  bool record_arrived(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids, spdlog::logger& log) {
+    bool any = false;
+    while (auto f = fused.take([&](const msg::FusedEstimate& m) { return m.run() == run; }, Clock::now(), [] { return false; })) {
+      const FusedMessage message = from_wire(*f, ids);
+      if (!outstanding.erase(message.demand)) {
+        log.warn("ignored a fused estimate of demand instant {}, which has none outstanding", message.demand);
+        continue;
+      }
+      for (const auto& [sensor, why] : message.rejected) log.warn("demand {}: {}'s measurement left out: {}", message.demand, ids[sensor], why);
+      world.on_fused(message);
+      any = true;
+    }
+    return any;
+  }
+  // Lockstep: publishes the readings the world took and waits for every estimate.
+  void exchange(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids, const AgentConfig& config,
+                spdlog::logger& log) {
+    publish_readings(world, run, ids);
+    if (outstanding.empty()) return;
+    const std::string what = "the data-fusion agent's estimate of demand instant " + std::to_string(*outstanding.begin());
+    wait_until([&] { record_arrived(world, run, ids, log); return outstanding.empty(); }, config, what);
+  }
+  // Real time, at the end: waits up to `grace` for the estimates still on their way.
+  void drain(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids, Clock::duration grace,
+             spdlog::logger& log) {
+    const auto until = Clock::now() + grace;
+    while (!outstanding.empty() && Clock::now() < until) {
+      fused.take([](const msg::FusedEstimate&) { return false; }, std::min(until, Clock::now() + std::chrono::milliseconds(2)),
+                 [] { return false; });
+      record_arrived(world, run, ids, log);
+    }
+    if (!outstanding.empty()) log.warn("{} demand instant(s) got no fused estimate in time", outstanding.size());
+  }
+};
+
 // Real time: simulated time follows the wall clock from the first event; a tick goes out at
 // each event whatever the agents are doing, and decisions are applied when they arrive.
 std::uint32_t run_world_in_real_time(WorldAgent& world, DataWriter* ticks, Inbox<msg::Decision>& decisions,
-                                     const std::string& run, const std::vector<std::string>& ids,
+                                     FusionLink& fusion, const std::string& run, const std::vector<std::string>& ids,
                                      const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const auto start = Clock::now();
   const double t0 = world.next_event_time();
@@ -251,11 +317,14 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, DataWriter* ticks, Inbox
       apply_arrived();
     }
     apply_arrived();
+    fusion.record_arrived(world, run, ids, log);
     const auto tick = world.tick_without_waiting();
+    fusion.publish_readings(world, run, ids);
     if (!tick) break;
     publish(ticks, to_wire(*tick, run));
     rounds = tick->round;
   }
+  fusion.drain(world, run, ids, share_of_delta(scenario, 1.0), log);
   log.info("real time: {} rounds, {} decisions applied, {} arrived too late", rounds, applied, stale);
   return rounds;
 }
@@ -272,11 +341,13 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   const std::vector<std::string> ids = sensor_ids(scenario);
   Inbox<msg::Decision> decisions;
   Inbox<msg::AgentStatus> statuses;
+  FusionLink fusion;
   Node node(config.domain, "argus-world", config.profile);
   DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
   DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
   node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
+  fusion.attach(node);
   announce(status, "world", run, "starting");
 
   std::set<std::string> ready;
@@ -290,17 +361,18 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
     }
   }
   const int readers = tick_readers(scenario, config);
-  wait_until([&] { return matched(ticks) >= readers && matched(decision_reader) >= 1; }, config,
-             "every agent to match the tick and decision topics");
+  wait_until([&] { return matched(ticks) >= readers && matched(decision_reader) >= 1 && fusion.connected(scenario); }, config,
+             "every agent to match the tick, decision, readings and fused-estimate topics");
 
   WorldAgent world(scenario, system, config.seed);
   std::uint32_t rounds = 0;
   std::vector<double> latencies_us;  // tick published -> decision taken, per round
   if (config.clock == ClockMode::kRealtime) {
-    rounds = run_world_in_real_time(world, ticks, decisions, run, ids, scenario, config, log);
+    rounds = run_world_in_real_time(world, ticks, decisions, fusion, run, ids, scenario, config, log);
   }
   while (config.clock == ClockMode::kLockstep) {
     const auto tick = world.next_tick();
+    fusion.exchange(world, run, ids, config, log);
     if (!tick) break;
     const auto sent = Clock::now();
     publish(ticks, to_wire(*tick, run));
@@ -386,26 +458,60 @@ size_t sensor_index(const Scenario& scenario, const std::string& id) {
 
 }  // namespace
 
-void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::string& sensor_id, spdlog::logger& log) {
-  const size_t me = sensor_index(scenario, sensor_id);
-  SensorAgent agent(scenario, scenario.system(config.system), me);
-  const std::string run = run_id(scenario, config);
-  const std::string name = "sensor:" + sensor_id;
-  RoundFeed feed;
-  Inbox<msg::RankRequest> requests;
-  DecisionArrivals arrivals(run);
-  std::map<std::uint32_t, std::uint64_t> forecast_published;
-  Node node(config.domain, "argus-sensor-" + sensor_id, config.profile);
-  DataWriter* proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
-  DataWriter* status = status_writer(node);
-  feed.attach(node);
-  DataReader* request_reader =
-      node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
-  node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &arrivals);
-  wait_until([&] { return matched(proposals) >= 2 && feed.connected() && matched(request_reader) >= 1; }, config,
-             "the referee, judge, world and tracker to match " + name + "'s topics");
-  announce(status, name, run, "ready");
+namespace {
 
+// A sensor agent's measurement duty, on a thread of its own so that it answers whatever the
+// round loop is doing: each reading of this sensor, turned into the world frame from the
+// sensor's pose, goes to the data-fusion agent. Declare it after the Node: it publishes
+// through the node's writer until it is destroyed.
+class MeasurementRelay {
+ public:
+  MeasurementRelay(Inbox<msg::Readings>& readings, DataWriter* out, const Scenario& scenario, const AgentConfig& config,
+                   size_t me, std::string run, spdlog::logger& log)
+      : readings_(readings), out_(out), sensor_(scenario.sensors[me].sensor), dimension_(scenario.dimension), me_(me),
+        ids_(sensor_ids(scenario)), run_(std::move(run)), config_(config), log_(log), thread_([this] { loop(); }) {}
+  ~MeasurementRelay() {
+    done_ = true;
+    thread_.join();
+  }
+
+ private:
+  void loop() {
+    const auto stop = [this] { return done_.load() || config_.stop(); };
+    while (!stop()) {
+      const auto r = readings_.take([&](const msg::Readings& m) { return m.run() == run_; },
+                                    Clock::now() + std::chrono::milliseconds(20), stop);
+      if (r) relay(*r);
+    }
+  }
+  void relay(const msg::Readings& wire) {
+    try {
+      for (const Reading& reading : from_wire(wire, ids_).readings)
+        if (reading.sensor == me_) publish(out_, to_wire(to_world(sensor_, dimension_, reading), run_, ids_));
+    } catch (const ArgusError& e) {
+      log_.error("readings of demand instant {} left unanswered: {}", wire.demand(), e.what());
+    }
+  }
+
+  Inbox<msg::Readings>& readings_;
+  DataWriter* out_;
+  RailSensor sensor_;
+  int dimension_;
+  size_t me_;
+  std::vector<std::string> ids_;
+  std::string run_;
+  const AgentConfig& config_;
+  spdlog::logger& log_;
+  std::atomic<bool> done_{false};
+  std::thread thread_;
+};
+
+// Seed 002's part of a sensor agent: deliberates on each planning round, offers its first-ranked
+// plan and answers the judge's requests for deeper ranks until the world moves on.
+void propose_until_finished(SensorAgent& agent, RoundFeed& feed, Inbox<msg::RankRequest>& requests, DataWriter* proposals,
+                            std::map<std::uint32_t, std::uint64_t>& forecast_published, const Scenario& scenario,
+                            const AgentConfig& config, const std::string& sensor_id, const std::string& run,
+                            spdlog::logger& log) {
   const auto mine = [&](const msg::RankRequest& r) { return r.run() == run && r.sensor() == sensor_id; };
   const auto next_tick_queued = [&](const msg::Tick& m) { return m.run() == run; };
   while (const auto round = next_round(feed, scenario, run, config, log)) {
@@ -415,7 +521,6 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
     if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.1)));
     else agent.deliberate(tick, forecast);
     publish(proposals, to_wire(agent.ranked(1), sensor_id, run, tick.round, 1));
-    // Answer the judge's requests for deeper ranks until the world moves on.
     const auto deadline = Clock::now() + config.timeout;
     while (!feed.ticks.has(next_tick_queued)) {
       if (Clock::now() >= deadline) throw ArgusError("timed out after the proposals of round " + std::to_string(tick.round));
@@ -429,6 +534,47 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
       publish(proposals, to_wire(agent.ranked(request->rank()), sensor_id, run, tick.round, request->rank()));
     }
   }
+}
+
+}  // namespace
+
+void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::string& sensor_id, spdlog::logger& log) {
+  const size_t me = sensor_index(scenario, sensor_id);
+  const bool by_agents = agent_based(scenario, config);
+  std::optional<SensorAgent> agent;
+  if (by_agents) agent.emplace(scenario, scenario.system(config.system), me);
+  const std::string run = run_id(scenario, config);
+  const std::string name = "sensor:" + sensor_id;
+  RoundFeed feed;
+  Inbox<msg::RankRequest> requests;
+  Inbox<msg::Readings> readings;
+  DecisionArrivals arrivals(run);
+  std::map<std::uint32_t, std::uint64_t> forecast_published;
+  Node node(config.domain, "argus-sensor-" + sensor_id, config.profile);
+  DataWriter* measurements = node.writer(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile);
+  DataWriter* status = status_writer(node);
+  feed.attach(node);
+  DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
+  DataWriter* proposals = nullptr;
+  DataReader* request_reader = nullptr;
+  if (by_agents) {
+    proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
+    request_reader = node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
+    node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &arrivals);
+  }
+  wait_until([&] {
+    const bool fusion_ok = matched(measurements) >= 1 && matched(readings_reader) >= 1;
+    return feed.connected() && fusion_ok && (!by_agents || (matched(proposals) >= 2 && matched(request_reader) >= 1));
+  }, config, "the world, tracker, data-fusion agent" + std::string(by_agents ? ", referee and judge" : "") + " to match " + name + "'s topics");
+  MeasurementRelay relay(readings, measurements, scenario, config, me, run, log);
+  announce(status, name, run, "ready");
+
+  if (by_agents) {
+    propose_until_finished(*agent, feed, requests, proposals, forecast_published, scenario, config, sensor_id, run, log);
+  } else {
+    while (next_round(feed, scenario, run, config, log)) {
+    }
+  }
   // Forecast published -> decision received here, per round, for the world's timing file.
   nlohmann::json latencies = nlohmann::json::object();
   for (const auto& [r, arrived] : arrivals.arrivals())
@@ -436,7 +582,8 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
       latencies[std::to_string(r)] = static_cast<double>(arrived - f->second) / 1000.0;
   announce(status, name, run, "finished", latencies.dump());
   log.info("run {} done", run);
-  proposals->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  measurements->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  if (proposals) proposals->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }
 
 namespace {
@@ -598,6 +745,98 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
   announce(status, "judge", run, "finished");
   log.info("run {} done", run);
   decisions->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+}
+
+}  // namespace argus::dds
+
+namespace argus::dds {
+
+namespace {
+
+// Takes the measurements of an opened demand instant into the agent until every sensor read
+// there has answered or `deadline` passes. Measurements of later instants wait in the inbox;
+// older ones are offered too, so that they are turned away as stale with a logged reason.
+void collect_measurements(FusionAgent& fusion, Inbox<msg::Measurement>& inbox, int demand, const std::string& run,
+                          const std::vector<std::string>& ids, int dimension, Clock::time_point deadline,
+                          const AgentConfig& config, spdlog::logger& log) {
+  const auto due = [&](const msg::Measurement& m) { return m.run() == run && static_cast<int>(m.demand()) <= demand; };
+  const auto offer = [&](const msg::Measurement& wire) {
+    try {
+      if (const auto why = fusion.offer(from_wire(wire, ids, dimension)))
+        log.warn("measurement of {} for demand instant {} turned away: {}", wire.sensor(), wire.demand(), *why);
+    } catch (const ArgusError& e) {
+      log.warn("malformed measurement turned away: {}", e.what());
+    }
+  };
+  while (!fusion.complete(demand)) {
+    const auto wire = inbox.take(due, deadline, config.stop);
+    if (!wire) return;
+    offer(*wire);
+  }
+  // Whatever else is queued for this instant or older is turned away now, with its reason.
+  while (const auto wire = inbox.take(due, Clock::now(), config.stop)) offer(*wire);
+}
+
+}  // namespace
+
+void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
+  const std::string run = run_id(scenario, config);
+  const std::vector<std::string> ids = sensor_ids(scenario);
+  FusionAgent fusion(scenario);
+  Inbox<msg::Tick> ticks;
+  Inbox<msg::Readings> readings;
+  Inbox<msg::Measurement> measurements;
+  Node node(config.domain, "argus-fusion", config.profile);
+  DataWriter* fused = node.writer(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile);
+  DataWriter* status = status_writer(node);
+  DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
+  DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
+  DataReader* measurement_reader =
+      node.reader(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile, &measurements);
+  const int sensors = static_cast<int>(ids.size());
+  wait_until([&] {
+    return matched(fused) >= 1 && matched(tick_reader) >= 1 && matched(readings_reader) >= 1 &&
+           matched(measurement_reader) >= sensors;
+  }, config, "the world and every sensor agent to match the data-fusion agent's topics");
+  announce(status, "fusion", run, "ready");
+
+  const auto ours = [&](const msg::Readings& m) { return m.run() == run; };
+  const auto finished = [&](const msg::Tick& m) { return m.run() == run && m.action() == msg::FINISH; };
+  const auto deadline = [&] { return Clock::now() + config.timeout; };
+  auto heard_from_world = Clock::now();
+  while (!ticks.has(finished) || readings.has(ours)) {
+    ticks.discard([&](const msg::Tick& m) { return !finished(m); });
+    const auto wire = readings.take(ours, Clock::now() + std::chrono::milliseconds(5), config.stop);
+    if (config.stop()) throw ArgusError("stopped while waiting for readings");
+    if (!wire) {
+      if (Clock::now() - heard_from_world > config.timeout)
+        throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting for the world's readings or the end of the run");
+      continue;
+    }
+    heard_from_world = Clock::now();
+    ReadingsMessage expected;
+    try {
+      expected = from_wire(*wire, ids);
+      fusion.expect(expected);
+    } catch (const ArgusError& e) {
+      log.warn("readings turned away: {}", e.what());
+      continue;
+    }
+    const bool realtime = config.clock == ClockMode::kRealtime;
+    // Real time: fuse what has come by a third of the demand spacing; lockstep waits for all.
+    collect_measurements(fusion, measurements, expected.demand, run, ids, scenario.dimension,
+                         realtime ? Clock::now() + share_of_delta(scenario, 0.3) : deadline(), config, log);
+    if (!realtime && !fusion.complete(expected.demand)) {
+      std::string who;
+      for (size_t s : fusion.missing(expected.demand)) who += (who.empty() ? "" : ", ") + ids[s];
+      throw ArgusError("timed out waiting for the measurements of demand instant " + std::to_string(expected.demand) +
+                       " from " + who);
+    }
+    publish(fused, to_wire(fusion.fuse(expected.demand, "no measurement by the deadline"), run, ids));
+  }
+  announce(status, "fusion", run, "finished");
+  log.info("run {} done", run);
+  fused->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }
 
 }  // namespace argus::dds

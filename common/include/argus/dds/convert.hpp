@@ -30,4 +30,14 @@ std::optional<ServicePlan> from_wire(const msg::Proposal& proposal, size_t senso
 
 msg::Verdict to_wire(const std::vector<Violation>& violations, const std::string& run, std::uint32_t round);
 
+// Data fusion. Sensors are named by id on the wire; an unknown id or a non-finite number is
+// refused with an ArgusError naming the message and the field.
+msg::Readings to_wire(const ReadingsMessage& readings, const std::string& run, const std::vector<std::string>& ids);
+ReadingsMessage from_wire(const msg::Readings& readings, const std::vector<std::string>& ids);
+msg::Measurement to_wire(const Measurement& measurement, const std::string& run, const std::vector<std::string>& ids);
+// Leaves the checks of content (finite, positive definite) to FusionAgent::offer, which says why.
+Measurement from_wire(const msg::Measurement& measurement, const std::vector<std::string>& ids, int dimension);
+msg::FusedEstimate to_wire(const FusedMessage& fused, const std::string& run, const std::vector<std::string>& ids);
+FusedMessage from_wire(const msg::FusedEstimate& fused, const std::vector<std::string>& ids);
+
 }  // namespace argus::dds

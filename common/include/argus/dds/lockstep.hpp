@@ -39,10 +39,13 @@ inline constexpr const char* kStatusTopic = "argus.status";
 inline constexpr const char* kProposalTopic = "argus.proposal";
 inline constexpr const char* kRankRequestTopic = "argus.rank_request";
 inline constexpr const char* kVerdictTopic = "argus.verdict";
+inline constexpr const char* kReadingsTopic = "argus.readings";
+inline constexpr const char* kMeasurementTopic = "argus.measurement";
+inline constexpr const char* kFusedTopic = "argus.fused";
 
-// The agents a run needs besides the world: the tracker, and either the coordinator or, for
-// a system dispatched by agents, one sensor agent per sensor ("sensor:ID"), the referee and
-// the judge.
+// The agents a run needs besides the world: the tracker, the coordinator (unless agents
+// dispatch the system), one sensor agent per sensor ("sensor:ID"), the referee and the judge
+// (when agents dispatch it), and the data-fusion agent.
 std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& system);
 
 // Identifies one run on the wire: scenario, system and seed.
@@ -57,5 +60,7 @@ void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog
 void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::string& sensor_id, spdlog::logger& log);
 void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log);
 void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log);
+// The data-fusion agent: fuses each demand instant's measurements (every system).
+void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log);
 
 }  // namespace argus::dds

@@ -1,0 +1,16 @@
+// argus-fusion: the data-fusion agent (seed 002 §4.1). Per demand instant it fuses the
+// measurements of the sensors the world read, by inverse-covariance fusion and by the
+// fault-tolerant Optimal Region, and names the measurements it turned away.
+
+#include "../agent_main.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"argus-fusion: fuses each demand instant's measurements into estimates of the object's position and "
+               "marker normal (inverse-covariance and Optimal-Region fusion, seed 002)."};
+  argus::agents::AgentFlags flags;
+  argus::agents::add_agent_flags(app, flags);
+  CLI11_PARSE(app, argc, argv);
+  return argus::agents::run_agent("argus-fusion", flags, [](const auto& scenario, const auto& config, auto& log) {
+    argus::dds::run_fusion(scenario, config, log);
+  });
+}

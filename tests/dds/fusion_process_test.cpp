@@ -1,0 +1,169 @@
+// argus-fusion as a process, fed by hand over DDS: this test plays the world (readings, the
+// end of the run) and the sensor agents (measurements, good and bad). Bad measurements (NaN, a
+// sensor that did not read, an unknown sensor id, a stale demand instant) are turned away with
+// a logged reason; the agent keeps fusing and exits cleanly at the end of the run.
+
+#include "argus/dds/convert.hpp"
+#include "argus/dds/lockstep.hpp"
+#include "argus/dds/node.hpp"
+#include "argus/scenario/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fcntl.h>
+#include <fstream>
+#include <spawn.h>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+
+extern char** environ;
+
+namespace argus::dds {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using eprosima::fastdds::dds::DataReader;
+using eprosima::fastdds::dds::DataWriter;
+
+constexpr int kDomain = 130;
+const char* kScenario = ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml";
+
+// The agent process: started with its log going to a file, killed if the test ends early.
+class Agent {
+ public:
+  Agent(const std::string& exe, const std::string& log) : log_(log) {
+    const std::vector<std::string> args{exe, "--scenario", kScenario, "--system", "slow", "--seed", "1", "--domain",
+                                        std::to_string(kDomain), "--timeout", "20", "--log-level", "info"};
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    if (posix_spawn(&pid_, exe.c_str(), &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~Agent() {
+    if (pid_ > 0 && !exited_) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  bool started() const { return pid_ > 0; }
+  // Exit status once it has exited within `limit`, or -1.
+  int wait_exit(std::chrono::seconds limit) {
+    const auto until = Clock::now() + limit;
+    while (Clock::now() < until) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        exited_ = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return -1;
+  }
+  std::string log() const {
+    std::ifstream in(log_);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+ private:
+  std::string log_;
+  pid_t pid_ = -1;
+  bool exited_ = false;
+};
+
+Measurement good(size_t sensor, int demand) {
+  Measurement m;
+  m.sensor = sensor;
+  m.demand = demand;
+  m.position = Vec3(0.5, 0.5, 0.0);
+  m.covariance = Covariance::Identity(2, 2) * 1e-4;
+  return m;
+}
+
+ReadingsMessage readings(int demand, std::initializer_list<size_t> sensors) {
+  ReadingsMessage r;
+  r.demand = demand;
+  r.time = 0.6 * demand;
+  for (size_t s : sensors) r.readings.push_back({s, demand, r.time, {0.5, 0.0, 1.0}, Vec3(0.3, 0.0, 0.0), std::nullopt});
+  return r;
+}
+
+TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
+  const Scenario s = load_scenario(kScenario);
+  AgentConfig config;
+  config.system = "slow";
+  const std::string run = run_id(s, config);
+  std::vector<std::string> ids;
+  for (const SensorSpec& spec : s.sensors) ids.push_back(spec.sensor.id);
+
+  Inbox<msg::FusedEstimate> fused;
+  Inbox<msg::AgentStatus> statuses;
+  Node node(kDomain, "fusion-test", "");
+  DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
+  DataWriter* world_readings = node.writer(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile);
+  std::vector<DataWriter*> sensors;  // one writer per sensor agent, as the agent expects
+  for (size_t i = 0; i < ids.size(); ++i)
+    sensors.push_back(node.writer(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile));
+  node.reader(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile, &fused);
+  node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
+
+  Agent agent(ARGUS_FUSION_EXE, ::testing::TempDir() + "argus-fusion-test.log");
+  ASSERT_TRUE(agent.started());
+  const auto never = [] { return false; };
+  const auto ready = statuses.take([&](const msg::AgentStatus& m) { return m.agent() == "fusion" && m.state() == "ready"; },
+                                   Clock::now() + std::chrono::seconds(20), never);
+  ASSERT_TRUE(ready.has_value()) << agent.log();
+
+  publish(world_readings, to_wire(readings(0, {0, 1, 2}), run, ids));
+  // DDS does not order samples across writers: the agent holds a measurement that comes before
+  // its instant's readings until they arrive.
+  Measurement nan = good(1, 0);
+  nan.position.x() = std::nan("");
+  // One writer keeps its samples in order: S3's measurement, which completes the instant, comes
+  // after every bad one.
+  publish(sensors[0], to_wire(good(0, 0), run, ids));
+  publish(sensors[0], to_wire(nan, run, ids));
+  publish(sensors[0], to_wire(good(3, 0), run, ids));  // S4 did not read at demand 0
+  msg::Measurement unknown = to_wire(good(0, 0), run, ids);
+  unknown.sensor("S9");
+  publish(sensors[0], unknown);
+  publish(sensors[0], to_wire(good(2, 0), run, ids));
+  const auto first = fused.take([](const msg::FusedEstimate& f) { return f.demand() == 0; },
+                                Clock::now() + std::chrono::seconds(20), never);
+  ASSERT_TRUE(first.has_value()) << agent.log();
+  const FusedMessage f0 = from_wire(*first, ids);
+  ASSERT_EQ(f0.estimates.size(), 2u);
+  EXPECT_NEAR(f0.estimates[0].position.x(), 0.5, 1e-9);
+  ASSERT_EQ(f0.rejected.size(), 1u);
+  EXPECT_EQ(f0.rejected[0].first, 1u);
+  EXPECT_NE(f0.rejected[0].second.find("not a finite number"), std::string::npos);
+
+  publish(sensors[0], to_wire(good(2, 0), run, ids));  // stale: demand 0 is fused
+  publish(sensors[0], to_wire(good(0, 1), run, ids));  // maybe before its readings: it is held
+  publish(world_readings, to_wire(readings(1, {0}), run, ids));
+  const auto second = fused.take([](const msg::FusedEstimate& f) { return f.demand() == 1; },
+                                 Clock::now() + std::chrono::seconds(20), never);
+  ASSERT_TRUE(second.has_value()) << agent.log();
+  EXPECT_EQ(from_wire(*second, ids).estimates.size(), 2u);
+
+  TickMessage finish;
+  finish.round = 3;
+  finish.action = RoundAction::kFinish;
+  publish(ticks, to_wire(finish, run));
+  EXPECT_EQ(agent.wait_exit(std::chrono::seconds(20)), 0) << agent.log();
+  const std::string log = agent.log();
+  EXPECT_NE(log.find("did not read at demand instant 0"), std::string::npos) << log;
+  EXPECT_NE(log.find("unknown sensor 'S9'"), std::string::npos) << log;
+  EXPECT_NE(log.find("stale demand instant 0"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace argus::dds
