@@ -19,6 +19,26 @@ for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim; do
 done
 "$root/build/tools/argus-oracle-gap" --instances 200 --seed 1 --log-level warn > "$work/gap.txt"
 
+# Seed 002 data fusion: the simulated example with 0, 1 and 2 faulty cameras of 4 (faults
+# appended to a copy of the scenario), system `fast`, seeds 1..SEEDS.
+bakhtari=$root/deploy/scenarios/bakhtari2008-sim.yaml
+declare -A faults=(
+  [none]=""
+  [bias-1]="  - {sensor: C2, kind: bias, from: 0, offset: [0.01, -0.01, 0.005]}"
+  [stuck-1]="  - {sensor: C2, kind: stuck, from: 1.0}"
+  [outliers-1]="  - {sensor: C2, kind: outliers, from: 0, probability: 0.5, sigma: 0.02}"
+  [bias-2]=$'  - {sensor: C2, kind: bias, from: 0, offset: [0.01, -0.01, 0.005]}\n  - {sensor: C3, kind: bias, from: 0, offset: [-0.01, 0.01, 0.0]}'
+)
+for tag in "${!faults[@]}"; do
+  mkdir -p "$work/faults/$tag"
+  cp "$bakhtari" "$work/faults/$tag/scenario.yaml"
+  [ -z "${faults[$tag]}" ] || printf 'faults:\n%b\n' "${faults[$tag]}" >> "$work/faults/$tag/scenario.yaml"
+  for seed in $(seq 1 "$seeds"); do
+    "$root/build/tools/argus-sim" --scenario "$work/faults/$tag/scenario.yaml" --system fast \
+      --out "$work/faults/$tag/seed-$seed" --seed "$seed" --log-level warn > /dev/null
+  done
+done
+
 # Seed 001: optimised initial configurations (argus-optimize), Table 1 and Figs. 4-5.
 straight=$root/deploy/scenarios/naish2001-straight.yaml
 parabola=$root/deploy/scenarios/naish2001-parabolic.yaml
@@ -60,6 +80,8 @@ for system in medium slow rotate-only static; do
   "$root/build/tools/argus-report" "$work/optimized/run-$system" --at 0 --no-animation --log-level warn > /dev/null
   cp "$work/optimized/run-$system/1-naish2001-straight-$system-demand0.png" "$root/docs/figures/initial-$system.png"
 done
+# Seed 002 Figs. 14-15 analogues (matplotlib: Debian's python3-matplotlib).
+/usr/bin/python3 "$root/tools/results/fusion_figures.py" "$work/bakhtari2008-sim" "$root/docs/figures"
 python3 "$root/tools/results/summarize.py" "$work" "$seeds" > "$root/docs/results.md.new"
 mv "$root/docs/results.md.new" "$root/docs/results.md"
 echo "wrote docs/results.md ($seeds seeds per scenario)"

@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Runs one system of a scenario across three "hosts": Linux network namespaces joined by veth
 # links to a bridge, as seed 002's three computers: the sensor agents on one; the referee and
-# judge (or the coordinator, for a system not dispatched by agents) on another; the tracker
-# and the world on the third. The agents
+# judge (or the coordinator, for a system not dispatched by agents) on another; the tracker,
+# the world and the data-fusion agent on the third. The agents
 # talk over UDPv4 only (deploy/dds/udp-only.xml): the shared-memory transport would cross
 # namespaces on one machine. Needs root and iproute2. The namespaces, links and bridge are the
 # run's own, named after its process id, and removed on exit.
 #
 # Usage: deploy/multihost/netns-cluster.sh SCENARIO SYSTEM OUT_DIR [SEED] [DOMAIN] [BIN_DIR]
-#   BIN_DIR holds argus-world, argus-tracker, argus-coordinator (default: build/agents).
+#   BIN_DIR holds the agent executables argus-world, argus-tracker, ... (default: build/agents).
 # Environment: ARGUS_NETNS_TIMEOUT (s, default 30) bounds every wait for a peer;
 #   ARGUS_NETNS_CUT=1 leaves the links off the bridge, so the hosts cannot reach each other
 #   (the test uses it to show the run really goes over the links).

@@ -5,6 +5,7 @@ Standard library only. Usage: summarize.py RUNS SEEDS
 """
 import csv
 import json
+import math
 import re
 import statistics
 import sys
@@ -82,6 +83,7 @@ def main():
         out += ["", "The papers' orderings on these numbers (mean v_n):", ""] + checks(means) + [""]
     out += agents_against_heuristic(runs)
     out += bakhtari(runs, seeds)
+    out += fusion_section(runs, seeds)
     out += gap_section(runs)
     out += initial_configuration(runs)
     out += [DISCUSSION]
@@ -160,6 +162,102 @@ def bakhtari(runs: Path, seeds: int):
             "instant but the sixth (where its slow system dips) and highest for the fast system throughout; "
             "the counts above say where ours agrees (our slow system does not dip at the sixth). Our geometry is our own (Fig. 3 is not to scale), so the magnitudes are not "
             "comparable; `fast-heuristic` runs seed 000's heuristic on the same cameras for comparison.", ""]
+    return out
+
+
+def optional_per_demand(runs: Path, scenario: str, system: str, column: str):
+    """Like per_demand, for a column that is empty where nothing was estimated."""
+    values = {}
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        with open(seed_dir / system / "demands.csv") as f:
+            for row in csv.DictReader(f):
+                if row[column]:
+                    values.setdefault(int(row["demand"]), []).append(float(row[column]))
+    return [mean(values[d]) for d in sorted(values)]
+
+
+FAULTS = [  # tag in make-results.sh, what is wrong
+    ("none", "no fault"),
+    ("bias-1", "1 of 4: C2 biased by (10, -10, 5) mm"),
+    ("stuck-1", "1 of 4: C2 stuck from t = 1 s"),
+    ("outliers-1", "1 of 4: C2 outliers (p = 0.5, σ = 20 mm)"),
+    ("bias-2", "2 of 4: C2 and C3 biased apart"),
+]
+
+
+def fault_rows(runs: Path):
+    rows = []
+    for tag, what in FAULTS:
+        demands = []
+        for seed_dir in sorted((runs / "faults" / tag).glob("seed-*")):
+            with open(seed_dir / "fast" / "demands.csv") as f:
+                demands += [r for r in csv.DictReader(f) if r["e_position_information"]]
+        four = [r for r in demands if r["measured"] == "4"]
+        info = [float(r["e_position_information"]) * 1000 for r in demands]
+        region = [float(r["e_position_optimal_region"]) * 1000 for r in demands]
+        guaranteed = sum(r["or_guaranteed"] == "yes" for r in four)
+        flagged = sum("C2" in r["inconsistent"].split(";") for r in four)
+        rows.append(f"| {what} | {mean(info):.3f} / {max(info):.3f} | {mean(region):.3f} / {max(region):.3f} | "
+                    f"{guaranteed} of {len(four)} | {flagged} of {len(four)} |")
+    return rows
+
+
+def fusion_section(runs: Path, seeds: int):
+    scenario = "bakhtari2008-sim"
+    systems = ["static", "slow", "fast"]
+    out = ["## Seed 002 data fusion: estimation errors (Figs. 14-15) and faulty sensors", "",
+           "Each camera of the fusion subset that sees the object reads its position and marker normal with noise "
+           "drawn from its model's covariance; its agent turns the reading into world coordinates and the "
+           "data-fusion agent fuses them by inverse-covariance fusion (seed 000 eq 6a) and by Optimal Region "
+           "(seed 002 eqs 16-19, intervals ±3σ, n_f the largest number below n/2). Errors are eqs 20-21, mean over "
+           f"seeds 1..{seeds} per demand instant: position in mm, surface normal in degrees "
+           "(OR = Optimal Region, IC = inverse covariance).", "",
+           "![position errors](figures/fusion-position.png)", "", "![normal errors](figures/fusion-orientation.png)", "",
+           "| instant | " + " | ".join(f"{s} e_pos OR / IC" for s in systems) + " | "
+           + " | ".join(f"{s} e_orient OR / IC" for s in systems) + " |",
+           "|---|" + "---|" * 6]
+    cols = {}
+    for s in systems:
+        for q in ("position", "orientation"):
+            for m in ("optimal_region", "information"):
+                cols[(s, q, m)] = optional_per_demand(runs, scenario, s, f"e_{q}_{m}")
+    n = len(cols[("fast", "position", "optimal_region")])
+    for i in range(n):
+        cells = [f"{cols[(s, 'position', 'optimal_region')][i] * 1000:.3f} / {cols[(s, 'position', 'information')][i] * 1000:.3f}"
+                 for s in systems]
+        cells += [f"{math.degrees(cols[(s, 'orientation', 'optimal_region')][i]):.2f} / "
+                  f"{math.degrees(cols[(s, 'orientation', 'information')][i]):.2f}" for s in systems]
+        out.append(f"| {i + 1} | " + " | ".join(cells) + " |")
+    table = load_systems(runs, scenario, systems)
+    out += ["", "| system | mean e_pos OR [mm] | mean e_pos IC [mm] | mean e_orient OR [deg] | mean e_orient IC [deg] |",
+            "|---|---|---|---|---|"]
+    means = {}
+    for s in systems:
+        e = [r["errors"] for r in table[s]]
+        means[s] = mean(x["optimal-region"]["mean_e_position"] for x in e)
+        out.append(f"| {s} | {means[s] * 1000:.3f} | {mean(x['information']['mean_e_position'] for x in e) * 1000:.3f} | "
+                   f"{math.degrees(mean(x['optimal-region']['mean_e_orientation'] for x in e)):.2f} | "
+                   f"{math.degrees(mean(x['information']['mean_e_orientation'] for x in e)):.2f} |")
+    order_holds = means["fast"] <= means["slow"] <= means["static"]
+    out += ["", f"- {'holds' if order_holds else 'DOES NOT HOLD'}: the fast system has the lowest mean position "
+            "error and the static one the highest (seed 002: \"a considerably lower overall absolute error\" for the "
+            "fast system).",
+            "- Seed 002 measures errors of a few millimetres and degrees on real cameras; ours come from our "
+            "parametric camera model (docs/models.md), so magnitudes are ours, the comparison between systems is "
+            "what carries over. Where no fault is present, inverse-covariance fusion, which weighs each camera by "
+            "its accuracy, is as good as Optimal Region or better; Optimal Region's worth shows under faults.", "",
+            f"Faulty cameras, system `fast`, seeds 1..{seeds} (`tools/make-results.sh` appends the faults to a copy of "
+            "the scenario). Errors in mm, mean / max over every fused instant; the last two columns count the "
+            "instants where all four cameras were measured.", "",
+            "| faults | IC e_pos mean / max | OR e_pos mean / max | OR guaranteed | C2 flagged |",
+            "|---|---|---|---|---|"]
+    out += fault_rows(runs)
+    out += ["", "With one faulty camera of four, Optimal Region's region is where three intervals meet: the faulty "
+            "camera's interval misses it, it is flagged, and the estimate stays with the sound cameras, while "
+            "inverse-covariance fusion is pulled by the bias. With two of four faulty, n_f = 2 is not below n/2: "
+            "no point lies in three intervals, so Optimal Region says the bound is no longer guaranteed (the "
+            "\"OR guaranteed\" column) and falls back on where most intervals meet. A stuck camera is only "
+            "wrong once the object has moved away from where it stuck.", ""]
     return out
 
 
