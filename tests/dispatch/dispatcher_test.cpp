@@ -169,3 +169,51 @@ TEST(HeuristicDispatcher, RejectsKLargerThanTheCell) {
 
 }  // namespace
 }  // namespace argus
+
+namespace argus {
+namespace {
+
+// The heuristic is the supervisory coordinator: every sensor's pose comes from the positioning
+// service (the sensor agents over DDS). A service that records the queries and answers them
+// locally gives the same plan as the dispatcher alone, and each query goes to one sensor.
+TEST(HeuristicDispatcher, SensorsPositionThemselvesThroughTheService) {
+  const Scenario& s = straight_scenario();
+  const DispatchFixture in = make_fixture("slow");
+  std::vector<std::vector<PoseQuery>> batches;
+  const PositioningService local = local_positioning(in.cell, s.dispatch.search);
+  const HeuristicDispatcher remote(in.cell, s.dispatch, [&](const std::vector<PoseQuery>& q) {
+    batches.push_back(q);
+    return local(q);
+  });
+  const DispatchPlan via_service = remote.plan(in.request());
+  const DispatchPlan alone = HeuristicDispatcher(in.cell, s.dispatch).plan(in.request());
+  EXPECT_EQ(via_service.fusion_subset, alone.fusion_subset);
+  for (size_t i = 0; i < in.cell.size(); ++i) {
+    EXPECT_EQ(via_service.tasks[i].goal.u, alone.tasks[i].goal.u);
+    EXPECT_EQ(via_service.tasks[i].goal.alpha, alone.tasks[i].goal.alpha);
+  }
+  ASSERT_GE(batches.size(), 1u);
+  ASSERT_EQ(batches[0].size(), in.cell.size()) << "assignment asks every sensor about the first instant";
+  for (size_t i = 0; i < in.cell.size(); ++i) {
+    EXPECT_EQ(batches[0][i].sensor, i);
+    EXPECT_DOUBLE_EQ(batches[0][i].time, 0.6);
+  }
+  // A preassigned sensor's goal is the answer it gave about its instant.
+  for (size_t i = 0; i < in.cell.size(); ++i) {
+    if (via_service.tasks[i].role != Role::kPreassigned) continue;
+    const PoseQuery q{i, in.states[i], via_service.slots[via_service.tasks[i].slot].planned.time,
+                      to_point(via_service.slots[via_service.tasks[i].slot].planned.mean),
+                      via_service.slots[via_service.tasks[i].slot].planned.time};
+    EXPECT_EQ(answer_pose_query(in.cell, s.dispatch.search, q).state.u, via_service.tasks[i].goal.u);
+  }
+}
+
+TEST(HeuristicDispatcher, AServiceThatAnswersTooFewQueriesIsAnError) {
+  const Scenario& s = straight_scenario();
+  const DispatchFixture in = make_fixture("slow");
+  const HeuristicDispatcher broken(in.cell, s.dispatch, [](const std::vector<PoseQuery>&) { return std::vector<PoseChoice>{}; });
+  EXPECT_THROW(broken.plan(in.request()), ArgusError);
+}
+
+}  // namespace
+}  // namespace argus

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# A real-time run survives a dead sensor agent: kill one argus-sensor mid-run; the other
+# A real-time run survives a dead sensor agent, under seed 002's agents and under seed 000's
+# heuristic: kill one argus-sensor mid-run; the other
 # agents finish, later decisions leave the dead sensor out and say why, argus-launch names it
 # and exits 3 ("finished, an agent was lost"). Waits on conditions, with timeouts.
 # Usage: realtime_fault_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN
@@ -10,29 +11,39 @@ cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work";
 trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-timeout 180 "$launch" --scenario "$src/deploy/scenarios/naish2001-straight.yaml" --out "$work/out" \
-  --system fast-agents --clock realtime --domain "$domain" --timeout 20 --log-level info 2> "$work/launch.err" > /dev/null &
-launcher=$!
-# Wait (at most 30 s) until the run is under way: the world has logged its first agent ready.
-for _ in $(seq 1 300); do
-  grep -q "is ready" "$work/launch.err" 2> /dev/null && break
-  sleep 0.1
-done
-grep -q "is ready" "$work/launch.err" || fail "the run never started: $(cat "$work/launch.err")"
-sleep 1.5  # into the run (it lasts 5.4 s of wall-clock time)
-pkill -KILL -f -- "argus-sensor .*--domain $domain .*--id S2" || fail "no S2 agent to kill"
-set +e
-wait "$launcher"
-code=$?
-set -e
-[ $code -eq 3 ] || fail "expected status 3 (finished, agent lost), got $code: $(tail -5 "$work/launch.err")"
-grep -q "argus-sensor --id S2 was killed by signal 9; the run went on without it" "$work/launch.err" \
-  || fail "the lost agent is not named: $(grep error "$work/launch.err")"
-demands=$work/out/fast-agents/demands.csv
-[ -s "$demands" ] || fail "no results written"
-rows=$(($(wc -l < "$demands") - 1))
-[ "$rows" -eq 9 ] || fail "expected 9 demand instants, got $rows"
-tail -n 3 "$demands" | grep -q "S2: no proposal by the deadline" || fail "late decisions do not leave S2 out: $(tail -n 3 "$demands")"
-! tail -n 3 "$demands" | cut -d, -f9 | grep -q "S2" || fail "a dead sensor was still assigned"
-! pgrep -f -- "--domain $domain " > /dev/null || fail "agents left running"
-echo "real time: the run survived a killed sensor agent, which the decisions and the launcher name"
+# One real-time run of SYSTEM with S2 killed a second and a half in; later decisions must leave
+# S2 out with REASON.
+run_and_kill() {
+  local system=$1 reason=$2
+  timeout 180 "$launch" --scenario "$src/deploy/scenarios/naish2001-straight.yaml" --out "$work/out-$system" \
+    --system "$system" --clock realtime --domain "$domain" --timeout 20 --log-level info 2> "$work/$system.err" > /dev/null &
+  launcher=$!
+  # Wait (at most 30 s) until the run is under way: the world has logged its first agent ready.
+  for _ in $(seq 1 300); do
+    grep -q "is ready" "$work/$system.err" 2> /dev/null && break
+    sleep 0.1
+  done
+  grep -q "is ready" "$work/$system.err" || fail "$system: the run never started: $(cat "$work/$system.err")"
+  sleep 1.5  # into the run (it lasts 5.4 s of wall-clock time)
+  pkill -KILL -f -- "argus-sensor .*--domain $domain .*--id S2" || fail "no S2 agent to kill"
+  set +e
+  wait "$launcher"
+  code=$?
+  set -e
+  [ $code -eq 3 ] || fail "$system: expected status 3 (finished, agent lost), got $code: $(tail -5 "$work/$system.err")"
+  grep -q "argus-sensor --id S2 was killed by signal 9; the run went on without it" "$work/$system.err" \
+    || fail "the lost agent is not named: $(grep error "$work/$system.err")"
+  demands=$work/out-$system/$system/demands.csv
+  [ -s "$demands" ] || fail "no results written"
+  rows=$(($(wc -l < "$demands") - 1))
+  [ "$rows" -eq 9 ] || fail "expected 9 demand instants, got $rows"
+  tail -n 3 "$demands" | grep -q "S2: $reason" || fail "$system: late decisions do not leave S2 out: $(tail -n 3 "$demands")"
+  ! tail -n 3 "$demands" | cut -d, -f9 | grep -q "S2" || fail "$system: a dead sensor was still assigned"
+  ! pgrep -f -- "--domain $domain " > /dev/null || fail "agents left running"
+}
+
+# Seed 002's agents: the judge leaves S2 out when its proposal does not come.
+run_and_kill fast-agents "no proposal by the deadline"
+# Seed 000's heuristic: the coordinator leaves S2 out when its pose offer does not come.
+run_and_kill fast "no pose offer by the deadline"
+echo "real time: both dispatchers survived a killed sensor agent, which the decisions and the launcher name"

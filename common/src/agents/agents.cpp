@@ -279,8 +279,9 @@ ForecastMessage TrackerAgent::on_tick(const TickMessage& tick) {
   return forecast;
 }
 
-CoordinatorAgent::CoordinatorAgent(const Scenario& scenario, const SystemSpec& system)
-    : cell_(make_cell(scenario, system)), dispatcher_(make_dispatcher(system, cell_, scenario.dispatch)) {}
+CoordinatorAgent::CoordinatorAgent(const Scenario& scenario, const SystemSpec& system, PositioningService positioning)
+    : cell_(make_cell(scenario, system)),
+      dispatcher_(make_dispatcher(system, cell_, scenario.dispatch, std::move(positioning))) {}
 
 DecisionMessage CoordinatorAgent::on_round(const TickMessage& tick, const ForecastMessage& forecast) {
   if (forecast.round != tick.round)

@@ -385,4 +385,82 @@ FusedMessage from_wire(const msg::FusedEstimate& w, const std::vector<std::strin
   return f;
 }
 
+msg::PoseRequest to_wire(const std::vector<PoseQuery>& queries, const std::string& run, std::uint32_t round,
+                         std::uint32_t step, const std::vector<std::string>& ids) {
+  msg::PoseRequest w;
+  w.run(run);
+  w.round(round);
+  w.step(step);
+  std::vector<msg::PoseQuery> out;
+  for (const PoseQuery& q : queries) {
+    msg::PoseQuery x;
+    x.sensor(id_of(ids, q.sensor));
+    msg::RailState from;
+    from.u(q.from.u);
+    from.u_dot(q.from.u_dot);
+    from.alpha(q.from.alpha);
+    x.from(from);
+    x.dt(q.dt);
+    x.point(wire(q.point));
+    x.time(q.time);
+    out.push_back(x);
+  }
+  w.queries(out);
+  return w;
+}
+
+std::vector<PoseQuery> from_wire(const msg::PoseRequest& w, const std::vector<std::string>& ids) {
+  std::vector<PoseQuery> out;
+  for (const msg::PoseQuery& x : w.queries()) {
+    PoseQuery q;
+    q.sensor = sensor_of(ids, x.sensor(), "pose request of round " + std::to_string(w.round()));
+    q.from = {x.from().u(), x.from().u_dot(), x.from().alpha()};
+    q.dt = x.dt();
+    q.point = local(x.point());
+    q.time = x.time();
+    if (!std::isfinite(q.from.u) || !std::isfinite(q.from.u_dot) || !std::isfinite(q.from.alpha) || !std::isfinite(q.dt) ||
+        !q.point.allFinite() || !std::isfinite(q.time))
+      bad("pose request", w.round(), "a query holds a non-finite number");
+    out.push_back(q);
+  }
+  return out;
+}
+
+msg::PoseOffer to_wire(const std::vector<PoseChoice>& answers, const std::string& sensor, const std::string& run,
+                       std::uint32_t round, std::uint32_t step) {
+  msg::PoseOffer w;
+  w.sensor(sensor);
+  w.run(run);
+  w.round(round);
+  w.step(step);
+  std::vector<msg::Pose> poses;
+  std::vector<double> visibilities;
+  for (const PoseChoice& c : answers) {
+    msg::Pose p;
+    p.u(c.state.u);
+    p.alpha(c.state.alpha);
+    poses.push_back(p);
+    visibilities.push_back(c.visibility);
+  }
+  w.poses(poses);
+  w.visibilities(visibilities);
+  return w;
+}
+
+std::vector<PoseChoice> from_wire(const msg::PoseOffer& w, size_t expected) {
+  const std::string what = "pose offer of " + w.sensor();
+  if (w.poses().size() != expected || w.visibilities().size() != expected)
+    bad(what, w.round(), "answers " + std::to_string(w.poses().size()) + " queries of " + std::to_string(expected));
+  std::vector<PoseChoice> out;
+  for (size_t i = 0; i < expected; ++i) {
+    PoseChoice c;
+    c.state = {w.poses()[i].u(), 0.0, w.poses()[i].alpha()};
+    c.visibility = w.visibilities()[i];
+    if (!std::isfinite(c.state.u) || !std::isfinite(c.state.alpha) || !std::isfinite(c.visibility) || c.visibility < 0.0)
+      bad(what, w.round(), "holds a non-finite or negative number");
+    out.push_back(c);
+  }
+  return out;
+}
+
 }  // namespace argus::dds

@@ -427,22 +427,104 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   forecasts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }
 
+namespace {
+
+// The heuristic's positioning over DDS (seed 000: the sensors position themselves, the
+// coordinator supervises). Each batch of pose queries goes out as one PoseRequest; every sensor
+// queried answers its own in one PoseOffer. Lockstep waits for every answer (within the
+// timeout). Real time takes what has come by a tenth of the demand spacing: a sensor that has
+// not answered keeps its pose with visibility 0, so it ranks last, and the decision names it.
+class RemotePositioning {
+ public:
+  RemotePositioning(DataWriter* requests, Inbox<msg::PoseOffer>& offers, const Scenario& scenario,
+                    const AgentConfig& config, std::string run)
+      : requests_(requests), offers_(offers), scenario_(scenario), config_(config), ids_(sensor_ids(scenario)),
+        run_(std::move(run)) {}
+
+  void start_round(std::uint32_t round) {
+    round_ = round;
+    step_ = 0;
+    left_out_.clear();
+    offers_.discard([&](const msg::PoseOffer& m) { return m.run() != run_ || m.round() < round; });
+  }
+  const std::vector<std::pair<size_t, std::string>>& left_out() const { return left_out_; }
+
+  std::vector<PoseChoice> ask(const std::vector<PoseQuery>& queries) {
+    const std::uint32_t step = ++step_;
+    publish(requests_, to_wire(queries, run_, round_, step, ids_));
+    std::map<size_t, std::vector<size_t>> asked;  // sensor -> indices of its queries
+    for (size_t q = 0; q < queries.size(); ++q) asked[queries[q].sensor].push_back(q);
+    std::vector<PoseChoice> answers(queries.size());
+    const auto deadline = Clock::now() + share_of_delta(scenario_, 0.1);
+    for (const auto& [sensor, indices] : asked) {
+      const auto theirs = [&](const msg::PoseOffer& m) {
+        return m.run() == run_ && m.round() == round_ && m.step() == step && m.sensor() == ids_[sensor];
+      };
+      // Lockstep never drops a live agent's answer: a silent one fails the run after the timeout.
+      const auto offer = config_.clock == ClockMode::kRealtime
+                             ? offers_.take(theirs, deadline, config_.stop)
+                             : take_or_throw<msg::PoseOffer>(offers_, theirs, config_, "sensor " + ids_[sensor] +
+                                                                 "'s pose offer for round " + std::to_string(round_));
+      std::vector<PoseChoice> got;
+      std::string why = offer ? "" : "no pose offer by the deadline";
+      if (offer) {
+        try {
+          got = from_wire(*offer, indices.size());
+        } catch (const ArgusError& e) {
+          why = std::string("malformed pose offer: ") + e.what();
+        }
+      }
+      for (size_t k = 0; k < indices.size(); ++k) {
+        const PoseQuery& q = queries[indices[k]];
+        answers[indices[k]] = got.empty() ? PoseChoice{{q.from.u, 0.0, q.from.alpha}, 0.0} : got[k];
+      }
+      if (!why.empty()) left_out_.emplace_back(sensor, why);
+    }
+    return answers;
+  }
+
+ private:
+  DataWriter* requests_;
+  Inbox<msg::PoseOffer>& offers_;
+  const Scenario& scenario_;
+  const AgentConfig& config_;
+  std::vector<std::string> ids_;
+  std::string run_;
+  std::uint32_t round_ = 0;
+  std::uint32_t step_ = 0;
+  std::vector<std::pair<size_t, std::string>> left_out_;
+};
+
+}  // namespace
+
 void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const SystemSpec& system = scenario.system(config.system);
   const std::string run = run_id(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
   RoundFeed feed;
+  Inbox<msg::PoseOffer> offers;
   Node node(config.domain, "argus-coordinator", config.profile);
   DataWriter* decisions = node.writer(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
   feed.attach(node);
-  wait_until([&] { return matched(decisions) >= 1 && feed.connected(); }, config,
-             "the world and tracker to match the decision, tick and forecast topics");
+  DataWriter* requests = node.writer(node.topic<msg::PoseRequestPubSubType>(kPoseRequestTopic), Durability::kVolatile);
+  DataReader* offer_reader = node.reader(node.topic<msg::PoseOfferPubSubType>(kPoseOfferTopic), Durability::kVolatile, &offers);
+  // Only the heuristic positions through the sensor agents; the non-dispatching baseline asks nothing.
+  const int sensors = system.dispatcher == DispatcherKind::kHeuristic ? static_cast<int>(ids.size()) : 0;
+  wait_until([&] {
+    return matched(decisions) >= 1 && feed.connected() && matched(requests) >= sensors && matched(offer_reader) >= sensors;
+  }, config, "the world, tracker and every sensor agent to match the coordinator's topics");
   announce(status, "coordinator", run, "ready");
 
-  CoordinatorAgent coordinator(scenario, system);
-  while (const auto round = next_round(feed, scenario, run, config, log))
-    publish(decisions, to_wire(coordinator.on_round(round->first, round->second), run, ids));
+  RemotePositioning positioning(requests, offers, scenario, config, run);
+  CoordinatorAgent coordinator(scenario, system, [&](const std::vector<PoseQuery>& q) { return positioning.ask(q); });
+  while (const auto round = next_round(feed, scenario, run, config, log)) {
+    positioning.start_round(round->first.round);
+    DecisionMessage decision = coordinator.on_round(round->first, round->second);
+    for (const auto& [sensor, why] : positioning.left_out()) log.warn("round {}: {} left out: {}", decision.round, ids[sensor], why);
+    decision.left_out = positioning.left_out();
+    publish(decisions, to_wire(decision, run, ids));
+  }
   announce(status, "coordinator", run, "finished");
   log.info("run {} done", run);
   decisions->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
@@ -536,6 +618,35 @@ void propose_until_finished(SensorAgent& agent, RoundFeed& feed, Inbox<msg::Rank
   }
 }
 
+// The heuristic's part of a sensor agent: answers the coordinator's pose queries about this
+// sensor (seed 000's positioning) until the world says the run is over.
+void position_until_finished(const SensorCell& cell, const PoseSearchOptions& search, RoundFeed& feed,
+                             Inbox<msg::PoseRequest>& requests, DataWriter* offers, size_t me, const Scenario& scenario,
+                             const AgentConfig& config, const std::string& run, spdlog::logger& log) {
+  const std::vector<std::string> ids = sensor_ids(scenario);
+  const auto finished = [&](const msg::Tick& m) { return m.run() == run && m.action() == msg::FINISH; };
+  auto heard_from_world = Clock::now();
+  while (!feed.ticks.has(finished)) {
+    if (feed.ticks.discard([&](const msg::Tick& m) { return !finished(m); }) > 0) heard_from_world = Clock::now();
+    feed.forecasts.discard([](const msg::Forecast&) { return true; });  // the queries carry what it needs
+    if (Clock::now() - heard_from_world > config.timeout)
+      throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms without a tick from the world");
+    const auto request = requests.take([&](const msg::PoseRequest& m) { return m.run() == run; },
+                                       Clock::now() + std::chrono::milliseconds(5), config.stop);
+    if (config.stop()) throw ArgusError("stopped while serving pose requests");
+    if (!request) continue;
+    std::vector<PoseChoice> answers;
+    try {
+      for (const PoseQuery& q : from_wire(*request, ids))
+        if (q.sensor == me) answers.push_back(answer_pose_query(cell, search, q));
+    } catch (const ArgusError& e) {
+      log.warn("pose request of round {} turned away: {}", request->round(), e.what());
+      continue;
+    }
+    if (!answers.empty()) publish(offers, to_wire(answers, ids[me], run, request->round(), request->step()));
+  }
+}
+
 }  // namespace
 
 void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::string& sensor_id, spdlog::logger& log) {
@@ -547,6 +658,7 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   const std::string name = "sensor:" + sensor_id;
   RoundFeed feed;
   Inbox<msg::RankRequest> requests;
+  Inbox<msg::PoseRequest> pose_requests;
   Inbox<msg::Readings> readings;
   DecisionArrivals arrivals(run);
   std::map<std::uint32_t, std::uint64_t> forecast_published;
@@ -557,6 +669,14 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
   DataWriter* proposals = nullptr;
   DataReader* request_reader = nullptr;
+  DataWriter* pose_offers = nullptr;
+  DataReader* pose_request_reader = nullptr;
+  const bool heuristic = scenario.system(config.system).dispatcher == DispatcherKind::kHeuristic;
+  if (heuristic) {
+    pose_offers = node.writer(node.topic<msg::PoseOfferPubSubType>(kPoseOfferTopic), Durability::kVolatile);
+    pose_request_reader =
+        node.reader(node.topic<msg::PoseRequestPubSubType>(kPoseRequestTopic), Durability::kVolatile, &pose_requests);
+  }
   if (by_agents) {
     proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
     request_reader = node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
@@ -564,15 +684,21 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   }
   wait_until([&] {
     const bool fusion_ok = matched(measurements) >= 1 && matched(readings_reader) >= 1;
-    return feed.connected() && fusion_ok && (!by_agents || (matched(proposals) >= 2 && matched(request_reader) >= 1));
-  }, config, "the world, tracker, data-fusion agent" + std::string(by_agents ? ", referee and judge" : "") + " to match " + name + "'s topics");
+    const bool coordinator_ok = !heuristic || (matched(pose_offers) >= 1 && matched(pose_request_reader) >= 1);
+    return feed.connected() && fusion_ok && coordinator_ok &&
+           (!by_agents || (matched(proposals) >= 2 && matched(request_reader) >= 1));
+  }, config, "the world, tracker, data-fusion agent" + std::string(by_agents ? ", referee and judge" : heuristic ? ", coordinator" : "") +
+             " to match " + name + "'s topics");
   MeasurementRelay relay(readings, measurements, scenario, config, me, run, log);
   announce(status, name, run, "ready");
 
   if (by_agents) {
     propose_until_finished(*agent, feed, requests, proposals, forecast_published, scenario, config, sensor_id, run, log);
+  } else if (heuristic) {
+    const SensorCell cell = make_cell(scenario, scenario.system(config.system));
+    position_until_finished(cell, scenario.dispatch.search, feed, pose_requests, pose_offers, me, scenario, config, run, log);
   } else {
-    while (next_round(feed, scenario, run, config, log)) {
+    while (next_round(feed, scenario, run, config, log)) {  // non-dispatching: nobody moves
     }
   }
   // Forecast published -> decision received here, per round, for the world's timing file.
@@ -584,6 +710,7 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   log.info("run {} done", run);
   measurements->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   if (proposals) proposals->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  if (pose_offers) pose_offers->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }
 
 namespace {

@@ -58,21 +58,8 @@ std::vector<size_t> rank_by_visibility(const std::vector<PoseChoice>& choices) {
   return order;
 }
 
-// Positions the fusion subset of slot 0 jointly for its fused visibility, each member
-// starting from its best single-sensor pose within what it can reach from `states`.
-void position_fusion_subset(const SensorCell& cell, const PoseSearchOptions& search, DispatchPlan& plan,
-                            const std::vector<RailState>& states, double now) {
-  const HorizonSlot& slot = plan.slots.front();
-  const Demand demand = planned_demand(cell, slot);
-  const double dt = slot.planned.time - now;
-  std::vector<FeasibleRegion> regions;
-  std::vector<RailState> goals;
-  for (size_t i : plan.fusion_subset) {
-    regions.push_back(feasible_region(cell, i, states[i], dt));
-    goals.push_back(best_pose_within(cell, i, regions.back().positions, regions.back().angles, demand, search).state);
-  }
-  position_jointly(cell, plan.fusion_subset, regions, demand, search, goals);
-  for (size_t m = 0; m < plan.fusion_subset.size(); ++m) plan.tasks[plan.fusion_subset[m]].goal = goals[m];
+PoseQuery query_for(size_t sensor, const RailState& from, double since, const HorizonSlot& slot) {
+  return {sensor, from, slot.planned.time - since, to_point(slot.planned.mean), slot.planned.time};
 }
 
 }  // namespace
@@ -97,9 +84,48 @@ void reposition_slot(const SensorCell& cell, const PoseSearchOptions& search, Di
   }
 }
 
-HeuristicDispatcher::HeuristicDispatcher(const SensorCell& cell, const DispatchOptions& options)
-    : cell_(cell), options_(options), threshold_(threshold_for(cell, options.replan_confidence)) {
+PoseChoice answer_pose_query(const SensorCell& cell, const PoseSearchOptions& search, const PoseQuery& query) {
+  if (query.sensor >= cell.size()) throw ArgusError("pose query for sensor " + std::to_string(query.sensor) + ": no such sensor");
+  return best_achievable_pose(cell, query.sensor, query.from, query.dt, cell.demand_at(query.point, query.time), search);
+}
+
+PositioningService local_positioning(const SensorCell& cell, const PoseSearchOptions& search) {
+  return [&cell, search](const std::vector<PoseQuery>& queries) {
+    std::vector<PoseChoice> out;
+    for (const PoseQuery& q : queries) out.push_back(answer_pose_query(cell, search, q));
+    return out;
+  };
+}
+
+HeuristicDispatcher::HeuristicDispatcher(const SensorCell& cell, const DispatchOptions& options,
+                                         PositioningService positioning)
+    : cell_(cell),
+      options_(options),
+      threshold_(threshold_for(cell, options.replan_confidence)),
+      positioning_(positioning ? std::move(positioning) : local_positioning(cell, options.search)) {
   if (options.k == 0 || options.k > cell.size()) throw ArgusError("heuristic dispatcher: k must be in [1, n]");
+}
+
+std::vector<PoseChoice> HeuristicDispatcher::ask(const std::vector<PoseQuery>& queries) const {
+  std::vector<PoseChoice> answers = positioning_(queries);
+  if (answers.size() != queries.size())
+    throw ArgusError("heuristic dispatcher: " + std::to_string(queries.size()) + " pose queries got " +
+                     std::to_string(answers.size()) + " answers");
+  return answers;
+}
+
+// Positions the fusion subset of slot 0 jointly for its fused visibility, each member
+// starting from its best single-sensor pose (`starts`, the sensors' answers) within what it
+// can reach from `states`.
+void HeuristicDispatcher::position_fusion_subset(DispatchPlan& plan, const std::vector<RailState>& states, double now,
+                                                 std::vector<RailState> starts) const {
+  const HorizonSlot& slot = plan.slots.front();
+  const Demand demand = planned_demand(cell_, slot);
+  const double dt = slot.planned.time - now;
+  std::vector<FeasibleRegion> regions;
+  for (size_t i : plan.fusion_subset) regions.push_back(feasible_region(cell_, i, states[i], dt));
+  position_jointly(cell_, plan.fusion_subset, regions, demand, options_.search, starts);
+  for (size_t m = 0; m < plan.fusion_subset.size(); ++m) plan.tasks[plan.fusion_subset[m]].goal = starts[m];
 }
 
 DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
@@ -109,31 +135,32 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
   std::vector<PoseChoice> choices(n);
 
   // Assignment & positioning: rank every sensor by its best-achievable v_s of D_j.
-  const double t0 = plan.slots[0].planned.time;
-  const Demand first = planned_demand(cell_, plan.slots[0]);
-  for (size_t i = 0; i < n; ++i)
-    choices[i] = best_achievable_pose(cell_, i, states[i], t0 - request.now, first, options_.search);
+  std::vector<PoseQuery> queries;
+  for (size_t i = 0; i < n; ++i) queries.push_back(query_for(i, states[i], request.now, plan.slots[0]));
+  choices = ask(queries);
   const std::vector<size_t> ranked = rank_by_visibility(choices);
+  std::vector<RailState> starts;
   for (size_t r = 0; r < options_.k; ++r) {
     const size_t i = ranked[r];
     plan.tasks[i] = {Role::kAssigned, 0, choices[i].state};
     plan.fusion_subset.push_back(i);
+    starts.push_back(choices[i].state);
   }
-  position_fusion_subset(cell_, options_.search, plan, states, request.now);
+  position_fusion_subset(plan, states, request.now, starts);
 
   // Preassignment & prepositioning of the rest over the horizon. A sensor already given a
   // demand instant is evaluated from its desired pose there, and is not taken again.
   size_t busy = options_.k;
   for (size_t p = 1; p < plan.slots.size() && busy < n; ++p) {
-    const double tp = plan.slots[p].planned.time;
-    const Demand demand = planned_demand(cell_, plan.slots[p]);
+    queries.clear();
     for (size_t i = 0; i < n; ++i) {
       const SensorTask& task = plan.tasks[i];
       const bool has_task = task.role != Role::kIdle;
       const RailState from = has_task ? task.goal : states[i];
       const double since = has_task ? plan.slots[task.slot].planned.time : request.now;
-      choices[i] = best_achievable_pose(cell_, i, from, tp - since, demand, options_.search);
+      queries.push_back(query_for(i, from, since, plan.slots[p]));
     }
+    choices = ask(queries);
     const std::vector<size_t> order = rank_by_visibility(choices);
     for (size_t r = 0; r < options_.k && r < n; ++r) {
       const size_t i = order[r];
@@ -147,9 +174,26 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
 
 int HeuristicDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request) const {
   const std::vector<size_t> changed = refresh_planned_points(plan, request, threshold_);
+  const auto& states = *request.states;
   for (size_t s : changed) {
-    if (s == 0) position_fusion_subset(cell_, options_.search, plan, *request.states, request.now);
-    else reposition_slot(cell_, options_.search, plan, s, *request.states, request.now);
+    // Every sensor of the slot re-positions itself for the slot's new point, from where it is.
+    std::vector<size_t> members;
+    std::vector<PoseQuery> queries;
+    for (size_t i = 0; i < cell_.size(); ++i) {
+      if (plan.tasks[i].slot != static_cast<int>(s)) continue;
+      members.push_back(i);
+      queries.push_back(query_for(i, states[i], request.now, plan.slots[s]));
+    }
+    if (queries.empty()) continue;
+    const std::vector<PoseChoice> answers = ask(queries);
+    if (s == 0) {
+      std::vector<RailState> starts;  // in fusion-subset order
+      for (size_t i : plan.fusion_subset)
+        starts.push_back(answers[static_cast<size_t>(std::find(members.begin(), members.end(), i) - members.begin())].state);
+      position_fusion_subset(plan, states, request.now, starts);
+    } else {
+      for (size_t m = 0; m < members.size(); ++m) plan.tasks[members[m]].goal = answers[m].state;
+    }
   }
   return static_cast<int>(changed.size());
 }

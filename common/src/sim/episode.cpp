@@ -27,13 +27,13 @@ std::vector<double> demand_times(const Scenario& scenario) {
 }
 
 std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const SensorCell& cell,
-                                            const DispatchOptions& options) {
+                                            const DispatchOptions& options, PositioningService positioning) {
   switch (system.dispatcher) {
     case DispatcherKind::kNonDispatching: return std::make_unique<NonDispatcher>(cell, options);
     case DispatcherKind::kAgents: return std::make_unique<AgentDispatcher>(cell, options, system.agents);
     case DispatcherKind::kHeuristic: break;
   }
-  return std::make_unique<HeuristicDispatcher>(cell, options);
+  return std::make_unique<HeuristicDispatcher>(cell, options, std::move(positioning));
 }
 
 namespace {

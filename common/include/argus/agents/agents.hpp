@@ -105,7 +105,9 @@ class TrackerAgent {
 
 class CoordinatorAgent {
  public:
-  CoordinatorAgent(const Scenario& scenario, const SystemSpec& system);
+  // `positioning` answers the heuristic's pose queries: the sensor agents over DDS; empty, the
+  // coordinator answers them itself.
+  CoordinatorAgent(const Scenario& scenario, const SystemSpec& system, PositioningService positioning = {});
   // Plans or replans for the round; `forecast` must be the tick's round.
   DecisionMessage on_round(const TickMessage& tick, const ForecastMessage& forecast);
 

@@ -30,6 +30,15 @@ std::optional<ServicePlan> from_wire(const msg::Proposal& proposal, size_t senso
 
 msg::Verdict to_wire(const std::vector<Violation>& violations, const std::string& run, std::uint32_t round);
 
+// Seed 000's positioning between the coordinator and the sensor agents.
+msg::PoseRequest to_wire(const std::vector<PoseQuery>& queries, const std::string& run, std::uint32_t round,
+                         std::uint32_t step, const std::vector<std::string>& ids);
+std::vector<PoseQuery> from_wire(const msg::PoseRequest& request, const std::vector<std::string>& ids);
+msg::PoseOffer to_wire(const std::vector<PoseChoice>& answers, const std::string& sensor, const std::string& run,
+                       std::uint32_t round, std::uint32_t step);
+// Throws on an offer whose length is not `expected` or that holds a non-finite number.
+std::vector<PoseChoice> from_wire(const msg::PoseOffer& offer, size_t expected);
+
 // Data fusion. Sensors are named by id on the wire; an unknown id or a non-finite number is
 // refused with an ArgusError naming the message and the field.
 msg::Readings to_wire(const ReadingsMessage& readings, const std::string& run, const std::vector<std::string>& ids);

@@ -7,6 +7,7 @@
 #include "argus/dispatch/pose_search.hpp"
 #include "argus/tracker/kalman.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,19 +65,45 @@ class Dispatcher {
 std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchRequest& request,
                                            double chi_square_threshold);
 
+// A question to one sensor, seed 000's positioning: its best-achievable pose for the demand
+// point `point` at `time`, starting from `from` with `dt` to get there.
+struct PoseQuery {
+  size_t sensor = 0;
+  RailState from;
+  double dt = 0.0;
+  Vec3 point = Vec3::Zero();
+  double time = 0.0;
+};
+
+// What the sensor itself computes for a query.
+PoseChoice answer_pose_query(const SensorCell& cell, const PoseSearchOptions& search, const PoseQuery& query);
+
+// Answers a batch of queries, one choice per query, in order. In one process the dispatcher
+// answers them itself (`local_positioning`); over DDS the sensor agents do, each its own.
+using PositioningService = std::function<std::vector<PoseChoice>(const std::vector<PoseQuery>&)>;
+PositioningService local_positioning(const SensorCell& cell, const PoseSearchOptions& search);
+
 // Seed 000's heuristic dispatcher: assignment & positioning, preassignment &
 // prepositioning, replanning. With zero speeds it is the "static" system (coordination only).
+// It is the supervisory coordinator: it ranks, assigns and preassigns; each sensor's
+// best-achievable pose comes from the positioning service (the sensor agents, over DDS), and
+// the coordinator refines the fusion subset's poses jointly (docs/models.md).
 class HeuristicDispatcher final : public Dispatcher {
  public:
-  HeuristicDispatcher(const SensorCell& cell, const DispatchOptions& options);
+  HeuristicDispatcher(const SensorCell& cell, const DispatchOptions& options, PositioningService positioning = {});
   std::string name() const override { return "heuristic"; }
   DispatchPlan plan(const DispatchRequest& request) const override;
   int replan(DispatchPlan& plan, const DispatchRequest& request) const override;
 
  private:
+  std::vector<PoseChoice> ask(const std::vector<PoseQuery>& queries) const;
+  void position_fusion_subset(DispatchPlan& plan, const std::vector<RailState>& states, double now,
+                              std::vector<RailState> starts) const;
+
   const SensorCell& cell_;
   DispatchOptions options_;
   double threshold_;
+  PositioningService positioning_;
 };
 
 // Seed 000's non-dispatching baseline: "all the sensors, all the time"; nobody moves.

@@ -83,9 +83,10 @@ std::vector<double> demand_times(const Scenario& scenario);
 // with the same seed sees the same noisy observations (common random numbers).
 EpisodeResult run_episode(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);
 
-// The dispatcher a system names, over `cell` (which must outlive it).
+// The dispatcher a system names, over `cell` (which must outlive it). A heuristic dispatcher
+// asks `positioning` for the sensors' poses (itself, when empty).
 std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const SensorCell& cell,
-                                            const DispatchOptions& options);
+                                            const DispatchOptions& options, PositioningService positioning = {});
 
 EpisodeSummary summarize(const std::vector<DemandRecord>& demands, const VisibilityWeights& weights);
 
