@@ -1,5 +1,5 @@
 // argus-fusion as a process, fed by hand over DDS: this test plays the world (readings, the
-// end of the run) and the sensor agents (measurements, good and bad). Bad measurements (NaN, a
+// end of the run on the status topic) and the sensor agents (measurements, good and bad). Bad measurements (NaN, a
 // sensor that did not read, an unknown sensor id, a stale demand instant) are turned away with
 // a logged reason; the agent keeps fusing and exits cleanly at the end of the run.
 
@@ -107,7 +107,7 @@ TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
   Inbox<msg::FusedEstimate> fused;
   Inbox<msg::AgentStatus> statuses;
   Node node(kDomain, "fusion-test", "");
-  DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
+  DataWriter* world_status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
   DataWriter* world_readings = node.writer(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile);
   std::vector<DataWriter*> sensors;  // one writer per sensor agent, as the agent expects
   for (size_t i = 0; i < ids.size(); ++i)
@@ -154,10 +154,11 @@ TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
   ASSERT_TRUE(second.has_value()) << agent.log();
   EXPECT_EQ(from_wire(*second, ids).estimates.size(), 2u);
 
-  TickMessage finish;
-  finish.round = 3;
-  finish.action = RoundAction::kFinish;
-  publish(ticks, to_wire(finish, run));
+  msg::AgentStatus ending;  // the world's word that the run is over
+  ending.agent("world");
+  ending.run(run);
+  ending.state("ending");
+  publish(world_status, ending);
   EXPECT_EQ(agent.wait_exit(std::chrono::seconds(20)), 0) << agent.log();
   const std::string log = agent.log();
   EXPECT_NE(log.find("did not read at demand instant 0"), std::string::npos) << log;

@@ -144,6 +144,7 @@ msg::Decision to_wire(const DecisionMessage& d, const std::string& run, const st
   }
   w.tasks(tasks);
   w.replanned(d.replanned);
+  w.forecast_published_ns(d.forecast_published_ns);
   std::vector<msg::LeftOut> left_out;
   for (const auto& [sensor, why] : d.left_out) {
     msg::LeftOut l;
@@ -159,6 +160,7 @@ DecisionMessage from_wire(const msg::Decision& w, const std::vector<std::string>
   DecisionMessage d;
   d.round = w.round();
   d.replanned = w.replanned();
+  d.forecast_published_ns = w.forecast_published_ns();
   d.plan.coordination = w.coordination();
   for (const msg::DemandPrediction& p : w.planned())
     d.plan.slots.push_back({static_cast<int>(p.demand()), local(p, dimension, "decision", d.round)});

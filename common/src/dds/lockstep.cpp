@@ -31,8 +31,8 @@ std::uint64_t monotonic_ns() {
   return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count());
 }
 
-// Arrival time of each round's decision at this agent, taken in the listener, not when the
-// agent's loop gets to it.
+// Per round, the time from the tracker publishing the round's forecast to the round's decision
+// arriving at this agent, taken in the listener, not when the agent's loop gets to it.
 class DecisionArrivals final : public eprosima::fastdds::dds::DataReaderListener {
  public:
   explicit DecisionArrivals(std::string run) : run_(std::move(run)) {}
@@ -40,20 +40,23 @@ class DecisionArrivals final : public eprosima::fastdds::dds::DataReaderListener
     msg::Decision d;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&d, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || d.run() != run_) continue;
+      const std::uint64_t now = monotonic_ns();
+      if (!info.valid_data || d.run() != run_ || d.forecast_published_ns() == 0 || now < d.forecast_published_ns()) continue;
       std::lock_guard lock(mutex_);
-      arrivals_.emplace(d.round(), monotonic_ns());
+      latencies_us_.emplace(d.round(), static_cast<double>(now - d.forecast_published_ns()) / 1000.0);
     }
   }
-  std::map<std::uint32_t, std::uint64_t> arrivals() {
+  nlohmann::json latencies_us() {
     std::lock_guard lock(mutex_);
-    return arrivals_;
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [round, us] : latencies_us_) out[std::to_string(round)] = us;
+    return out;
   }
 
  private:
   std::string run_;
   std::mutex mutex_;
-  std::map<std::uint32_t, std::uint64_t> arrivals_;
+  std::map<std::uint32_t, double> latencies_us_;
 };
 using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::DataWriter;
@@ -109,11 +112,11 @@ double quantile(std::vector<double> us, double q) {
   return us[std::min(us.size() - 1, static_cast<size_t>(q * static_cast<double>(us.size())))];
 }
 
-// For a system dispatched by agents: per round, forecast published -> decision received by
+// For a system whose sensors are told to move: per round, forecast published -> decision received by
 // every sensor agent (the slowest of them), from the latencies each reports when it finishes.
 std::vector<double> decision_to_every_sensor(Inbox<msg::AgentStatus>& statuses, const Scenario& scenario,
                                              const SystemSpec& system, const std::string& run, const AgentConfig& config) {
-  if (system.dispatcher != DispatcherKind::kAgents) return {};
+  if (system.dispatcher == DispatcherKind::kNonDispatching) return {};  // nobody is told to move
   std::map<std::string, double> slowest;
   size_t reported = 0;
   for (const SensorSpec& s : scenario.sensors) {
@@ -215,18 +218,28 @@ std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& sy
 
 namespace {
 
+// The end of the run as the world's status says it ("ending", then "finished"): the agents that
+// take no ticks (the data-fusion agent, the sensor agents of a system not dispatched by
+// agents) end on it.
+bool world_finished(Inbox<msg::AgentStatus>& statuses, const std::string& run) {
+  return statuses.has([&](const msg::AgentStatus& m) {
+    return m.run() == run && m.agent() == "world" && (m.state() == "ending" || m.state() == "finished");
+  });
+}
+
 bool agent_based(const Scenario& scenario, const AgentConfig& config) {
   return scenario.system(config.system).dispatcher == DispatcherKind::kAgents;
 }
 
-// Readers of the world's ticks: every peer (the referee too: it needs to know which rounds
-// plan; the data-fusion agent only for the end of the run).
-int tick_readers(const Scenario& scenario, const AgentConfig& config) {
-  return static_cast<int>(peers_of(scenario, scenario.system(config.system)).size());
+// Readers of the tracker's forecasts: the coordinator, or seed 002's sensor agents, referee and
+// judge (the referee too: it needs to know which rounds plan).
+int forecast_readers(const Scenario& scenario, const AgentConfig& config) {
+  return agent_based(scenario, config) ? static_cast<int>(scenario.sensors.size()) + 2 : 1;
 }
 
-// Readers of the tracker's forecasts: every peer but the tracker itself and the data-fusion agent.
-int forecast_readers(const Scenario& scenario, const AgentConfig& config) { return tick_readers(scenario, config) - 2; }
+// Readers of the world's ticks: those and the tracker. The data-fusion agent and the sensor
+// agents of a system not dispatched by agents take none: fewer processes to wake every round.
+int tick_readers(const Scenario& scenario, const AgentConfig& config) { return forecast_readers(scenario, config) + 1; }
 
 // Readers of the world's readings: every sensor agent and the data-fusion agent.
 int readings_readers(const Scenario& scenario) { return static_cast<int>(scenario.sensors.size()) + 1; }
@@ -389,6 +402,7 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   finish.round = rounds + 1;
   finish.action = RoundAction::kFinish;
   publish(ticks, to_wire(finish, run));
+  announce(status, "world", run, "ending");
   write_results(out_dir, scenario, {world.result()}, config.seed);
   write_round_timing(std::filesystem::path(out_dir) / config.system / "timing.json", latencies_us,
                      decision_to_every_sensor(statuses, scenario, system, run, config));
@@ -523,6 +537,7 @@ void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog
     DecisionMessage decision = coordinator.on_round(round->first, round->second);
     for (const auto& [sensor, why] : positioning.left_out()) log.warn("round {}: {} left out: {}", decision.round, ids[sensor], why);
     decision.left_out = positioning.left_out();
+    decision.forecast_published_ns = round->second.published_ns;
     publish(decisions, to_wire(decision, run, ids));
   }
   announce(status, "coordinator", run, "finished");
@@ -556,6 +571,8 @@ class MeasurementRelay {
     done_ = true;
     thread_.join();
   }
+  // When the world's readings last arrived (steady-clock ticks).
+  Clock::time_point last_readings() const { return Clock::time_point(Clock::duration(last_.load())); }
 
  private:
   void loop() {
@@ -563,7 +580,9 @@ class MeasurementRelay {
     while (!stop()) {
       const auto r = readings_.take([&](const msg::Readings& m) { return m.run() == run_; },
                                     Clock::now() + std::chrono::milliseconds(20), stop);
-      if (r) relay(*r);
+      if (!r) continue;
+      last_ = Clock::now().time_since_epoch().count();
+      relay(*r);
     }
   }
   void relay(const msg::Readings& wire) {
@@ -585,20 +604,20 @@ class MeasurementRelay {
   const AgentConfig& config_;
   spdlog::logger& log_;
   std::atomic<bool> done_{false};
+  std::atomic<Clock::rep> last_{Clock::now().time_since_epoch().count()};
   std::thread thread_;
 };
 
 // Seed 002's part of a sensor agent: deliberates on each planning round, offers its first-ranked
 // plan and answers the judge's requests for deeper ranks until the world moves on.
 void propose_until_finished(SensorAgent& agent, RoundFeed& feed, Inbox<msg::RankRequest>& requests, DataWriter* proposals,
-                            std::map<std::uint32_t, std::uint64_t>& forecast_published, const Scenario& scenario,
+                            const Scenario& scenario,
                             const AgentConfig& config, const std::string& sensor_id, const std::string& run,
                             spdlog::logger& log) {
   const auto mine = [&](const msg::RankRequest& r) { return r.run() == run && r.sensor() == sensor_id; };
   const auto next_tick_queued = [&](const msg::Tick& m) { return m.run() == run; };
   while (const auto round = next_round(feed, scenario, run, config, log)) {
     const auto& [tick, forecast] = *round;
-    forecast_published[tick.round] = forecast.published_ns;
     if (tick.action != RoundAction::kPlan) continue;
     if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.1)));
     else agent.deliberate(tick, forecast);
@@ -618,23 +637,27 @@ void propose_until_finished(SensorAgent& agent, RoundFeed& feed, Inbox<msg::Rank
   }
 }
 
-// The heuristic's part of a sensor agent: answers the coordinator's pose queries about this
-// sensor (seed 000's positioning) until the world says the run is over.
-void position_until_finished(const SensorCell& cell, const PoseSearchOptions& search, RoundFeed& feed,
-                             Inbox<msg::PoseRequest>& requests, DataWriter* offers, size_t me, const Scenario& scenario,
-                             const AgentConfig& config, const std::string& run, spdlog::logger& log) {
+
+// A sensor agent of a system not dispatched by agents takes no ticks and no forecasts: it
+// answers the heuristic coordinator's pose queries about its sensor (seed 000's positioning;
+// none under the non-dispatching baseline) and measures (MeasurementRelay) until the world
+// says the run is over. It gives up after `--timeout` without a word from the coordinator or
+// the world.
+void position_until_finished(const SensorCell& cell, const PoseSearchOptions& search, Inbox<msg::AgentStatus>& statuses,
+                             Inbox<msg::PoseRequest>& requests, DataWriter* offers, const MeasurementRelay& relay,
+                             size_t me, const Scenario& scenario, const AgentConfig& config, const std::string& run,
+                             spdlog::logger& log) {
   const std::vector<std::string> ids = sensor_ids(scenario);
-  const auto finished = [&](const msg::Tick& m) { return m.run() == run && m.action() == msg::FINISH; };
-  auto heard_from_world = Clock::now();
-  while (!feed.ticks.has(finished)) {
-    if (feed.ticks.discard([&](const msg::Tick& m) { return !finished(m); }) > 0) heard_from_world = Clock::now();
-    feed.forecasts.discard([](const msg::Forecast&) { return true; });  // the queries carry what it needs
-    if (Clock::now() - heard_from_world > config.timeout)
-      throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms without a tick from the world");
+  auto last_request = Clock::now();
+  while (!world_finished(statuses, run)) {
+    if (Clock::now() - std::max(last_request, relay.last_readings()) > config.timeout)
+      throw ArgusError("timed out after " + std::to_string(config.timeout.count()) +
+                       " ms without a pose request or a reading from the world");
     const auto request = requests.take([&](const msg::PoseRequest& m) { return m.run() == run; },
                                        Clock::now() + std::chrono::milliseconds(5), config.stop);
     if (config.stop()) throw ArgusError("stopped while serving pose requests");
     if (!request) continue;
+    last_request = Clock::now();
     std::vector<PoseChoice> answers;
     try {
       for (const PoseQuery& q : from_wire(*request, ids))
@@ -651,62 +674,60 @@ void position_until_finished(const SensorCell& cell, const PoseSearchOptions& se
 
 void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::string& sensor_id, spdlog::logger& log) {
   const size_t me = sensor_index(scenario, sensor_id);
-  const bool by_agents = agent_based(scenario, config);
+  const SystemSpec& system = scenario.system(config.system);
+  const bool by_agents = system.dispatcher == DispatcherKind::kAgents;
+  const bool heuristic = system.dispatcher == DispatcherKind::kHeuristic;
   std::optional<SensorAgent> agent;
-  if (by_agents) agent.emplace(scenario, scenario.system(config.system), me);
+  if (by_agents) agent.emplace(scenario, system, me);
   const std::string run = run_id(scenario, config);
   const std::string name = "sensor:" + sensor_id;
   RoundFeed feed;
   Inbox<msg::RankRequest> requests;
   Inbox<msg::PoseRequest> pose_requests;
   Inbox<msg::Readings> readings;
+  Inbox<msg::AgentStatus> statuses;
   DecisionArrivals arrivals(run);
-  std::map<std::uint32_t, std::uint64_t> forecast_published;
   Node node(config.domain, "argus-sensor-" + sensor_id, config.profile);
   DataWriter* measurements = node.writer(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
-  feed.attach(node);
+  node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
   DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
+  // When each round's decision reaches this sensor agent (the decision-round benchmark).
+  node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &arrivals);
   DataWriter* proposals = nullptr;
   DataReader* request_reader = nullptr;
   DataWriter* pose_offers = nullptr;
   DataReader* pose_request_reader = nullptr;
-  const bool heuristic = scenario.system(config.system).dispatcher == DispatcherKind::kHeuristic;
+  if (by_agents) {
+    // Seed 002's sensor agent deliberates on the rounds itself: it takes ticks and forecasts.
+    feed.attach(node);
+    proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
+    request_reader = node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
+  }
   if (heuristic) {
     pose_offers = node.writer(node.topic<msg::PoseOfferPubSubType>(kPoseOfferTopic), Durability::kVolatile);
     pose_request_reader =
         node.reader(node.topic<msg::PoseRequestPubSubType>(kPoseRequestTopic), Durability::kVolatile, &pose_requests);
   }
-  if (by_agents) {
-    proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
-    request_reader = node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
-    node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &arrivals);
-  }
   wait_until([&] {
     const bool fusion_ok = matched(measurements) >= 1 && matched(readings_reader) >= 1;
     const bool coordinator_ok = !heuristic || (matched(pose_offers) >= 1 && matched(pose_request_reader) >= 1);
-    return feed.connected() && fusion_ok && coordinator_ok &&
-           (!by_agents || (matched(proposals) >= 2 && matched(request_reader) >= 1));
-  }, config, "the world, tracker, data-fusion agent" + std::string(by_agents ? ", referee and judge" : heuristic ? ", coordinator" : "") +
+    const bool agents_ok = !by_agents || (feed.connected() && matched(proposals) >= 2 && matched(request_reader) >= 1);
+    return fusion_ok && coordinator_ok && agents_ok;
+  }, config, "the world, data-fusion agent" + std::string(by_agents ? ", tracker, referee and judge" : heuristic ? " and coordinator" : "") +
              " to match " + name + "'s topics");
   MeasurementRelay relay(readings, measurements, scenario, config, me, run, log);
   announce(status, name, run, "ready");
 
   if (by_agents) {
-    propose_until_finished(*agent, feed, requests, proposals, forecast_published, scenario, config, sensor_id, run, log);
-  } else if (heuristic) {
-    const SensorCell cell = make_cell(scenario, scenario.system(config.system));
-    position_until_finished(cell, scenario.dispatch.search, feed, pose_requests, pose_offers, me, scenario, config, run, log);
+    propose_until_finished(*agent, feed, requests, proposals, scenario, config, sensor_id, run, log);
   } else {
-    while (next_round(feed, scenario, run, config, log)) {  // non-dispatching: nobody moves
-    }
+    const SensorCell cell = make_cell(scenario, system);
+    position_until_finished(cell, scenario.dispatch.search, statuses, pose_requests, pose_offers, relay, me, scenario, config,
+                            run, log);
   }
   // Forecast published -> decision received here, per round, for the world's timing file.
-  nlohmann::json latencies = nlohmann::json::object();
-  for (const auto& [r, arrived] : arrivals.arrivals())
-    if (const auto f = forecast_published.find(r); f != forecast_published.end() && f->second > 0 && arrived > f->second)
-      latencies[std::to_string(r)] = static_cast<double>(arrived - f->second) / 1000.0;
-  announce(status, name, run, "finished", latencies.dump());
+  announce(status, name, run, "finished", arrivals.latencies_us().dump());
   log.info("run {} done", run);
   measurements->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   if (proposals) proposals->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
@@ -818,7 +839,9 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
     proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round; });
     verdicts.discard([&](const msg::Verdict& m) { return m.run() != run || m.round() < tick.round; });
     if (tick.action != RoundAction::kPlan) {
-      publish(decisions, to_wire(judge.replan(tick, forecast), run, ids));
+      DecisionMessage decision = judge.replan(tick, forecast);
+      decision.forecast_published_ns = forecast.published_ns;
+      publish(decisions, to_wire(decision, run, ids));
       continue;
     }
     const size_t instants = forecast.horizon.size();
@@ -864,9 +887,10 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
       }
       return known[r - 1] ? &*known[r - 1] : nullptr;
     };
-    const DecisionMessage decision =
+    DecisionMessage decision =
         realtime ? judge.decide(tick, forecast, ranks, conflict, [&] { return Clock::now() >= search_deadline; }, first.left_out)
                  : judge.decide(tick, forecast, ranks, conflict, first.left_out);
+    decision.forecast_published_ns = forecast.published_ns;
     publish(decisions, to_wire(decision, run, ids));
   }
   announce(status, "judge", run, "finished");
@@ -910,29 +934,26 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
   const std::string run = run_id(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
   FusionAgent fusion(scenario);
-  Inbox<msg::Tick> ticks;
+  Inbox<msg::AgentStatus> statuses;
   Inbox<msg::Readings> readings;
   Inbox<msg::Measurement> measurements;
   Node node(config.domain, "argus-fusion", config.profile);
   DataWriter* fused = node.writer(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
-  DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
+  node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
   DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
   DataReader* measurement_reader =
       node.reader(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile, &measurements);
   const int sensors = static_cast<int>(ids.size());
   wait_until([&] {
-    return matched(fused) >= 1 && matched(tick_reader) >= 1 && matched(readings_reader) >= 1 &&
-           matched(measurement_reader) >= sensors;
+    return matched(fused) >= 1 && matched(readings_reader) >= 1 && matched(measurement_reader) >= sensors;
   }, config, "the world and every sensor agent to match the data-fusion agent's topics");
   announce(status, "fusion", run, "ready");
 
   const auto ours = [&](const msg::Readings& m) { return m.run() == run; };
-  const auto finished = [&](const msg::Tick& m) { return m.run() == run && m.action() == msg::FINISH; };
   const auto deadline = [&] { return Clock::now() + config.timeout; };
   auto heard_from_world = Clock::now();
-  while (!ticks.has(finished) || readings.has(ours)) {
-    ticks.discard([&](const msg::Tick& m) { return !finished(m); });
+  while (!world_finished(statuses, run) || readings.has(ours)) {
     const auto wire = readings.take(ours, Clock::now() + std::chrono::milliseconds(5), config.stop);
     if (config.stop()) throw ArgusError("stopped while waiting for readings");
     if (!wire) {

@@ -39,6 +39,7 @@ struct DecisionMessage {
   DispatchPlan plan;
   int replanned = 0;
   std::vector<std::pair<size_t, std::string>> left_out;  // sensor index, why (real time)
+  std::uint64_t forecast_published_ns = 0;  // the round's forecast's publication time; timing only
 };
 
 // The world's readings at a demand instant: one per member of the fusion subset that sees
