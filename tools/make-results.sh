@@ -43,17 +43,35 @@ done
 straight=$root/deploy/scenarios/naish2001-straight.yaml
 parabola=$root/deploy/scenarios/naish2001-parabolic.yaml
 mkdir -p "$work/optimized"
-for system in fast medium slow rotate-only static; do
-  "$root/build/tools/argus-optimize" --scenario "$straight" --system "$system" --out "$work/optimized/$system.yaml" \
-    --log-level warn 2> /dev/null | head -1 > "$work/optimized/$system.txt"
-  "$root/build/tools/argus-sim" --scenario "$work/optimized/$system.yaml" --system "$system" \
-    --out "$work/optimized/run-$system" --log-level warn > /dev/null
+# Every search also starts from the configurations found before it; then every search runs
+# again from all four (FTM finds local optima: a configuration found for one mix can beat the
+# one found for another on that other's own objective).
+optimize_mix() {  # P1 P2 TAG [--start FILE ...]
+  local p1=$1 p2=$2 tag=$3
+  shift 3
+  "$root/build/tools/argus-optimize" --scenario "$straight" --system slow --out "$work/optimized/$tag.yaml" \
+    --trajectory "$straight:$p1" --trajectory "$parabola:$p2" "$@" --log-level warn 2> /dev/null \
+    | head -1 > "$work/optimized/$tag.txt"
+}
+starts=()
+for p in "1.0 0.0" "0.0 1.0" "0.9 0.1" "0.5 0.5"; do
+  set -- $p
+  optimize_mix "$1" "$2" "p$1-$2" "${starts[@]}"
+  starts+=(--start "$work/optimized/p$1-$2.yaml")
+done
+firsts=()
+for p in "1.0 0.0" "0.0 1.0" "0.9 0.1" "0.5 0.5"; do
+  set -- $p
+  cp "$work/optimized/p$1-$2.yaml" "$work/optimized/first-p$1-$2.yaml"
+  firsts+=(--start "$work/optimized/first-p$1-$2.yaml")
+done
+for p in "1.0 0.0" "0.0 1.0" "0.9 0.1" "0.5 0.5"; do
+  set -- $p
+  optimize_mix "$1" "$2" "p$1-$2" "${firsts[@]}"
 done
 for p in "1.0 0.0" "0.9 0.1" "0.5 0.5" "0.0 1.0"; do
   set -- $p
   tag=p$1-$2
-  "$root/build/tools/argus-optimize" --scenario "$straight" --system slow --out "$work/optimized/$tag.yaml" \
-    --trajectory "$straight:$1" --trajectory "$parabola:$2" --log-level warn 2> /dev/null | head -1 > "$work/optimized/$tag.txt"
   # Each configuration then meets both trajectories.
   "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag.yaml" --system slow --out "$work/optimized/$tag-straight" \
     --log-level warn > /dev/null
@@ -72,6 +90,17 @@ open(out, "w").write("\n".join(a[:s0] + b[s1:e1] + a[e0:]) + "\n")
 PY
   "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag-parabolic.yaml" --system slow \
     --out "$work/optimized/$tag-parabolic" --log-level warn > /dev/null
+done
+# Table 1: each system from the given configuration, its mirror image and the configurations
+# found for the faster systems before it (the slow system also from the (1, 0) search above,
+# which is the same problem).
+chain=(--start "$work/optimized/p1.0-0.0.yaml")
+for system in fast medium slow rotate-only static; do
+  "$root/build/tools/argus-optimize" --scenario "$straight" --system "$system" --out "$work/optimized/$system.yaml" \
+    "${chain[@]}" --log-level warn 2> /dev/null | head -1 > "$work/optimized/$system.txt"
+  "$root/build/tools/argus-sim" --scenario "$work/optimized/$system.yaml" --system "$system" \
+    --out "$work/optimized/run-$system" --log-level warn > /dev/null
+  chain+=(--start "$work/optimized/$system.yaml:$system")
 done
 "$root/build/tools/bench/argus-ftm-compare" > "$work/ftm.md"
 # Snapshots of the optimised configurations at the first demand instant (seed 000 Fig. 8 style).

@@ -33,4 +33,20 @@ set +e
 code=$?
 set -e
 [ $code -eq 2 ] && grep -q "no system named 'turbo'" "$work/bad2.err" || fail "unknown system: $code $(cat "$work/bad2.err")"
+# A start from a configuration found before: the result is never worse than that configuration.
+"$opt" --scenario "$scenario" --system slow --out "$work/e.yaml" --start "$work/a.yaml" --max-evaluations 150 \
+  --log-level warn > "$work/e.txt" 2> /dev/null || fail "a --start from a written scenario failed"
+python3 - "$work/a.txt" "$work/e.txt" <<'PY' || fail "starting from a found configuration lost v_c: $(cat "$work/e.txt")"
+import re, sys
+first = float(re.search(r"v_c ([0-9.]+)", open(sys.argv[1]).read()).group(1))
+again = float(re.search(r"v_c ([0-9.]+)", open(sys.argv[2]).read()).group(1))
+assert again >= first - 1e-12, (again, first)
+PY
+set +e
+"$opt" --scenario "$scenario" --system slow --out "$work/f.yaml" --start "$src/deploy/scenarios/bakhtari2008-sim.yaml:fast" \
+  2> "$work/bad3.err" > /dev/null
+code=$?
+set -e
+[ $code -eq 2 ] && grep -q "sensor 1 is C1, the scenario's is S1" "$work/bad3.err" || fail "foreign start: $code $(cat "$work/bad3.err")"
+[ ! -e "$work/f.yaml" ] || fail "output written for a bad start"
 echo "argus-optimize: all checks passed"

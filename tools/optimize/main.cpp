@@ -32,6 +32,25 @@ argus::WeightedTrajectory parse_trajectory(const std::string& spec) {
   return {argus::load_scenario(file).trajectory, p, file};
 }
 
+// "FILE[:SYSTEM]": the initial poses of SYSTEM (default: the system optimised) in scenario
+// FILE, which must have the same sensors.
+Eigen::VectorXd start_from(const std::string& spec, const argus::Scenario& scenario, std::string system) {
+  std::string file = spec;
+  if (const auto colon = spec.rfind(':'); colon != std::string::npos && colon > 0 && colon + 1 < spec.size()) {
+    file = spec.substr(0, colon);
+    system = spec.substr(colon + 1);
+  }
+  const argus::Scenario other = argus::load_scenario(file);
+  if (other.sensors.size() != scenario.sensors.size())
+    throw argus::ScenarioError("--start " + file + ": has " + std::to_string(other.sensors.size()) + " sensors, the scenario " +
+                               std::to_string(scenario.sensors.size()));
+  for (size_t i = 0; i < other.sensors.size(); ++i)
+    if (other.sensors[i].sensor.id != scenario.sensors[i].sensor.id)
+      throw argus::ScenarioError("--start " + file + ": sensor " + std::to_string(i + 1) + " is " + other.sensors[i].sensor.id +
+                                 ", the scenario's is " + scenario.sensors[i].sensor.id);
+  return argus::initial_vector(other, other.system(system));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,7 +58,7 @@ int main(int argc, char** argv) {
                "over dispatching simulations. Example:\n"
                "  argus-optimize --scenario deploy/scenarios/naish2001-straight.yaml --system slow --out runs/slow.yaml"};
   std::string scenario_file, system, out, log_level = "info";
-  std::vector<std::string> trajectories;
+  std::vector<std::string> trajectories, start_files;
   std::uint64_t seed = 1;
   argus::FtmOptions options;
   options.initial_size = 0.1;
@@ -50,6 +69,10 @@ int main(int argc, char** argv) {
                  "FILE:PROBABILITY, repeatable: optimise over these scenarios' trajectories weighted by probability "
                  "(they must sum to 1); default: the scenario's own trajectory");
   app.add_option("--system", system, "System whose initial poses are optimised")->required();
+  app.add_option("--start", start_files,
+                 "FILE[:SYSTEM], repeatable: one more search starts from the initial poses of SYSTEM (default: --system) "
+                 "in scenario FILE (a configuration found before, say for another trajectory or a faster system); "
+                 "besides the given configuration and its mirror image");
   app.add_option("--out", out, "Scenario file to write, with the optimised initial poses")->required();
   app.add_option("--seed", seed, "Seed of the simulations' observation noise (the search is deterministic for it)");
   app.add_option("--max-evaluations", options.max_evaluations, "Simulations at most")->check(CLI::PositiveNumber);
@@ -81,7 +104,9 @@ int main(int argc, char** argv) {
                        r.iterations, -r.value, r.evaluations, r.tolerance, left);
           return true;
         };
-        const argus::FtmResult r = argus::optimize_initial_configuration(problem, options, progress);
+        std::vector<Eigen::VectorXd> extra;
+        for (const std::string& f : start_files) extra.push_back(start_from(f, scenario, system));
+        const argus::FtmResult r = argus::optimize_initial_configuration(problem, options, progress, 2, extra);
         std::fprintf(stderr, "\n");
         const std::filesystem::path target(out);
         if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());

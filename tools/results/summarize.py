@@ -288,8 +288,9 @@ def initial_configuration(runs: Path):
     out += ["", "Configurations found, at the first demand instant (drawn by `argus-report --at 0`):", ""]
     out += [f"![{n}](figures/initial-{n}.png)" for n in ("medium", "slow", "rotate-only", "static")]
     out += ["", "Rail positions are S1, S2 (bottom rail) and S3, S4 (top rail). Seed 001 sees slower sensors spread "
-            "wider over the workspace; in ours the spread is not that clear-cut (each search is two FTM runs, from the "
-            "shipped configuration and from its mirror image, and FTM finds local optima). Optimisation lifts every dynamic system well above "
+            "wider over the workspace; in ours the spread is not that clear-cut (each search runs FTM from the "
+            "shipped configuration, its mirror image and the configurations found for the faster systems, and FTM "
+            "finds local optima). Optimisation lifts every dynamic system well above "
             "the shared hand-made configuration, and the ordering fast > medium > slow of Table 1 holds; our "
             "rotate-only system lands above our slow one, where Table 1 has it below.", "",
             "### The optimizer on standard problems", "",
@@ -302,20 +303,34 @@ def initial_configuration(runs: Path):
             "The slow system (0.1 m/s, π/3 rad/s) optimised for the straight line and the parabola with "
             "probabilities (P1, P2), each configuration then run on both trajectories:", "",
             "| P1, P2 | objective Σ P_j (v_c)_j | straight: v_c, mean v_n | parabola: v_c, mean v_n |", "|---|---|---|---|"]
+    runs_on = {}
     for p1, p2 in (("1.0", "0.0"), ("0.9", "0.1"), ("0.5", "0.5"), ("0.0", "1.0")):
         tag = f"p{p1}-{p2}"
         found = re.search(r"v_c ([0-9.]+)", (opt / f"{tag}.txt").read_text()).group(1)
         a = json.loads((opt / f"{tag}-straight" / "slow" / "summary.json").read_text())
         b = json.loads((opt / f"{tag}-parabolic" / "slow" / "summary.json").read_text())
+        runs_on[tag] = (a["v_c"], b["v_c"])
         out.append(f"| {p1}, {p2} | {float(found):.4f} | {a['v_c']:.4f}, {a['mean_v_n']:.4f} | {b['v_c']:.4f}, {b['mean_v_n']:.4f} |")
-    out += ["", "Seed 001 finds that a configuration optimised for one trajectory does best on it and worst on the other, "
-            "that equal probabilities serve both adequately, and that P2 = 0.1 already improves the parabola "
-            "markedly at little cost on the straight line. Ours agree on the first point for v_c (each single-"
-            "trajectory configuration has the best v_c on its own trajectory) but not on the P2 = 0.1 effect: that "
-            "search stopped in a poorer local optimum than the P1 = 1 one, on both trajectories. Differences from "
+    straight_only, mix, parabola_only = runs_on["p1.0-0.0"], runs_on["p0.9-0.1"], runs_on["p0.0-1.0"]
+    claims = [
+        ("the straight-line configuration does best on the straight line",
+         straight_only[0] >= max(v[0] for v in runs_on.values()) - 1e-9),
+        ("the parabola configuration does best on the parabola",
+         parabola_only[1] >= max(v[1] for v in runs_on.values()) - 1e-9),
+        ("P2 = 0.1 improves the parabola over P2 = 0", mix[1] > straight_only[1]),
+        ("P2 = 0.1 costs the straight line little (within 10 % of P2 = 0)", mix[0] >= 0.9 * straight_only[0]),
+    ]
+    out += ["", "Seed 001 finds that a configuration optimised for one trajectory does best on it and worst on the "
+            "other, that equal probabilities serve both adequately, and that P2 = 0.1 already improves the parabola "
+            "markedly at little cost on the straight line. On ours (v_c):", ""]
+    out += [f"- {'holds' if ok else 'DOES NOT HOLD'}: {text}" for text, ok in claims]
+    out += ["", "Every search starts from the given configuration, its mirror image and every configuration found "
+            "before it, and then every search runs a second time from all four first results "
+            "(`tools/make-results.sh`): FTM finds local optima, and a configuration found for one mix can beat "
+            f"the one found for another on that other's objective. The gain from P2 = 0.1 on the parabola is "
+            f"{mix[1] - straight_only[1]:+.4f} in v_c here, smaller than seed 001's \"markedly\". Differences from "
             "Table 1: our simulations include the overhead camera's noise (seed 001 used the expected trajectory), "
-            "our geometry is our own, and FTM from two starts (the shipped configuration and its mirror image) still "
-            "finds local optima; more starts would be the next step.", ""]
+            "and our geometry is our own.", ""]
     return out
 
 

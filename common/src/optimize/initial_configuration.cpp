@@ -91,7 +91,8 @@ double configuration_visibility(const InitialConfigurationProblem& problem, cons
 }
 
 FtmResult optimize_initial_configuration(const InitialConfigurationProblem& problem, const FtmOptions& options,
-                                         const FtmProgress& progress, int starts) {
+                                         const FtmProgress& progress, int starts,
+                                         const std::vector<VectorXd>& extra_starts) {
   if (starts < 1) throw ArgusError("initial configuration: starts must be >= 1");
   if (const std::string why = problem.violation(); !why.empty()) throw ArgusError("initial configuration: " + why);
   const Scenario& s = *problem.scenario;
@@ -102,11 +103,23 @@ FtmResult optimize_initial_configuration(const InitialConfigurationProblem& prob
   const VectorXd x0 = initial_vector(s, s.system(problem.system));
   if (infeasibility(p, x0) > 0.0) throw ArgusError("initial configuration: the start lies outside the rails' or stages' limits");
   const VectorXd mirror = p.lower + p.upper - x0;
-  std::vector<std::future<FtmResult>> searches;
+  std::vector<VectorXd> points;
   for (int k = 0; k < starts; ++k) {
     const double w = starts == 1 ? 0.0 : static_cast<double>(k) / (starts - 1);  // 0: given, 1: mirror
-    const VectorXd start = (1.0 - w) * x0 + w * mirror;
-    searches.push_back(std::async(std::launch::async, [&p, &options, start, report = k == 0 ? progress : FtmProgress{}] {
+    points.push_back((1.0 - w) * x0 + w * mirror);
+  }
+  for (size_t e = 0; e < extra_starts.size(); ++e) {
+    const VectorXd& x = extra_starts[e];
+    if (x.size() != x0.size())
+      throw ArgusError("initial configuration: start " + std::to_string(e + 1) + " has " + std::to_string(x.size()) +
+                       " parameters, the problem " + std::to_string(x0.size()));
+    if (infeasibility(p, x) > 0.0)
+      throw ArgusError("initial configuration: start " + std::to_string(e + 1) + " lies outside the rails' or stages' limits");
+    points.push_back(x);
+  }
+  std::vector<std::future<FtmResult>> searches;
+  for (size_t k = 0; k < points.size(); ++k) {
+    searches.push_back(std::async(std::launch::async, [&p, &options, start = points[k], report = k == 0 ? progress : FtmProgress{}] {
       return minimize_flexible_tolerance(p, start, options, report);
     }));
   }
@@ -119,7 +132,7 @@ FtmResult optimize_initial_configuration(const InitialConfigurationProblem& prob
   }
   best.value = -best.value;
   best.evaluations = evaluations;
-  best.message += " (best of " + std::to_string(starts) + " starts)";
+  best.message += " (best of " + std::to_string(points.size()) + " starts)";
   return best;
 }
 

@@ -41,11 +41,14 @@ double configuration_visibility(const InitialConfigurationProblem& problem, cons
 
 // Runs `starts` FTM searches side by side, one per thread (so both cores evaluate
 // simulations), and keeps the best: from the system's given configuration, from its mirror
-// image (u -> L - u, alpha -> lo + hi - alpha), and from points between them. FTM finds a local
-// optimum; several starts find better ones. Deterministic: the winner is the best value, ties to
-// the earlier start. `progress` sees the first search only.
+// image (u -> L - u, alpha -> lo + hi - alpha), and from points between them, and one more from
+// each of `extra_starts` (configurations found before, say for another trajectory). FTM finds
+// a local optimum; several starts find better ones. Deterministic: the winner is the best
+// value, ties to the earlier start. `progress` sees the first search only. Throws ArgusError
+// for a start outside the limits or of the wrong size.
 FtmResult optimize_initial_configuration(const InitialConfigurationProblem& problem, const FtmOptions& options,
-                                         const FtmProgress& progress = {}, int starts = 2);
+                                         const FtmProgress& progress = {}, int starts = 2,
+                                         const std::vector<Eigen::VectorXd>& extra_starts = {});
 
 // The scenario's YAML with `system`'s initial poses set to `x`, ready for argus-sim and
 // argus-launch (comments are not kept).
