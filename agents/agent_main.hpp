@@ -26,6 +26,7 @@ struct AgentFlags {
   std::string log_level = "info";
   double timeout_s = 60.0;
   std::string clock = "lockstep";
+  std::string policy;  // overrides the scenario's policy of systems with positioning: rl
 };
 
 inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
@@ -43,6 +44,9 @@ inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
                  "lockstep (simulated time, every round waits for its decision) or realtime (wall clock; late "
                  "proposals are left out); every agent of a run uses the same")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--policy", f.policy, "Learned policy file (argus-train) for a system with positioning: rl, instead of "
+                                       "the scenario's")
+      ->check(CLI::ExistingFile);
 }
 
 inline std::atomic<bool>& stop_requested() {
@@ -76,7 +80,8 @@ int run_agent(const std::string& name, const AgentFlags& flags, Body body) {
   return guarded_main(
       *log,
       [&] {
-        const Scenario scenario = load_scenario(flags.scenario);
+        Scenario scenario = load_scenario(flags.scenario);
+        if (!flags.policy.empty()) override_policy(scenario, flags.policy);
         scenario.system(flags.system);
         body(scenario, config_from(flags, scenario), *log);
         return kExitOk;

@@ -34,6 +34,12 @@ add_library(argus_core
   src/fusion/optimal_region.cpp
   src/fusion/measurement.cpp
   src/fusion/fuse.cpp
+  src/learn/network.cpp
+  src/learn/sarsa.cpp
+  src/learn/encoding.cpp
+  src/learn/policy.cpp
+  src/learn/training.cpp
+  src/dispatch/learned_dispatcher.cpp
 )
 add_library(Argus::core ALIAS argus_core)
 argus_target_options(argus_core)

@@ -20,6 +20,7 @@ argus_test(dispatch_test dispatch/pose_search_test.cpp dispatch/dispatcher_test.
            dispatch/test_cell.cpp)
 argus_test(scenario_test scenario/scenario_test.cpp)
 argus_test(sim_test sim/episode_test.cpp)
+argus_test(learn_test learn/learn_test.cpp)
 argus_test(fusion_test fusion/optimal_region_test.cpp fusion/fuse_test.cpp fusion/measurement_test.cpp)
 
 add_test(NAME argus_sim_cli

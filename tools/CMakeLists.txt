@@ -30,3 +30,7 @@ endif()
 add_executable(argus-optimize optimize/main.cpp)
 argus_target_options(argus-optimize)
 target_link_libraries(argus-optimize PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)
+
+add_executable(argus-train train/main.cpp)
+argus_target_options(argus-train)
+target_link_libraries(argus-train PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)

@@ -6,6 +6,7 @@
 #include "process_group.hpp"
 
 #include "argus/scenario/yaml_field.hpp"
+#include "argus/learn/policy.hpp"
 #include "argus/sim/output.hpp"
 
 #include "argus/app/exit_status.hpp"
@@ -38,6 +39,7 @@ struct LaunchFlags {
   std::string log_level = "info";
   double timeout_s = 60.0;
   std::string bin_dir;
+  std::string policy;
   bool print_commands = false;
 };
 
@@ -54,6 +56,10 @@ std::vector<std::string> agent_args(const std::string& exe, const LaunchFlags& f
   if (!f.profile.empty()) {
     a.push_back("--profile");
     a.push_back(f.profile);
+  }
+  if (!f.policy.empty()) {
+    a.push_back("--policy");
+    a.push_back(f.policy);
   }
   return a;
 }
@@ -122,6 +128,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--timeout", f.timeout_s, "Seconds an agent waits for a peer, at start-up and per round")->check(CLI::PositiveNumber);
   app.add_option("--bin-dir", f.bin_dir, "Directory holding the agent executables (argus-world, argus-tracker, ...)");
+  app.add_option("--policy", f.policy, "Learned policy file (argus-train) for systems with positioning: rl, passed to every agent")
+      ->check(CLI::ExistingFile);
   app.add_flag("--print-commands", f.print_commands,
                "Print each agent's role and command line (one per line) instead of running them");
   CLI11_PARSE(app, argc, argv);
@@ -133,11 +141,15 @@ int main(int argc, char** argv) {
   return argus::guarded_main(
       *log,
       [&] {
-        const argus::Scenario scenario = argus::load_scenario(f.scenario);
+        argus::Scenario scenario = argus::load_scenario(f.scenario);
+        if (!f.policy.empty()) argus::override_policy(scenario, f.policy);
         std::vector<std::string> systems = f.systems;
         if (systems.empty())
           for (const auto& s : scenario.systems) systems.push_back(s.name);
-        for (const auto& s : systems) scenario.system(s);  // every name must exist before anything starts
+        for (const auto& s : systems) {  // every name and policy must hold before anything starts
+          const argus::SystemSpec& spec = scenario.system(s);
+          if (spec.positioning == argus::Positioning::kLearned) argus::load_rail_policy(spec.policy);
+        }
         const std::uint64_t seed = f.seed.value_or(scenario.seed);
         const std::string bin = f.bin_dir.empty() ? default_bin_dir() : f.bin_dir;
         bool lost_any = false;

@@ -25,6 +25,7 @@ struct SimFlags {
   std::vector<std::string> systems;
   std::optional<std::uint64_t> seed;
   std::string log_level = "info";
+  std::string policy;
 };
 
 void add_flags(CLI::App& app, SimFlags& flags) {
@@ -35,6 +36,9 @@ void add_flags(CLI::App& app, SimFlags& flags) {
   app.add_option("--seed", flags.seed, "Random seed of the observation noise; default: the scenario's seed");
   app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  app.add_option("--policy", flags.policy,
+                 "Learned policy file (argus-train) for every system with positioning: rl, instead of the scenario's")
+      ->check(CLI::ExistingFile);
 }
 
 }  // namespace
@@ -51,7 +55,8 @@ int main(int argc, char** argv) {
   return argus::guarded_main(
       *log,
       [&] {
-        const argus::Scenario scenario = argus::load_scenario(flags.scenario);
+        argus::Scenario scenario = argus::load_scenario(flags.scenario);
+        if (!flags.policy.empty()) argus::override_policy(scenario, flags.policy);
         const std::uint64_t seed = flags.seed.value_or(scenario.seed);
         log->info("scenario {} ({} sensors, {} systems), seed {}", scenario.name, scenario.sensors.size(),
                   scenario.systems.size(), seed);

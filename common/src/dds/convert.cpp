@@ -405,6 +405,10 @@ msg::PoseRequest to_wire(const std::vector<PoseQuery>& queries, const std::strin
     x.dt(q.dt);
     x.point(wire(q.point));
     x.time(q.time);
+    x.learned(q.learned);
+    x.assigned(q.assigned);
+    x.has_next(q.next.has_value());
+    x.next(wire(q.next.value_or(Vec3::Zero())));
     out.push_back(x);
   }
   w.queries(out);
@@ -420,6 +424,10 @@ std::vector<PoseQuery> from_wire(const msg::PoseRequest& w, const std::vector<st
     q.dt = x.dt();
     q.point = local(x.point());
     q.time = x.time();
+    q.learned = x.learned();
+    q.assigned = x.assigned();
+    if (x.has_next()) q.next = local(x.next());
+    if (q.next && !q.next->allFinite()) bad("pose request", w.round(), "a query holds a non-finite number");
     if (!std::isfinite(q.from.u) || !std::isfinite(q.from.u_dot) || !std::isfinite(q.from.alpha) || !std::isfinite(q.dt) ||
         !q.point.allFinite() || !std::isfinite(q.time))
       bad("pose request", w.round(), "a query holds a non-finite number");

@@ -3,6 +3,8 @@
 #include "argus/agents/agents.hpp"
 #include "argus/agents/seed002_agents.hpp"
 #include "argus/dds/convert.hpp"
+#include "argus/dispatch/learned_dispatcher.hpp"
+#include "argus/learn/policy.hpp"
 #include "argus/dds/node.hpp"
 #include "argus/scenario/yaml_field.hpp"
 #include "argus/sim/output.hpp"
@@ -645,8 +647,8 @@ void propose_until_finished(SensorAgent& agent, RoundFeed& feed, Inbox<msg::Rank
 // the world.
 void position_until_finished(const SensorCell& cell, const PoseSearchOptions& search, Inbox<msg::AgentStatus>& statuses,
                              Inbox<msg::PoseRequest>& requests, DataWriter* offers, const MeasurementRelay& relay,
-                             size_t me, const Scenario& scenario, const AgentConfig& config, const std::string& run,
-                             spdlog::logger& log) {
+                             size_t me, ActionChooser* policy, const Scenario& scenario, const AgentConfig& config,
+                             const std::string& run, spdlog::logger& log) {
   const std::vector<std::string> ids = sensor_ids(scenario);
   auto last_request = Clock::now();
   while (!world_finished(statuses, run)) {
@@ -660,8 +662,11 @@ void position_until_finished(const SensorCell& cell, const PoseSearchOptions& se
     last_request = Clock::now();
     std::vector<PoseChoice> answers;
     try {
-      for (const PoseQuery& q : from_wire(*request, ids))
-        if (q.sensor == me) answers.push_back(answer_pose_query(cell, search, q));
+      for (const PoseQuery& q : from_wire(*request, ids)) {
+        if (q.sensor != me) continue;
+        if (q.learned && !policy) throw ArgusError("a learned query, and this system has no learned policy");
+        answers.push_back(q.learned ? answer_learned_query(cell, *policy, q) : answer_pose_query(cell, search, q));
+      }
     } catch (const ArgusError& e) {
       log.warn("pose request of round {} turned away: {}", request->round(), e.what());
       continue;
@@ -723,8 +728,12 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
     propose_until_finished(*agent, feed, requests, proposals, scenario, config, sensor_id, run, log);
   } else {
     const SensorCell cell = make_cell(scenario, system);
-    position_until_finished(cell, scenario.dispatch.search, statuses, pose_requests, pose_offers, relay, me, scenario, config,
-                            run, log);
+    // Seed 003: this sensor's own copy of the learned policy picks its actions.
+    std::unique_ptr<GreedyChooser> policy;
+    if (system.positioning == Positioning::kLearned)
+      policy = std::make_unique<GreedyChooser>(std::make_shared<const QFunction>(load_rail_policy(system.policy).q));
+    position_until_finished(cell, scenario.dispatch.search, statuses, pose_requests, pose_offers, relay, me, policy.get(),
+                            scenario, config, run, log);
   }
   // Forecast published -> decision received here, per round, for the world's timing file.
   announce(status, name, run, "finished", arrivals.latencies_us().dump());

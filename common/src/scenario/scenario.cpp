@@ -5,6 +5,7 @@
 #include "argus/scenario/yaml_field.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <regex>
@@ -424,8 +425,27 @@ AgentOptions read_agents(const YamlField& f, const Scenario& s) {
   return a;
 }
 
+void read_positioning(const YamlField& f, const Scenario& s, SystemSpec& system) {
+  if (auto p = f.optional("positioning")) {
+    const std::string kind = p->text();
+    if (kind == "rl") system.positioning = Positioning::kLearned;
+    else if (kind != "heuristic") p->fail("unknown positioning '" + kind + "' (expected heuristic or rl)");
+    if (system.positioning == Positioning::kLearned && system.dispatcher != DispatcherKind::kHeuristic)
+      p->fail("learned positioning needs dispatcher: heuristic (its coordination, seed 003)");
+  }
+  const auto policy = f.optional("policy");
+  if (system.positioning != Positioning::kLearned) {
+    if (policy) policy->fail("only a system with positioning: rl takes a policy");
+    return;
+  }
+  if (!policy) f.required("policy");  // says it is missing
+  const std::filesystem::path file = policy->text();
+  const std::filesystem::path base = std::filesystem::path(s.source).parent_path();
+  system.policy = (file.is_relative() && !base.empty() ? base / file : file).string();
+}
+
 SystemSpec read_system(const YamlField& f, const Scenario& s) {
-  f.only_keys({"name", "dispatcher", "dynamics", "initial", "agents"});
+  f.only_keys({"name", "dispatcher", "dynamics", "initial", "agents", "positioning", "policy"});
   SystemSpec system;
   system.name = checked_name(f.required("name"), "system name");
   const YamlField dispatcher = f.required("dispatcher");
@@ -438,6 +458,7 @@ SystemSpec read_system(const YamlField& f, const Scenario& s) {
     if (system.dispatcher != DispatcherKind::kAgents) a->fail("only a system with dispatcher: agents takes agent options");
     system.agents = read_agents(*a, s);
   }
+  read_positioning(f, s, system);
   system.agents.search.positioning = s.dispatch.search;
   system.agents.horizon_weights = s.horizon_weights;
   if (auto d = f.optional("dynamics")) system.dynamics = read_dynamics(*d);
@@ -522,12 +543,18 @@ Scenario load_scenario(const std::string& path) {
   return parse_scenario(text.str(), path);
 }
 
+void override_policy(Scenario& scenario, const std::string& policy) {
+  for (SystemSpec& system : scenario.systems)
+    if (system.positioning == Positioning::kLearned) system.policy = policy;
+}
+
 SensorCell make_cell(const Scenario& scenario, const SystemSpec& system) {
   SensorCell cell;
   cell.dimension = scenario.dimension;
   cell.norm = scenario.norm;
   cell.obstacles = scenario.obstacles;
   cell.target_normal = scenario.target_normal;
+  cell.workspace_diagonal = (scenario.workspace_max - scenario.workspace_min).head(scenario.dimension).norm();
   for (const SensorSpec& spec : scenario.sensors) {
     cell.sensors.push_back(spec.sensor);
     Dynamics d = system.dynamics.value_or(spec.dynamics);

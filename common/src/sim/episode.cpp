@@ -1,6 +1,8 @@
 #include "argus/sim/episode.hpp"
 
 #include "argus/agents/agents.hpp"
+#include "argus/dispatch/learned_dispatcher.hpp"
+#include "argus/learn/policy.hpp"
 
 #include "argus/dispatch/normalized_visibility.hpp"
 #include "argus/sim/random.hpp"
@@ -32,6 +34,15 @@ std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const Sens
     case DispatcherKind::kNonDispatching: return std::make_unique<NonDispatcher>(cell, options);
     case DispatcherKind::kAgents: return std::make_unique<AgentDispatcher>(cell, options, system.agents);
     case DispatcherKind::kHeuristic: break;
+  }
+  if (system.positioning == Positioning::kLearned && positioning) {
+    // The sensor agents answer the learned queries with their own copies of the policy.
+    return std::make_unique<LearnedDispatcher>(cell, options, nullptr, std::move(positioning));
+  }
+  if (system.positioning == Positioning::kLearned) {
+    Policy policy = load_rail_policy(system.policy);
+    auto q = std::make_shared<const QFunction>(std::move(policy.q));
+    return std::make_unique<LearnedDispatcher>(cell, options, std::make_shared<GreedyChooser>(q), std::move(positioning));
   }
   return std::make_unique<HeuristicDispatcher>(cell, options, std::move(positioning));
 }

@@ -49,6 +49,8 @@ class WorldAgent {
   // The record of the run so far (complete once next_tick() returned nothing and every
   // reading's estimate is in).
   EpisodeResult result() const;
+  // The demand instants serviced so far, in order (no copy, no summary).
+  const std::vector<DemandRecord>& demands() const { return result_.demands; }
   const SensorCell& cell() const { return cell_; }
 
  private:

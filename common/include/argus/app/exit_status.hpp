@@ -5,6 +5,7 @@
 //   lost (argus-launch in real time); 130 stopped by a signal.
 // Header-only: it is executable plumbing, and argus_core does not link spdlog.
 
+#include "argus/learn/policy.hpp"
 #include "argus/scenario/yaml_field.hpp"
 
 #include <spdlog/logger.h>
@@ -22,13 +23,17 @@ enum ExitStatus : int {
   kExitInterrupted = 130,
 };
 
-// Runs `body` (returning an exit status) and maps what escapes it: a ScenarioError is bad
-// input, anything else a failure, or an interruption when `interrupted()` says so.
+// Runs `body` (returning an exit status) and maps what escapes it: a ScenarioError or a
+// PolicyError is bad input, anything else a failure, or an interruption when `interrupted()`
+// says so.
 template <typename Body>
 int guarded_main(spdlog::logger& log, Body body, const std::function<bool()>& interrupted = [] { return false; }) {
   try {
     return body();
   } catch (const ScenarioError& e) {
+    log.error("{}", e.what());
+    return kExitBadInput;
+  } catch (const PolicyError& e) {
     log.error("{}", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

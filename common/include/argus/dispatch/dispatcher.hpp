@@ -8,6 +8,7 @@
 #include "argus/tracker/kalman.hpp"
 
 #include <functional>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,12 +68,19 @@ std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchReq
 
 // A question to one sensor, seed 000's positioning: its best-achievable pose for the demand
 // point `point` at `time`, starting from `from` with `dt` to get there.
+//
+// A learned query (seed 003) asks instead for the goal pose the sensor's own policy leads to
+// over the next `dt` seconds, toward `point`, given whether it is `assigned` to the fusion
+// subset and, when there is one, the demand point after (`next`, the direction of motion).
 struct PoseQuery {
   size_t sensor = 0;
   RailState from;
   double dt = 0.0;
   Vec3 point = Vec3::Zero();
   double time = 0.0;
+  bool learned = false;
+  bool assigned = false;
+  std::optional<Vec3> next;
 };
 
 // What the sensor itself computes for a query.

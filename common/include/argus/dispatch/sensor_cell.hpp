@@ -44,6 +44,7 @@ struct SensorCell {
   std::vector<MovingObstacle> obstacles;
   Vec3 target_normal = Vec3::UnitZ();  // the object's marker normal (a fixed direction)
   MatrixNorm norm = MatrixNorm::kSpectral;
+  double workspace_diagonal = 1.0;  // normalizes ranges in seed 003's state encoding
 
   size_t size() const { return sensors.size(); }
   // The demand at `point` at `time`: obstacles moved to where they will be then.

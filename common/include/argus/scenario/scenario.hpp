@@ -21,6 +21,10 @@ namespace argus {
 enum class DispatcherKind { kHeuristic, kNonDispatching, kAgents };
 std::string to_string(DispatcherKind kind);
 
+// How a heuristic system's sensors position themselves: seed 000's best-achievable poses, or
+// seed 003's learned policy.
+enum class Positioning { kHeuristic, kLearned };
+
 struct OverheadCamera {
   double noise_sigma = 0.02;  // per-axis Gaussian noise of observed positions, m
   double rate = 20.0;         // observations per second
@@ -52,6 +56,8 @@ struct SystemSpec {
   std::optional<Dynamics> dynamics;                  // for every sensor; else each sensor's own
   std::map<std::string, RailState> initial;          // per sensor id; else the sensor's own
   AgentOptions agents;                               // for dispatcher: agents
+  Positioning positioning = Positioning::kHeuristic;  // `positioning: rl` (dispatcher: heuristic only)
+  std::string policy;  // the learned policy's file (`policy:`, relative to the scenario's directory)
 };
 
 struct Scenario {
@@ -84,6 +90,9 @@ struct Scenario {
 // Reads and validates a scenario; throws ScenarioError "file:line: key.path: reason".
 Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name);
+
+// Points every system with `positioning: rl` at `policy` (the --policy flag of the tools).
+void override_policy(Scenario& scenario, const std::string& policy);
 
 // The cell and initial states of one system of a scenario.
 SensorCell make_cell(const Scenario& scenario, const SystemSpec& system);

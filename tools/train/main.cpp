@@ -1,0 +1,66 @@
+// argus-train: seed 003's learned positioning. Trains one shared SARSA(lambda) policy (one
+// network per action) for a system's sensors on noisy copies of the scenario's expected
+// trajectory, and writes the policy file argus-sim, argus-launch and argus-sensor load.
+
+#include "argus/app/exit_status.hpp"
+#include "argus/learn/training.hpp"
+#include "argus/scenario/yaml_field.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  CLI::App app{"argus-train: learn a system's positioning policy by SARSA(lambda) (seed 003). Example:\n"
+               "  argus-train --scenario deploy/scenarios/naish2001-straight.yaml --system slow --episodes 300 "
+               "--out runs/slow.policy.json"};
+  std::string scenario_file, system, out, reward = "cumulative", log_level = "info";
+  argus::TrainingOptions options;
+  app.add_option("--scenario", scenario_file, "Scenario YAML file; its trajectory is the expected one")
+      ->required()->check(CLI::ExistingFile);
+  app.add_option("--system", system, "System whose sensors learn (dispatcher: heuristic; its dynamics and initial poses)")
+      ->required();
+  app.add_option("--episodes", options.episodes, "Training episodes (one object pass each)")->required()->check(CLI::PositiveNumber);
+  app.add_option("--out", out, "Policy file to write (JSON, docs/models.md)")->required();
+  app.add_option("--seed", options.seed, "Seed of the initial weights, the noisy trajectories and the exploration");
+  app.add_option("--noise", options.trajectory_noise, "Standard deviation of the noise on the expected path, m")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--reward", reward, "cumulative (eq 11a) or per-demand (eq 11a')")->check(CLI::IsMember({"cumulative", "per-demand"}));
+  app.add_option("--eta", options.sarsa.eta, "Learning rate")->check(CLI::PositiveNumber);
+  app.add_option("--lambda", options.sarsa.lambda, "Trace decay")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--gamma", options.sarsa.gamma, "Discount rate")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--tau", options.sarsa.tau, "Softmax temperature")->check(CLI::PositiveNumber);
+  app.add_option("--hidden", options.sarsa.hidden, "Hidden units per network")->check(CLI::PositiveNumber);
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  CLI11_PARSE(app, argc, argv);
+  options.reward = reward == "cumulative" ? argus::RewardKind::kCumulative : argus::RewardKind::kPerDemand;
+  auto log = spdlog::stderr_color_mt("argus-train");
+  log->set_level(spdlog::level::from_str(log_level));
+  return argus::guarded_main(*log, [&] {
+    const argus::Scenario scenario = argus::load_scenario(scenario_file);
+    const argus::SystemSpec& spec = scenario.system(system);
+    if (spec.dispatcher != argus::DispatcherKind::kHeuristic)
+      throw argus::ScenarioError(scenario_file + ": systems: '" + system + "' must use dispatcher: heuristic to train positioning");
+    log->info("{} / {}: {} episodes, seed {}", scenario.name, system, options.episodes, options.seed);
+    const auto started = std::chrono::steady_clock::now();
+    const auto progress = [&](const argus::EpisodeReport& r) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      const double left = elapsed / static_cast<double>(r.episode) * static_cast<double>(options.episodes - r.episode);
+      if (r.greedy_mean_v_n)
+        std::fprintf(stderr, "\repisode %5zu/%zu  return %.4f  greedy mean v_n %.4f  TD updates %7zu  %.0f s left   ",
+                     r.episode, options.episodes, r.return_value, *r.greedy_mean_v_n, r.updates, left);
+      return true;
+    };
+    const argus::TrainingResult result = argus::train_policy(scenario, spec, options, progress);
+    std::fprintf(stderr, "\n");
+    argus::save_policy(result.policy, out);
+    std::printf("trained %zu episodes (%zu TD updates); kept the weights after episode %zu: greedy mean v_n %.4f on the "
+                "expected trajectory\nwrote %s\n",
+                result.episodes.size(), result.episodes.back().updates, result.kept_episode, result.greedy_mean_v_n, out.c_str());
+    return argus::kExitOk;
+  });
+}
