@@ -82,3 +82,9 @@ add_test(NAME argus_optimize_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_optimize_test.sh
                  $<TARGET_FILE:argus-optimize> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(argus_optimize_cli PROPERTIES TIMEOUT 300)
+if(ARGUS_WITH_DDS)
+  add_test(NAME argus_train_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_train_test.sh
+                   $<TARGET_FILE:argus-train> $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(argus_train_cli PROPERTIES TIMEOUT 300)
+endif()

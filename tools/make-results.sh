@@ -19,6 +19,34 @@ for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim; do
 done
 "$root/build/tools/argus-oracle-gap" --instances 200 --seed 1 --log-level warn > "$work/gap.txt"
 
+# Seed 003: a policy per system (static to 0.2 m/s, pi/2 rad/s) trained by argus-train on noisy
+# copies of the straight line; then the learned, heuristic and agent-based dispatchers with the
+# same dynamics on both trajectories, seeds 1..SEEDS. The scenarios are copies with the systems
+# the comparison needs appended (the systems list ends each shipped scenario).
+mkdir -p "$work/rl"
+for scenario in naish2001-straight naish2001-parabolic; do
+  cp "$root/deploy/scenarios/$scenario.yaml" "$work/rl/$scenario.yaml"
+  cat >> "$work/rl/$scenario.yaml" <<'YAML'
+  - {name: static-rl, dispatcher: heuristic, dynamics: {max_speed: 0.0, max_rot_speed: 0}, positioning: rl, policy: none.json}
+  - {name: rotate-only-rl, dispatcher: heuristic, dynamics: {max_speed: 0.0, max_rot_speed: pi/3}, positioning: rl, policy: none.json}
+  - {name: static-agents, dispatcher: agents, dynamics: {max_speed: 0.0, max_rot_speed: 0}, agents: {rules: [at-least-one-per-instant, at-most-k-per-instant]}}
+  - {name: rotate-only-agents, dispatcher: agents, dynamics: {max_speed: 0.0, max_rot_speed: pi/3}, agents: {rules: [at-least-one-per-instant, at-most-k-per-instant]}}
+  - {name: medium-agents, dispatcher: agents, dynamics: {max_speed: 0.2, max_rot_speed: pi/2}, agents: {rules: [at-least-one-per-instant, at-most-k-per-instant]}}
+YAML
+done
+for system in static rotate-only slow medium; do
+  "$root/build/tools/argus-train" --scenario "$root/deploy/scenarios/naish2001-straight.yaml" --system "$system" \
+    --episodes 400 --seed 1 --out "$work/rl/$system.json" --curve "$work/rl/$system-curve.csv" --log-level warn \
+    2> /dev/null | head -1 > "$work/rl/$system.txt"
+  for scenario in naish2001-straight naish2001-parabolic; do
+    for seed in $(seq 1 "$seeds"); do
+      "$root/build/tools/argus-sim" --scenario "$work/rl/$scenario.yaml" --system "$system-rl" --system "$system" \
+        --system "$system-agents" --policy "$work/rl/$system.json" --out "$work/rl/$scenario/seed-$seed" --seed "$seed" \
+        --log-level warn > /dev/null
+    done
+  done
+done
+
 # Seed 002 data fusion: the simulated example with 0, 1 and 2 faulty cameras of 4 (faults
 # appended to a copy of the scenario), system `fast`, seeds 1..SEEDS.
 bakhtari=$root/deploy/scenarios/bakhtari2008-sim.yaml
@@ -111,6 +139,8 @@ for system in medium slow rotate-only static; do
 done
 # Seed 002 Figs. 14-15 analogues (matplotlib: Debian's python3-matplotlib).
 /usr/bin/python3 "$root/tools/results/fusion_figures.py" "$work/bakhtari2008-sim" "$root/docs/figures"
+# Seed 003 Figs. 3-4 analogues.
+/usr/bin/python3 "$root/tools/results/rl_figures.py" "$work/rl" "$root/docs/figures"
 python3 "$root/tools/results/summarize.py" "$work" "$seeds" > "$root/docs/results.md.new"
 mv "$root/docs/results.md.new" "$root/docs/results.md"
 echo "wrote docs/results.md ($seeds seeds per scenario)"

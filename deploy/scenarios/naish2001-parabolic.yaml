@@ -105,3 +105,15 @@ systems:
     dispatcher: agents
     dynamics: {max_speed: 0.1, max_rot_speed: pi/3}
     agents: {rules: [at-least-one-per-instant, at-most-k-per-instant]}
+  # Seed 003: seed 000's coordination, positioning by a learned policy (tools/train-policies.sh
+  # trains it on the straight line; the parabola meets the same policy).
+  - name: medium-rl
+    dispatcher: heuristic
+    dynamics: {max_speed: 0.2, max_rot_speed: pi/2}
+    positioning: rl
+    policy: ../policies/naish2001-medium.json
+  - name: slow-rl
+    dispatcher: heuristic
+    dynamics: {max_speed: 0.1, max_rot_speed: pi/3}
+    positioning: rl
+    policy: ../policies/naish2001-slow.json

@@ -44,7 +44,7 @@ TEST(Scenario, ShippedScenariosLoad) {
     const Scenario s = load_scenario(std::string(ARGUS_SOURCE_DIR "/deploy/scenarios/") + name + ".yaml");
     EXPECT_EQ(s.name, name);
     EXPECT_EQ(s.sensors.size(), 4u);
-    EXPECT_EQ(s.systems.size(), 8u);
+    EXPECT_EQ(s.systems.size(), 10u);
     EXPECT_EQ(s.dispatch.k, 3u);
     EXPECT_EQ(s.schedule.m, 3u);
     EXPECT_DOUBLE_EQ(s.schedule.delta, 0.6);

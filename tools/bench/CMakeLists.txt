@@ -16,3 +16,8 @@ endif()
 add_executable(argus-ftm-compare ftm_compare.cpp)
 argus_target_options(argus-ftm-compare)
 target_link_libraries(argus-ftm-compare PRIVATE Argus::core)
+
+add_executable(argus-bench-learn learn_bench.cpp)
+argus_target_options(argus-bench-learn)
+target_link_libraries(argus-bench-learn PRIVATE Argus::core benchmark::benchmark)
+target_compile_definitions(argus-bench-learn PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -84,6 +84,7 @@ def main():
     out += agents_against_heuristic(runs)
     out += bakhtari(runs, seeds)
     out += fusion_section(runs, seeds)
+    out += learning_section(runs, seeds)
     out += gap_section(runs)
     out += initial_configuration(runs)
     out += [DISCUSSION]
@@ -258,6 +259,64 @@ def fusion_section(runs: Path, seeds: int):
             "no point lies in three intervals, so Optimal Region says the bound is no longer guaranteed (the "
             "\"OR guaranteed\" column) and falls back on where most intervals meet. A stuck camera is only "
             "wrong once the object has moved away from where it stuck.", ""]
+    return out
+
+
+RL_SYSTEMS = [("static", "0, 0"), ("rotate-only", "0, π/3"), ("slow", "0.1, π/3"), ("medium", "0.2, π/2")]
+
+
+def rl_mean(runs: Path, scenario: str, system: str, key: str = "mean_v_n"):
+    return mean(json.loads((d / system / "summary.json").read_text())[key]
+                for d in sorted((runs / "rl" / scenario).glob("seed-*")))
+
+
+def updates_to_effective(curve: Path, share: float = 0.95):
+    """TD updates until the greedy policy first reaches `share` of the best it reaches."""
+    rows = [r for r in csv.DictReader(open(curve)) if r["greedy_mean_v_n"]]
+    best = max(float(r["greedy_mean_v_n"]) for r in rows)
+    first = next(r for r in rows if float(r["greedy_mean_v_n"]) >= share * best)
+    return int(first["episode"]), int(first["updates"]), best
+
+
+def learning_section(runs: Path, seeds: int):
+    out = ["## Seed 003: the learned dispatcher (Figs. 3-4)", "",
+           "For each system, `argus-train` learns one positioning policy shared by the four sensors (SARSA(λ), one "
+           "23-10-1 network per action, η = 1, γ = 1, λ = 0.7, τ = 0.2, w1 = 0.9, w2 = 0.1, rewards of eqs 11a-11c) "
+           "on 400 noisy copies (σ = 0.05 m) of the straight line, keeping the weights of its best greedy run on "
+           "the expected line; coordination is seed 000's heuristic (k = 3). Each policy then meets the straight "
+           f"line and the parabola, beside the heuristic and the agents with the same dynamics, seeds 1..{seeds}: "
+           "mean v_n per demand instant (solid: learned; dashed: heuristic; dotted: agents).", "",
+           "![learned, straight line](figures/rl-straight.png)", "",
+           "![learned, parabola](figures/rl-parabolic.png)", "",
+           "| system | ẋ [m/s], α̇ [rad/s] | straight: learned / heuristic / agents | parabola: learned / heuristic / agents |",
+           "|---|---|---|---|"]
+    learned = {}
+    for system, speeds in RL_SYSTEMS:
+        cells = []
+        for scenario in ("naish2001-straight", "naish2001-parabolic"):
+            v = [rl_mean(runs, scenario, system + suffix) for suffix in ("-rl", "", "-agents")]
+            learned[(system, scenario)] = v[0]
+            cells.append(" / ".join(f"{x:.4f}" for x in v))
+        out.append(f"| {system} | {speeds} | {cells[0]} | {cells[1]} |")
+    claims = []
+    for scenario, label in (("naish2001-straight", "straight line"), ("naish2001-parabolic", "parabola")):
+        order = [learned[(s, scenario)] for s, _ in RL_SYSTEMS]
+        claims.append((f"{label}: every dynamic learned system beats the static one",
+                       all(v > order[0] for v in order[1:])))
+        claims.append((f"{label}: the faster the sensors, the better (learned)", order[3] >= order[2] >= order[1]))
+    out += ["", "Seed 003's findings on ours:", ""] + [f"- {'holds' if ok else 'DOES NOT HOLD'}: {t}" for t, ok in claims]
+    out += ["", "Learning effort: TD updates (decisions of all four sensors) until the greedy policy first reaches 95 % "
+            "of the best it reaches on the expected line; seed 003 reports 80 to 1600 updates before an effective "
+            "strategy.", "", "| system | episodes | TD updates | best greedy mean v_n |", "|---|---|---|---|"]
+    for system, _ in RL_SYSTEMS:
+        episode, updates, best = updates_to_effective(runs / "rl" / f"{system}-curve.csv")
+        out.append(f"| {system} | {episode} | {updates} | {best:.4f} |")
+    out += ["", "Differences from seed 003: its systems start from configurations optimised by seed 001's method "
+            "for each system, ours from the scenario's shared hand-made one; its Fig. 3 shows near-perfect v_n for "
+            "its fastest system, which our 0.2 m/s learned system does not reach: the learned policy only chooses "
+            "left, stop or right once per service interval (and when a demand point moves), where seed 000's "
+            "heuristic places each sensor at its best-achievable pose. The static learned system equals the static "
+            "heuristic one: sensors that cannot move have nothing to learn, only the coordination acts.", ""]
     return out
 
 

@@ -12,12 +12,28 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+
+namespace {
+
+void write_curve(const std::string& path, const argus::TrainingResult& result) {
+  std::ofstream out(path);
+  out << "episode,updates,return,greedy_mean_v_n\n";
+  for (const argus::EpisodeReport& r : result.episodes) {
+    out << r.episode << ',' << r.updates << ',' << r.return_value << ',';
+    if (r.greedy_mean_v_n) out << *r.greedy_mean_v_n;
+    out << '\n';
+  }
+  if (!out.flush()) throw argus::ArgusError("cannot write " + path);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"argus-train: learn a system's positioning policy by SARSA(lambda) (seed 003). Example:\n"
                "  argus-train --scenario deploy/scenarios/naish2001-straight.yaml --system slow --episodes 300 "
                "--out runs/slow.policy.json"};
-  std::string scenario_file, system, out, reward = "cumulative", log_level = "info";
+  std::string scenario_file, system, out, curve, reward = "cumulative", log_level = "info";
   argus::TrainingOptions options;
   app.add_option("--scenario", scenario_file, "Scenario YAML file; its trajectory is the expected one")
       ->required()->check(CLI::ExistingFile);
@@ -34,6 +50,7 @@ int main(int argc, char** argv) {
   app.add_option("--gamma", options.sarsa.gamma, "Discount rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--tau", options.sarsa.tau, "Softmax temperature")->check(CLI::PositiveNumber);
   app.add_option("--hidden", options.sarsa.hidden, "Hidden units per network")->check(CLI::PositiveNumber);
+  app.add_option("--curve", curve, "Also write the learning curve here (CSV: episode, TD updates, return, greedy mean v_n)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   CLI11_PARSE(app, argc, argv);
@@ -58,6 +75,7 @@ int main(int argc, char** argv) {
     const argus::TrainingResult result = argus::train_policy(scenario, spec, options, progress);
     std::fprintf(stderr, "\n");
     argus::save_policy(result.policy, out);
+    if (!curve.empty()) write_curve(curve, result);
     std::printf("trained %zu episodes (%zu TD updates); kept the weights after episode %zu: greedy mean v_n %.4f on the "
                 "expected trajectory\nwrote %s\n",
                 result.episodes.size(), result.episodes.back().updates, result.kept_episode, result.greedy_mean_v_n, out.c_str());
