@@ -63,6 +63,10 @@ if(ARGUS_WITH_DDS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/realtime_fault_test.sh
                    $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 125)
   set_tests_properties(realtime_fault PROPERTIES TIMEOUT 300)
+  add_test(NAME rejoin
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rejoin_test.sh
+                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 126)
+  set_tests_properties(rejoin PROPERTIES TIMEOUT 300)
 endif()
 if(ARGUS_WITH_DDS)
   argus_test(dds_test dds/convert_test.cpp)

@@ -494,7 +494,8 @@ class RemotePositioning {
         const PoseQuery& q = queries[indices[k]];
         answers[indices[k]] = got.empty() ? PoseChoice{{q.from.u, 0.0, q.from.alpha}, 0.0} : got[k];
       }
-      if (!why.empty()) left_out_.emplace_back(sensor, why);
+      const bool named = std::any_of(left_out_.begin(), left_out_.end(), [&](const auto& l) { return l.first == sensor; });
+      if (!why.empty() && !named) left_out_.emplace_back(sensor, why);  // once per round
     }
     return answers;
   }

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# A sensor agent that dies mid-run and is started again rejoins the run: in real time, kill the
+# heuristic system's S2, start the same command again; the decisions leave S2 out while it is
+# gone and take it back once it has matched its peers again (it needs no state from before:
+# the coordinator's pose queries and the world's readings carry what it needs, and the run's
+# end reaches it on the durable status topic). Waits on conditions, with timeouts.
+# Usage: rejoin_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN
+set -euo pipefail
+launch=$1 src=$2 domain=$3
+work=$(mktemp -d)
+cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# The seed-000 cell with 20 demand instants (12 s of wall-clock time).
+sed -e 's/^name: naish2001-straight/name: naish2001-rejoin/' -e 's/^  first_demand: 0.6 /  first_demand: 0.6\n  demands: 20\n /' \
+  "$src/deploy/scenarios/naish2001-straight.yaml" > "$work/long.yaml"
+grep -q "demands: 20" "$work/long.yaml" || fail "could not make the long scenario"
+flags=(--scenario "$work/long.yaml" --out "$work/out" --system fast --clock realtime --domain "$domain" --timeout 20)
+s2=$("$launch" --print-commands "${flags[@]}" | awk '$1 == "sensor" && /--id S2/ { $1 = ""; print }')
+[ -n "$s2" ] || fail "no S2 command"
+
+timeout 120 "$launch" "${flags[@]}" --log-level info 2> "$work/launch.err" > /dev/null &
+launcher=$!
+for _ in $(seq 1 300); do
+  grep -q "is ready" "$work/launch.err" 2> /dev/null && break
+  sleep 0.1
+done
+grep -q "is ready" "$work/launch.err" || fail "the run never started"
+sleep 1.5  # into the run
+pkill -KILL -f -- "argus-sensor .*--domain $domain .*--id S2" || fail "no S2 agent to kill"
+# shellcheck disable=SC2086  # the launcher's arguments contain no spaces
+timeout 120 $s2 2> "$work/s2.err" &
+rejoined=$!
+set +e
+wait "$launcher"
+code=$?
+wait "$rejoined"
+s2_code=$?
+set -e
+[ $code -eq 3 ] || fail "expected status 3 (an agent was lost), got $code: $(tail -3 "$work/launch.err")"
+[ $s2_code -eq 0 ] || fail "the restarted S2 failed ($s2_code): $(tail -3 "$work/s2.err")"
+demands=$work/out/fast/demands.csv
+[ "$(($(wc -l < "$demands") - 1))" -eq 20 ] || fail "expected 20 demand instants"
+grep -q "S2: no pose offer by the deadline" "$demands" || fail "S2 was never left out while it was gone"
+! tail -n 5 "$demands" | grep -q "S2: no pose offer" || fail "S2 did not rejoin: $(tail -n 5 "$demands")"
+echo "a restarted sensor agent rejoined the run"
