@@ -151,6 +151,12 @@ SummaryRow read_summary(const std::filesystem::path& summary_json) {
     row.summary.mean_v_n_true = j.at("mean_v_n_true").get<double>();
     row.summary.min_v_n_true = j.at("min_v_n_true").get<double>();
     row.summary.replans = j.at("replans").get<int>();
+    for (auto [key, errors] : {std::pair{"information", &row.summary.information}, std::pair{"optimal-region", &row.summary.optimal_region}}) {
+      const auto& e = j.at("errors").at(key);
+      errors->fused = e.at("fused").get<size_t>();
+      errors->mean_e_position = e.at("mean_e_position").get<double>();
+      errors->max_e_position = e.at("max_e_position").get<double>();
+    }
     return row;
   } catch (const nlohmann::json::exception& e) {
     throw ArgusError(summary_json.string() + ": " + e.what());
@@ -160,12 +166,15 @@ SummaryRow read_summary(const std::filesystem::path& summary_json) {
 std::string summary_table(const std::vector<SummaryRow>& rows) {
   std::ostringstream out;
   char line[160];
-  std::snprintf(line, sizeof line, "%-18s %8s %9s %9s %9s %12s\n", "system", "demands", "mean v_n", "min v_n",
-                "v_c", "mean v_n(true)");
+  std::snprintf(line, sizeof line, "%-18s %8s %9s %9s %9s %14s %14s\n", "system", "demands", "mean v_n", "min v_n",
+                "v_c", "mean v_n(true)", "e_pos OR [mm]");
   out << line;
   for (const SummaryRow& r : rows) {
-    std::snprintf(line, sizeof line, "%-18s %8zu %9.4f %9.4f %9.4f %12.4f\n", r.system.c_str(), r.demands,
-                  r.summary.mean_v_n, r.summary.min_v_n, r.summary.v_c, r.summary.mean_v_n_true);
+    // Optimal Region's mean position error (seed 002 eq 20) over the fused instants.
+    char error[32] = "-";
+    if (r.summary.optimal_region.fused) std::snprintf(error, sizeof error, "%.3f", 1000.0 * r.summary.optimal_region.mean_e_position);
+    std::snprintf(line, sizeof line, "%-18s %8zu %9.4f %9.4f %9.4f %14.4f %14s\n", r.system.c_str(), r.demands,
+                  r.summary.mean_v_n, r.summary.min_v_n, r.summary.v_c, r.summary.mean_v_n_true, error);
     out << line;
   }
   return out.str();
