@@ -138,9 +138,9 @@ for system in medium slow rotate-only static; do
   cp "$work/optimized/run-$system/1-naish2001-straight-$system-demand0.png" "$root/docs/figures/initial-$system.png"
 done
 # Seed 002 Figs. 14-15 analogues (matplotlib: Debian's python3-matplotlib).
-/usr/bin/python3 "$root/tools/results/fusion_figures.py" "$work/bakhtari2008-sim" "$root/docs/figures"
+/usr/bin/python3 "$root/tools/results/figures.py" fusion "$work/bakhtari2008-sim" "$root/docs/figures"
 # Seed 003 Figs. 3-4 analogues.
-/usr/bin/python3 "$root/tools/results/rl_figures.py" "$work/rl" "$root/docs/figures"
+/usr/bin/python3 "$root/tools/results/figures.py" rl "$work/rl" "$root/docs/figures"
 python3 "$root/tools/results/summarize.py" "$work" "$seeds" > "$root/docs/results.md.new"
 mv "$root/docs/results.md.new" "$root/docs/results.md"
 echo "wrote docs/results.md ($seeds seeds per scenario)"

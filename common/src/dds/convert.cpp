@@ -17,6 +17,16 @@ msg::Vec3 wire(const Vec3& v) {
 
 Vec3 local(const msg::Vec3& w) { return {w.x(), w.y(), w.z()}; }
 
+msg::RailState wire(const RailState& s) {
+  msg::RailState w;
+  w.u(s.u);
+  w.u_dot(s.u_dot);
+  w.alpha(s.alpha);
+  return w;
+}
+
+RailState local(const msg::RailState& w) { return {w.u(), w.u_dot(), w.alpha()}; }
+
 [[noreturn]] void bad(const std::string& what, std::uint32_t round, const std::string& why) {
   throw ArgusError(what + " of round " + std::to_string(round) + ": " + why);
 }
@@ -70,13 +80,7 @@ msg::Tick to_wire(const TickMessage& tick, const std::string& run) {
   w.observation(wire(tick.observation.value_or(Vec3::Zero())));
   w.window_start(tick.window_start);
   std::vector<msg::RailState> states;
-  for (const RailState& s : tick.states) {
-    msg::RailState r;
-    r.u(s.u);
-    r.u_dot(s.u_dot);
-    r.alpha(s.alpha);
-    states.push_back(r);
-  }
+  for (const RailState& s : tick.states) states.push_back(wire(s));
   w.states(states);
   return w;
 }
@@ -90,7 +94,7 @@ TickMessage from_wire(const msg::Tick& w, size_t sensors) {
   t.window_start = w.window_start();
   if (t.action != RoundAction::kFinish && w.states().size() != sensors)
     bad("tick", t.round, "carries " + std::to_string(w.states().size()) + " sensor states for " + std::to_string(sensors) + " sensors");
-  for (const msg::RailState& r : w.states()) t.states.push_back({r.u(), r.u_dot(), r.alpha()});
+  for (const msg::RailState& r : w.states()) t.states.push_back(local(r));
   return t;
 }
 
@@ -273,11 +277,7 @@ msg::Readings to_wire(const ReadingsMessage& readings, const std::string& run, c
   for (const Reading& r : readings.readings) {
     msg::SensorReading x;
     x.sensor(id_of(ids, r.sensor));
-    msg::RailState state;
-    state.u(r.state.u);
-    state.u_dot(r.state.u_dot);
-    state.alpha(r.state.alpha);
-    x.state(state);
+    x.state(wire(r.state));
     x.values(wire(r.values));
     x.has_normal(r.normal.has_value());
     x.normal(wire(r.normal.value_or(Vec3::Zero())));
@@ -298,7 +298,7 @@ ReadingsMessage from_wire(const msg::Readings& w, const std::vector<std::string>
     r.sensor = sensor_of(ids, x.sensor(), what);
     r.demand = m.demand;
     r.time = m.time;
-    r.state = {x.state().u(), x.state().u_dot(), x.state().alpha()};
+    r.state = local(x.state());
     r.values = local(x.values());
     if (x.has_normal()) r.normal = local(x.normal());
     m.readings.push_back(r);
@@ -397,11 +397,7 @@ msg::PoseRequest to_wire(const std::vector<PoseQuery>& queries, const std::strin
   for (const PoseQuery& q : queries) {
     msg::PoseQuery x;
     x.sensor(id_of(ids, q.sensor));
-    msg::RailState from;
-    from.u(q.from.u);
-    from.u_dot(q.from.u_dot);
-    from.alpha(q.from.alpha);
-    x.from(from);
+    x.from(wire(q.from));
     x.dt(q.dt);
     x.point(wire(q.point));
     x.time(q.time);
@@ -420,7 +416,7 @@ std::vector<PoseQuery> from_wire(const msg::PoseRequest& w, const std::vector<st
   for (const msg::PoseQuery& x : w.queries()) {
     PoseQuery q;
     q.sensor = sensor_of(ids, x.sensor(), "pose request of round " + std::to_string(w.round()));
-    q.from = {x.from().u(), x.from().u_dot(), x.from().alpha()};
+    q.from = local(x.from());
     q.dt = x.dt();
     q.point = local(x.point());
     q.time = x.time();
