@@ -161,9 +161,12 @@ struct RoundFeed {
   DataReader* tick_reader = nullptr;
   DataReader* forecast_reader = nullptr;
 
-  void attach(Node& node) {
-    tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
-    forecast_reader = node.reader(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile, &forecasts);
+  // Every round, or (plans_only) the PLAN and FINISH rounds alone.
+  void attach(Node& node, bool plans_only = false) {
+    tick_reader = node.reader(node.topic<msg::TickPubSubType>(plans_only ? kPlanTickTopic : kTickTopic),
+                              Durability::kVolatile, &ticks);
+    forecast_reader = node.reader(node.topic<msg::ForecastPubSubType>(plans_only ? kPlanForecastTopic : kForecastTopic),
+                                  Durability::kVolatile, &forecasts);
   }
   bool connected() const { return matched(tick_reader) >= 1 && matched(forecast_reader) >= 1; }
 };
@@ -233,15 +236,24 @@ bool agent_based(const Scenario& scenario, const AgentConfig& config) {
   return scenario.system(config.system).dispatcher == DispatcherKind::kAgents;
 }
 
-// Readers of the tracker's forecasts: the coordinator, or seed 002's sensor agents, referee and
-// judge (the referee too: it needs to know which rounds plan).
-int forecast_readers(const Scenario& scenario, const AgentConfig& config) {
-  return agent_based(scenario, config) ? static_cast<int>(scenario.sensors.size()) + 2 : 1;
+// Readers of every forecast: the coordinator or the judge.
+int forecast_readers(const Scenario&, const AgentConfig&) { return 1; }
+// Readers of the planning rounds' forecasts and ticks: seed 002's sensor agents and referee.
+int plan_readers(const Scenario& scenario, const AgentConfig& config) {
+  return agent_based(scenario, config) ? static_cast<int>(scenario.sensors.size()) + 1 : 0;
 }
 
-// Readers of the world's ticks: those and the tracker. The data-fusion agent and the sensor
-// agents of a system not dispatched by agents take none: fewer processes to wake every round.
+// Readers of every tick: the tracker and the coordinator or judge. The data-fusion agent and
+// the sensor agents of a system not dispatched by agents take none: fewer processes to wake.
 int tick_readers(const Scenario& scenario, const AgentConfig& config) { return forecast_readers(scenario, config) + 1; }
+
+// A round's message on its topic, and on the planning rounds' topic too when it plans or ends
+// the run.
+template <typename Message>
+void publish_round(DataWriter* every, DataWriter* plans, const Message& wire, msg::Action action) {
+  publish(every, wire);
+  if (action != msg::REPLAN) publish(plans, wire);
+}
 
 // Readers of the world's readings: every sensor agent and the data-fusion agent.
 int readings_readers(const Scenario& scenario) { return static_cast<int>(scenario.sensors.size()) + 1; }
@@ -312,7 +324,7 @@ struct FusionLink {
 
 // Real time: simulated time follows the wall clock from the first event; a tick goes out at
 // each event whatever the agents are doing, and decisions are applied when they arrive.
-std::uint32_t run_world_in_real_time(WorldAgent& world, DataWriter* ticks, Inbox<msg::Decision>& decisions,
+std::uint32_t run_world_in_real_time(WorldAgent& world, DataWriter* ticks, DataWriter* plan_ticks, Inbox<msg::Decision>& decisions,
                                      FusionLink& fusion, const std::string& run, const std::vector<std::string>& ids,
                                      const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const auto start = Clock::now();
@@ -336,7 +348,8 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, DataWriter* ticks, Inbox
     const auto tick = world.tick_without_waiting();
     fusion.publish_readings(world, run, ids);
     if (!tick) break;
-    publish(ticks, to_wire(*tick, run));
+    const msg::Tick wire = to_wire(*tick, run);
+    publish_round(ticks, plan_ticks, wire, wire.action());
     rounds = tick->round;
   }
   fusion.drain(world, run, ids, share_of_delta(scenario, 1.0), log);
@@ -359,6 +372,7 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   FusionLink fusion;
   Node node(config.domain, "argus-world", config.profile);
   DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
+  DataWriter* plan_ticks = node.writer(node.topic<msg::TickPubSubType>(kPlanTickTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
   DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
   node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
@@ -376,21 +390,26 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
     }
   }
   const int readers = tick_readers(scenario, config);
-  wait_until([&] { return matched(ticks) >= readers && matched(decision_reader) >= 1 && fusion.connected(scenario); }, config,
+  const int planners = plan_readers(scenario, config);
+  wait_until([&] {
+    return matched(ticks) >= readers && matched(plan_ticks) >= planners && matched(decision_reader) >= 1 &&
+           fusion.connected(scenario);
+  }, config,
              "every agent to match the tick, decision, readings and fused-estimate topics");
 
   WorldAgent world(scenario, system, config.seed);
   std::uint32_t rounds = 0;
   std::vector<double> latencies_us;  // tick published -> decision taken, per round
   if (config.clock == ClockMode::kRealtime) {
-    rounds = run_world_in_real_time(world, ticks, decisions, fusion, run, ids, scenario, config, log);
+    rounds = run_world_in_real_time(world, ticks, plan_ticks, decisions, fusion, run, ids, scenario, config, log);
   }
   while (config.clock == ClockMode::kLockstep) {
     const auto tick = world.next_tick();
     fusion.exchange(world, run, ids, config, log);
     if (!tick) break;
     const auto sent = Clock::now();
-    publish(ticks, to_wire(*tick, run));
+    const msg::Tick wire = to_wire(*tick, run);
+    publish_round(ticks, plan_ticks, wire, wire.action());
     drop_foreign(decisions, run, log, "decision");
     const msg::Decision d = take_or_throw<msg::Decision>(
         decisions, [&](const msg::Decision& m) { return m.run() == run && m.round() == tick->round; }, config,
@@ -403,7 +422,7 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   TickMessage finish;
   finish.round = rounds + 1;
   finish.action = RoundAction::kFinish;
-  publish(ticks, to_wire(finish, run));
+  publish_round(ticks, plan_ticks, to_wire(finish, run), msg::FINISH);
   announce(status, "world", run, "ending");
   write_results(out_dir, scenario, {world.result()}, config.seed);
   write_round_timing(std::filesystem::path(out_dir) / config.system / "timing.json", latencies_us,
@@ -411,7 +430,10 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   log.info("run {} done: {} rounds, results in {}", run, rounds, out_dir);
   announce(status, "world", run, "finished");
   // Let the FINISH tick reach both agents before the participant goes away.
-  wait_until([&] { return ticks->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 10000000)) == ReturnCode_t::RETCODE_OK; },
+  const auto acknowledged = [](DataWriter* w) {
+    return w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 10000000)) == ReturnCode_t::RETCODE_OK;
+  };
+  wait_until([&] { return acknowledged(ticks) && acknowledged(plan_ticks); },
              config, "the agents to acknowledge the end of the run");
 }
 
@@ -420,10 +442,11 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   Inbox<msg::Tick> ticks;
   Node node(config.domain, "argus-tracker", config.profile);
   DataWriter* forecasts = node.writer(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile);
+  DataWriter* plan_forecasts = node.writer(node.topic<msg::ForecastPubSubType>(kPlanForecastTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
   DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
-  const int readers = forecast_readers(scenario, config);
-  wait_until([&] { return matched(forecasts) >= readers && matched(tick_reader) >= 1; }, config,
+  const int readers = forecast_readers(scenario, config), planners = plan_readers(scenario, config);
+  wait_until([&] { return matched(forecasts) >= readers && matched(plan_forecasts) >= planners && matched(tick_reader) >= 1; }, config,
              "the dispatching agents and the world to match the forecast and tick topics");
   announce(status, "tracker", run, "ready");
 
@@ -436,11 +459,12 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
     if (tick.action == RoundAction::kFinish) break;
     ForecastMessage forecast = tracker.on_tick(tick);
     forecast.published_ns = monotonic_ns();
-    publish(forecasts, to_wire(forecast, run));
+    publish_round(forecasts, plan_forecasts, to_wire(forecast, run), wire.action());
   }
   announce(status, "tracker", run, "finished");
   log.info("run {} done", run);
   forecasts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  plan_forecasts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }
 
 namespace {
@@ -705,8 +729,8 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   DataWriter* pose_offers = nullptr;
   DataReader* pose_request_reader = nullptr;
   if (by_agents) {
-    // Seed 002's sensor agent deliberates on the rounds itself: it takes ticks and forecasts.
-    feed.attach(node);
+    // Seed 002's sensor agent deliberates on the planning rounds itself: it takes their ticks and forecasts.
+    feed.attach(node, /*plans_only=*/true);
     proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
     request_reader = node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
   }
@@ -798,7 +822,7 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   Node node(config.domain, "argus-referee", config.profile);
   DataWriter* verdicts = node.writer(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
-  feed.attach(node);
+  feed.attach(node, /*plans_only=*/true);  // it checks planning rounds only
   DataReader* proposal_reader =
       node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
   const int sensors = static_cast<int>(scenario.sensors.size());

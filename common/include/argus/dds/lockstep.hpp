@@ -34,6 +34,10 @@ struct AgentConfig {
 // Topic names (docs/protocol.md).
 inline constexpr const char* kTickTopic = "argus.tick";
 inline constexpr const char* kForecastTopic = "argus.forecast";
+// The PLAN and FINISH rounds only, for the agents that act on planning rounds alone (seed 002's
+// sensor agents and referee): a replanning round does not wake them.
+inline constexpr const char* kPlanTickTopic = "argus.tick.plan";
+inline constexpr const char* kPlanForecastTopic = "argus.forecast.plan";
 inline constexpr const char* kDecisionTopic = "argus.decision";
 inline constexpr const char* kStatusTopic = "argus.status";
 inline constexpr const char* kProposalTopic = "argus.proposal";
