@@ -60,13 +60,17 @@ void WorldAgent::schedule_step() {
     ++next_observation_;
   }
   const bool planned = plan_.has_value();
-  if (!planned && observed_) pending_.push_back({false, RoundAction::kPlan, static_cast<std::uint32_t>(next_demand_)});
+  // Real time: while the first plan's decision is on its way, frames replan instead of planning
+  // again, or a plan that takes longer than a frame would be overtaken by the next forever.
+  const bool plan_on_its_way = last_plan_round_ > applied_round_;
+  if (!planned && observed_ && !plan_on_its_way)
+    pending_.push_back({false, RoundAction::kPlan, static_cast<std::uint32_t>(next_demand_)});
   if (demand_due) {
     if (!planned && !observed_) throw ArgusError("no observation of the object before the first demand instant");
     pending_.push_back({true, RoundAction::kPlan, 0});
     if (next_demand_ + 1 < demand_times_.size())
       pending_.push_back({false, RoundAction::kPlan, static_cast<std::uint32_t>(next_demand_ + 1)});
-  } else if (observation_due && planned) {
+  } else if (observation_due && (planned || plan_on_its_way)) {
     pending_.push_back({false, RoundAction::kReplan, static_cast<std::uint32_t>(next_demand_)});
   }
 }
