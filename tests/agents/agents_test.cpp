@@ -137,3 +137,29 @@ TEST(Seed002Agents, JudgeLeavesOutAProposalTheSensorCannotCarryOut) {
 
 }  // namespace
 }  // namespace argus
+
+namespace argus {
+namespace {
+
+// Real time: a first plan slower than a frame must not be overtaken by a new plan at every
+// frame (then no plan would ever come into force); the frames replan until it arrives.
+TEST(WorldAgent, FramesReplanWhileTheFirstPlanIsOnItsWay) {
+  const Scenario s = shipped("naish2001-straight");
+  WorldAgent world(s, s.system("fast"), 1);
+  const auto first = world.tick_without_waiting();
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->action, RoundAction::kPlan);
+  TrackerAgent tracker(s);
+  CoordinatorAgent coordinator(s, s.system("fast"));
+  const DecisionMessage decision = coordinator.on_round(*first, tracker.on_tick(*first));
+  for (int frame = 0; frame < 3; ++frame) {
+    const auto next = world.tick_without_waiting();
+    ASSERT_TRUE(next.has_value());
+    EXPECT_EQ(next->action, RoundAction::kReplan) << "frame " << frame;
+    EXPECT_EQ(next->window_start, first->window_start);
+  }
+  EXPECT_TRUE(world.offer_decision(decision));  // the first plan still counts when it comes
+}
+
+}  // namespace
+}  // namespace argus
