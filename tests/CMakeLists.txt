@@ -67,6 +67,10 @@ if(ARGUS_WITH_DDS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rejoin_test.sh
                    $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 126)
   set_tests_properties(rejoin PROPERTIES TIMEOUT 300)
+  add_test(NAME tracker_rejoin
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/tracker_rejoin_test.sh
+                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 127)
+  set_tests_properties(tracker_rejoin PROPERTIES TIMEOUT 300)
 endif()
 if(ARGUS_WITH_DDS)
   argus_test(dds_test dds/convert_test.cpp)

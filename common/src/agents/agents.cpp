@@ -267,11 +267,15 @@ EpisodeResult WorldAgent::result() const {
 TrackerAgent::TrackerAgent(const Scenario& scenario)
     : scenario_(scenario), tracker_(scenario.tracker), demand_times_(demand_times(scenario)) {}
 
+void TrackerAgent::observe(double time, const Vec3& position) {
+  if (last_observed_ && time <= *last_observed_) return;
+  const VecN z = head(position, scenario_.dimension);
+  track_ = track_ ? tracker_.update(tracker_.predict(*track_, time), z) : tracker_.initialize(z, time);
+  last_observed_ = time;
+}
+
 ForecastMessage TrackerAgent::on_tick(const TickMessage& tick) {
-  if (tick.observation) {
-    const VecN z = head(*tick.observation, scenario_.dimension);
-    track_ = track_ ? tracker_.update(tracker_.predict(*track_, tick.time), z) : tracker_.initialize(z, tick.time);
-  }
+  if (tick.observation) observe(tick.time, *tick.observation);
   if (!track_) throw ArgusError("tracker: round " + std::to_string(tick.round) + " asks for a forecast before any observation");
   ForecastMessage forecast;
   forecast.round = tick.round;

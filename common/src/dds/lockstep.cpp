@@ -27,6 +27,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+Vec3 local_point(const msg::Vec3& w) { return {w.x(), w.y(), w.z()}; }
+
 // steady_clock is CLOCK_MONOTONIC on Linux: one clock for every process of a host, so a
 // latency measured across two processes there is meaningful (not across hosts).
 std::uint64_t monotonic_ns() {
@@ -200,9 +202,22 @@ std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& fee
   }
   const TickMessage tick = from_wire(wire, scenario.sensors.size());
   if (tick.action == RoundAction::kFinish) return std::nullopt;
-  const msg::Forecast f = take_or_throw<msg::Forecast>(
-      feed.forecasts, [&](const msg::Forecast& m) { return m.run() == run && m.round() == tick.round; }, config,
-      "the tracker's forecast for round " + std::to_string(tick.round));
+  const auto its_forecast = [&](const msg::Forecast& m) { return m.run() == run && m.round() == tick.round; };
+  if (config.clock == ClockMode::kRealtime) {
+    // Real time: a forecast that has not come by the time a newer tick is here will not matter
+    // (a tracker that was down and is catching up); take up the newer round instead.
+    const auto deadline = Clock::now() + config.timeout;
+    while (Clock::now() < deadline && !config.stop()) {
+      if (const auto f = feed.forecasts.take(its_forecast, Clock::now() + std::chrono::milliseconds(2), config.stop))
+        return std::make_pair(tick, from_wire(*f, scenario.dimension));
+      if (feed.ticks.has(ours)) {
+        log.warn("round {}: no forecast before the next tick; round skipped", tick.round);
+        return next_round(feed, scenario, run, config, log);
+      }
+    }
+  }
+  const msg::Forecast f = take_or_throw<msg::Forecast>(feed.forecasts, its_forecast, config,
+                                                       "the tracker's forecast for round " + std::to_string(tick.round));
   return std::make_pair(tick, from_wire(f, scenario.dimension));
 }
 
@@ -254,6 +269,25 @@ void publish_round(DataWriter* every, DataWriter* plans, const Message& wire, ms
   publish(every, wire);
   if (action != msg::REPLAN) publish(plans, wire);
 }
+
+// The world's ticks: every round, the planning rounds again, and each observation a tick carries
+// on the durable observation topic.
+struct TickWriters {
+  DataWriter* every = nullptr;
+  DataWriter* plans = nullptr;
+  DataWriter* observations = nullptr;
+
+  void publish_tick(const msg::Tick& wire) const {
+    if (wire.has_observation()) {
+      msg::ObservedPosition o;
+      o.run(wire.run());
+      o.time(wire.time());
+      o.position(wire.observation());
+      publish(observations, o);
+    }
+    publish_round(every, plans, wire, wire.action());
+  }
+};
 
 // Readers of the world's readings: every sensor agent and the data-fusion agent.
 int readings_readers(const Scenario& scenario) { return static_cast<int>(scenario.sensors.size()) + 1; }
@@ -324,7 +358,7 @@ struct FusionLink {
 
 // Real time: simulated time follows the wall clock from the first event; a tick goes out at
 // each event whatever the agents are doing, and decisions are applied when they arrive.
-std::uint32_t run_world_in_real_time(WorldAgent& world, DataWriter* ticks, DataWriter* plan_ticks, Inbox<msg::Decision>& decisions,
+std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks, Inbox<msg::Decision>& decisions,
                                      FusionLink& fusion, const std::string& run, const std::vector<std::string>& ids,
                                      const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const auto start = Clock::now();
@@ -348,8 +382,7 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, DataWriter* ticks, DataW
     const auto tick = world.tick_without_waiting();
     fusion.publish_readings(world, run, ids);
     if (!tick) break;
-    const msg::Tick wire = to_wire(*tick, run);
-    publish_round(ticks, plan_ticks, wire, wire.action());
+    ticks.publish_tick(to_wire(*tick, run));
     rounds = tick->round;
   }
   fusion.drain(world, run, ids, share_of_delta(scenario, 1.0), log);
@@ -373,6 +406,8 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   Node node(config.domain, "argus-world", config.profile);
   DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
   DataWriter* plan_ticks = node.writer(node.topic<msg::TickPubSubType>(kPlanTickTopic), Durability::kVolatile);
+  // Every observation a tick carries, kept for the run: a tracker that joins late catches up.
+  DataWriter* observations = node.writer(node.topic<msg::ObservedPositionPubSubType>(kObservationTopic), Durability::kDurableHistory);
   DataWriter* status = status_writer(node);
   DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
   node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
@@ -397,19 +432,19 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   }, config,
              "every agent to match the tick, decision, readings and fused-estimate topics");
 
+  const TickWriters tick_writers{ticks, plan_ticks, observations};
   WorldAgent world(scenario, system, config.seed);
   std::uint32_t rounds = 0;
   std::vector<double> latencies_us;  // tick published -> decision taken, per round
   if (config.clock == ClockMode::kRealtime) {
-    rounds = run_world_in_real_time(world, ticks, plan_ticks, decisions, fusion, run, ids, scenario, config, log);
+    rounds = run_world_in_real_time(world, tick_writers, decisions, fusion, run, ids, scenario, config, log);
   }
   while (config.clock == ClockMode::kLockstep) {
     const auto tick = world.next_tick();
     fusion.exchange(world, run, ids, config, log);
     if (!tick) break;
     const auto sent = Clock::now();
-    const msg::Tick wire = to_wire(*tick, run);
-    publish_round(ticks, plan_ticks, wire, wire.action());
+    tick_writers.publish_tick(to_wire(*tick, run));
     drop_foreign(decisions, run, log, "decision");
     const msg::Decision d = take_or_throw<msg::Decision>(
         decisions, [&](const msg::Decision& m) { return m.run() == run && m.round() == tick->round; }, config,
@@ -440,11 +475,13 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
 void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const std::string run = run_id(scenario, config);
   Inbox<msg::Tick> ticks;
+  Inbox<msg::ObservedPosition> history;
   Node node(config.domain, "argus-tracker", config.profile);
   DataWriter* forecasts = node.writer(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile);
   DataWriter* plan_forecasts = node.writer(node.topic<msg::ForecastPubSubType>(kPlanForecastTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
   DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
+  node.reader(node.topic<msg::ObservedPositionPubSubType>(kObservationTopic), Durability::kDurableHistory, &history);
   const int readers = forecast_readers(scenario, config), planners = plan_readers(scenario, config);
   wait_until([&] { return matched(forecasts) >= readers && matched(plan_forecasts) >= planners && matched(tick_reader) >= 1; }, config,
              "the dispatching agents and the world to match the forecast and tick topics");
@@ -457,6 +494,11 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
                                                     "the world's next tick");
     const TickMessage tick = from_wire(wire, scenario.sensors.size());
     if (tick.action == RoundAction::kFinish) break;
+    // Catch up on the observations of the run before this tick (a tracker that joined late);
+    // from the start of a run they are the ticks' own, already taken.
+    while (const auto o = history.take([&](const msg::ObservedPosition& m) { return m.run() == run; }, Clock::now(), config.stop))
+      if (o->time() < tick.time && std::isfinite(o->time()) && local_point(o->position()).allFinite())
+        tracker.observe(o->time(), local_point(o->position()));
     ForecastMessage forecast = tracker.on_tick(tick);
     forecast.published_ns = monotonic_ns();
     publish_round(forecasts, plan_forecasts, to_wire(forecast, run), wire.action());

@@ -67,7 +67,8 @@ void set_protocol_qos(Qos& qos, Durability durability) {
     // KEEP_ALL: a lockstep round never loses a sample. Fast DDS caps an instance at 400
     // samples by default: raise the caps (a writer's history only holds what its readers
     // have not acknowledged yet, so this bounds nothing that grows).
-    qos.durability().kind = VOLATILE_DURABILITY_QOS;
+    qos.durability().kind =
+        durability == Durability::kDurableHistory ? TRANSIENT_LOCAL_DURABILITY_QOS : VOLATILE_DURABILITY_QOS;
     qos.history().kind = KEEP_ALL_HISTORY_QOS;
     qos.resource_limits().max_instances = kInstances;
     qos.resource_limits().max_samples_per_instance = 10000;

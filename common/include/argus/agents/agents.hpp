@@ -97,12 +97,17 @@ class TrackerAgent {
   explicit TrackerAgent(const Scenario& scenario);
   // Takes the tick's observation (if any) into the track and forecasts the tick's window.
   ForecastMessage on_tick(const TickMessage& tick);
+  // Takes an observation into the track unless it is not newer than the last one taken (a
+  // tracker that joins mid-run catches up on the run's observations this way; in a run it has
+  // followed from the start they are all old).
+  void observe(double time, const Vec3& position);
 
  private:
   const Scenario& scenario_;
   KalmanTracker tracker_;
   std::vector<double> demand_times_;
   std::optional<TrackState> track_;
+  std::optional<double> last_observed_;
 };
 
 class CoordinatorAgent {

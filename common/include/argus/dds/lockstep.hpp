@@ -40,6 +40,7 @@ inline constexpr const char* kPlanTickTopic = "argus.tick.plan";
 inline constexpr const char* kPlanForecastTopic = "argus.forecast.plan";
 inline constexpr const char* kDecisionTopic = "argus.decision";
 inline constexpr const char* kStatusTopic = "argus.status";
+inline constexpr const char* kObservationTopic = "argus.observation";
 inline constexpr const char* kProposalTopic = "argus.proposal";
 inline constexpr const char* kRankRequestTopic = "argus.rank_request";
 inline constexpr const char* kVerdictTopic = "argus.verdict";

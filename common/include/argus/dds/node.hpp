@@ -33,7 +33,10 @@
 
 namespace argus::dds {
 
-enum class Durability { kVolatile, kTransientLocal };
+// kVolatile: KEEP_ALL, for live readers only. kTransientLocal: the last sample of each instance,
+// for late joiners too. kDurableHistory: every sample, late joiners get them all (a run's
+// overhead observations, from which a restarted tracker rebuilds its track).
+enum class Durability { kVolatile, kTransientLocal, kDurableHistory };
 
 class Node {
  public:
