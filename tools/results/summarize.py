@@ -111,12 +111,14 @@ def agents_against_heuristic(runs: Path):
 
 
 def per_demand(runs: Path, scenario: str, system: str, column: str):
-    """Mean over seeds of `column` per demand instant (demands.csv)."""
+    """Mean over seeds of `column` per demand instant (demands.csv); empty cells (nothing
+    estimated) are left out."""
     values = {}
     for seed_dir in sorted((runs / scenario).glob("seed-*")):
         with open(seed_dir / system / "demands.csv") as f:
             for row in csv.DictReader(f):
-                values.setdefault(int(row["demand"]), []).append(float(row[column]))
+                if row[column]:
+                    values.setdefault(int(row["demand"]), []).append(float(row[column]))
     return [mean(values[d]) for d in sorted(values)]
 
 
@@ -166,17 +168,6 @@ def bakhtari(runs: Path, seeds: int):
     return out
 
 
-def optional_per_demand(runs: Path, scenario: str, system: str, column: str):
-    """Like per_demand, for a column that is empty where nothing was estimated."""
-    values = {}
-    for seed_dir in sorted((runs / scenario).glob("seed-*")):
-        with open(seed_dir / system / "demands.csv") as f:
-            for row in csv.DictReader(f):
-                if row[column]:
-                    values.setdefault(int(row["demand"]), []).append(float(row[column]))
-    return [mean(values[d]) for d in sorted(values)]
-
-
 FAULTS = [  # tag in make-results.sh, what is wrong
     ("none", "no fault"),
     ("bias-1", "1 of 4: C2 biased by (10, -10, 5) mm"),
@@ -221,7 +212,7 @@ def fusion_section(runs: Path, seeds: int):
     for s in systems:
         for q in ("position", "orientation"):
             for m in ("optimal_region", "information"):
-                cols[(s, q, m)] = optional_per_demand(runs, scenario, s, f"e_{q}_{m}")
+                cols[(s, q, m)] = per_demand(runs, scenario, s, f"e_{q}_{m}")
     n = len(cols[("fast", "position", "optimal_region")])
     for i in range(n):
         cells = [f"{cols[(s, 'position', 'optimal_region')][i] * 1000:.3f} / {cols[(s, 'position', 'information')][i] * 1000:.3f}"

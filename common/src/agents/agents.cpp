@@ -88,10 +88,7 @@ double WorldAgent::next_event_time() const {
 std::optional<TickMessage> WorldAgent::tick_without_waiting() {
   for (;;) {
     while (pending_.empty()) {
-      if (next_demand_ >= demand_times_.size()) {
-        result_.summary = summarize(result_.demands, scenario_.weights);
-        return std::nullopt;
-      }
+      if (next_demand_ >= demand_times_.size()) return std::nullopt;
       schedule_step();
     }
     const Pending step = pending_.front();
@@ -297,15 +294,20 @@ DecisionMessage CoordinatorAgent::on_round(const TickMessage& tick, const Foreca
   if (tick.states.size() != cell_.size())
     throw ArgusError("coordinator: tick of round " + std::to_string(tick.round) + " carries " +
                      std::to_string(tick.states.size()) + " sensor states for " + std::to_string(cell_.size()) + " sensors");
+  return decide_round(*dispatcher_, plan_, tick, forecast);
+}
+
+DecisionMessage decide_round(const Dispatcher& dispatcher, std::optional<DispatchPlan>& plan, const TickMessage& tick,
+                             const ForecastMessage& forecast) {
   const DispatchRequest request = request_of(tick, forecast);
   DecisionMessage decision;
   decision.round = tick.round;
-  if (tick.action == RoundAction::kPlan || !plan_) {
-    plan_ = dispatcher_->plan(request);
+  if (tick.action == RoundAction::kPlan || !plan) {
+    plan = dispatcher.plan(request);
   } else {
-    decision.replanned = dispatcher_->replan(*plan_, request);
+    decision.replanned = dispatcher.replan(*plan, request);
   }
-  decision.plan = *plan_;
+  decision.plan = *plan;
   return decision;
 }
 

@@ -469,4 +469,19 @@ std::vector<PoseChoice> from_wire(const msg::PoseOffer& w, size_t expected) {
   return out;
 }
 
+msg::ObservedPosition observation_of(const msg::Tick& tick) {
+  if (!tick.has_observation()) bad("tick", tick.round(), "carries no observation");
+  msg::ObservedPosition o;
+  o.run(tick.run());
+  o.time(tick.time());
+  o.position(tick.observation());
+  return o;
+}
+
+std::pair<double, Vec3> from_wire(const msg::ObservedPosition& o) {
+  const Vec3 p = local(o.position());
+  if (!std::isfinite(o.time()) || !p.allFinite()) throw ArgusError("observation: holds a non-finite number");
+  return {o.time(), p};
+}
+
 }  // namespace argus::dds

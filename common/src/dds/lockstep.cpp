@@ -27,7 +27,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-Vec3 local_point(const msg::Vec3& w) { return {w.x(), w.y(), w.z()}; }
 
 // steady_clock is CLOCK_MONOTONIC on Linux: one clock for every process of a host, so a
 // latency measured across two processes there is meaningful (not across hosts).
@@ -185,40 +184,55 @@ DataWriter* status_writer(Node& node) {
   return node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
 }
 
-// Waits for the tick of the next round and the tracker's forecast for it.
-std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& feed, const Scenario& scenario,
-                                                                  const std::string& run, const AgentConfig& config,
-                                                                  spdlog::logger& log) {
-  drop_foreign(feed.ticks, run, log, "tick");
-  drop_foreign(feed.forecasts, run, log, "forecast");
+// The run's next tick. Real time: an agent that has fallen behind skips replanning rounds a
+// newer tick has overtaken (their decisions would arrive too late to matter); planning rounds
+// it skips only when their forecast never comes (next_round).
+msg::Tick next_tick(RoundFeed& feed, const std::string& run, const AgentConfig& config) {
   const auto ours = [&](const msg::Tick& m) { return m.run() == run; };
   msg::Tick wire = take_or_throw<msg::Tick>(feed.ticks, ours, config, "the world's next tick");
-  // Real time: an agent that has fallen behind skips replanning rounds a newer tick has
-  // overtaken (their decisions would arrive too late to matter); planning rounds it never skips.
   while (config.clock == ClockMode::kRealtime && wire.action() == msg::REPLAN && feed.ticks.has(ours)) {
     const std::uint32_t skipped = wire.round();
     feed.forecasts.discard([&](const msg::Forecast& m) { return m.round() == skipped; });
     wire = take_or_throw<msg::Tick>(feed.ticks, ours, config, "the world's next tick");
   }
-  const TickMessage tick = from_wire(wire, scenario.sensors.size());
-  if (tick.action == RoundAction::kFinish) return std::nullopt;
-  const auto its_forecast = [&](const msg::Forecast& m) { return m.run() == run && m.round() == tick.round; };
-  if (config.clock == ClockMode::kRealtime) {
-    // Real time: a forecast that has not come by the time a newer tick is here will not matter
-    // (a tracker that was down and is catching up); take up the newer round instead.
-    const auto deadline = Clock::now() + config.timeout;
-    while (Clock::now() < deadline && !config.stop()) {
-      if (const auto f = feed.forecasts.take(its_forecast, Clock::now() + std::chrono::milliseconds(2), config.stop))
-        return std::make_pair(tick, from_wire(*f, scenario.dimension));
-      if (feed.ticks.has(ours)) {
-        log.warn("round {}: no forecast before the next tick; round skipped", tick.round);
-        return next_round(feed, scenario, run, config, log);
-      }
-    }
+  return wire;
+}
+
+// Real time: the round's forecast, or nothing once a newer tick is there first (a tracker that
+// was down and is catching up: the round will not matter any more).
+std::optional<msg::Forecast> forecast_unless_overtaken(RoundFeed& feed, std::uint32_t round, const std::string& run,
+                                                       const AgentConfig& config) {
+  const auto its = [&](const msg::Forecast& m) { return m.run() == run && m.round() == round; };
+  const auto newer_tick = [&](const msg::Tick& m) { return m.run() == run; };
+  const auto deadline = Clock::now() + config.timeout;
+  while (Clock::now() < deadline && !config.stop()) {
+    if (auto f = feed.forecasts.take(its, Clock::now() + std::chrono::milliseconds(2), config.stop)) return f;
+    if (feed.ticks.has(newer_tick)) return std::nullopt;
   }
-  const msg::Forecast f = take_or_throw<msg::Forecast>(feed.forecasts, its_forecast, config,
-                                                       "the tracker's forecast for round " + std::to_string(tick.round));
-  return std::make_pair(tick, from_wire(f, scenario.dimension));
+  throw ArgusError((config.stop() ? "stopped while waiting for " : "timed out after " +
+                    std::to_string(config.timeout.count()) + " ms waiting for ") +
+                   std::string("the tracker's forecast for round ") + std::to_string(round));
+}
+
+// Waits for the tick of the next round and the tracker's forecast for it; nothing at the end.
+std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& feed, const Scenario& scenario,
+                                                                  const std::string& run, const AgentConfig& config,
+                                                                  spdlog::logger& log) {
+  drop_foreign(feed.ticks, run, log, "tick");
+  drop_foreign(feed.forecasts, run, log, "forecast");
+  for (;;) {
+    const TickMessage tick = from_wire(next_tick(feed, run, config), scenario.sensors.size());
+    if (tick.action == RoundAction::kFinish) return std::nullopt;
+    if (config.clock == ClockMode::kLockstep) {
+      const msg::Forecast f = take_or_throw<msg::Forecast>(
+          feed.forecasts, [&](const msg::Forecast& m) { return m.run() == run && m.round() == tick.round; }, config,
+          "the tracker's forecast for round " + std::to_string(tick.round));
+      return std::make_pair(tick, from_wire(f, scenario.dimension));
+    }
+    if (const auto f = forecast_unless_overtaken(feed, tick.round, run, config))
+      return std::make_pair(tick, from_wire(*f, scenario.dimension));
+    log.warn("round {}: no forecast before the next tick; round skipped", tick.round);
+  }
 }
 
 }  // namespace
@@ -278,13 +292,7 @@ struct TickWriters {
   DataWriter* observations = nullptr;
 
   void publish_tick(const msg::Tick& wire) const {
-    if (wire.has_observation()) {
-      msg::ObservedPosition o;
-      o.run(wire.run());
-      o.time(wire.time());
-      o.position(wire.observation());
-      publish(observations, o);
-    }
+    if (wire.has_observation()) publish(observations, observation_of(wire));
     publish_round(every, plans, wire, wire.action());
   }
 };
@@ -496,9 +504,14 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
     if (tick.action == RoundAction::kFinish) break;
     // Catch up on the observations of the run before this tick (a tracker that joined late);
     // from the start of a run they are the ticks' own, already taken.
-    while (const auto o = history.take([&](const msg::ObservedPosition& m) { return m.run() == run; }, Clock::now(), config.stop))
-      if (o->time() < tick.time && std::isfinite(o->time()) && local_point(o->position()).allFinite())
-        tracker.observe(o->time(), local_point(o->position()));
+    while (const auto o = history.take([&](const msg::ObservedPosition& m) { return m.run() == run; }, Clock::now(), config.stop)) {
+      try {
+        const auto [time, position] = from_wire(*o);
+        if (time < tick.time) tracker.observe(time, position);
+      } catch (const ArgusError& e) {
+        log.warn("{}: left out", e.what());
+      }
+    }
     ForecastMessage forecast = tracker.on_tick(tick);
     forecast.published_ns = monotonic_ns();
     publish_round(forecasts, plan_forecasts, to_wire(forecast, run), wire.action());

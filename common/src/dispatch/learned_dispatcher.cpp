@@ -38,11 +38,7 @@ RailState goal_for_action(const SensorCell& cell, size_t sensor, const RailState
   u = std::clamp(u, 0.0, s.rail.length());
   // The heuristic rotation: as close to the demand point as the stage turns in the interval.
   const Interval angles = reachable_angles(state.alpha, d, interval, s.pan);
-  const Demand demand = cell.demand_at(point, 0.0);
-  RailState goal = aimed_state(s, u, angles, demand);
-  goal.u = u;
-  goal.u_dot = 0.0;
-  return goal;
+  return aimed_state(s, u, angles, Demand{Target(point), {}});  // aiming needs the point alone
 }
 
 PoseChoice answer_learned_query(const SensorCell& cell, ActionChooser& chooser, const PoseQuery& q) {

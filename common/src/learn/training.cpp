@@ -86,14 +86,7 @@ EpisodeResult run_with(const Scenario& s, const SystemSpec& system, const Dispat
     const std::vector<DemandRecord>& done = world.demands();
     for (; seen < done.size(); ++seen) on_demand(done[seen]);
     if (!tick) break;
-    const ForecastMessage forecast = tracker.on_tick(*tick);
-    const DispatchRequest request = request_of(*tick, forecast);
-    DecisionMessage decision;
-    decision.round = tick->round;
-    if (tick->action == RoundAction::kPlan || !plan) plan = dispatcher.plan(request);
-    else decision.replanned = dispatcher.replan(*plan, request);
-    decision.plan = *plan;
-    world.on_decision(decision);
+    world.on_decision(decide_round(dispatcher, plan, *tick, tracker.on_tick(*tick)));
   }
   return world.result();
 }

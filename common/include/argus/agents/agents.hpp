@@ -124,6 +124,11 @@ class CoordinatorAgent {
   std::optional<DispatchPlan> plan_;
 };
 
+// A round's decision by `dispatcher`: a new plan on a PLAN tick (or when there is none yet),
+// else a replan of `plan`, which it keeps up to date.
+DecisionMessage decide_round(const Dispatcher& dispatcher, std::optional<DispatchPlan>& plan, const TickMessage& tick,
+                             const ForecastMessage& forecast);
+
 // What a dispatcher sees of a round: its time, the sensors' states and the forecast. Points
 // into `tick` and `forecast`, which must outlive it.
 DispatchRequest request_of(const TickMessage& tick, const ForecastMessage& forecast);

@@ -30,6 +30,11 @@ std::optional<ServicePlan> from_wire(const msg::Proposal& proposal, size_t senso
 
 msg::Verdict to_wire(const std::vector<Violation>& violations, const std::string& run, std::uint32_t round);
 
+// The observation a tick carries (it must carry one), for the durable observation topic; and
+// back: its time and position, throwing ArgusError for a non-finite number.
+msg::ObservedPosition observation_of(const msg::Tick& tick);
+std::pair<double, Vec3> from_wire(const msg::ObservedPosition& observation);
+
 // Seed 000's positioning between the coordinator and the sensor agents.
 msg::PoseRequest to_wire(const std::vector<PoseQuery>& queries, const std::string& run, std::uint32_t round,
                          std::uint32_t step, const std::vector<std::string>& ids);
