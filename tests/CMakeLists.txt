@@ -67,10 +67,20 @@ if(ARGUS_WITH_DDS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rejoin_test.sh
                    $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 126)
   set_tests_properties(rejoin PROPERTIES TIMEOUT 300)
-  add_test(NAME tracker_rejoin
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/tracker_rejoin_test.sh
-                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 127)
-  set_tests_properties(tracker_rejoin PROPERTIES TIMEOUT 300)
+  # Restarted agents catch up (tests/integration/restart_test.sh), one DDS domain each.
+  foreach(restart "tracker_rejoin:127:fast:tracker" "coordinator_rejoin:128:fast:coordinator"
+                  "judge_rejoin:129:fast-agents:judge referee")
+    string(REPLACE ":" ";" parts "${restart}")
+    list(GET parts 0 name)
+    list(GET parts 1 domain)
+    list(GET parts 2 system)
+    list(GET parts 3 roles)
+    separate_arguments(roles)
+    add_test(NAME ${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/restart_test.sh
+                     $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} ${domain} ${system} ${roles})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()
 if(ARGUS_WITH_DDS)
   argus_test(dds_test dds/convert_test.cpp)

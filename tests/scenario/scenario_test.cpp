@@ -173,6 +173,11 @@ TEST(Scenario, SeedTwoScenarioLoadsWithCamerasObstaclesAndAgents) {
   ASSERT_TRUE(s.obstacles[0].path.has_value());
   EXPECT_NEAR(s.obstacles[0].path->speed(), 0.007, 1e-12);
   EXPECT_EQ(s.system("fast").dispatcher, DispatcherKind::kAgents);
+  EXPECT_EQ(s.system("fast").agents.unasked_ranks, 4u);  // the default
+  const Scenario eight = parse_scenario(bakhtari_with("rules: [at-least-one-per-instant]}\n  - name: slow",
+                                                      "rules: [at-least-one-per-instant], unasked_ranks: 8}\n  - name: slow"),
+                                        "eight.yaml");
+  EXPECT_EQ(eight.system("static").agents.unasked_ranks, 8u);  // the system the edit is in
   EXPECT_EQ(s.horizon_weights, (std::vector<double>{0.5, 0.3, 0.2}));
   EXPECT_TRUE(s.target_normal.isApprox(Vec3::UnitZ()));
 }
@@ -195,6 +200,10 @@ TEST(Scenario, SeedTwoKeysAreValidated) {
   EXPECT_NE(error(bakhtari_with("z_range: [0.0, 0.15]\n    path: {type: straight, from: [0.45",
                                 "z_range: [0.15, 0.0]\n    path: {type: straight, from: [0.45"))
                 .find("obstacles[0].z_range: needs z_min < z_max"),
+            std::string::npos);
+  EXPECT_NE(error(bakhtari_with("rules: [at-least-one-per-instant]}\n  - name: slow",
+                                "rules: [at-least-one-per-instant], unasked_ranks: 0}\n  - name: slow"))
+                .find("agents.unasked_ranks: must be in [1, 1024] (got 0)"),
             std::string::npos);
   EXPECT_NE(error(bakhtari_with("dispatcher: heuristic\n", "dispatcher: heuristic\n    agents: {max_depth: 3}\n"))
                 .find("only a system with dispatcher: agents takes agent options"),

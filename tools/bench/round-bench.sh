@@ -34,8 +34,8 @@ pingpong=$("$build/tools/bench/argus-bench-pingpong" --domain "$domain" --profil
 ping_median=$(python3 -c "import json,sys; print(json.loads(sys.argv[1])['median_us'])" "$pingpong")
 echo "ping-pong (same run): $pingpong" >&2
 
-echo "| cell | system | rounds | median round | p99 round | median / ping-pong | forecast → every sensor agent: median, ratio | largest agent RSS |"
-echo "|---|---|---|---|---|---|---|---|"
+echo "| cell | system | rounds (planning) | median round | p99 round | median / ping-pong | forecast → every sensor agent: median, ratio | planning rounds: median, ratio | largest agent RSS |"
+echo "|---|---|---|---|---|---|---|---|---|"
 for cell in "$root/deploy/scenarios/naish2001-straight.yaml:n = 4, m = 3" "$work/cell16.yaml:n = 16, m = 6"; do
   scenario=${cell%%:*} label=${cell#*:}
   for system in fast fast-agents; do
@@ -46,10 +46,12 @@ import json, sys
 d, label, system, ping = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
 t = json.load(open(f"{d}/timing.json"))
 rss = max(a["max_rss_kb"] for a in json.load(open(f"{d}/agents.json")))
-sensors = t.get("forecast_to_every_sensor_median_us")
-to_sensors = f"{sensors:.0f} µs, {sensors / ping:.2f}" if sensors else "– (no sensor agents)"
-print(f"| {label} | {system} | {t['rounds']} | {t['median_us']:.0f} µs | {t['p99_us']:.0f} µs | "
-      f"{t['median_us'] / ping:.2f} | {to_sensors} | {rss / 1024:.1f} MB |")
+def to_sensors(key):
+    us = t.get(key)
+    return f"{us:.0f} µs, {us / ping:.2f}" if us else "– (no sensor agents)"
+print(f"| {label} | {system} | {t['rounds']} ({t['plan_rounds']}) | {t['median_us']:.0f} µs | {t['p99_us']:.0f} µs | "
+      f"{t['median_us'] / ping:.2f} | {to_sensors('forecast_to_every_sensor_median_us')} | "
+      f"{to_sensors('forecast_to_every_sensor_plan_median_us')} | {rss / 1024:.1f} MB |")
 PY
   done
 done

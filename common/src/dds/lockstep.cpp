@@ -27,11 +27,20 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+long long microseconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration_cast<std::chrono::microseconds>(to - from).count();
+}
 
 // steady_clock is CLOCK_MONOTONIC on Linux: one clock for every process of a host, so a
 // latency measured across two processes there is meaningful (not across hosts).
 std::uint64_t monotonic_ns() {
   return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count());
+}
+
+// Microseconds since `published_ns` (a monotonic_ns() of this host).
+long long age_us(std::uint64_t published_ns) {
+  const std::uint64_t now = monotonic_ns();
+  return static_cast<long long>((now - std::min(now, published_ns)) / 1000);
 }
 
 // Per round, the time from the tracker publishing the round's forecast to the round's decision
@@ -117,39 +126,52 @@ double quantile(std::vector<double> us, double q) {
 
 // For a system whose sensors are told to move: per round, forecast published -> decision received by
 // every sensor agent (the slowest of them), from the latencies each reports when it finishes.
-std::vector<double> decision_to_every_sensor(Inbox<msg::AgentStatus>& statuses, const Scenario& scenario,
-                                             const SystemSpec& system, const std::string& run, const AgentConfig& config) {
-  if (system.dispatcher == DispatcherKind::kNonDispatching) return {};  // nobody is told to move
-  std::map<std::string, double> slowest;
-  size_t reported = 0;
+using RoundLatencies = std::map<std::uint32_t, double>;  // round -> microseconds
+
+RoundLatencies decision_to_every_sensor(Inbox<msg::AgentStatus>& statuses, const Scenario& scenario,
+                                        const SystemSpec& system, const std::string& run, const AgentConfig& config) {
+  RoundLatencies slowest;
+  if (system.dispatcher == DispatcherKind::kNonDispatching) return slowest;  // nobody is told to move
   for (const SensorSpec& s : scenario.sensors) {
     const std::string agent = "sensor:" + s.sensor.id;
     const auto done = statuses.take([&](const msg::AgentStatus& m) { return m.run() == run && m.agent() == agent && m.state() == "finished"; },
                                     Clock::now() + std::chrono::seconds(3), config.stop);
     if (!done) continue;  // a lost sensor agent reports nothing
-    ++reported;
     const nlohmann::json latencies = nlohmann::json::parse(done->detail());
-    for (auto it = latencies.begin(); it != latencies.end(); ++it)
-      slowest[it.key()] = std::max(slowest[it.key()], it.value().get<double>());
+    for (auto it = latencies.begin(); it != latencies.end(); ++it) {
+      double& us = slowest[static_cast<std::uint32_t>(std::stoul(it.key()))];
+      us = std::max(us, it.value().get<double>());
+    }
   }
-  std::vector<double> out;
-  if (reported == 0) return out;
-  for (const auto& [round, us] : slowest) out.push_back(us);
-  return out;
+  return slowest;
+}
+
+// Median and p99 of the rounds `keep` says yes to, under `prefix` in `j`.
+void add_quantiles(nlohmann::ordered_json& j, const std::string& prefix, const RoundLatencies& rounds,
+                   const std::function<bool(std::uint32_t)>& keep) {
+  std::vector<double> us;
+  for (const auto& [round, value] : rounds)
+    if (keep(round)) us.push_back(value);
+  j[prefix + "rounds"] = us.size();
+  j[prefix + "median_us"] = quantile(us, 0.5);
+  j[prefix + "p99_us"] = quantile(us, 0.99);
 }
 
 // Wall-clock round latencies, beside (not inside) the result files: they differ from run to
-// run, the results do not.
-void write_round_timing(const std::filesystem::path& path, const std::vector<double>& us, const std::vector<double>& sensors_us) {
+// run, the results do not. Planning rounds, which carry the whole search, also on their own.
+void write_round_timing(const std::filesystem::path& path, const RoundLatencies& world, const RoundLatencies& sensors,
+                        const std::set<std::uint32_t>& plans) {
+  const auto every = [](std::uint32_t) { return true; };
+  const auto planning = [&](std::uint32_t round) { return plans.count(round) > 0; };
   nlohmann::ordered_json j;
-  j["rounds"] = us.size();
-  j["median_us"] = quantile(us, 0.5);
-  j["p99_us"] = quantile(us, 0.99);
-  j["max_us"] = us.empty() ? 0.0 : *std::max_element(us.begin(), us.end());
-  if (!sensors_us.empty()) {
-    j["forecast_to_every_sensor_rounds"] = sensors_us.size();
-    j["forecast_to_every_sensor_median_us"] = quantile(sensors_us, 0.5);
-    j["forecast_to_every_sensor_p99_us"] = quantile(sensors_us, 0.99);
+  add_quantiles(j, "", world, every);
+  double max_us = 0.0;
+  for (const auto& [round, us] : world) max_us = std::max(max_us, us);
+  j["max_us"] = max_us;
+  add_quantiles(j, "plan_", world, planning);
+  if (!sensors.empty()) {
+    add_quantiles(j, "forecast_to_every_sensor_", sensors, every);
+    add_quantiles(j, "forecast_to_every_sensor_plan_", sensors, planning);
   }
   std::ofstream(path) << j.dump(2) << "\n";
 }
@@ -367,14 +389,17 @@ struct FusionLink {
 // Real time: simulated time follows the wall clock from the first event; a tick goes out at
 // each event whatever the agents are doing, and decisions are applied when they arrive.
 std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks, Inbox<msg::Decision>& decisions,
-                                     FusionLink& fusion, const std::string& run, const std::vector<std::string>& ids,
-                                     const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
+                                     DataWriter* in_force, FusionLink& fusion, const std::string& run,
+                                     const std::vector<std::string>& ids, const Scenario& scenario, const AgentConfig& config,
+                                     spdlog::logger& log) {
   const auto start = Clock::now();
   const double t0 = world.next_event_time();
   std::uint32_t rounds = 0, applied = 0, stale = 0;
   auto apply_arrived = [&] {
     while (auto d = decisions.take([&](const msg::Decision& m) { return m.run() == run; }, Clock::now(), config.stop)) {
-      (world.offer_decision(from_wire(*d, ids, scenario.dimension)) ? applied : stale) += 1;
+      const bool taken = world.offer_decision(from_wire(*d, ids, scenario.dimension));
+      if (taken) publish(in_force, *d);
+      (taken ? applied : stale) += 1;
     }
   };
   for (;;) {
@@ -418,6 +443,7 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   DataWriter* observations = node.writer(node.topic<msg::ObservedPositionPubSubType>(kObservationTopic), Durability::kDurableHistory);
   DataWriter* status = status_writer(node);
   DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
+  DataWriter* in_force = node.writer(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal);
   node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
   fusion.attach(node);
   announce(status, "world", run, "starting");
@@ -443,9 +469,10 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   const TickWriters tick_writers{ticks, plan_ticks, observations};
   WorldAgent world(scenario, system, config.seed);
   std::uint32_t rounds = 0;
-  std::vector<double> latencies_us;  // tick published -> decision taken, per round
+  RoundLatencies latencies_us;  // tick published -> decision taken
+  std::set<std::uint32_t> plan_rounds;
   if (config.clock == ClockMode::kRealtime) {
-    rounds = run_world_in_real_time(world, tick_writers, decisions, fusion, run, ids, scenario, config, log);
+    rounds = run_world_in_real_time(world, tick_writers, decisions, in_force, fusion, run, ids, scenario, config, log);
   }
   while (config.clock == ClockMode::kLockstep) {
     const auto tick = world.next_tick();
@@ -458,8 +485,10 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
         decisions, [&](const msg::Decision& m) { return m.run() == run && m.round() == tick->round; }, config,
         std::string(agent_based(scenario, config) ? "the judge's" : "the coordinator's") + " decision for round " +
             std::to_string(tick->round));
-    latencies_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent).count());
+    latencies_us[tick->round] = std::chrono::duration<double, std::micro>(Clock::now() - sent).count();
+    if (tick->action == RoundAction::kPlan) plan_rounds.insert(tick->round);
     world.on_decision(from_wire(d, ids, scenario.dimension));
+    publish(in_force, d);
     rounds = tick->round;
   }
   TickMessage finish;
@@ -469,7 +498,7 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   announce(status, "world", run, "ending");
   write_results(out_dir, scenario, {world.result()}, config.seed);
   write_round_timing(std::filesystem::path(out_dir) / config.system / "timing.json", latencies_us,
-                     decision_to_every_sensor(statuses, scenario, system, run, config));
+                     decision_to_every_sensor(statuses, scenario, system, run, config), plan_rounds);
   log.info("run {} done: {} rounds, results in {}", run, rounds, out_dir);
   announce(status, "world", run, "finished");
   // Let the FINISH tick reach both agents before the participant goes away.
@@ -690,26 +719,47 @@ class MeasurementRelay {
   std::thread thread_;
 };
 
+// Ranks 1..`count` of the agent's last deliberation, or up to its last rank, whose `exhausted`
+// message tells the judge there is no more.
+void publish_unasked_ranks(const SensorAgent& agent, DataWriter* proposals, size_t count, const std::string& sensor_id,
+                           const std::string& run, std::uint32_t round) {
+  for (size_t rank = 1; rank <= count; ++rank) {
+    const ServicePlan* plan = agent.ranked(rank);
+    publish(proposals, to_wire(plan, sensor_id, run, round, static_cast<std::uint32_t>(rank)));
+    if (!plan) return;
+  }
+}
+
 // Seed 002's part of a sensor agent: deliberates on each planning round, offers its first-ranked
-// plan and answers the judge's requests for deeper ranks until the world moves on.
-void propose_until_finished(SensorAgent& agent, RoundFeed& feed, Inbox<msg::RankRequest>& requests, DataWriter* proposals,
-                            const Scenario& scenario,
-                            const AgentConfig& config, const std::string& sensor_id, const std::string& run,
-                            spdlog::logger& log) {
+// plans and answers the judge's requests for deeper ranks until the world moves on.
+void propose_until_finished(SensorAgent& agent, RoundFeed& feed, Inbox<msg::RankRequest>& requests, Doorbell& request_or_tick,
+                            DataWriter* proposals, const Scenario& scenario, const AgentConfig& config,
+                            const std::string& sensor_id, const std::string& run, spdlog::logger& log) {
   const auto mine = [&](const msg::RankRequest& r) { return r.run() == run && r.sensor() == sensor_id; };
   const auto next_tick_queued = [&](const msg::Tick& m) { return m.run() == run; };
+  const size_t unasked_ranks = scenario.system(config.system).agents.unasked_ranks;
   while (const auto round = next_round(feed, scenario, run, config, log)) {
     const auto& [tick, forecast] = *round;
     if (tick.action != RoundAction::kPlan) continue;
+    const auto taken_up = Clock::now();
+    const long long forecast_age_us = age_us(forecast.published_ns);
     if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.1)));
     else agent.deliberate(tick, forecast);
-    publish(proposals, to_wire(agent.ranked(1), sensor_id, run, tick.round, 1));
+    const auto deliberated = Clock::now();
+    publish_unasked_ranks(agent, proposals, unasked_ranks, sensor_id, run, tick.round);
+    log.debug("round {}: forecast {} us old when taken up, deliberated in {} us, proposals out in {} us", tick.round,
+              forecast_age_us, microseconds(taken_up, deliberated), microseconds(deliberated, Clock::now()));
     const auto deadline = Clock::now() + config.timeout;
-    while (!feed.ticks.has(next_tick_queued)) {
+    for (;;) {
+      const std::uint64_t seen = request_or_tick.rings();
+      if (feed.ticks.has(next_tick_queued)) break;
       if (Clock::now() >= deadline) throw ArgusError("timed out after the proposals of round " + std::to_string(tick.round));
-      const auto request = requests.take(mine, Clock::now() + std::chrono::milliseconds(2), config.stop);
       if (config.stop()) throw ArgusError("stopped while serving round " + std::to_string(tick.round));
-      if (!request) continue;
+      const auto request = requests.take(mine, Clock::now(), config.stop);
+      if (!request) {
+        request_or_tick.wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
+        continue;
+      }
       if (request->round() != tick.round) {
         log.warn("ignored a rank request for round {} during round {}", request->round(), tick.round);
         continue;
@@ -768,6 +818,9 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   const std::string name = "sensor:" + sensor_id;
   RoundFeed feed;
   Inbox<msg::RankRequest> requests;
+  Doorbell request_or_tick;  // between rounds a sensor agent waits for either
+  requests.ring_also(&request_or_tick);
+  feed.ticks.ring_also(&request_or_tick);
   Inbox<msg::PoseRequest> pose_requests;
   Inbox<msg::Readings> readings;
   Inbox<msg::AgentStatus> statuses;
@@ -805,7 +858,7 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   announce(status, name, run, "ready");
 
   if (by_agents) {
-    propose_until_finished(*agent, feed, requests, proposals, scenario, config, sensor_id, run, log);
+    propose_until_finished(*agent, feed, requests, request_or_tick, proposals, scenario, config, sensor_id, run, log);
   } else {
     const SensorCell cell = make_cell(scenario, system);
     // Seed 003: this sensor's own copy of the learned policy picks its actions.
@@ -861,6 +914,21 @@ FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scen
   return first;
 }
 
+// A judge started mid-run takes up the decision the world has in force, so that it replans
+// what the judge before it planned; until that has arrived it lets replanning rounds pass
+// (the world keeps its plan). At a run's start nothing is in force.
+void resume_from_in_force(JudgeAgent& judge, Latest<msg::Decision>& in_force, const std::vector<std::string>& ids,
+                          int dimension, std::uint32_t round, spdlog::logger& log) {
+  const auto wire = in_force.get();
+  if (!wire) return;
+  try {
+    judge.resume(from_wire(*wire, ids, dimension).plan);
+    log.info("round {}: joined mid-run, took up the decision of round {} in force", round, wire->round());
+  } catch (const ArgusError& e) {
+    log.warn("round {}: the decision in force is unusable: {}", round, e.what());
+  }
+}
+
 ProposalSet pointers(const std::vector<std::optional<ServicePlan>>& plans) {
   ProposalSet set;
   for (const auto& p : plans) set.push_back(p ? &*p : nullptr);
@@ -903,11 +971,13 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
 
 void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   JudgeAgent judge(scenario, scenario.system(config.system));
+  const size_t unasked_ranks = scenario.system(config.system).agents.unasked_ranks;
   const std::string run = run_id(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
   RoundFeed feed;
   Inbox<msg::Proposal> proposals;
   Inbox<msg::Verdict> verdicts;
+  Latest<msg::Decision> in_force([&](const msg::Decision& d) { return d.run() == run; });
   Node node(config.domain, "argus-judge", config.profile);
   DataWriter* decisions = node.writer(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile);
   DataWriter* requests = node.writer(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile);
@@ -916,6 +986,7 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
   DataReader* proposal_reader =
       node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
   DataReader* verdict_reader = node.reader(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile, &verdicts);
+  node.reader(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal, &in_force);
   const int sensors = static_cast<int>(ids.size());
   wait_until([&] {
     return matched(decisions) >= 1 && matched(requests) >= sensors && feed.connected() &&
@@ -927,7 +998,12 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
     const auto& [tick, forecast] = *round;
     proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round; });
     verdicts.discard([&](const msg::Verdict& m) { return m.run() != run || m.round() < tick.round; });
+    if (!judge.has_plan()) resume_from_in_force(judge, in_force, ids, scenario.dimension, tick.round, log);
     if (tick.action != RoundAction::kPlan) {
+      if (!judge.has_plan()) {
+        log.warn("round {}: no plan to replan yet (joined mid-run, nothing in force); round let pass", tick.round);
+        continue;
+      }
       DecisionMessage decision = judge.replan(tick, forecast);
       decision.forecast_published_ns = forecast.published_ns;
       publish(decisions, to_wire(decision, run, ids));
@@ -938,7 +1014,9 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
     std::vector<std::deque<std::optional<ServicePlan>>> cache(ids.size());
     const bool realtime = config.clock == ClockMode::kRealtime;
     const auto round_start = Clock::now();
+    const long long forecast_age_us = age_us(forecast.published_ns);
     auto first = first_proposals(proposals, scenario, run, tick.round, instants, config, round_start + share_of_delta(scenario, 0.2));
+    const auto first_in = Clock::now();
     judge.screen(tick, forecast, first.plans, first.left_out);
     for (size_t j = 0; j < first.plans.size(); ++j) cache[j].push_back(std::move(first.plans[j]));
     for (const auto& [j, why] : first.left_out) log.warn("round {}: {} left out: {}", tick.round, ids[j], why);
@@ -951,6 +1029,7 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
     if (!verdict) log.warn("round {}: no verdict from the referee in time; the judge searches anyway", tick.round);
     const bool conflict = !verdict || !verdict->satisfied();
     // Deeper ranks are asked for one by one, as the IDDFS reaches them (seed 002 Fig. 1).
+    int requested = 0;
     const RankProvider ranks = [&](size_t j, size_t r) -> const ServicePlan* {
       auto& known = cache[j];
       while (known.size() < r) {
@@ -961,7 +1040,10 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
         request.run(run);
         request.round(tick.round);
         request.rank(rank);
-        publish(requests, request);
+        if (rank > unasked_ranks) {  // the sensor published the first ones unasked
+          publish(requests, request);
+          ++requested;
+        }
         const auto match = [&](const msg::Proposal& m) {
           return m.run() == run && m.round() == tick.round && m.sensor() == ids[j] && m.rank() == rank;
         };
@@ -976,11 +1058,16 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
       }
       return known[r - 1] ? &*known[r - 1] : nullptr;
     };
+    const auto verdict_in = Clock::now();
     DecisionMessage decision =
         realtime ? judge.decide(tick, forecast, ranks, conflict, [&] { return Clock::now() >= search_deadline; }, first.left_out)
                  : judge.decide(tick, forecast, ranks, conflict, first.left_out);
     decision.forecast_published_ns = forecast.published_ns;
     publish(decisions, to_wire(decision, run, ids));
+    // Where a real-time round spends its Δ: the forecast's journey, then each wait of the judge.
+    log.debug("round {}: forecast {} us old at the start; first proposals in after {} us, verdict after {} us, decision after {} us, {} ranks asked for",
+              tick.round, forecast_age_us, microseconds(round_start, first_in),
+              microseconds(round_start, verdict_in), microseconds(round_start, Clock::now()), requested);
   }
   announce(status, "judge", run, "finished");
   log.info("run {} done", run);

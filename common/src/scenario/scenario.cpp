@@ -410,11 +410,12 @@ std::vector<RuleSpec> read_rules(const YamlField& f) {
 }
 
 AgentOptions read_agents(const YamlField& f, const Scenario& s) {
-  f.only_keys({"rules", "search_budget", "judge_budget", "max_depth", "prune"});
+  f.only_keys({"rules", "search_budget", "judge_budget", "max_depth", "prune", "unasked_ranks"});
   AgentOptions a;
   if (auto r = f.optional("rules")) a.rules = read_rules(*r);
   if (auto b = f.optional("search_budget")) a.search_budget = static_cast<size_t>(b->integer_in(1, 1L << 40));
   if (auto b = f.optional("judge_budget")) a.judge_budget = static_cast<size_t>(b->integer_in(1, 1L << 40));
+  if (auto u = f.optional("unasked_ranks")) a.unasked_ranks = static_cast<size_t>(u->integer_in(1, 1024));
   if (auto d = f.optional("max_depth")) a.judge.max_depth = static_cast<size_t>(d->integer_in(1, 1024));
   if (auto p = f.optional("prune")) {
     const std::string v = p->text();

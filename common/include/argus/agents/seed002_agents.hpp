@@ -69,6 +69,9 @@ class JudgeAgent {
 
   // A REPLAN round: each sensor re-positioned alone for its slot's new demand point.
   DecisionMessage replan(const TickMessage& tick, const ForecastMessage& forecast);
+  // A judge that restarted mid-run has no plan to replan until it takes up the one in force.
+  bool has_plan() const { return plan_.has_value(); }
+  void resume(const DispatchPlan& in_force) { plan_ = in_force; }
 
  private:
   SensorCell cell_;

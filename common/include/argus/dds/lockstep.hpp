@@ -39,6 +39,8 @@ inline constexpr const char* kForecastTopic = "argus.forecast";
 inline constexpr const char* kPlanTickTopic = "argus.tick.plan";
 inline constexpr const char* kPlanForecastTopic = "argus.forecast.plan";
 inline constexpr const char* kDecisionTopic = "argus.decision";
+// The decision the world applied last, kept for a judge that restarts mid-run.
+inline constexpr const char* kInForceTopic = "argus.decision.in_force";
 inline constexpr const char* kStatusTopic = "argus.status";
 inline constexpr const char* kObservationTopic = "argus.observation";
 inline constexpr const char* kProposalTopic = "argus.proposal";

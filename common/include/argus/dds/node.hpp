@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <map>
@@ -79,6 +80,33 @@ void publish(eprosima::fastdds::dds::DataWriter* writer, T sample) {
   if (!writer->write(&sample)) throw ArgusError("DDS: write on topic " + writer->get_topic()->get_name() + " failed");
 }
 
+// Wakes a loop that waits on several inboxes at once when any of them gets a sample (a
+// sensor agent serving rank requests until the next tick), instead of polling each in turn.
+class Doorbell {
+ public:
+  void ring() {
+    {
+      std::lock_guard lock(mutex_);
+      ++rings_;
+    }
+    rung_.notify_all();
+  }
+  std::uint64_t rings() {
+    std::lock_guard lock(mutex_);
+    return rings_;
+  }
+  // Waits until a ring after the count `seen` (from rings()) or until `deadline`.
+  void wait(std::uint64_t seen, std::chrono::steady_clock::time_point deadline) {
+    std::unique_lock lock(mutex_);
+    rung_.wait_until(lock, deadline, [&] { return rings_ != seen; });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable rung_;
+  std::uint64_t rings_ = 0;
+};
+
 // Queues every valid sample a reader receives.
 template <typename T>
 class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
@@ -88,11 +116,17 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      std::lock_guard lock(mutex_);
-      queue_.push_back(sample);
-      arrived_.notify_all();
+      {
+        std::lock_guard lock(mutex_);
+        queue_.push_back(sample);
+        arrived_.notify_all();
+      }
+      if (bell_) bell_->ring();
     }
   }
+
+  // Also rings `bell` at every sample; set before the reader is created.
+  void ring_also(Doorbell* bell) { bell_ = bell; }
 
   // Removes and returns the first queued sample `accept` says yes to, waiting until
   // `deadline`, or until `stop` says so (checked every 50 ms). Samples it says no to stay.
@@ -128,6 +162,34 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
   std::mutex mutex_;
   std::condition_variable arrived_;
   std::deque<T> queue_;
+  Doorbell* bell_ = nullptr;
+};
+
+// Keeps only the latest valid sample a reader receives that `accept` says yes to (memory stays
+// bounded however long the run): for state that a restarted agent needs once, such as the
+// decision in force.
+template <typename T>
+class Latest final : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit Latest(std::function<bool(const T&)> accept) : accept_(std::move(accept)) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    T sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || !accept_(sample)) continue;
+      std::lock_guard lock(mutex_);
+      latest_ = sample;
+    }
+  }
+  std::optional<T> get() {
+    std::lock_guard lock(mutex_);
+    return latest_;
+  }
+
+ private:
+  std::function<bool(const T&)> accept_;
+  std::mutex mutex_;
+  std::optional<T> latest_;
 };
 
 }  // namespace argus::dds

@@ -31,6 +31,10 @@ struct AgentOptions {
   // stand-ins for the strict time limits a real-time agent uses.
   size_t search_budget = 1u << 20;
   size_t judge_budget = 1u << 20;
+  // Over DDS only: ranks a sensor agent publishes unasked with its first-ranked proposal, so
+  // the judge's IDDFS finds them in its inbox instead of paying a round trip per rank; deeper
+  // ranks come on request. The plans, and so the numbers, do not depend on it.
+  size_t unasked_ranks = 4;
 };
 
 class AgentDispatcher final : public Dispatcher {
