@@ -69,7 +69,7 @@ if(ARGUS_WITH_DDS)
   set_tests_properties(rejoin PROPERTIES TIMEOUT 300)
   # Restarted agents catch up (tests/integration/restart_test.sh), one DDS domain each.
   foreach(restart "tracker_rejoin:127:fast:tracker" "coordinator_rejoin:128:fast:coordinator"
-                  "judge_rejoin:129:fast-agents:judge referee")
+                  "judge_rejoin:129:fast-agents:judge referee" "fusion_rejoin:132:fast:fusion")
     string(REPLACE ":" ";" parts "${restart}")
     list(GET parts 0 name)
     list(GET parts 1 domain)

@@ -5,8 +5,9 @@
 # - tracker: its track, from the durable observation topic; the dispatchers meanwhile skip the
 #   rounds whose forecast never came;
 # - judge: the plan to replan, from the durable decision in force;
-# - referee, coordinator: nothing (the referee keeps no state; a coordinator without a plan
-#   plans anew at its first round).
+# - referee, coordinator, fusion: nothing (the referee and the data-fusion agent keep no state
+#   between rounds and demand instants; a coordinator without a plan plans anew at its first
+#   round).
 # The run must end with its last demand instants served and every restarted agent finished.
 # Waits on conditions, with timeouts.
 # Usage: restart_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN SYSTEM ROLE...
@@ -63,6 +64,9 @@ for role in "${roles[@]}"; do
   grep -q "done" "$work/$role-again.err" || fail "the restarted $role did not finish: $(tail -3 "$work/$role-again.err")"
   case $role in
     tracker) grep -q "no forecast before the next tick" "$work"/*.err || fail "no dispatcher ever missed the tracker" ;;
+    fusion) awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "e_position_information") c = i; next }
+                     { last = $c } END { exit !(c && last != "") }' "$demands" ||
+              fail "the last demand instant got no fused estimate after the data-fusion agent came back" ;;
     judge) grep -q "took up the decision of round" "$work/judge-again.err" ||
              fail "the restarted judge did not take up the decision in force: $(grep -m3 round "$work/judge-again.err")" ;;
   esac

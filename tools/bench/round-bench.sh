@@ -3,8 +3,9 @@
 # in the same run, and every agent's peak memory. Rounds are timed by argus-world (tick
 # published -> decision received, OUT/<system>/timing.json); memory by argus-launch from the
 # kernel (OUT/<system>/agents.json). Cells: the 4-sensor seed-000 cell with m = 3, and a
-# 16-sensor cell with m = 6 made here. Prints a markdown table.
-# Usage: tools/bench/round-bench.sh [DOMAIN]
+# 16-sensor cell with m = 6 made here. Then real-time runs, REALTIME_RUNS (5) of each case,
+# with the demand instants each missed. Prints markdown tables.
+# Usage: [REALTIME_RUNS=N] tools/bench/round-bench.sh [DOMAIN]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 domain=${1:-95}
@@ -75,19 +76,33 @@ PY
 make_fast "$work/rt100.yaml" 0.01 200 300
 make_fast "$work/rt20.yaml" 0.05 40 60
 echo
-echo "| real time | system | demand instants | missed | largest agent RSS |"
-echo "|---|---|---|---|---|"
+runs=${REALTIME_RUNS:-5}
+echo "| real time | system | runs × demand instants | missed, per run | judge out of time (fallback-timeout), per run | largest agent RSS |"
+echo "|---|---|---|---|---|---|"
 for run in "rt100:fast:Δ = 10 ms (100/s)" "rt100:fast-agents:Δ = 10 ms (100/s)" "rt20:fast-agents:Δ = 50 ms (20/s)"; do
   cell=${run%%:*} rest=${run#*:}; system=${rest%%:*} label=${rest#*:}
-  status=0
-  "$build/tools/argus-launch" --scenario "$work/$cell.yaml" --out "$work/$cell" --system "$system" --clock realtime \
-    --domain "$domain" --profile "$profile" --log-level warn > /dev/null 2>&1 || status=$?
-  python3 - "$work/$cell/$system" "$system" "$status" "$label" <<'PY'
+  for i in $(seq 1 "$runs"); do
+    status=0
+    "$build/tools/argus-launch" --scenario "$work/$cell.yaml" --out "$work/$cell.$i" --system "$system" --clock realtime \
+      --domain "$domain" --profile "$profile" --log-level warn > /dev/null 2>&1 || status=$?
+    echo "$status" > "$work/$cell.$i/status"
+  done
+  python3 - "$work/$cell" "$system" "$label" "$runs" <<'PY'
 import csv, json, sys
-d, system, status, label = sys.argv[1:5]
-rows = list(csv.DictReader(open(f"{d}/demands.csv")))
-missed = sum(r["coordination"] == "missed" for r in rows)
-rss = max(a["max_rss_kb"] for a in json.load(open(f"{d}/agents.json")))
-print(f"| {label} | {system} | {len(rows)} | {missed} | {rss / 1024:.1f} MB |" + ("" if status == "0" else f" (launcher status {status})"))
+base, system, label, runs = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+missed, timeouts, rss, instants, failed = [], [], 0, 0, []
+for i in range(1, runs + 1):
+    d = f"{base}.{i}/{system}"
+    rows = list(csv.DictReader(open(f"{d}/demands.csv")))
+    instants = len(rows)
+    missed.append(sum(r["coordination"] == "missed" for r in rows))
+    timeouts.append(sum(r["coordination"] == "fallback-timeout" for r in rows))
+    rss = max(rss, max(a["max_rss_kb"] for a in json.load(open(f"{d}/agents.json"))))
+    status = open(f"{base}.{i}/status").read().strip()
+    if status != "0":
+        failed.append(f"run {i}: launcher status {status}")
+judge = ", ".join(map(str, timeouts)) if system.endswith("agents") else "– (no judge)"
+print(f"| {label} | {system} | {runs} × {instants} | {', '.join(map(str, missed))} | {judge} | {rss / 1024:.1f} MB |"
+      + (f" ({'; '.join(failed)})" if failed else ""))
 PY
 done
