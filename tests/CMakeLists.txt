@@ -83,7 +83,7 @@ if(ARGUS_WITH_DDS)
   endforeach()
 endif()
 if(ARGUS_WITH_DDS)
-  argus_test(dds_test dds/convert_test.cpp)
+  argus_test(dds_test dds/convert_test.cpp dds/doorbell_test.cpp)
   target_link_libraries(dds_test PRIVATE Argus::dds)
   # argus-fusion as a process fed by hand (DDS domain 130).
   add_executable(fusion_process_test dds/fusion_process_test.cpp)
