@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # A sensor agent that dies mid-run and is started again rejoins the run: in real time, kill the
-# heuristic system's S2, start the same command again; the decisions leave S2 out while it is
-# gone and take it back once it has matched its peers again (it needs no state from before:
-# the coordinator's pose queries and the world's readings carry what it needs, and the run's
-# end reaches it on the durable status topic). Waits on conditions, with timeouts.
+# heuristic system's S2 and, once the coordinator has left it out of a round, start the same
+# command again; the decisions take it back once it has matched its peers again (it needs no
+# state from before: the coordinator's pose queries and the world's readings carry what it
+# needs, and the run's end reaches it on the durable status topic). Waits on conditions, with
+# timeouts.
 # Usage: rejoin_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN
 set -euo pipefail
 launch=$1 src=$2 domain=$3
@@ -16,7 +17,9 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 sed -e 's/^name: naish2001-straight/name: naish2001-rejoin/' -e 's/^  first_demand: 0.6 /  first_demand: 0.6\n  demands: 20\n /' \
   "$src/deploy/scenarios/naish2001-straight.yaml" > "$work/long.yaml"
 grep -q "demands: 20" "$work/long.yaml" || fail "could not make the long scenario"
-flags=(--scenario "$work/long.yaml" --out "$work/out" --system fast --clock realtime --domain "$domain" --timeout 20)
+# Over UDP only, as tests/integration/restart_test.sh explains.
+flags=(--scenario "$work/long.yaml" --out "$work/out" --system fast --clock realtime --domain "$domain" --timeout 20
+       --profile "$src/deploy/dds/udp-only.xml")
 s2=$("$launch" --print-commands "${flags[@]}" | awk '$1 == "sensor" && /--id S2/ { $1 = ""; print }')
 [ -n "$s2" ] || fail "no S2 command"
 
@@ -29,6 +32,12 @@ done
 grep -q "is ready" "$work/launch.err" || fail "the run never started"
 sleep 1.5  # into the run
 pkill -KILL -f -- "argus-sensor .*--domain $domain .*--id S2" || fail "no S2 agent to kill"
+# Restart it once the coordinator has left it out of a round (at most 10 s).
+for _ in $(seq 1 100); do
+  grep -q "S2 left out: no pose offer by the deadline" "$work/launch.err" && break
+  sleep 0.1
+done
+grep -q "S2 left out: no pose offer by the deadline" "$work/launch.err" || fail "S2 was never left out while it was gone"
 # shellcheck disable=SC2086  # the launcher's arguments contain no spaces
 timeout 120 $s2 2> "$work/s2.err" &
 rejoined=$!
@@ -42,6 +51,5 @@ set -e
 [ $s2_code -eq 0 ] || fail "the restarted S2 failed ($s2_code): $(tail -3 "$work/s2.err")"
 demands=$work/out/fast/demands.csv
 [ "$(($(wc -l < "$demands") - 1))" -eq 20 ] || fail "expected 20 demand instants"
-grep -q "S2: no pose offer by the deadline" "$demands" || fail "S2 was never left out while it was gone"
 ! tail -n 5 "$demands" | grep -q "S2: no pose offer" || fail "S2 did not rejoin: $(tail -n 5 "$demands")"
 echo "a restarted sensor agent rejoined the run"

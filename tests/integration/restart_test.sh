@@ -9,6 +9,8 @@
 #   between rounds and demand instants; a coordinator without a plan plans anew at its first
 #   round).
 # The run must end with its last demand instants served and every restarted agent finished.
+# Over UDP only: Fast DDS 2.9's shared-memory transport may deliver nothing to a participant
+# that took over the port of one killed with SIGKILL (docs/protocol.md, "Late joining").
 # Waits on conditions, with timeouts.
 # Usage: restart_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN SYSTEM ROLE...
 set -euo pipefail
@@ -24,7 +26,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 sed -e 's/^name: naish2001-straight/name: naish2001-restart/' -e 's/^  first_demand: 0.6 /  first_demand: 0.6\n  demands: 20\n /' \
   "$src/deploy/scenarios/naish2001-straight.yaml" > "$work/long.yaml"
 "$launch" --print-commands --scenario "$work/long.yaml" --out "$work/out" --system "$system" --clock realtime \
-  --domain "$domain" --timeout 20 --log-level info > "$work/commands"
+  --domain "$domain" --timeout 20 --log-level info --profile "$src/deploy/dds/udp-only.xml" > "$work/commands"
 world_pid=
 while read -r role command; do
   # shellcheck disable=SC2086  # the launcher's arguments contain no spaces

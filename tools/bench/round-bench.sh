@@ -12,7 +12,7 @@ domain=${1:-95}
 build=$root/build
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-profile=$root/deploy/dds/loopback.xml
+profile=${PROFILE:-$root/deploy/dds/loopback.xml}
 
 # 16 sensors, four per edge, m = 6, from the seed-000 scenario.
 python3 - "$root/deploy/scenarios/naish2001-straight.yaml" "$work/cell16.yaml" <<'PY'

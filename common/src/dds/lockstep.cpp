@@ -730,15 +730,45 @@ void publish_unasked_ranks(const SensorAgent& agent, DataWriter* proposals, size
   }
 }
 
-// Seed 002's part of a sensor agent: deliberates on each planning round, offers its first-ranked
-// plans and answers the judge's requests for deeper ranks until the world moves on.
-void propose_until_finished(SensorAgent& agent, RoundFeed& feed, Inbox<msg::RankRequest>& requests, Doorbell& request_or_tick,
-                            DataWriter* proposals, const Scenario& scenario, const AgentConfig& config,
-                            const std::string& sensor_id, const std::string& run, spdlog::logger& log) {
+// Seed 002's sensor agent between its proposals and the next tick: the endpoints it serves
+// the judge through, and the doorbell its rank-request and tick inboxes both ring.
+struct ProposerLink {
+  RoundFeed& feed;
+  Inbox<msg::RankRequest>& requests;
+  Doorbell& request_or_tick;
+  DataWriter* proposals;
+};
+
+// Answers the judge's requests for deeper ranks of `round` until the world's next tick is there.
+void serve_rank_requests(const SensorAgent& agent, ProposerLink& link, std::uint32_t round, const AgentConfig& config,
+                         const std::string& sensor_id, const std::string& run, spdlog::logger& log) {
   const auto mine = [&](const msg::RankRequest& r) { return r.run() == run && r.sensor() == sensor_id; };
   const auto next_tick_queued = [&](const msg::Tick& m) { return m.run() == run; };
+  const auto deadline = Clock::now() + config.timeout;
+  for (;;) {
+    const std::uint64_t seen = link.request_or_tick.rings();
+    if (link.feed.ticks.has(next_tick_queued)) return;
+    if (Clock::now() >= deadline) throw ArgusError("timed out after the proposals of round " + std::to_string(round));
+    if (config.stop()) throw ArgusError("stopped while serving round " + std::to_string(round));
+    const auto request = link.requests.take(mine, Clock::now(), config.stop);
+    if (!request) {
+      link.request_or_tick.wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
+      continue;
+    }
+    if (request->round() != round) {
+      log.warn("ignored a rank request for round {} during round {}", request->round(), round);
+      continue;
+    }
+    publish(link.proposals, to_wire(agent.ranked(request->rank()), sensor_id, run, round, request->rank()));
+  }
+}
+
+// Seed 002's part of a sensor agent: deliberates on each planning round, offers its first-ranked
+// plans and answers the judge's requests for deeper ranks until the world moves on.
+void propose_until_finished(SensorAgent& agent, ProposerLink& link, const Scenario& scenario, const AgentConfig& config,
+                            const std::string& sensor_id, const std::string& run, spdlog::logger& log) {
   const size_t unasked_ranks = scenario.system(config.system).agents.unasked_ranks;
-  while (const auto round = next_round(feed, scenario, run, config, log)) {
+  while (const auto round = next_round(link.feed, scenario, run, config, log)) {
     const auto& [tick, forecast] = *round;
     if (tick.action != RoundAction::kPlan) continue;
     const auto taken_up = Clock::now();
@@ -746,29 +776,12 @@ void propose_until_finished(SensorAgent& agent, RoundFeed& feed, Inbox<msg::Rank
     if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.1)));
     else agent.deliberate(tick, forecast);
     const auto deliberated = Clock::now();
-    publish_unasked_ranks(agent, proposals, unasked_ranks, sensor_id, run, tick.round);
+    publish_unasked_ranks(agent, link.proposals, unasked_ranks, sensor_id, run, tick.round);
     log.debug("round {}: forecast {} us old when taken up, deliberated in {} us, proposals out in {} us", tick.round,
               forecast_age_us, microseconds(taken_up, deliberated), microseconds(deliberated, Clock::now()));
-    const auto deadline = Clock::now() + config.timeout;
-    for (;;) {
-      const std::uint64_t seen = request_or_tick.rings();
-      if (feed.ticks.has(next_tick_queued)) break;
-      if (Clock::now() >= deadline) throw ArgusError("timed out after the proposals of round " + std::to_string(tick.round));
-      if (config.stop()) throw ArgusError("stopped while serving round " + std::to_string(tick.round));
-      const auto request = requests.take(mine, Clock::now(), config.stop);
-      if (!request) {
-        request_or_tick.wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
-        continue;
-      }
-      if (request->round() != tick.round) {
-        log.warn("ignored a rank request for round {} during round {}", request->round(), tick.round);
-        continue;
-      }
-      publish(proposals, to_wire(agent.ranked(request->rank()), sensor_id, run, tick.round, request->rank()));
-    }
+    serve_rank_requests(agent, link, tick.round, config, sensor_id, run, log);
   }
 }
-
 
 // A sensor agent of a system not dispatched by agents takes no ticks and no forecasts: it
 // answers the heuristic coordinator's pose queries about its sensor (seed 000's positioning;
@@ -858,7 +871,8 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   announce(status, name, run, "ready");
 
   if (by_agents) {
-    propose_until_finished(*agent, feed, requests, request_or_tick, proposals, scenario, config, sensor_id, run, log);
+    ProposerLink link{feed, requests, request_or_tick, proposals};
+    propose_until_finished(*agent, link, scenario, config, sensor_id, run, log);
   } else {
     const SensorCell cell = make_cell(scenario, system);
     // Seed 003: this sensor's own copy of the learned policy picks its actions.
@@ -914,12 +928,14 @@ FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scen
   return first;
 }
 
-// A judge started mid-run takes up the decision the world has in force, so that it replans
-// what the judge before it planned; until that has arrived it lets replanning rounds pass
-// (the world keeps its plan). At a run's start nothing is in force.
+// A judge started mid-run (its first round is not the run's first) takes up the decision the
+// world has in force, so that it replans what the judge before it planned. The durable sample
+// follows the match by a moment: it waits for it up to `patience`; without it, it lets
+// replanning rounds pass (the world keeps its plan) until it plans.
 void resume_from_in_force(JudgeAgent& judge, Latest<msg::Decision>& in_force, const std::vector<std::string>& ids,
-                          int dimension, std::uint32_t round, spdlog::logger& log) {
-  const auto wire = in_force.get();
+                          int dimension, std::uint32_t round, Clock::duration patience, spdlog::logger& log) {
+  if (round <= 1) return;  // the run's start: nothing is in force
+  const auto wire = in_force.get(Clock::now() + patience);
   if (!wire) return;
   try {
     judge.resume(from_wire(*wire, ids, dimension).plan);
@@ -933,6 +949,110 @@ ProposalSet pointers(const std::vector<std::optional<ServicePlan>>& plans) {
   ProposalSet set;
   for (const auto& p : plans) set.push_back(p ? &*p : nullptr);
   return set;
+}
+
+// What the judge's loop works through: its inboxes and writers, and the run it serves.
+struct JudgeLink {
+  Inbox<msg::Proposal>& proposals;
+  Inbox<msg::Verdict>& verdicts;
+  DataWriter* requests;
+  const Scenario& scenario;
+  const AgentConfig& config;
+  std::vector<std::string> ids;
+  std::string run;
+  size_t unasked_ranks;
+};
+
+// The ranked plans of one planning round as the judge's IDDFS reaches them (a RankProvider):
+// the first `unasked_ranks` come unasked, deeper ones after a RankRequest, one at a time
+// (seed 002 Fig. 1). A deque per sensor: the judge keeps pointers to plans while more arrive.
+// In real time a rank that has not come by `deadline` counts as none.
+class RankFetcher {
+ public:
+  RankFetcher(JudgeLink& link, std::uint32_t round, size_t instants, std::vector<std::optional<ServicePlan>> first,
+              std::optional<Clock::time_point> deadline)
+      : link_(link), round_(round), instants_(instants), deadline_(deadline), known_(first.size()) {
+    for (size_t j = 0; j < first.size(); ++j) known_[j].push_back(std::move(first[j]));
+  }
+  const ServicePlan* operator()(size_t sensor, size_t rank) {
+    auto& known = known_[sensor];
+    while (known.size() < rank) {
+      if (!known.empty() && !known.back()) return nullptr;  // that sensor has no more
+      known.push_back(fetch(sensor, static_cast<std::uint32_t>(known.size() + 1)));
+    }
+    return known[rank - 1] ? &*known[rank - 1] : nullptr;
+  }
+  int requested() const { return requested_; }
+
+ private:
+  std::optional<ServicePlan> fetch(size_t sensor, std::uint32_t rank) {
+    const std::string& id = link_.ids[sensor];
+    if (rank > link_.unasked_ranks) {
+      msg::RankRequest request;
+      request.sensor(id);
+      request.run(link_.run);
+      request.round(round_);
+      request.rank(rank);
+      publish(link_.requests, request);
+      ++requested_;
+    }
+    const auto match = [&](const msg::Proposal& m) {
+      return m.run() == link_.run && m.round() == round_ && m.sensor() == id && m.rank() == rank;
+    };
+    if (deadline_) {
+      const auto p = link_.proposals.take(match, *deadline_, link_.config.stop);
+      return p ? std::optional(from_wire(*p, sensor, instants_)) : std::nullopt;
+    }
+    return from_wire(take_or_throw<msg::Proposal>(link_.proposals, match, link_.config,
+                                                  "sensor " + id + "'s proposal of rank " + std::to_string(rank)),
+                     sensor, instants_);
+  }
+
+  JudgeLink& link_;
+  std::uint32_t round_;
+  size_t instants_;
+  std::optional<Clock::time_point> deadline_;
+  std::vector<std::deque<std::optional<ServicePlan>>> known_;
+  int requested_ = 0;
+};
+
+// The referee's verdict on the round; in real time none if it has not come by `deadline`.
+std::optional<msg::Verdict> verdict_of(JudgeLink& link, std::uint32_t round, std::optional<Clock::time_point> deadline) {
+  const auto matches = [&](const msg::Verdict& m) { return m.run() == link.run && m.round() == round; };
+  if (deadline) return link.verdicts.take(matches, *deadline, link.config.stop);
+  return take_or_throw<msg::Verdict>(link.verdicts, matches, link.config,
+                                     "the referee's verdict for round " + std::to_string(round));
+}
+
+// A planning round at the judge: first-ranked proposals (screened for feasibility), the
+// referee's verdict, then the IDDFS when there is a conflict; real time within its budgets.
+DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const TickMessage& tick,
+                                     const ForecastMessage& forecast, spdlog::logger& log) {
+  const Scenario& scenario = link.scenario;
+  const bool realtime = link.config.clock == ClockMode::kRealtime;
+  const auto round_start = Clock::now();
+  const long long forecast_age_us = age_us(forecast.published_ns);
+  auto first = first_proposals(link.proposals, scenario, link.run, tick.round, forecast.horizon.size(), link.config,
+                               round_start + share_of_delta(scenario, 0.2));
+  const auto first_in = Clock::now();
+  judge.screen(tick, forecast, first.plans, first.left_out);
+  for (const auto& [j, why] : first.left_out) log.warn("round {}: {} left out: {}", tick.round, link.ids[j], why);
+  const auto search_deadline = round_start + share_of_delta(scenario, 0.4);
+  const std::optional<Clock::time_point> deadline = realtime ? std::optional(search_deadline) : std::nullopt;
+  const auto verdict = verdict_of(link, tick.round, deadline);
+  if (!verdict) log.warn("round {}: no verdict from the referee in time; the judge searches anyway", tick.round);
+  const bool conflict = !verdict || !verdict->satisfied();
+  const auto verdict_in = Clock::now();
+  RankFetcher fetcher(link, tick.round, forecast.horizon.size(), std::move(first.plans), deadline);
+  const RankProvider ranks = [&](size_t j, size_t r) { return fetcher(j, r); };
+  DecisionMessage decision =
+      realtime ? judge.decide(tick, forecast, ranks, conflict, [&] { return Clock::now() >= search_deadline; }, first.left_out)
+               : judge.decide(tick, forecast, ranks, conflict, first.left_out);
+  // Where a real-time round spends its Δ: the forecast's journey, then each wait of the judge.
+  log.debug("round {}: forecast {} us old at the start; first proposals in after {} us, verdict after {} us, decision after {} us, {} ranks asked for",
+            tick.round, forecast_age_us, microseconds(round_start, first_in), microseconds(round_start, verdict_in),
+            microseconds(round_start, Clock::now()), fetcher.requested());
+  return decision;
 }
 
 }  // namespace
@@ -971,7 +1091,6 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
 
 void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   JudgeAgent judge(scenario, scenario.system(config.system));
-  const size_t unasked_ranks = scenario.system(config.system).agents.unasked_ranks;
   const std::string run = run_id(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
   RoundFeed feed;
@@ -986,88 +1105,31 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
   DataReader* proposal_reader =
       node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
   DataReader* verdict_reader = node.reader(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile, &verdicts);
-  node.reader(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal, &in_force);
+  DataReader* in_force_reader =
+      node.reader(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal, &in_force);
   const int sensors = static_cast<int>(ids.size());
   wait_until([&] {
-    return matched(decisions) >= 1 && matched(requests) >= sensors && feed.connected() &&
-           matched(proposal_reader) >= sensors && matched(verdict_reader) >= 1;
+    return matched(decisions) >= 1 && matched(in_force_reader) >= 1 && matched(requests) >= sensors &&
+           feed.connected() && matched(proposal_reader) >= sensors && matched(verdict_reader) >= 1;
   }, config, "the world, tracker, referee and every sensor agent to match the judge's topics");
   announce(status, "judge", run, "ready");
 
+  JudgeLink link{proposals, verdicts, requests, scenario, config, ids, run,
+                 scenario.system(config.system).agents.unasked_ranks};
   while (const auto round = next_round(feed, scenario, run, config, log)) {
     const auto& [tick, forecast] = *round;
     proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round; });
     verdicts.discard([&](const msg::Verdict& m) { return m.run() != run || m.round() < tick.round; });
-    if (!judge.has_plan()) resume_from_in_force(judge, in_force, ids, scenario.dimension, tick.round, log);
-    if (tick.action != RoundAction::kPlan) {
-      if (!judge.has_plan()) {
-        log.warn("round {}: no plan to replan yet (joined mid-run, nothing in force); round let pass", tick.round);
-        continue;
-      }
-      DecisionMessage decision = judge.replan(tick, forecast);
-      decision.forecast_published_ns = forecast.published_ns;
-      publish(decisions, to_wire(decision, run, ids));
+    if (!judge.has_plan())
+      resume_from_in_force(judge, in_force, ids, scenario.dimension, tick.round, share_of_delta(scenario, 0.1), log);
+    if (tick.action != RoundAction::kPlan && !judge.has_plan()) {
+      log.warn("round {}: no plan to replan yet (joined mid-run, nothing in force); round let pass", tick.round);
       continue;
     }
-    const size_t instants = forecast.horizon.size();
-    // A deque per sensor: the judge keeps pointers to plans while more ranks arrive.
-    std::vector<std::deque<std::optional<ServicePlan>>> cache(ids.size());
-    const bool realtime = config.clock == ClockMode::kRealtime;
-    const auto round_start = Clock::now();
-    const long long forecast_age_us = age_us(forecast.published_ns);
-    auto first = first_proposals(proposals, scenario, run, tick.round, instants, config, round_start + share_of_delta(scenario, 0.2));
-    const auto first_in = Clock::now();
-    judge.screen(tick, forecast, first.plans, first.left_out);
-    for (size_t j = 0; j < first.plans.size(); ++j) cache[j].push_back(std::move(first.plans[j]));
-    for (const auto& [j, why] : first.left_out) log.warn("round {}: {} left out: {}", tick.round, ids[j], why);
-    const auto search_deadline = round_start + share_of_delta(scenario, 0.4);
-    const auto verdict_matches = [&](const msg::Verdict& m) { return m.run() == run && m.round() == tick.round; };
-    std::optional<msg::Verdict> verdict;
-    if (realtime) verdict = verdicts.take(verdict_matches, search_deadline, config.stop);
-    else verdict = take_or_throw<msg::Verdict>(verdicts, verdict_matches, config,
-                                               "the referee's verdict for round " + std::to_string(tick.round));
-    if (!verdict) log.warn("round {}: no verdict from the referee in time; the judge searches anyway", tick.round);
-    const bool conflict = !verdict || !verdict->satisfied();
-    // Deeper ranks are asked for one by one, as the IDDFS reaches them (seed 002 Fig. 1).
-    int requested = 0;
-    const RankProvider ranks = [&](size_t j, size_t r) -> const ServicePlan* {
-      auto& known = cache[j];
-      while (known.size() < r) {
-        if (!known.empty() && !known.back()) return nullptr;  // that sensor has no more
-        const std::uint32_t rank = static_cast<std::uint32_t>(known.size() + 1);
-        msg::RankRequest request;
-        request.sensor(ids[j]);
-        request.run(run);
-        request.round(tick.round);
-        request.rank(rank);
-        if (rank > unasked_ranks) {  // the sensor published the first ones unasked
-          publish(requests, request);
-          ++requested;
-        }
-        const auto match = [&](const msg::Proposal& m) {
-          return m.run() == run && m.round() == tick.round && m.sensor() == ids[j] && m.rank() == rank;
-        };
-        if (realtime) {
-          const auto p = proposals.take(match, search_deadline, config.stop);
-          known.push_back(p ? from_wire(*p, j, instants) : std::nullopt);  // a late rank counts as none
-          continue;
-        }
-        known.push_back(from_wire(take_or_throw<msg::Proposal>(proposals, match, config,
-                                                               "sensor " + ids[j] + "'s proposal of rank " + std::to_string(rank)),
-                                  j, instants));
-      }
-      return known[r - 1] ? &*known[r - 1] : nullptr;
-    };
-    const auto verdict_in = Clock::now();
-    DecisionMessage decision =
-        realtime ? judge.decide(tick, forecast, ranks, conflict, [&] { return Clock::now() >= search_deadline; }, first.left_out)
-                 : judge.decide(tick, forecast, ranks, conflict, first.left_out);
+    DecisionMessage decision = tick.action == RoundAction::kPlan ? judge_planning_round(judge, link, tick, forecast, log)
+                                                                 : judge.replan(tick, forecast);
     decision.forecast_published_ns = forecast.published_ns;
     publish(decisions, to_wire(decision, run, ids));
-    // Where a real-time round spends its Δ: the forecast's journey, then each wait of the judge.
-    log.debug("round {}: forecast {} us old at the start; first proposals in after {} us, verdict after {} us, decision after {} us, {} ranks asked for",
-              tick.round, forecast_age_us, microseconds(round_start, first_in),
-              microseconds(round_start, verdict_in), microseconds(round_start, Clock::now()), requested);
   }
   announce(status, "judge", run, "finished");
   log.info("run {} done", run);

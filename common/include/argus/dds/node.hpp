@@ -177,18 +177,28 @@ class Latest final : public eprosima::fastdds::dds::DataReaderListener {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || !accept_(sample)) continue;
-      std::lock_guard lock(mutex_);
-      latest_ = sample;
+      {
+        std::lock_guard lock(mutex_);
+        latest_ = sample;
+      }
+      arrived_.notify_all();
     }
   }
   std::optional<T> get() {
     std::lock_guard lock(mutex_);
     return latest_;
   }
+  // The latest sample, waiting for one until `deadline` if none has come yet.
+  std::optional<T> get(std::chrono::steady_clock::time_point deadline) {
+    std::unique_lock lock(mutex_);
+    arrived_.wait_until(lock, deadline, [&] { return latest_.has_value(); });
+    return latest_;
+  }
 
  private:
   std::function<bool(const T&)> accept_;
   std::mutex mutex_;
+  std::condition_variable arrived_;
   std::optional<T> latest_;
 };
 
