@@ -1,7 +1,10 @@
 #include "argus/optimize/initial_configuration.hpp"
+#include "argus/scenario/yaml_field.hpp"
 #include "argus/sim/episode.hpp"
 
 #include <gtest/gtest.h>
+
+#include <functional>
 
 namespace argus {
 namespace {
@@ -46,6 +49,42 @@ TEST(InitialConfiguration, RefusesBadProblems) {
   p.system = "turbo";
   EXPECT_NE(p.violation().find("no system named 'turbo'"), std::string::npos);
   EXPECT_THROW(optimize_initial_configuration(p, {}), ArgusError);
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(InitialConfiguration, StartsComeFromAnotherScenariosSystem) {
+  const Scenario s = straight();
+  const std::string file = ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-parabolic.yaml";
+  const Scenario parabola = load_scenario(file);
+  EXPECT_EQ(start_from(file, s, "slow"), initial_vector(parabola, parabola.system("slow")));
+  EXPECT_EQ(start_from(file + ":fast", s, "slow"), initial_vector(parabola, parabola.system("fast")));
+  // A start must have the scenario's sensors, in order.
+  Scenario three = s;
+  three.sensors.pop_back();
+  EXPECT_NE(message_of([&] { start_from(file, three, "slow"); }).find("has 4 sensors, the scenario 3"), std::string::npos);
+  Scenario renamed = s;
+  renamed.sensors[1].sensor.id = "T2";
+  EXPECT_NE(message_of([&] { start_from(file, renamed, "slow"); }).find("sensor 2 is S2, the scenario's is T2"),
+            std::string::npos);
+  EXPECT_THROW(start_from(file + ":turbo", s, "slow"), ArgusError);
+}
+
+TEST(InitialConfiguration, WeightedTrajectorySpecsAreChecked) {
+  const std::string file = ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-parabolic.yaml";
+  const WeightedTrajectory t = weighted_trajectory(file + ":0.25");
+  EXPECT_DOUBLE_EQ(t.probability, 0.25);
+  EXPECT_EQ(t.source, file);
+  EXPECT_NE(message_of([&] { weighted_trajectory(file); }).find("expected FILE:PROBABILITY"), std::string::npos);
+  EXPECT_NE(message_of([&] { weighted_trajectory(file + ":half"); }).find("the probability is not a number"),
+            std::string::npos);
 }
 
 }  // namespace

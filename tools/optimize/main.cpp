@@ -15,44 +15,6 @@
 #include <filesystem>
 #include <fstream>
 
-namespace {
-
-// "FILE:PROBABILITY": the trajectory of scenario FILE, observed with that probability.
-argus::WeightedTrajectory parse_trajectory(const std::string& spec) {
-  const auto colon = spec.rfind(':');
-  if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
-    throw argus::ScenarioError("--trajectory " + spec + ": expected FILE:PROBABILITY");
-  const std::string file = spec.substr(0, colon);
-  double p = 0.0;
-  try {
-    p = std::stod(spec.substr(colon + 1));
-  } catch (const std::exception&) {
-    throw argus::ScenarioError("--trajectory " + spec + ": the probability is not a number");
-  }
-  return {argus::load_scenario(file).trajectory, p, file};
-}
-
-// "FILE[:SYSTEM]": the initial poses of SYSTEM (default: the system optimised) in scenario
-// FILE, which must have the same sensors.
-Eigen::VectorXd start_from(const std::string& spec, const argus::Scenario& scenario, std::string system) {
-  std::string file = spec;
-  if (const auto colon = spec.rfind(':'); colon != std::string::npos && colon > 0 && colon + 1 < spec.size()) {
-    file = spec.substr(0, colon);
-    system = spec.substr(colon + 1);
-  }
-  const argus::Scenario other = argus::load_scenario(file);
-  if (other.sensors.size() != scenario.sensors.size())
-    throw argus::ScenarioError("--start " + file + ": has " + std::to_string(other.sensors.size()) + " sensors, the scenario " +
-                               std::to_string(scenario.sensors.size()));
-  for (size_t i = 0; i < other.sensors.size(); ++i)
-    if (other.sensors[i].sensor.id != scenario.sensors[i].sensor.id)
-      throw argus::ScenarioError("--start " + file + ": sensor " + std::to_string(i + 1) + " is " + other.sensors[i].sensor.id +
-                                 ", the scenario's is " + scenario.sensors[i].sensor.id);
-  return argus::initial_vector(other, other.system(system));
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   CLI::App app{"argus-optimize: the initial configuration of a system (seed 001), by the Flexible Tolerance Method\n"
                "over dispatching simulations. Example:\n"
@@ -88,7 +50,7 @@ int main(int argc, char** argv) {
       [&] {
         const argus::Scenario scenario = argus::load_scenario(scenario_file);
         argus::InitialConfigurationProblem problem{&scenario, system, {}, seed};
-        for (const std::string& t : trajectories) problem.trajectories.push_back(parse_trajectory(t));
+        for (const std::string& t : trajectories) problem.trajectories.push_back(argus::weighted_trajectory(t));
         if (const std::string why = problem.violation(); !why.empty()) throw argus::ScenarioError(why);
         const double start_value = argus::configuration_visibility(problem, argus::initial_vector(scenario, scenario.system(system)));
         log->info("{} / {}: {} parameters, v_c of the given configuration {:.5f}", scenario.name, system,

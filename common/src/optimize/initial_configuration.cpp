@@ -1,5 +1,6 @@
 #include "argus/optimize/initial_configuration.hpp"
 
+#include "argus/scenario/yaml_field.hpp"
 #include "argus/sim/episode.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -154,6 +155,37 @@ std::string scenario_with_initial(const Scenario& scenario, const std::string& s
   out.SetDoublePrecision(10);
   out << root;
   return std::string(out.c_str()) + "\n";
+}
+
+WeightedTrajectory weighted_trajectory(const std::string& spec) {
+  const auto colon = spec.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
+    throw ScenarioError("--trajectory " + spec + ": expected FILE:PROBABILITY");
+  const std::string file = spec.substr(0, colon);
+  double p = 0.0;
+  try {
+    p = std::stod(spec.substr(colon + 1));
+  } catch (const std::exception&) {
+    throw ScenarioError("--trajectory " + spec + ": the probability is not a number");
+  }
+  return {load_scenario(file).trajectory, p, file};
+}
+
+Eigen::VectorXd start_from(const std::string& spec, const Scenario& scenario, const std::string& system) {
+  std::string file = spec, its_system = system;
+  if (const auto colon = spec.rfind(':'); colon != std::string::npos && colon > 0 && colon + 1 < spec.size()) {
+    file = spec.substr(0, colon);
+    its_system = spec.substr(colon + 1);
+  }
+  const Scenario other = load_scenario(file);
+  if (other.sensors.size() != scenario.sensors.size())
+    throw ScenarioError("--start " + file + ": has " + std::to_string(other.sensors.size()) + " sensors, the scenario " +
+                        std::to_string(scenario.sensors.size()));
+  for (size_t i = 0; i < other.sensors.size(); ++i)
+    if (other.sensors[i].sensor.id != scenario.sensors[i].sensor.id)
+      throw ScenarioError("--start " + file + ": sensor " + std::to_string(i + 1) + " is " + other.sensors[i].sensor.id +
+                          ", the scenario's is " + scenario.sensors[i].sensor.id);
+  return initial_vector(other, other.system(its_system));
 }
 
 }  // namespace argus

@@ -50,6 +50,14 @@ FtmResult optimize_initial_configuration(const InitialConfigurationProblem& prob
                                          const FtmProgress& progress = {}, int starts = 2,
                                          const std::vector<Eigen::VectorXd>& extra_starts = {});
 
+// "FILE:PROBABILITY" (argus-optimize --trajectory): the trajectory of scenario FILE, observed
+// with that probability. Throws ScenarioError naming the flag and what is wrong.
+WeightedTrajectory weighted_trajectory(const std::string& spec);
+
+// "FILE[:SYSTEM]" (argus-optimize --start): the initial poses of SYSTEM (default `system`) in
+// scenario FILE as a start for `scenario`'s search; FILE must have the same sensors, in order.
+Eigen::VectorXd start_from(const std::string& spec, const Scenario& scenario, const std::string& system);
+
 // The scenario's YAML with `system`'s initial poses set to `x`, ready for argus-sim and
 // argus-launch (comments are not kept).
 std::string scenario_with_initial(const Scenario& scenario, const std::string& system, const Eigen::VectorXd& x);
