@@ -3,7 +3,7 @@
 // asks the loop to stop, and guarded_main's mapping of failures to exit statuses.
 
 #include "argus/app/exit_status.hpp"
-#include "argus/dds/lockstep.hpp"
+#include "argus/dds/cluster.hpp"
 #include "argus/scenario/yaml_field.hpp"
 
 #include <CLI/CLI.hpp>

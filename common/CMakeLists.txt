@@ -49,12 +49,19 @@ target_link_libraries(argus_core
   PRIVATE nlohmann_json::nlohmann_json)
 
 # argus_dds: the DDS seam. Converts between library messages and the IDL types, owns each
-# agent's DDS entities, and runs the agents' lockstep loops over topics.
+# agent's DDS entities, and runs each agent's loop over its topics (one file per agent).
 if(ARGUS_WITH_DDS)
   add_library(argus_dds
     src/dds/convert.cpp
     src/dds/node.cpp
-    src/dds/lockstep.cpp
+    src/dds/loop_support.cpp
+    src/dds/world.cpp
+    src/dds/tracker.cpp
+    src/dds/coordinator.cpp
+    src/dds/sensor.cpp
+    src/dds/referee.cpp
+    src/dds/judge.cpp
+    src/dds/fusion.cpp
   )
   add_library(Argus::dds ALIAS argus_dds)
   argus_target_options(argus_dds)

@@ -4,7 +4,7 @@
 // a logged reason; the agent keeps fusing and exits cleanly at the end of the run.
 
 #include "argus/dds/convert.hpp"
-#include "argus/dds/lockstep.hpp"
+#include "argus/dds/cluster.hpp"
 #include "argus/dds/node.hpp"
 #include "argus/scenario/scenario.hpp"
 

@@ -1,8 +1,9 @@
 #pragma once
-// The lockstep agents over DDS: each function runs one agent's loop (the library object of
-// argus/agents/agents.hpp behind its topics) until the run ends, and throws ArgusError with
-// a message naming what failed: a peer that never became ready, a round that got no answer
-// within the timeout, a malformed message. Messages of other runs are dropped and logged.
+// The agents of a cluster over DDS, in lockstep or in real time: each run_* function runs one
+// agent's loop (the library object of argus/agents behind its topics; common/src/dds/<agent>.cpp)
+// until the run ends, and throws ArgusError with a message naming what failed: a peer that
+// never became ready, a round that got no answer within the timeout, a malformed message.
+// Messages of other runs are dropped and logged.
 
 #include "argus/scenario/scenario.hpp"
 

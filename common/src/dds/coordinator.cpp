@@ -1,0 +1,117 @@
+// argus-coordinator over DDS: seed 000's heuristic (or the non-dispatching baseline) as the
+// supervisory coordinator, the sensor agents doing the positioning.
+
+#include "loop_support.hpp"
+
+#include "argus/agents/agents.hpp"
+
+#include <map>
+
+namespace argus::dds {
+
+namespace {
+
+// The heuristic's positioning over DDS (seed 000: the sensors position themselves, the
+// coordinator supervises). Each batch of pose queries goes out as one PoseRequest; every sensor
+// queried answers its own in one PoseOffer. Lockstep waits for every answer (within the
+// timeout). Real time takes what has come by a tenth of the demand spacing: a sensor that has
+// not answered keeps its pose with visibility 0, so it ranks last, and the decision names it.
+class RemotePositioning {
+ public:
+  RemotePositioning(DataWriter* requests, Inbox<msg::PoseOffer>& offers, const Scenario& scenario,
+                    const AgentConfig& config, std::string run)
+      : requests_(requests), offers_(offers), scenario_(scenario), config_(config), ids_(sensor_ids(scenario)),
+        run_(std::move(run)) {}
+
+  void start_round(std::uint32_t round) {
+    round_ = round;
+    step_ = 0;
+    left_out_.clear();
+    offers_.discard([&](const msg::PoseOffer& m) { return m.run() != run_ || m.round() < round; });
+  }
+  const std::vector<std::pair<size_t, std::string>>& left_out() const { return left_out_; }
+
+  std::vector<PoseChoice> ask(const std::vector<PoseQuery>& queries) {
+    const std::uint32_t step = ++step_;
+    publish(requests_, to_wire(queries, run_, round_, step, ids_));
+    std::map<size_t, std::vector<size_t>> asked;  // sensor -> indices of its queries
+    for (size_t q = 0; q < queries.size(); ++q) asked[queries[q].sensor].push_back(q);
+    std::vector<PoseChoice> answers(queries.size());
+    const auto deadline = Clock::now() + share_of_delta(scenario_, 0.1);
+    for (const auto& [sensor, indices] : asked) {
+      const auto theirs = [&](const msg::PoseOffer& m) {
+        return m.run() == run_ && m.round() == round_ && m.step() == step && m.sensor() == ids_[sensor];
+      };
+      // Lockstep never drops a live agent's answer: a silent one fails the run after the timeout.
+      const auto offer = config_.clock == ClockMode::kRealtime
+                             ? offers_.take(theirs, deadline, config_.stop)
+                             : take_or_throw<msg::PoseOffer>(offers_, theirs, config_, "sensor " + ids_[sensor] +
+                                                                 "'s pose offer for round " + std::to_string(round_));
+      std::vector<PoseChoice> got;
+      std::string why = offer ? "" : "no pose offer by the deadline";
+      if (offer) {
+        try {
+          got = from_wire(*offer, indices.size());
+        } catch (const ArgusError& e) {
+          why = std::string("malformed pose offer: ") + e.what();
+        }
+      }
+      for (size_t k = 0; k < indices.size(); ++k) {
+        const PoseQuery& q = queries[indices[k]];
+        answers[indices[k]] = got.empty() ? PoseChoice{{q.from.u, 0.0, q.from.alpha}, 0.0} : got[k];
+      }
+      const bool named = std::any_of(left_out_.begin(), left_out_.end(), [&](const auto& l) { return l.first == sensor; });
+      if (!why.empty() && !named) left_out_.emplace_back(sensor, why);  // once per round
+    }
+    return answers;
+  }
+
+ private:
+  DataWriter* requests_;
+  Inbox<msg::PoseOffer>& offers_;
+  const Scenario& scenario_;
+  const AgentConfig& config_;
+  std::vector<std::string> ids_;
+  std::string run_;
+  std::uint32_t round_ = 0;
+  std::uint32_t step_ = 0;
+  std::vector<std::pair<size_t, std::string>> left_out_;
+};
+
+}  // namespace
+
+void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
+  const SystemSpec& system = scenario.system(config.system);
+  const std::string run = run_id(scenario, config);
+  const std::vector<std::string> ids = sensor_ids(scenario);
+  RoundFeed feed;
+  Inbox<msg::PoseOffer> offers;
+  Node node(config.domain, "argus-coordinator", config.profile);
+  DataWriter* decisions = node.writer(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile);
+  DataWriter* status = status_writer(node);
+  feed.attach(node);
+  DataWriter* requests = node.writer(node.topic<msg::PoseRequestPubSubType>(kPoseRequestTopic), Durability::kVolatile);
+  DataReader* offer_reader = node.reader(node.topic<msg::PoseOfferPubSubType>(kPoseOfferTopic), Durability::kVolatile, &offers);
+  // Only the heuristic positions through the sensor agents; the non-dispatching baseline asks nothing.
+  const int sensors = system.dispatcher == DispatcherKind::kHeuristic ? static_cast<int>(ids.size()) : 0;
+  wait_until([&] {
+    return matched(decisions) >= 1 && feed.connected() && matched(requests) >= sensors && matched(offer_reader) >= sensors;
+  }, config, "the world, tracker and every sensor agent to match the coordinator's topics");
+  announce(status, "coordinator", run, "ready");
+
+  RemotePositioning positioning(requests, offers, scenario, config, run);
+  CoordinatorAgent coordinator(scenario, system, [&](const std::vector<PoseQuery>& q) { return positioning.ask(q); });
+  while (const auto round = next_round(feed, scenario, run, config, log)) {
+    positioning.start_round(round->first.round);
+    DecisionMessage decision = coordinator.on_round(round->first, round->second);
+    for (const auto& [sensor, why] : positioning.left_out()) log.warn("round {}: {} left out: {}", decision.round, ids[sensor], why);
+    decision.left_out = positioning.left_out();
+    decision.forecast_published_ns = round->second.published_ns;
+    publish(decisions, to_wire(decision, run, ids));
+  }
+  announce(status, "coordinator", run, "finished");
+  log.info("run {} done", run);
+  decisions->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+}
+
+}  // namespace argus::dds

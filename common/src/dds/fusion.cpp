@@ -1,0 +1,94 @@
+// argus-fusion over DDS: the data-fusion agent of every demand instant.
+
+#include "loop_support.hpp"
+
+#include "argus/agents/fusion_agent.hpp"
+
+namespace argus::dds {
+
+namespace {
+
+// Takes the measurements of an opened demand instant into the agent until every sensor read
+// there has answered or `deadline` passes. Measurements of later instants wait in the inbox;
+// older ones are offered too, so that they are turned away as stale with a logged reason.
+void collect_measurements(FusionAgent& fusion, Inbox<msg::Measurement>& inbox, int demand, const std::string& run,
+                          const std::vector<std::string>& ids, int dimension, Clock::time_point deadline,
+                          const AgentConfig& config, spdlog::logger& log) {
+  const auto due = [&](const msg::Measurement& m) { return m.run() == run && static_cast<int>(m.demand()) <= demand; };
+  const auto offer = [&](const msg::Measurement& wire) {
+    try {
+      if (const auto why = fusion.offer(from_wire(wire, ids, dimension)))
+        log.warn("measurement of {} for demand instant {} turned away: {}", wire.sensor(), wire.demand(), *why);
+    } catch (const ArgusError& e) {
+      log.warn("malformed measurement turned away: {}", e.what());
+    }
+  };
+  while (!fusion.complete(demand)) {
+    const auto wire = inbox.take(due, deadline, config.stop);
+    if (!wire) return;
+    offer(*wire);
+  }
+  // Whatever else is queued for this instant or older is turned away now, with its reason.
+  while (const auto wire = inbox.take(due, Clock::now(), config.stop)) offer(*wire);
+}
+
+}  // namespace
+
+void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
+  const std::string run = run_id(scenario, config);
+  const std::vector<std::string> ids = sensor_ids(scenario);
+  FusionAgent fusion(scenario);
+  Inbox<msg::AgentStatus> statuses;
+  Inbox<msg::Readings> readings;
+  Inbox<msg::Measurement> measurements;
+  Node node(config.domain, "argus-fusion", config.profile);
+  DataWriter* fused = node.writer(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile);
+  DataWriter* status = status_writer(node);
+  node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
+  DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
+  DataReader* measurement_reader =
+      node.reader(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile, &measurements);
+  const int sensors = static_cast<int>(ids.size());
+  wait_until([&] {
+    return matched(fused) >= 1 && matched(readings_reader) >= 1 && matched(measurement_reader) >= sensors;
+  }, config, "the world and every sensor agent to match the data-fusion agent's topics");
+  announce(status, "fusion", run, "ready");
+
+  const auto ours = [&](const msg::Readings& m) { return m.run() == run; };
+  const auto deadline = [&] { return Clock::now() + config.timeout; };
+  auto heard_from_world = Clock::now();
+  while (!world_finished(statuses, run) || readings.has(ours)) {
+    const auto wire = readings.take(ours, Clock::now() + std::chrono::milliseconds(5), config.stop);
+    if (config.stop()) throw ArgusError("stopped while waiting for readings");
+    if (!wire) {
+      if (Clock::now() - heard_from_world > config.timeout)
+        throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting for the world's readings or the end of the run");
+      continue;
+    }
+    heard_from_world = Clock::now();
+    ReadingsMessage expected;
+    try {
+      expected = from_wire(*wire, ids);
+      fusion.expect(expected);
+    } catch (const ArgusError& e) {
+      log.warn("readings turned away: {}", e.what());
+      continue;
+    }
+    const bool realtime = config.clock == ClockMode::kRealtime;
+    // Real time: fuse what has come by a third of the demand spacing; lockstep waits for all.
+    collect_measurements(fusion, measurements, expected.demand, run, ids, scenario.dimension,
+                         realtime ? Clock::now() + share_of_delta(scenario, 0.3) : deadline(), config, log);
+    if (!realtime && !fusion.complete(expected.demand)) {
+      std::string who;
+      for (size_t s : fusion.missing(expected.demand)) who += (who.empty() ? "" : ", ") + ids[s];
+      throw ArgusError("timed out waiting for the measurements of demand instant " + std::to_string(expected.demand) +
+                       " from " + who);
+    }
+    publish(fused, to_wire(fusion.fuse(expected.demand, "no measurement by the deadline"), run, ids));
+  }
+  announce(status, "fusion", run, "finished");
+  log.info("run {} done", run);
+  fused->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+}
+
+}  // namespace argus::dds

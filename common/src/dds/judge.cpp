@@ -1,0 +1,184 @@
+// argus-judge over DDS: seed 002's judge, its IDDFS over ranked proposals within its budgets,
+// and its replanning; it rejoins a run from the decision in force.
+
+#include "loop_support.hpp"
+
+#include "argus/agents/seed002_agents.hpp"
+
+#include <deque>
+
+namespace argus::dds {
+
+namespace {
+
+// A judge started mid-run (its first round is not the run's first) takes up the decision the
+// world has in force, so that it replans what the judge before it planned. The durable sample
+// follows the match by a moment: it waits for it up to `patience`; without it, it lets
+// replanning rounds pass (the world keeps its plan) until it plans.
+void resume_from_in_force(JudgeAgent& judge, Latest<msg::Decision>& in_force, const std::vector<std::string>& ids,
+                          int dimension, std::uint32_t round, Clock::duration patience, spdlog::logger& log) {
+  if (round <= 1) return;  // the run's start: nothing is in force
+  const auto wire = in_force.get(Clock::now() + patience);
+  if (!wire) return;
+  try {
+    judge.resume(from_wire(*wire, ids, dimension).plan);
+    log.info("round {}: joined mid-run, took up the decision of round {} in force", round, wire->round());
+  } catch (const ArgusError& e) {
+    log.warn("round {}: the decision in force is unusable: {}", round, e.what());
+  }
+}
+
+// What the judge's loop works through: its inboxes and writers, and the run it serves.
+struct JudgeLink {
+  Inbox<msg::Proposal>& proposals;
+  Inbox<msg::Verdict>& verdicts;
+  DataWriter* requests;
+  const Scenario& scenario;
+  const AgentConfig& config;
+  std::vector<std::string> ids;
+  std::string run;
+  size_t unasked_ranks;
+};
+
+// The ranked plans of one planning round as the judge's IDDFS reaches them (a RankProvider):
+// the first `unasked_ranks` come unasked, deeper ones after a RankRequest, one at a time
+// (seed 002 Fig. 1). A deque per sensor: the judge keeps pointers to plans while more arrive.
+// In real time a rank that has not come by `deadline` counts as none.
+class RankFetcher {
+ public:
+  RankFetcher(JudgeLink& link, std::uint32_t round, size_t instants, std::vector<std::optional<ServicePlan>> first,
+              std::optional<Clock::time_point> deadline)
+      : link_(link), round_(round), instants_(instants), deadline_(deadline), known_(first.size()) {
+    for (size_t j = 0; j < first.size(); ++j) known_[j].push_back(std::move(first[j]));
+  }
+  const ServicePlan* operator()(size_t sensor, size_t rank) {
+    auto& known = known_[sensor];
+    while (known.size() < rank) {
+      if (!known.empty() && !known.back()) return nullptr;  // that sensor has no more
+      known.push_back(fetch(sensor, static_cast<std::uint32_t>(known.size() + 1)));
+    }
+    return known[rank - 1] ? &*known[rank - 1] : nullptr;
+  }
+  int requested() const { return requested_; }
+
+ private:
+  std::optional<ServicePlan> fetch(size_t sensor, std::uint32_t rank) {
+    const std::string& id = link_.ids[sensor];
+    if (rank > link_.unasked_ranks) {
+      msg::RankRequest request;
+      request.sensor(id);
+      request.run(link_.run);
+      request.round(round_);
+      request.rank(rank);
+      publish(link_.requests, request);
+      ++requested_;
+    }
+    const auto match = [&](const msg::Proposal& m) {
+      return m.run() == link_.run && m.round() == round_ && m.sensor() == id && m.rank() == rank;
+    };
+    if (deadline_) {
+      const auto p = link_.proposals.take(match, *deadline_, link_.config.stop);
+      return p ? std::optional(from_wire(*p, sensor, instants_)) : std::nullopt;
+    }
+    return from_wire(take_or_throw<msg::Proposal>(link_.proposals, match, link_.config,
+                                                  "sensor " + id + "'s proposal of rank " + std::to_string(rank)),
+                     sensor, instants_);
+  }
+
+  JudgeLink& link_;
+  std::uint32_t round_;
+  size_t instants_;
+  std::optional<Clock::time_point> deadline_;
+  std::vector<std::deque<std::optional<ServicePlan>>> known_;
+  int requested_ = 0;
+};
+
+// The referee's verdict on the round; in real time none if it has not come by `deadline`.
+std::optional<msg::Verdict> verdict_of(JudgeLink& link, std::uint32_t round, std::optional<Clock::time_point> deadline) {
+  const auto matches = [&](const msg::Verdict& m) { return m.run() == link.run && m.round() == round; };
+  if (deadline) return link.verdicts.take(matches, *deadline, link.config.stop);
+  return take_or_throw<msg::Verdict>(link.verdicts, matches, link.config,
+                                     "the referee's verdict for round " + std::to_string(round));
+}
+
+// A planning round at the judge: first-ranked proposals (screened for feasibility), the
+// referee's verdict, then the IDDFS when there is a conflict; real time within its budgets.
+DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const TickMessage& tick,
+                                     const ForecastMessage& forecast, spdlog::logger& log) {
+  const Scenario& scenario = link.scenario;
+  const bool realtime = link.config.clock == ClockMode::kRealtime;
+  const auto round_start = Clock::now();
+  const long long forecast_age_us = age_us(forecast.published_ns);
+  auto first = first_proposals(link.proposals, scenario, link.run, tick.round, forecast.horizon.size(), link.config,
+                               round_start + share_of_delta(scenario, 0.2));
+  const auto first_in = Clock::now();
+  judge.screen(tick, forecast, first.plans, first.left_out);
+  for (const auto& [j, why] : first.left_out) log.warn("round {}: {} left out: {}", tick.round, link.ids[j], why);
+  const auto search_deadline = round_start + share_of_delta(scenario, 0.4);
+  const std::optional<Clock::time_point> deadline = realtime ? std::optional(search_deadline) : std::nullopt;
+  const auto verdict = verdict_of(link, tick.round, deadline);
+  if (!verdict) log.warn("round {}: no verdict from the referee in time; the judge searches anyway", tick.round);
+  const bool conflict = !verdict || !verdict->satisfied();
+  const auto verdict_in = Clock::now();
+  RankFetcher fetcher(link, tick.round, forecast.horizon.size(), std::move(first.plans), deadline);
+  const RankProvider ranks = [&](size_t j, size_t r) { return fetcher(j, r); };
+  DecisionMessage decision =
+      realtime ? judge.decide(tick, forecast, ranks, conflict, [&] { return Clock::now() >= search_deadline; }, first.left_out)
+               : judge.decide(tick, forecast, ranks, conflict, first.left_out);
+  // Where a real-time round spends its Δ: the forecast's journey, then each wait of the judge.
+  log.debug("round {}: forecast {} us old at the start; first proposals in after {} us, verdict after {} us, decision after {} us, {} ranks asked for",
+            tick.round, forecast_age_us, microseconds(round_start, first_in), microseconds(round_start, verdict_in),
+            microseconds(round_start, Clock::now()), fetcher.requested());
+  return decision;
+}
+
+}  // namespace
+
+void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
+  JudgeAgent judge(scenario, scenario.system(config.system));
+  const std::string run = run_id(scenario, config);
+  const std::vector<std::string> ids = sensor_ids(scenario);
+  RoundFeed feed;
+  Inbox<msg::Proposal> proposals;
+  Inbox<msg::Verdict> verdicts;
+  Latest<msg::Decision> in_force([&](const msg::Decision& d) { return d.run() == run; });
+  Node node(config.domain, "argus-judge", config.profile);
+  DataWriter* decisions = node.writer(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile);
+  DataWriter* requests = node.writer(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile);
+  DataWriter* status = status_writer(node);
+  feed.attach(node);
+  DataReader* proposal_reader =
+      node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
+  DataReader* verdict_reader = node.reader(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile, &verdicts);
+  DataReader* in_force_reader =
+      node.reader(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal, &in_force);
+  const int sensors = static_cast<int>(ids.size());
+  wait_until([&] {
+    return matched(decisions) >= 1 && matched(in_force_reader) >= 1 && matched(requests) >= sensors &&
+           feed.connected() && matched(proposal_reader) >= sensors && matched(verdict_reader) >= 1;
+  }, config, "the world, tracker, referee and every sensor agent to match the judge's topics");
+  announce(status, "judge", run, "ready");
+
+  JudgeLink link{proposals, verdicts, requests, scenario, config, ids, run,
+                 scenario.system(config.system).agents.unasked_ranks};
+  while (const auto round = next_round(feed, scenario, run, config, log)) {
+    const auto& [tick, forecast] = *round;
+    proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round; });
+    verdicts.discard([&](const msg::Verdict& m) { return m.run() != run || m.round() < tick.round; });
+    if (!judge.has_plan())
+      resume_from_in_force(judge, in_force, ids, scenario.dimension, tick.round, share_of_delta(scenario, 0.1), log);
+    if (tick.action != RoundAction::kPlan && !judge.has_plan()) {
+      log.warn("round {}: no plan to replan yet (joined mid-run, nothing in force); round let pass", tick.round);
+      continue;
+    }
+    DecisionMessage decision = tick.action == RoundAction::kPlan ? judge_planning_round(judge, link, tick, forecast, log)
+                                                                 : judge.replan(tick, forecast);
+    decision.forecast_published_ns = forecast.published_ns;
+    publish(decisions, to_wire(decision, run, ids));
+  }
+  announce(status, "judge", run, "finished");
+  log.info("run {} done", run);
+  decisions->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+}
+
+}  // namespace argus::dds

@@ -1,0 +1,201 @@
+// What the agents' loops over DDS share (loop_support.hpp).
+
+#include "loop_support.hpp"
+
+#include <thread>
+
+namespace argus::dds {
+
+namespace {
+
+// The run's next tick. Real time: an agent that has fallen behind skips replanning rounds a
+// newer tick has overtaken (their decisions would arrive too late to matter); planning rounds
+// it skips only when their forecast never comes (next_round).
+msg::Tick next_tick(RoundFeed& feed, const std::string& run, const AgentConfig& config) {
+  const auto ours = [&](const msg::Tick& m) { return m.run() == run; };
+  msg::Tick wire = take_or_throw<msg::Tick>(feed.ticks, ours, config, "the world's next tick");
+  while (config.clock == ClockMode::kRealtime && wire.action() == msg::REPLAN && feed.ticks.has(ours)) {
+    const std::uint32_t skipped = wire.round();
+    feed.forecasts.discard([&](const msg::Forecast& m) { return m.round() == skipped; });
+    wire = take_or_throw<msg::Tick>(feed.ticks, ours, config, "the world's next tick");
+  }
+  return wire;
+}
+
+// Real time: the round's forecast, or nothing once a newer tick is there first (a tracker that
+// was down and is catching up: the round will not matter any more).
+std::optional<msg::Forecast> forecast_unless_overtaken(RoundFeed& feed, std::uint32_t round, const std::string& run,
+                                                       const AgentConfig& config) {
+  const auto its = [&](const msg::Forecast& m) { return m.run() == run && m.round() == round; };
+  const auto newer_tick = [&](const msg::Tick& m) { return m.run() == run; };
+  const auto deadline = Clock::now() + config.timeout;
+  while (Clock::now() < deadline && !config.stop()) {
+    if (auto f = feed.forecasts.take(its, Clock::now() + std::chrono::milliseconds(2), config.stop)) return f;
+    if (feed.ticks.has(newer_tick)) return std::nullopt;
+  }
+  throw ArgusError((config.stop() ? "stopped while waiting for " : "timed out after " +
+                    std::to_string(config.timeout.count()) + " ms waiting for ") +
+                   std::string("the tracker's forecast for round ") + std::to_string(round));
+}
+
+}  // namespace
+
+long long microseconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration_cast<std::chrono::microseconds>(to - from).count();
+}
+
+// steady_clock is CLOCK_MONOTONIC on Linux: one clock for every process of a host, so a
+// latency measured across two processes there is meaningful (not across hosts).
+std::uint64_t monotonic_ns() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count());
+}
+
+// Microseconds since `published_ns` (a monotonic_ns() of this host).
+long long age_us(std::uint64_t published_ns) {
+  const std::uint64_t now = monotonic_ns();
+  return static_cast<long long>((now - std::min(now, published_ns)) / 1000);
+}
+
+std::vector<std::string> sensor_ids(const Scenario& scenario) {
+  std::vector<std::string> ids;
+  for (const SensorSpec& s : scenario.sensors) ids.push_back(s.sensor.id);
+  return ids;
+}
+
+void announce(DataWriter* status, const std::string& agent, const std::string& run, const std::string& state,
+              const std::string& detail) {
+  msg::AgentStatus s;
+  s.agent(agent);
+  s.run(run);
+  s.state(state);
+  s.detail(detail);
+  publish(status, s);
+}
+
+// Waits until `ready()` holds, polling; throws `what` after the timeout.
+void wait_until(const std::function<bool()>& ready, const AgentConfig& config, const std::string& what) {
+  const auto deadline = Clock::now() + config.timeout;
+  while (!ready()) {
+    if (config.stop()) throw ArgusError("stopped while waiting: " + what);
+    if (Clock::now() >= deadline)
+      throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting: " + what);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+// Real-time budgets, as shares of the demand spacing Δ counted from when an agent takes up
+// the round: sensor agents deliberate for 10 %, the referee and the judge wait for first
+// proposals until 20 %, the judge searches ranks until 40 %, so that a decision is out well
+// before the demand instant even when the agents start the round late.
+Clock::duration share_of_delta(const Scenario& scenario, double share) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share * scenario.schedule.delta));
+}
+
+DataWriter* status_writer(Node& node) {
+  return node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
+}
+
+// Waits for the tick of the next round and the tracker's forecast for it; nothing at the end.
+std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& feed, const Scenario& scenario,
+                                                                  const std::string& run, const AgentConfig& config,
+                                                                  spdlog::logger& log) {
+  drop_foreign(feed.ticks, run, log, "tick");
+  drop_foreign(feed.forecasts, run, log, "forecast");
+  for (;;) {
+    const TickMessage tick = from_wire(next_tick(feed, run, config), scenario.sensors.size());
+    if (tick.action == RoundAction::kFinish) return std::nullopt;
+    if (config.clock == ClockMode::kLockstep) {
+      const msg::Forecast f = take_or_throw<msg::Forecast>(
+          feed.forecasts, [&](const msg::Forecast& m) { return m.run() == run && m.round() == tick.round; }, config,
+          "the tracker's forecast for round " + std::to_string(tick.round));
+      return std::make_pair(tick, from_wire(f, scenario.dimension));
+    }
+    if (const auto f = forecast_unless_overtaken(feed, tick.round, run, config))
+      return std::make_pair(tick, from_wire(*f, scenario.dimension));
+    log.warn("round {}: no forecast before the next tick; round skipped", tick.round);
+  }
+}
+
+std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& system) {
+  std::vector<std::string> peers{"tracker"};
+  const bool by_agents = system.dispatcher == DispatcherKind::kAgents;
+  if (!by_agents) peers.push_back("coordinator");
+  for (const SensorSpec& s : scenario.sensors) peers.push_back("sensor:" + s.sensor.id);
+  if (by_agents) {
+    peers.push_back("referee");
+    peers.push_back("judge");
+  }
+  peers.push_back("fusion");
+  return peers;
+}
+
+// The end of the run as the world's status says it ("ending", then "finished"): the agents that
+// take no ticks (the data-fusion agent, the sensor agents of a system not dispatched by
+// agents) end on it.
+bool world_finished(Inbox<msg::AgentStatus>& statuses, const std::string& run) {
+  return statuses.has([&](const msg::AgentStatus& m) {
+    return m.run() == run && m.agent() == "world" && (m.state() == "ending" || m.state() == "finished");
+  });
+}
+
+bool agent_based(const Scenario& scenario, const AgentConfig& config) {
+  return scenario.system(config.system).dispatcher == DispatcherKind::kAgents;
+}
+
+// Readers of every forecast: the coordinator or the judge.
+int forecast_readers(const Scenario&, const AgentConfig&) { return 1; }
+
+// Readers of the planning rounds' forecasts and ticks: seed 002's sensor agents and referee.
+int plan_readers(const Scenario& scenario, const AgentConfig& config) {
+  return agent_based(scenario, config) ? static_cast<int>(scenario.sensors.size()) + 1 : 0;
+}
+
+// Readers of every tick: the tracker and the coordinator or judge. The data-fusion agent and
+// the sensor agents of a system not dispatched by agents take none: fewer processes to wake.
+int tick_readers(const Scenario& scenario, const AgentConfig& config) { return forecast_readers(scenario, config) + 1; }
+
+// Readers of the world's readings: every sensor agent and the data-fusion agent.
+int readings_readers(const Scenario& scenario) { return static_cast<int>(scenario.sensors.size()) + 1; }
+
+std::string run_id(const Scenario& scenario, const AgentConfig& config) {
+  return scenario.name + "/" + config.system + "/" + std::to_string(config.seed);
+}
+
+// The first-ranked proposal of every sensor for `round`. In lockstep every sensor must answer
+// (within the timeout); in real time whoever has not answered by `deadline` is left out.
+FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scenario, const std::string& run,
+                               std::uint32_t round, size_t instants, const AgentConfig& config,
+                               Clock::time_point deadline) {
+  FirstProposals first;
+  first.plans.resize(scenario.sensors.size());
+  for (size_t j = 0; j < first.plans.size(); ++j) {
+    const std::string& id = scenario.sensors[j].sensor.id;
+    const auto mine = [&](const msg::Proposal& m) { return m.run() == run && m.round() == round && m.sensor() == id && m.rank() == 1; };
+    std::optional<msg::Proposal> p;
+    if (config.clock == ClockMode::kRealtime) {
+      p = inbox.take(mine, deadline, config.stop);
+      if (!p) {
+        first.left_out.emplace_back(j, "no proposal by the deadline");
+        continue;
+      }
+    } else {
+      // Lockstep never drops a live agent's answer: a silent one fails the run after the timeout.
+      p = take_or_throw<msg::Proposal>(inbox, mine, config, "sensor " + id + "'s first-ranked proposal for round " +
+                                                               std::to_string(round));
+    }
+    try {
+      first.plans[j] = from_wire(*p, j, instants);
+    } catch (const ArgusError& e) {
+      first.left_out.emplace_back(j, std::string("malformed proposal: ") + e.what());
+    }
+  }
+  return first;
+}
+
+ProposalSet pointers(const std::vector<std::optional<ServicePlan>>& plans) {
+  ProposalSet set;
+  for (const auto& p : plans) set.push_back(p ? &*p : nullptr);
+  return set;
+}
+
+}  // namespace argus::dds

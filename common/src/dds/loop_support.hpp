@@ -1,0 +1,143 @@
+#pragma once
+// What the agents' loops over DDS share (common/src/dds only): the clock, waits that name what
+// they waited for, the round feed (the world's ticks and the tracker's forecasts as a
+// dispatching agent hears them), the real-time budgets, who reads which topic, and the
+// first-ranked proposals that the referee and the judge both collect.
+
+#include "argus/dds/cluster.hpp"
+#include "argus/dds/convert.hpp"
+#include "argus/dds/node.hpp"
+
+#include <spdlog/logger.h>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace argus::dds {
+
+using Clock = std::chrono::steady_clock;
+using eprosima::fastdds::dds::DataReader;
+using eprosima::fastdds::dds::DataWriter;
+
+// The first queued sample `accept` takes, waiting up to the agent's timeout; throws naming
+// `what` it waited for (or that it was stopped).
+template <typename T>
+T take_or_throw(Inbox<T>& inbox, const std::function<bool(const T&)>& accept, const AgentConfig& config,
+                const std::string& what) {
+  auto sample = inbox.take(accept, Clock::now() + config.timeout, config.stop);
+  if (!sample) {
+    throw ArgusError((config.stop() ? "stopped while waiting for " : "timed out after " +
+                      std::to_string(config.timeout.count()) + " ms waiting for ") + what);
+  }
+  return *sample;
+}
+
+// Drops messages of other runs sharing the domain, saying so once per message.
+template <typename T>
+void drop_foreign(Inbox<T>& inbox, const std::string& run, spdlog::logger& log, const char* topic) {
+  const size_t dropped = inbox.discard([&](const T& m) { return m.run() != run; });
+  if (dropped) log.warn("dropped {} {} message(s) of another run", dropped, topic);
+}
+
+// The rounds as a dispatching agent hears them: the world's ticks and the tracker's forecasts.
+// Declare it before the Node it attaches to: its inboxes must outlive the readers.
+struct RoundFeed {
+  Inbox<msg::Tick> ticks;
+  Inbox<msg::Forecast> forecasts;
+  DataReader* tick_reader = nullptr;
+  DataReader* forecast_reader = nullptr;
+
+  // Every round, or (plans_only) the PLAN and FINISH rounds alone.
+  void attach(Node& node, bool plans_only = false) {
+    tick_reader = node.reader(node.topic<msg::TickPubSubType>(plans_only ? kPlanTickTopic : kTickTopic),
+                              Durability::kVolatile, &ticks);
+    forecast_reader = node.reader(node.topic<msg::ForecastPubSubType>(plans_only ? kPlanForecastTopic : kForecastTopic),
+                                  Durability::kVolatile, &forecasts);
+  }
+  bool connected() const { return matched(tick_reader) >= 1 && matched(forecast_reader) >= 1; }
+};
+
+// A round's message on its topic, and on the planning rounds' topic too when it plans or ends
+// the run.
+template <typename Message>
+void publish_round(DataWriter* every, DataWriter* plans, const Message& wire, msg::Action action) {
+  publish(every, wire);
+  if (action != msg::REPLAN) publish(plans, wire);
+}
+
+// The first-ranked proposals of a round, as the referee and the judge collect them.
+struct FirstProposals {
+  std::vector<std::optional<ServicePlan>> plans;           // one per sensor
+  std::vector<std::pair<size_t, std::string>> left_out;    // real time: who missed the deadline
+};
+
+// Whole microseconds from `from` to `to` (for debug logs).
+long long microseconds(Clock::time_point from, Clock::time_point to);
+
+// steady_clock is CLOCK_MONOTONIC on Linux: one clock for every process of a host, so a
+// latency measured across two processes there is meaningful (not across hosts).
+std::uint64_t monotonic_ns();
+
+// Microseconds since `published_ns` (a monotonic_ns() of this host).
+long long age_us(std::uint64_t published_ns);
+
+// The scenario's sensor ids, in order: the wire names sensors by id, the library by index.
+std::vector<std::string> sensor_ids(const Scenario& scenario);
+
+// Publishes this agent's `state` (starting, ready, finished, failed) on the status topic.
+void announce(DataWriter* status, const std::string& agent, const std::string& run, const std::string& state,
+              const std::string& detail = "");
+
+// Waits until `ready()` holds, polling; throws `what` after the timeout.
+void wait_until(const std::function<bool()>& ready, const AgentConfig& config, const std::string& what);
+
+// Real-time budgets, as shares of the demand spacing Δ counted from when an agent takes up
+// the round: sensor agents deliberate for 10 %, the referee and the judge wait for first
+// proposals until 20 %, the judge searches ranks until 40 %, so that a decision is out well
+// before the demand instant even when the agents start the round late.
+Clock::duration share_of_delta(const Scenario& scenario, double share);
+
+// The agent-status writer every agent has (durable: late joiners see who is ready).
+DataWriter* status_writer(Node& node);
+
+// Waits for the tick of the next round and the tracker's forecast for it; nothing at the end.
+std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& feed, const Scenario& scenario,
+                                                                  const std::string& run, const AgentConfig& config,
+                                                                  spdlog::logger& log);
+
+// The end of the run as the world's status says it ("ending", then "finished"): the agents that
+// take no ticks (the data-fusion agent, the sensor agents of a system not dispatched by
+// agents) end on it.
+bool world_finished(Inbox<msg::AgentStatus>& statuses, const std::string& run);
+
+// Whether seed 002's agents dispatch the system being run (else a coordinator does).
+bool agent_based(const Scenario& scenario, const AgentConfig& config);
+
+// Readers of every forecast: the coordinator or the judge.
+int forecast_readers(const Scenario&, const AgentConfig&);
+
+// Readers of the planning rounds' forecasts and ticks: seed 002's sensor agents and referee.
+int plan_readers(const Scenario& scenario, const AgentConfig& config);
+
+// Readers of every tick: the tracker and the coordinator or judge. The data-fusion agent and
+// the sensor agents of a system not dispatched by agents take none: fewer processes to wake.
+int tick_readers(const Scenario& scenario, const AgentConfig& config);
+
+// Readers of the world's readings: every sensor agent and the data-fusion agent.
+int readings_readers(const Scenario& scenario);
+
+// The first-ranked proposal of every sensor for `round`. In lockstep every sensor must answer
+// (within the timeout); in real time whoever has not answered by `deadline` is left out.
+FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scenario, const std::string& run,
+                               std::uint32_t round, size_t instants, const AgentConfig& config,
+                               Clock::time_point deadline);
+
+// The plans as the referee's rules take them: a null pointer for a sensor without one.
+ProposalSet pointers(const std::vector<std::optional<ServicePlan>>& plans);
+
+}  // namespace argus::dds

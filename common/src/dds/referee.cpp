@@ -1,0 +1,41 @@
+// argus-referee over DDS: seed 002's external rules over the first-ranked proposals.
+
+#include "loop_support.hpp"
+
+#include "argus/agents/seed002_agents.hpp"
+
+namespace argus::dds {
+
+void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
+  const RefereeAgent referee(scenario, scenario.system(config.system));
+  const std::string run = run_id(scenario, config);
+  RoundFeed feed;
+  Inbox<msg::Proposal> proposals;
+  Node node(config.domain, "argus-referee", config.profile);
+  DataWriter* verdicts = node.writer(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile);
+  DataWriter* status = status_writer(node);
+  feed.attach(node, /*plans_only=*/true);  // it checks planning rounds only
+  DataReader* proposal_reader =
+      node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
+  const int sensors = static_cast<int>(scenario.sensors.size());
+  wait_until([&] { return matched(verdicts) >= 1 && feed.connected() && matched(proposal_reader) >= sensors; }, config,
+             "the judge, world, tracker and every sensor agent to match the referee's topics");
+  announce(status, "referee", run, "ready");
+
+  while (const auto round = next_round(feed, scenario, run, config, log)) {
+    const auto& [tick, forecast] = *round;
+    // Deeper ranks go to the judge; the referee watches first choices only.
+    proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round || m.rank() > 1; });
+    if (tick.action != RoundAction::kPlan) continue;
+    const auto first = first_proposals(proposals, scenario, run, tick.round, forecast.horizon.size(), config,
+                                       Clock::now() + share_of_delta(scenario, 0.2));
+    const std::vector<Violation> violations = referee.check(tick, forecast, pointers(first.plans));
+    for (const Violation& v : violations) log.debug("round {}: rule {} broken", tick.round, v.rule);
+    publish(verdicts, to_wire(violations, run, tick.round));
+  }
+  announce(status, "referee", run, "finished");
+  log.info("run {} done", run);
+  verdicts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+}
+
+}  // namespace argus::dds

@@ -1,0 +1,281 @@
+// argus-sensor over DDS: one sensor's agent. It measures for every system, positions itself
+// for the heuristic coordinator, and under seed 002 deliberates and proposes.
+
+#include "loop_support.hpp"
+
+#include "argus/agents/agents.hpp"
+#include "argus/agents/seed002_agents.hpp"
+#include "argus/dispatch/learned_dispatcher.hpp"
+#include "argus/fusion/measurement.hpp"
+#include "argus/learn/policy.hpp"
+#include "argus/scenario/yaml_field.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+namespace argus::dds {
+
+namespace {
+
+// Per round, the time from the tracker publishing the round's forecast to the round's decision
+// arriving at this agent, taken in the listener, not when the agent's loop gets to it.
+class DecisionArrivals final : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit DecisionArrivals(std::string run) : run_(std::move(run)) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    msg::Decision d;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&d, &info) == ReturnCode_t::RETCODE_OK) {
+      const std::uint64_t now = monotonic_ns();
+      if (!info.valid_data || d.run() != run_ || d.forecast_published_ns() == 0 || now < d.forecast_published_ns()) continue;
+      std::lock_guard lock(mutex_);
+      latencies_us_.emplace(d.round(), static_cast<double>(now - d.forecast_published_ns()) / 1000.0);
+    }
+  }
+  nlohmann::json latencies_us() {
+    std::lock_guard lock(mutex_);
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [round, us] : latencies_us_) out[std::to_string(round)] = us;
+    return out;
+  }
+
+ private:
+  std::string run_;
+  std::mutex mutex_;
+  std::map<std::uint32_t, double> latencies_us_;
+};
+
+size_t sensor_index(const Scenario& scenario, const std::string& id) {
+  for (size_t j = 0; j < scenario.sensors.size(); ++j)
+    if (scenario.sensors[j].sensor.id == id) return j;
+  throw ScenarioError(scenario.source + ": sensors: no sensor with id '" + id + "'");
+}
+
+// A sensor agent's measurement duty, on a thread of its own so that it answers whatever the
+// round loop is doing: each reading of this sensor, turned into the world frame from the
+// sensor's pose, goes to the data-fusion agent. Declare it after the Node: it publishes
+// through the node's writer until it is destroyed.
+class MeasurementRelay {
+ public:
+  MeasurementRelay(Inbox<msg::Readings>& readings, DataWriter* out, const Scenario& scenario, const AgentConfig& config,
+                   size_t me, std::string run, spdlog::logger& log)
+      : readings_(readings), out_(out), sensor_(scenario.sensors[me].sensor), dimension_(scenario.dimension), me_(me),
+        ids_(sensor_ids(scenario)), run_(std::move(run)), config_(config), log_(log), thread_([this] { loop(); }) {}
+  ~MeasurementRelay() {
+    done_ = true;
+    thread_.join();
+  }
+  // When the world's readings last arrived (steady-clock ticks).
+  Clock::time_point last_readings() const { return Clock::time_point(Clock::duration(last_.load())); }
+
+ private:
+  void loop() {
+    const auto stop = [this] { return done_.load() || config_.stop(); };
+    while (!stop()) {
+      const auto r = readings_.take([&](const msg::Readings& m) { return m.run() == run_; },
+                                    Clock::now() + std::chrono::milliseconds(20), stop);
+      if (!r) continue;
+      last_ = Clock::now().time_since_epoch().count();
+      relay(*r);
+    }
+  }
+  void relay(const msg::Readings& wire) {
+    try {
+      for (const Reading& reading : from_wire(wire, ids_).readings)
+        if (reading.sensor == me_) publish(out_, to_wire(to_world(sensor_, dimension_, reading), run_, ids_));
+    } catch (const ArgusError& e) {
+      log_.error("readings of demand instant {} left unanswered: {}", wire.demand(), e.what());
+    }
+  }
+
+  Inbox<msg::Readings>& readings_;
+  DataWriter* out_;
+  RailSensor sensor_;
+  int dimension_;
+  size_t me_;
+  std::vector<std::string> ids_;
+  std::string run_;
+  const AgentConfig& config_;
+  spdlog::logger& log_;
+  std::atomic<bool> done_{false};
+  std::atomic<Clock::rep> last_{Clock::now().time_since_epoch().count()};
+  std::thread thread_;
+};
+
+// Ranks 1..`count` of the agent's last deliberation, or up to its last rank, whose `exhausted`
+// message tells the judge there is no more.
+void publish_unasked_ranks(const SensorAgent& agent, DataWriter* proposals, size_t count, const std::string& sensor_id,
+                           const std::string& run, std::uint32_t round) {
+  for (size_t rank = 1; rank <= count; ++rank) {
+    const ServicePlan* plan = agent.ranked(rank);
+    publish(proposals, to_wire(plan, sensor_id, run, round, static_cast<std::uint32_t>(rank)));
+    if (!plan) return;
+  }
+}
+
+// Seed 002's sensor agent between its proposals and the next tick: the endpoints it serves
+// the judge through, and the doorbell its rank-request and tick inboxes both ring.
+struct ProposerLink {
+  RoundFeed& feed;
+  Inbox<msg::RankRequest>& requests;
+  Doorbell& request_or_tick;
+  DataWriter* proposals;
+};
+
+// Answers the judge's requests for deeper ranks of `round` until the world's next tick is there.
+void serve_rank_requests(const SensorAgent& agent, ProposerLink& link, std::uint32_t round, const AgentConfig& config,
+                         const std::string& sensor_id, const std::string& run, spdlog::logger& log) {
+  const auto mine = [&](const msg::RankRequest& r) { return r.run() == run && r.sensor() == sensor_id; };
+  const auto next_tick_queued = [&](const msg::Tick& m) { return m.run() == run; };
+  const auto deadline = Clock::now() + config.timeout;
+  for (;;) {
+    const std::uint64_t seen = link.request_or_tick.rings();
+    if (link.feed.ticks.has(next_tick_queued)) return;
+    if (Clock::now() >= deadline) throw ArgusError("timed out after the proposals of round " + std::to_string(round));
+    if (config.stop()) throw ArgusError("stopped while serving round " + std::to_string(round));
+    const auto request = link.requests.take(mine, Clock::now(), config.stop);
+    if (!request) {
+      link.request_or_tick.wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
+      continue;
+    }
+    if (request->round() != round) {
+      log.warn("ignored a rank request for round {} during round {}", request->round(), round);
+      continue;
+    }
+    publish(link.proposals, to_wire(agent.ranked(request->rank()), sensor_id, run, round, request->rank()));
+  }
+}
+
+// Seed 002's part of a sensor agent: deliberates on each planning round, offers its first-ranked
+// plans and answers the judge's requests for deeper ranks until the world moves on.
+void propose_until_finished(SensorAgent& agent, ProposerLink& link, const Scenario& scenario, const AgentConfig& config,
+                            const std::string& sensor_id, const std::string& run, spdlog::logger& log) {
+  const size_t unasked_ranks = scenario.system(config.system).agents.unasked_ranks;
+  while (const auto round = next_round(link.feed, scenario, run, config, log)) {
+    const auto& [tick, forecast] = *round;
+    if (tick.action != RoundAction::kPlan) continue;
+    const auto taken_up = Clock::now();
+    const long long forecast_age_us = age_us(forecast.published_ns);
+    if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.1)));
+    else agent.deliberate(tick, forecast);
+    const auto deliberated = Clock::now();
+    publish_unasked_ranks(agent, link.proposals, unasked_ranks, sensor_id, run, tick.round);
+    log.debug("round {}: forecast {} us old when taken up, deliberated in {} us, proposals out in {} us", tick.round,
+              forecast_age_us, microseconds(taken_up, deliberated), microseconds(deliberated, Clock::now()));
+    serve_rank_requests(agent, link, tick.round, config, sensor_id, run, log);
+  }
+}
+
+// A sensor agent of a system not dispatched by agents takes no ticks and no forecasts: it
+// answers the heuristic coordinator's pose queries about its sensor (seed 000's positioning;
+// none under the non-dispatching baseline) and measures (MeasurementRelay) until the world
+// says the run is over. It gives up after `--timeout` without a word from the coordinator or
+// the world.
+void position_until_finished(const SensorCell& cell, const PoseSearchOptions& search, Inbox<msg::AgentStatus>& statuses,
+                             Inbox<msg::PoseRequest>& requests, DataWriter* offers, const MeasurementRelay& relay,
+                             size_t me, ActionChooser* policy, const Scenario& scenario, const AgentConfig& config,
+                             const std::string& run, spdlog::logger& log) {
+  const std::vector<std::string> ids = sensor_ids(scenario);
+  auto last_request = Clock::now();
+  while (!world_finished(statuses, run)) {
+    if (Clock::now() - std::max(last_request, relay.last_readings()) > config.timeout)
+      throw ArgusError("timed out after " + std::to_string(config.timeout.count()) +
+                       " ms without a pose request or a reading from the world");
+    const auto request = requests.take([&](const msg::PoseRequest& m) { return m.run() == run; },
+                                       Clock::now() + std::chrono::milliseconds(5), config.stop);
+    if (config.stop()) throw ArgusError("stopped while serving pose requests");
+    if (!request) continue;
+    last_request = Clock::now();
+    std::vector<PoseChoice> answers;
+    try {
+      for (const PoseQuery& q : from_wire(*request, ids)) {
+        if (q.sensor != me) continue;
+        if (q.learned && !policy) throw ArgusError("a learned query, and this system has no learned policy");
+        answers.push_back(q.learned ? answer_learned_query(cell, *policy, q) : answer_pose_query(cell, search, q));
+      }
+    } catch (const ArgusError& e) {
+      log.warn("pose request of round {} turned away: {}", request->round(), e.what());
+      continue;
+    }
+    if (!answers.empty()) publish(offers, to_wire(answers, ids[me], run, request->round(), request->step()));
+  }
+}
+
+}  // namespace
+
+void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::string& sensor_id, spdlog::logger& log) {
+  const size_t me = sensor_index(scenario, sensor_id);
+  const SystemSpec& system = scenario.system(config.system);
+  const bool by_agents = system.dispatcher == DispatcherKind::kAgents;
+  const bool heuristic = system.dispatcher == DispatcherKind::kHeuristic;
+  std::optional<SensorAgent> agent;
+  if (by_agents) agent.emplace(scenario, system, me);
+  const std::string run = run_id(scenario, config);
+  const std::string name = "sensor:" + sensor_id;
+  RoundFeed feed;
+  Inbox<msg::RankRequest> requests;
+  Doorbell request_or_tick;  // between rounds a sensor agent waits for either
+  requests.ring_also(&request_or_tick);
+  feed.ticks.ring_also(&request_or_tick);
+  Inbox<msg::PoseRequest> pose_requests;
+  Inbox<msg::Readings> readings;
+  Inbox<msg::AgentStatus> statuses;
+  DecisionArrivals arrivals(run);
+  Node node(config.domain, "argus-sensor-" + sensor_id, config.profile);
+  DataWriter* measurements = node.writer(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile);
+  DataWriter* status = status_writer(node);
+  node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
+  DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
+  // When each round's decision reaches this sensor agent (the decision-round benchmark).
+  node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &arrivals);
+  DataWriter* proposals = nullptr;
+  DataReader* request_reader = nullptr;
+  DataWriter* pose_offers = nullptr;
+  DataReader* pose_request_reader = nullptr;
+  if (by_agents) {
+    // Seed 002's sensor agent deliberates on the planning rounds itself: it takes their ticks and forecasts.
+    feed.attach(node, /*plans_only=*/true);
+    proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
+    request_reader = node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
+  }
+  if (heuristic) {
+    pose_offers = node.writer(node.topic<msg::PoseOfferPubSubType>(kPoseOfferTopic), Durability::kVolatile);
+    pose_request_reader =
+        node.reader(node.topic<msg::PoseRequestPubSubType>(kPoseRequestTopic), Durability::kVolatile, &pose_requests);
+  }
+  wait_until([&] {
+    const bool fusion_ok = matched(measurements) >= 1 && matched(readings_reader) >= 1;
+    const bool coordinator_ok = !heuristic || (matched(pose_offers) >= 1 && matched(pose_request_reader) >= 1);
+    const bool agents_ok = !by_agents || (feed.connected() && matched(proposals) >= 2 && matched(request_reader) >= 1);
+    return fusion_ok && coordinator_ok && agents_ok;
+  }, config, "the world, data-fusion agent" + std::string(by_agents ? ", tracker, referee and judge" : heuristic ? " and coordinator" : "") +
+             " to match " + name + "'s topics");
+  MeasurementRelay relay(readings, measurements, scenario, config, me, run, log);
+  announce(status, name, run, "ready");
+
+  if (by_agents) {
+    ProposerLink link{feed, requests, request_or_tick, proposals};
+    propose_until_finished(*agent, link, scenario, config, sensor_id, run, log);
+  } else {
+    const SensorCell cell = make_cell(scenario, system);
+    // Seed 003: this sensor's own copy of the learned policy picks its actions.
+    std::unique_ptr<GreedyChooser> policy;
+    if (system.positioning == Positioning::kLearned)
+      policy = std::make_unique<GreedyChooser>(std::make_shared<const QFunction>(load_rail_policy(system.policy).q));
+    position_until_finished(cell, scenario.dispatch.search, statuses, pose_requests, pose_offers, relay, me, policy.get(),
+                            scenario, config, run, log);
+  }
+  // Forecast published -> decision received here, per round, for the world's timing file.
+  announce(status, name, run, "finished", arrivals.latencies_us().dump());
+  log.info("run {} done", run);
+  measurements->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  if (proposals) proposals->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  if (pose_offers) pose_offers->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+}
+
+}  // namespace argus::dds

@@ -1,0 +1,273 @@
+// argus-world over DDS: the simulated cell, its clock (lockstep or real time) and its record.
+
+#include "loop_support.hpp"
+
+#include "argus/agents/agents.hpp"
+#include "argus/sim/output.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace argus::dds {
+
+namespace {
+
+double quantile(std::vector<double> us, double q) {
+  if (us.empty()) return 0.0;
+  std::sort(us.begin(), us.end());
+  return us[std::min(us.size() - 1, static_cast<size_t>(q * static_cast<double>(us.size())))];
+}
+
+// For a system whose sensors are told to move: per round, forecast published -> decision received by
+// every sensor agent (the slowest of them), from the latencies each reports when it finishes.
+using RoundLatencies = std::map<std::uint32_t, double>;  // round -> microseconds
+
+RoundLatencies decision_to_every_sensor(Inbox<msg::AgentStatus>& statuses, const Scenario& scenario,
+                                        const SystemSpec& system, const std::string& run, const AgentConfig& config) {
+  RoundLatencies slowest;
+  if (system.dispatcher == DispatcherKind::kNonDispatching) return slowest;  // nobody is told to move
+  for (const SensorSpec& s : scenario.sensors) {
+    const std::string agent = "sensor:" + s.sensor.id;
+    const auto done = statuses.take([&](const msg::AgentStatus& m) { return m.run() == run && m.agent() == agent && m.state() == "finished"; },
+                                    Clock::now() + std::chrono::seconds(3), config.stop);
+    if (!done) continue;  // a lost sensor agent reports nothing
+    const nlohmann::json latencies = nlohmann::json::parse(done->detail());
+    for (auto it = latencies.begin(); it != latencies.end(); ++it) {
+      double& us = slowest[static_cast<std::uint32_t>(std::stoul(it.key()))];
+      us = std::max(us, it.value().get<double>());
+    }
+  }
+  return slowest;
+}
+
+// Median and p99 of the rounds `keep` says yes to, under `prefix` in `j`.
+void add_quantiles(nlohmann::ordered_json& j, const std::string& prefix, const RoundLatencies& rounds,
+                   const std::function<bool(std::uint32_t)>& keep) {
+  std::vector<double> us;
+  for (const auto& [round, value] : rounds)
+    if (keep(round)) us.push_back(value);
+  j[prefix + "rounds"] = us.size();
+  j[prefix + "median_us"] = quantile(us, 0.5);
+  j[prefix + "p99_us"] = quantile(us, 0.99);
+}
+
+// Wall-clock round latencies, beside (not inside) the result files: they differ from run to
+// run, the results do not. Planning rounds, which carry the whole search, also on their own.
+void write_round_timing(const std::filesystem::path& path, const RoundLatencies& world, const RoundLatencies& sensors,
+                        const std::set<std::uint32_t>& plans) {
+  const auto every = [](std::uint32_t) { return true; };
+  const auto planning = [&](std::uint32_t round) { return plans.count(round) > 0; };
+  nlohmann::ordered_json j;
+  add_quantiles(j, "", world, every);
+  double max_us = 0.0;
+  for (const auto& [round, us] : world) max_us = std::max(max_us, us);
+  j["max_us"] = max_us;
+  add_quantiles(j, "plan_", world, planning);
+  if (!sensors.empty()) {
+    add_quantiles(j, "forecast_to_every_sensor_", sensors, every);
+    add_quantiles(j, "forecast_to_every_sensor_plan_", sensors, planning);
+  }
+  std::ofstream(path) << j.dump(2) << "\n";
+}
+
+// The world's ticks: every round, the planning rounds again, and each observation a tick carries
+// on the durable observation topic.
+struct TickWriters {
+  DataWriter* every = nullptr;
+  DataWriter* plans = nullptr;
+  DataWriter* observations = nullptr;
+
+  void publish_tick(const msg::Tick& wire) const {
+    if (wire.has_observation()) publish(observations, observation_of(wire));
+    publish_round(every, plans, wire, wire.action());
+  }
+};
+
+// The world's side of data fusion: it publishes the readings of each serviced demand instant
+// and records the data-fusion agent's estimates. In lockstep it waits for each estimate before
+// the run goes on, so the errors are part of the deterministic result; in real time it takes
+// them as they come, and an instant whose estimate never arrives has no errors recorded.
+// Declare it before the Node it attaches to: its inbox must outlive the reader.
+struct FusionLink {
+  Inbox<msg::FusedEstimate> fused;
+  DataWriter* readings = nullptr;
+  DataReader* fused_reader = nullptr;
+  std::set<int> outstanding;  // demand instants published, estimate not yet in
+
+  void attach(Node& node) {
+    readings = node.writer(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile);
+    fused_reader = node.reader(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile, &fused);
+  }
+  bool connected(const Scenario& scenario) const {
+    return matched(readings) >= readings_readers(scenario) && matched(fused_reader) >= 1;
+  }
+  void publish_readings(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids) {
+    while (const auto r = world.take_readings()) {
+      publish(readings, to_wire(*r, run, ids));
+      outstanding.insert(r->demand);
+    }
+  }
+  // Records every estimate that has arrived; true when one did.
+  bool record_arrived(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids, spdlog::logger& log) {
+    bool any = false;
+    while (auto f = fused.take([&](const msg::FusedEstimate& m) { return m.run() == run; }, Clock::now(), [] { return false; })) {
+      const FusedMessage message = from_wire(*f, ids);
+      if (!outstanding.erase(message.demand)) {
+        log.warn("ignored a fused estimate of demand instant {}, which has none outstanding", message.demand);
+        continue;
+      }
+      for (const auto& [sensor, why] : message.rejected) log.warn("demand {}: {}'s measurement left out: {}", message.demand, ids[sensor], why);
+      world.on_fused(message);
+      any = true;
+    }
+    return any;
+  }
+  // Lockstep: publishes the readings the world took and waits for every estimate.
+  void exchange(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids, const AgentConfig& config,
+                spdlog::logger& log) {
+    publish_readings(world, run, ids);
+    if (outstanding.empty()) return;
+    const std::string what = "the data-fusion agent's estimate of demand instant " + std::to_string(*outstanding.begin());
+    wait_until([&] { record_arrived(world, run, ids, log); return outstanding.empty(); }, config, what);
+  }
+  // Real time, at the end: waits up to `grace` for the estimates still on their way.
+  void drain(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids, Clock::duration grace,
+             spdlog::logger& log) {
+    const auto until = Clock::now() + grace;
+    while (!outstanding.empty() && Clock::now() < until) {
+      fused.take([](const msg::FusedEstimate&) { return false; }, std::min(until, Clock::now() + std::chrono::milliseconds(2)),
+                 [] { return false; });
+      record_arrived(world, run, ids, log);
+    }
+    if (!outstanding.empty()) log.warn("{} demand instant(s) got no fused estimate in time", outstanding.size());
+  }
+};
+
+// Real time: simulated time follows the wall clock from the first event; a tick goes out at
+// each event whatever the agents are doing, and decisions are applied when they arrive.
+std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks, Inbox<msg::Decision>& decisions,
+                                     DataWriter* in_force, FusionLink& fusion, const std::string& run,
+                                     const std::vector<std::string>& ids, const Scenario& scenario, const AgentConfig& config,
+                                     spdlog::logger& log) {
+  const auto start = Clock::now();
+  const double t0 = world.next_event_time();
+  std::uint32_t rounds = 0, applied = 0, stale = 0;
+  auto apply_arrived = [&] {
+    while (auto d = decisions.take([&](const msg::Decision& m) { return m.run() == run; }, Clock::now(), config.stop)) {
+      const bool taken = world.offer_decision(from_wire(*d, ids, scenario.dimension));
+      if (taken) publish(in_force, *d);
+      (taken ? applied : stale) += 1;
+    }
+  };
+  for (;;) {
+    const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(world.next_event_time() - t0));
+    while (Clock::now() < due) {
+      if (config.stop()) throw ArgusError("stopped during the run");
+      decisions.take([](const msg::Decision&) { return false; }, std::min(due, Clock::now() + std::chrono::milliseconds(1)),
+                     config.stop);  // sleep, waking for arrivals
+      apply_arrived();
+    }
+    apply_arrived();
+    fusion.record_arrived(world, run, ids, log);
+    const auto tick = world.tick_without_waiting();
+    fusion.publish_readings(world, run, ids);
+    if (!tick) break;
+    ticks.publish_tick(to_wire(*tick, run));
+    rounds = tick->round;
+  }
+  fusion.drain(world, run, ids, share_of_delta(scenario, 1.0), log);
+  log.info("real time: {} rounds, {} decisions applied, {} arrived too late", rounds, applied, stale);
+  return rounds;
+}
+
+}  // namespace
+
+void run_world(const Scenario& scenario, const AgentConfig& config, const std::string& out_dir, spdlog::logger& log) {
+  const SystemSpec& system = scenario.system(config.system);
+  const std::string run = run_id(scenario, config);
+  const std::vector<std::string> ids = sensor_ids(scenario);
+  Inbox<msg::Decision> decisions;
+  Inbox<msg::AgentStatus> statuses;
+  FusionLink fusion;
+  Node node(config.domain, "argus-world", config.profile);
+  DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
+  DataWriter* plan_ticks = node.writer(node.topic<msg::TickPubSubType>(kPlanTickTopic), Durability::kVolatile);
+  // Every observation a tick carries, kept for the run: a tracker that joins late catches up.
+  DataWriter* observations = node.writer(node.topic<msg::ObservedPositionPubSubType>(kObservationTopic), Durability::kDurableHistory);
+  DataWriter* status = status_writer(node);
+  DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
+  DataWriter* in_force = node.writer(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal);
+  node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
+  fusion.attach(node);
+  announce(status, "world", run, "starting");
+
+  std::set<std::string> ready;
+  for (const std::string& agent : peers_of(scenario, system)) {
+    while (!ready.count(agent)) {
+      const msg::AgentStatus s = take_or_throw<msg::AgentStatus>(
+          statuses, [&](const msg::AgentStatus& m) { return m.run() == run && m.state() == "ready"; }, config,
+          "the " + agent + " agent to report ready for run " + run);
+      ready.insert(s.agent());
+      log.info("{} is ready", s.agent());
+    }
+  }
+  const int readers = tick_readers(scenario, config);
+  const int planners = plan_readers(scenario, config);
+  wait_until([&] {
+    return matched(ticks) >= readers && matched(plan_ticks) >= planners && matched(decision_reader) >= 1 &&
+           fusion.connected(scenario);
+  }, config,
+             "every agent to match the tick, decision, readings and fused-estimate topics");
+
+  const TickWriters tick_writers{ticks, plan_ticks, observations};
+  WorldAgent world(scenario, system, config.seed);
+  std::uint32_t rounds = 0;
+  RoundLatencies latencies_us;  // tick published -> decision taken
+  std::set<std::uint32_t> plan_rounds;
+  if (config.clock == ClockMode::kRealtime) {
+    rounds = run_world_in_real_time(world, tick_writers, decisions, in_force, fusion, run, ids, scenario, config, log);
+  }
+  while (config.clock == ClockMode::kLockstep) {
+    const auto tick = world.next_tick();
+    fusion.exchange(world, run, ids, config, log);
+    if (!tick) break;
+    const auto sent = Clock::now();
+    tick_writers.publish_tick(to_wire(*tick, run));
+    drop_foreign(decisions, run, log, "decision");
+    const msg::Decision d = take_or_throw<msg::Decision>(
+        decisions, [&](const msg::Decision& m) { return m.run() == run && m.round() == tick->round; }, config,
+        std::string(agent_based(scenario, config) ? "the judge's" : "the coordinator's") + " decision for round " +
+            std::to_string(tick->round));
+    latencies_us[tick->round] = std::chrono::duration<double, std::micro>(Clock::now() - sent).count();
+    if (tick->action == RoundAction::kPlan) plan_rounds.insert(tick->round);
+    world.on_decision(from_wire(d, ids, scenario.dimension));
+    publish(in_force, d);
+    rounds = tick->round;
+  }
+  TickMessage finish;
+  finish.round = rounds + 1;
+  finish.action = RoundAction::kFinish;
+  publish_round(ticks, plan_ticks, to_wire(finish, run), msg::FINISH);
+  announce(status, "world", run, "ending");
+  write_results(out_dir, scenario, {world.result()}, config.seed);
+  write_round_timing(std::filesystem::path(out_dir) / config.system / "timing.json", latencies_us,
+                     decision_to_every_sensor(statuses, scenario, system, run, config), plan_rounds);
+  log.info("run {} done: {} rounds, results in {}", run, rounds, out_dir);
+  announce(status, "world", run, "finished");
+  // Let the FINISH tick reach both agents before the participant goes away.
+  const auto acknowledged = [](DataWriter* w) {
+    return w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 10000000)) == ReturnCode_t::RETCODE_OK;
+  };
+  wait_until([&] { return acknowledged(ticks) && acknowledged(plan_ticks); },
+             config, "the agents to acknowledge the end of the run");
+}
+
+}  // namespace argus::dds
