@@ -178,9 +178,10 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks
     apply_arrived();
     fusion.record_arrived(world, run, ids, log);
     const auto tick = world.tick_without_waiting();
+    // The tick first: the round's decision has a deadline, the readings' estimate does not.
+    if (tick) ticks.publish_tick(to_wire(*tick, run));
     fusion.publish_readings(world, run, ids);
     if (!tick) break;
-    ticks.publish_tick(to_wire(*tick, run));
     rounds = tick->round;
   }
   fusion.drain(world, run, ids, share_of_delta(scenario, 1.0), log);
