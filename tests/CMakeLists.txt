@@ -40,6 +40,12 @@ if(ARGUS_WITH_DDS)
     set_tests_properties(launch_equivalence_${scenario} PROPERTIES TIMEOUT 900)
     math(EXPR ARGUS_DOMAIN "${ARGUS_DOMAIN} + 1")
   endforeach()
+  # Every deeper rank on request (unasked_ranks: 1): the judge's RankRequest path gives the
+  # same numbers as the single-process run too.
+  add_test(NAME launch_equivalence_rank_requests
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rank_requests_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} 104)
+  set_tests_properties(launch_equivalence_rank_requests PROPERTIES TIMEOUT 300)
   add_test(NAME launch_faults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_faults_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE_DIR:argus-world> ${PROJECT_SOURCE_DIR} 110)

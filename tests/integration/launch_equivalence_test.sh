@@ -1,14 +1,24 @@
 #!/usr/bin/env bash
 # A lockstep multi-process run (argus-launch: world, tracker and coordinator as separate
 # processes over DDS on loopback) and a single-process run (argus-sim) of the same scenario
-# and seed write identical result files, for every system of the scenario.
-# Usage: launch_equivalence_test.sh ARGUS_LAUNCH ARGUS_SIM SCENARIO DOMAIN
+# and seed write identical result files, for every system of the scenario, or for SYSTEM only.
+# With EXPECTED, the agents' debug log must also match that extended regex (to show that a
+# path of the protocol was taken).
+# Usage: launch_equivalence_test.sh ARGUS_LAUNCH ARGUS_SIM SCENARIO DOMAIN [SYSTEM [EXPECTED]]
 set -euo pipefail
-launch=$1 sim=$2 scenario=$3 domain=$4
+launch=$1 sim=$2 scenario=$3 domain=$4 system=${5:-} expected=${6:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-timeout 600 "$launch" --scenario "$scenario" --out "$work/multi" --seed 5 --domain "$domain" --timeout 30 --log-level warn > /dev/null
-"$sim" --scenario "$scenario" --out "$work/single" --seed 5 --log-level warn > /dev/null
+only=()
+[ -n "$system" ] && only=(--system "$system")
+level=warn
+[ -n "$expected" ] && level=debug
+timeout 600 "$launch" --scenario "$scenario" --out "$work/multi" --seed 5 --domain "$domain" --timeout 30 --log-level "$level" \
+  "${only[@]}" > /dev/null 2> "$work/launch.err" || { tail -5 "$work/launch.err"; exit 1; }
+if [ -n "$expected" ]; then
+  grep -Eq "$expected" "$work/launch.err" || { echo "FAIL: no log line matches '$expected'"; exit 1; }
+fi
+"$sim" --scenario "$scenario" --out "$work/single" --seed 5 --log-level warn "${only[@]}" > /dev/null
 systems=0
 for dir in "$work/single"/*/; do
   system=$(basename "$dir")
