@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # argus-launch supervises its agents: an agent that fails is named and the run ends with a
 # non-zero status; SIGTERM to the launcher ends every agent (no orphan); a bad scenario
-# starts nothing. Fake agents stand in for the failing ones; the real world and tracker run.
+# starts nothing; an agent whose peers never come names what it is missing. Fake agents
+# stand in for the failing ones; the real world and tracker run.
 # Usage: launch_faults_test.sh ARGUS_LAUNCH AGENTS_DIR SOURCE_DIR DOMAIN
 set -euo pipefail
 launch=$1 agents=$(cd "$2" && pwd) src=$3 domain=$4
@@ -58,4 +59,15 @@ set -e
 [ $code -eq 2 ] || fail "bad scenario gave status $code"
 grep -q "exceeds the number of sensors" "$work/bad.err" || fail "bad scenario message: $(cat "$work/bad.err")"
 [ ! -e "$work/out3" ] || fail "output written for a bad scenario"
+# 4. An agent whose peers never come: after its --timeout it exits non-zero and names every
+#    endpoint still short of its peers (a judge alone: no world, tracker, referee or sensors).
+set +e
+timeout 60 "$agents/argus-judge" --scenario "$scenario" --system fast-agents --domain "$domain" --timeout 1 \
+  2> "$work/alone.err" > /dev/null
+code=$?
+set -e
+[ $code -eq 1 ] || fail "a judge without peers gave status $code: $(cat "$work/alone.err")"
+for short in "argus.tick reader: 0 of 1 matched" "argus.proposal reader: 0 of 4 matched" "argus.rank_request writer: 0 of 4 matched"; do
+  grep -q "$short" "$work/alone.err" || fail "the judge's timeout does not name '$short': $(cat "$work/alone.err")"
+done
 echo "argus-launch fault handling: all checks passed"

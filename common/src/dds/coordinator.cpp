@@ -94,9 +94,9 @@ void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog
   DataReader* offer_reader = node.reader(node.topic<msg::PoseOfferPubSubType>(kPoseOfferTopic), Durability::kVolatile, &offers);
   // Only the heuristic positions through the sensor agents; the non-dispatching baseline asks nothing.
   const int sensors = system.dispatcher == DispatcherKind::kHeuristic ? static_cast<int>(ids.size()) : 0;
-  wait_until([&] {
-    return matched(decisions) >= 1 && feed.connected() && matched(requests) >= sensors && matched(offer_reader) >= sensors;
-  }, config, "the world, tracker and every sensor agent to match the coordinator's topics");
+  std::vector<Match> needed = feed.matches();
+  needed.insert(needed.end(), {match_of(decisions, 1), match_of(requests, sensors), match_of(offer_reader, sensors)});
+  wait_for_matches(needed, config, "the world, tracker and every sensor agent to match the coordinator's topics");
   announce(status, "coordinator", run, "ready");
 
   RemotePositioning positioning(requests, offers, scenario, config, run);

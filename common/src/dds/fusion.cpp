@@ -49,9 +49,8 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
   DataReader* measurement_reader =
       node.reader(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile, &measurements);
   const int sensors = static_cast<int>(ids.size());
-  wait_until([&] {
-    return matched(fused) >= 1 && matched(readings_reader) >= 1 && matched(measurement_reader) >= sensors;
-  }, config, "the world and every sensor agent to match the data-fusion agent's topics");
+  wait_for_matches({match_of(fused, 1), match_of(readings_reader, 1), match_of(measurement_reader, sensors)}, config,
+                   "the world and every sensor agent to match the data-fusion agent's topics");
   announce(status, "fusion", run, "ready");
 
   const auto ours = [&](const msg::Readings& m) { return m.run() == run; };

@@ -153,10 +153,10 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
   DataReader* in_force_reader =
       node.reader(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal, &in_force);
   const int sensors = static_cast<int>(ids.size());
-  wait_until([&] {
-    return matched(decisions) >= 1 && matched(in_force_reader) >= 1 && matched(requests) >= sensors &&
-           feed.connected() && matched(proposal_reader) >= sensors && matched(verdict_reader) >= 1;
-  }, config, "the world, tracker, referee and every sensor agent to match the judge's topics");
+  std::vector<Match> needed = feed.matches();
+  needed.insert(needed.end(), {match_of(decisions, 1), match_of(in_force_reader, 1), match_of(requests, sensors),
+                               match_of(proposal_reader, sensors), match_of(verdict_reader, 1)});
+  wait_for_matches(needed, config, "the world, tracker, referee and every sensor agent to match the judge's topics");
   announce(status, "judge", run, "ready");
 
   JudgeLink link{proposals, verdicts, requests, scenario, config, ids, run,

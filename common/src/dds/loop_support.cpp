@@ -83,6 +83,31 @@ void wait_until(const std::function<bool()>& ready, const AgentConfig& config, c
   }
 }
 
+Match match_of(DataWriter* writer, int want) {
+  return {writer->get_topic()->get_name() + " writer", [writer] { return matched(writer); }, want};
+}
+
+Match match_of(DataReader* reader, int want) {
+  return {reader->get_topicdescription()->get_name() + " reader", [reader] { return matched(reader); }, want};
+}
+
+void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& config, const std::string& what) {
+  const auto short_ones = [&] {
+    std::string list;
+    for (const Match& m : matches)
+      if (const int have = m.have(); have < m.want)
+        list += (list.empty() ? "" : "; ") + m.endpoint + ": " + std::to_string(have) + " of " + std::to_string(m.want) + " matched";
+    return list;
+  };
+  const auto deadline = Clock::now() + config.timeout;
+  for (std::string missing = short_ones(); !missing.empty(); missing = short_ones()) {
+    if (config.stop()) throw ArgusError("stopped while waiting: " + what + " (" + missing + ")");
+    if (Clock::now() >= deadline)
+      throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting: " + what + " (" + missing + ")");
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
 // Real-time budgets, as shares of the demand spacing Δ counted from when an agent takes up
 // the round: sensor agents deliberate for 10 %, the referee and the judge wait for first
 // proposals until 20 %, the judge searches ranks until 40 %, so that a decision is out well

@@ -24,6 +24,16 @@ using Clock = std::chrono::steady_clock;
 using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::DataWriter;
 
+// A start-up condition: `want` remote endpoints matched to one of this agent's (readers of a
+// writer, writers of a reader).
+struct Match {
+  std::string endpoint;  // "argus.decision writer", for messages
+  std::function<int()> have;
+  int want = 1;
+};
+Match match_of(DataWriter* writer, int want);
+Match match_of(DataReader* reader, int want);
+
 // The first queued sample `accept` takes, waiting up to the agent's timeout; throws naming
 // `what` it waited for (or that it was stopped).
 template <typename T>
@@ -59,7 +69,7 @@ struct RoundFeed {
     forecast_reader = node.reader(node.topic<msg::ForecastPubSubType>(plans_only ? kPlanForecastTopic : kForecastTopic),
                                   Durability::kVolatile, &forecasts);
   }
-  bool connected() const { return matched(tick_reader) >= 1 && matched(forecast_reader) >= 1; }
+  std::vector<Match> matches() const { return {match_of(tick_reader, 1), match_of(forecast_reader, 1)}; }
 };
 
 // A round's message on its topic, and on the planning rounds' topic too when it plans or ends
@@ -95,6 +105,11 @@ void announce(DataWriter* status, const std::string& agent, const std::string& r
 
 // Waits until `ready()` holds, polling; throws `what` after the timeout.
 void wait_until(const std::function<bool()>& ready, const AgentConfig& config, const std::string& what);
+
+// Waits until every match holds. After the timeout the error names `what` it waited for and
+// each endpoint still short ("argus.proposal reader: 3 of 4 matched"), so that a peer that
+// never came, or a network that does not carry discovery, is named.
+void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& config, const std::string& what);
 
 // Real-time budgets, as shares of the demand spacing Δ counted from when an agent takes up
 // the round: sensor agents deliberate for 10 %, the referee and the judge wait for first

@@ -18,8 +18,9 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   DataReader* proposal_reader =
       node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
   const int sensors = static_cast<int>(scenario.sensors.size());
-  wait_until([&] { return matched(verdicts) >= 1 && feed.connected() && matched(proposal_reader) >= sensors; }, config,
-             "the judge, world, tracker and every sensor agent to match the referee's topics");
+  std::vector<Match> needed = feed.matches();
+  needed.insert(needed.end(), {match_of(verdicts, 1), match_of(proposal_reader, sensors)});
+  wait_for_matches(needed, config, "the judge, world, tracker and every sensor agent to match the referee's topics");
   announce(status, "referee", run, "ready");
 
   while (const auto round = next_round(feed, scenario, run, config, log)) {

@@ -248,13 +248,14 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
     pose_request_reader =
         node.reader(node.topic<msg::PoseRequestPubSubType>(kPoseRequestTopic), Durability::kVolatile, &pose_requests);
   }
-  wait_until([&] {
-    const bool fusion_ok = matched(measurements) >= 1 && matched(readings_reader) >= 1;
-    const bool coordinator_ok = !heuristic || (matched(pose_offers) >= 1 && matched(pose_request_reader) >= 1);
-    const bool agents_ok = !by_agents || (feed.connected() && matched(proposals) >= 2 && matched(request_reader) >= 1);
-    return fusion_ok && coordinator_ok && agents_ok;
-  }, config, "the world, data-fusion agent" + std::string(by_agents ? ", tracker, referee and judge" : heuristic ? " and coordinator" : "") +
-             " to match " + name + "'s topics");
+  std::vector<Match> needed{match_of(measurements, 1), match_of(readings_reader, 1)};
+  if (heuristic) needed.insert(needed.end(), {match_of(pose_offers, 1), match_of(pose_request_reader, 1)});
+  if (by_agents) {
+    needed.insert(needed.end(), {match_of(proposals, 2), match_of(request_reader, 1)});  // referee and judge
+    for (const Match& m : feed.matches()) needed.push_back(m);
+  }
+  const std::string peers = by_agents ? ", tracker, referee and judge" : heuristic ? " and coordinator" : "";
+  wait_for_matches(needed, config, "the world, data-fusion agent" + peers + " to match " + name + "'s topics");
   MeasurementRelay relay(readings, measurements, scenario, config, me, run, log);
   announce(status, name, run, "ready");
 

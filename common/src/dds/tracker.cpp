@@ -17,8 +17,8 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
   node.reader(node.topic<msg::ObservedPositionPubSubType>(kObservationTopic), Durability::kDurableHistory, &history);
   const int readers = forecast_readers(scenario, config), planners = plan_readers(scenario, config);
-  wait_until([&] { return matched(forecasts) >= readers && matched(plan_forecasts) >= planners && matched(tick_reader) >= 1; }, config,
-             "the dispatching agents and the world to match the forecast and tick topics");
+  wait_for_matches({match_of(forecasts, readers), match_of(plan_forecasts, planners), match_of(tick_reader, 1)}, config,
+                   "the dispatching agents and the world to match the forecast and tick topics");
   announce(status, "tracker", run, "ready");
 
   TrackerAgent tracker(scenario);

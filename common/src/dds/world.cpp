@@ -106,8 +106,8 @@ struct FusionLink {
     readings = node.writer(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile);
     fused_reader = node.reader(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile, &fused);
   }
-  bool connected(const Scenario& scenario) const {
-    return matched(readings) >= readings_readers(scenario) && matched(fused_reader) >= 1;
+  std::vector<Match> matches(const Scenario& scenario) const {
+    return {match_of(readings, readings_readers(scenario)), match_of(fused_reader, 1)};
   }
   void publish_readings(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids) {
     while (const auto r = world.take_readings()) {
@@ -222,11 +222,9 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   }
   const int readers = tick_readers(scenario, config);
   const int planners = plan_readers(scenario, config);
-  wait_until([&] {
-    return matched(ticks) >= readers && matched(plan_ticks) >= planners && matched(decision_reader) >= 1 &&
-           fusion.connected(scenario);
-  }, config,
-             "every agent to match the tick, decision, readings and fused-estimate topics");
+  std::vector<Match> needed = fusion.matches(scenario);
+  needed.insert(needed.end(), {match_of(ticks, readers), match_of(plan_ticks, planners), match_of(decision_reader, 1)});
+  wait_for_matches(needed, config, "every agent to match the tick, decision, readings and fused-estimate topics");
 
   const TickWriters tick_writers{ticks, plan_ticks, observations};
   WorldAgent world(scenario, system, config.seed);
