@@ -122,6 +122,9 @@ TEST(Seed002Agents, JudgeLeavesOutAProposalTheSensorCannotCarryOut) {
   const int instant = first[1]->first_serviced();
   ASSERT_GE(instant, 0);
   first[1]->poses[static_cast<size_t>(instant)].u -= 0.5;
+  // The same check the judge runs on deeper ranks as they arrive.
+  EXPECT_NE(judge.infeasibility_of(*tick, forecast, 1, *first[1]).find("offers rail position"), std::string::npos);
+  EXPECT_EQ(judge.infeasibility_of(*tick, forecast, 0, *first[0]), "");
   judge.screen(*tick, forecast, first, left_out);
   ASSERT_EQ(left_out.size(), 1u);
   EXPECT_EQ(left_out[0].first, 1u);

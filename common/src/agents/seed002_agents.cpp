@@ -73,14 +73,19 @@ std::string infeasibility(const SensorCell& cell, size_t sensor, const RailState
 void JudgeAgent::screen(const TickMessage& tick, const ForecastMessage& forecast,
                         std::vector<std::optional<ServicePlan>>& first,
                         std::vector<std::pair<size_t, std::string>>& left_out) const {
-  const HorizonInput horizon = round_horizon(cell_, tick, forecast, agents_.horizon_weights);
   for (size_t j = 0; j < first.size(); ++j) {
     if (!first[j]) continue;
-    if (const std::string why = infeasibility(cell_, j, tick.states.at(j), horizon, *first[j]); !why.empty()) {
+    if (const std::string why = infeasibility_of(tick, forecast, j, *first[j]); !why.empty()) {
       left_out.emplace_back(j, "infeasible proposal: " + why);
       first[j].reset();
     }
   }
+}
+
+std::string JudgeAgent::infeasibility_of(const TickMessage& tick, const ForecastMessage& forecast, size_t sensor,
+                                         const ServicePlan& plan) const {
+  const HorizonInput horizon = round_horizon(cell_, tick, forecast, agents_.horizon_weights);
+  return infeasibility(cell_, sensor, tick.states.at(sensor), horizon, plan);
 }
 
 JudgeAgent::JudgeAgent(const Scenario& scenario, const SystemSpec& system)

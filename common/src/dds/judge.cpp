@@ -43,12 +43,15 @@ struct JudgeLink {
 // The ranked plans of one planning round as the judge's IDDFS reaches them (a RankProvider):
 // the first `unasked_ranks` come unasked, deeper ones after a RankRequest, one at a time
 // (seed 002 Fig. 1). A deque per sensor: the judge keeps pointers to plans while more arrive.
-// In real time a rank that has not come by `deadline` counts as none.
+// In real time a rank that has not come by `deadline` counts as none; in both clocks so does a
+// malformed one or one that `check` finds the sensor cannot carry out (turned_away() says why).
 class RankFetcher {
  public:
+  using Check = std::function<std::string(size_t sensor, const ServicePlan&)>;
   RankFetcher(JudgeLink& link, std::uint32_t round, size_t instants, std::vector<std::optional<ServicePlan>> first,
-              std::optional<Clock::time_point> deadline)
-      : link_(link), round_(round), instants_(instants), deadline_(deadline), known_(first.size()) {
+              std::optional<Clock::time_point> deadline, Check check)
+      : link_(link), round_(round), instants_(instants), deadline_(deadline), check_(std::move(check)),
+        known_(first.size()) {
     for (size_t j = 0; j < first.size(); ++j) known_[j].push_back(std::move(first[j]));
   }
   const ServicePlan* operator()(size_t sensor, size_t rank) {
@@ -60,6 +63,7 @@ class RankFetcher {
     return known[rank - 1] ? &*known[rank - 1] : nullptr;
   }
   int requested() const { return requested_; }
+  const std::vector<std::pair<size_t, std::string>>& turned_away() const { return turned_away_; }
 
  private:
   std::optional<ServicePlan> fetch(size_t sensor, std::uint32_t rank) {
@@ -76,20 +80,32 @@ class RankFetcher {
     const auto match = [&](const msg::Proposal& m) {
       return m.run() == link_.run && m.round() == round_ && m.sensor() == id && m.rank() == rank;
     };
-    if (deadline_) {
-      const auto p = link_.proposals.take(match, *deadline_, link_.config.stop);
-      return p ? std::optional(from_wire(*p, sensor, instants_)) : std::nullopt;
+    const auto wire = deadline_ ? link_.proposals.take(match, *deadline_, link_.config.stop)
+                                : take_or_throw<msg::Proposal>(link_.proposals, match, link_.config,
+                                                               "sensor " + id + "'s proposal of rank " + std::to_string(rank));
+    if (!wire) return std::nullopt;
+    std::optional<ServicePlan> plan;
+    try {
+      plan = from_wire(*wire, sensor, instants_);
+    } catch (const ArgusError& e) {
+      turned_away_.emplace_back(sensor, "malformed proposal of rank " + std::to_string(rank) + ": " + e.what());
+      return std::nullopt;
     }
-    return from_wire(take_or_throw<msg::Proposal>(link_.proposals, match, link_.config,
-                                                  "sensor " + id + "'s proposal of rank " + std::to_string(rank)),
-                     sensor, instants_);
+    if (!plan) return plan;  // the sensor has no such rank
+    if (const std::string why = check_(sensor, *plan); !why.empty()) {
+      turned_away_.emplace_back(sensor, "infeasible proposal of rank " + std::to_string(rank) + ": " + why);
+      return std::nullopt;
+    }
+    return plan;
   }
 
   JudgeLink& link_;
   std::uint32_t round_;
   size_t instants_;
   std::optional<Clock::time_point> deadline_;
+  Check check_;
   std::vector<std::deque<std::optional<ServicePlan>>> known_;
+  std::vector<std::pair<size_t, std::string>> turned_away_;
   int requested_ = 0;
 };
 
@@ -120,11 +136,13 @@ DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const T
   if (!verdict) log.warn("round {}: no verdict from the referee in time; the judge searches anyway", tick.round);
   const bool conflict = !verdict || !verdict->satisfied();
   const auto verdict_in = Clock::now();
-  RankFetcher fetcher(link, tick.round, forecast.horizon.size(), std::move(first.plans), deadline);
+  RankFetcher fetcher(link, tick.round, forecast.horizon.size(), std::move(first.plans), deadline,
+                      [&](size_t j, const ServicePlan& plan) { return judge.infeasibility_of(tick, forecast, j, plan); });
   const RankProvider ranks = [&](size_t j, size_t r) { return fetcher(j, r); };
   DecisionMessage decision =
       realtime ? judge.decide(tick, forecast, ranks, conflict, [&] { return Clock::now() >= search_deadline; }, first.left_out)
                : judge.decide(tick, forecast, ranks, conflict, first.left_out);
+  for (const auto& [j, why] : fetcher.turned_away()) log.warn("round {}: {}'s {}; counted as none", tick.round, link.ids[j], why);
   // Where a real-time round spends its Δ: the forecast's journey, then each wait of the judge.
   log.debug("round {}: forecast {} us old at the start; first proposals in after {} us, verdict after {} us, decision after {} us, {} ranks asked for",
             tick.round, forecast_age_us, microseconds(round_start, first_in), microseconds(round_start, verdict_in),

@@ -66,6 +66,9 @@ class JudgeAgent {
   // `left_out` with the reason: a judge does not take a sensor's word for its reach.
   void screen(const TickMessage& tick, const ForecastMessage& forecast, std::vector<std::optional<ServicePlan>>& first,
               std::vector<std::pair<size_t, std::string>>& left_out) const;
+  // Empty when `sensor` can carry out `plan` (any rank) from its state in the tick; else why not.
+  std::string infeasibility_of(const TickMessage& tick, const ForecastMessage& forecast, size_t sensor,
+                               const ServicePlan& plan) const;
 
   // A REPLAN round: each sensor re-positioned alone for its slot's new demand point.
   DecisionMessage replan(const TickMessage& tick, const ForecastMessage& forecast);

@@ -2,7 +2,8 @@
 // One agent's DDS entities. `Node` owns the participant and everything in it, creates
 // entities in order, throws naming the entity that failed, and deletes them all in its
 // destructor (Fast DDS crashes if they outlive main). `Inbox` is a reader's listener that
-// queues samples for the agent's loop to wait on.
+// queues samples for the agent's loop to wait on; `Latest` keeps only the newest; a
+// `Doorbell` lets one loop wait on several inboxes.
 //
 // QoS set here is what the protocol relies on and must never change (docs/protocol.md):
 // lockstep topics are RELIABLE, KEEP_ALL, VOLATILE; agent status is RELIABLE,
@@ -82,6 +83,8 @@ void publish(eprosima::fastdds::dds::DataWriter* writer, T sample) {
 
 // Wakes a loop that waits on several inboxes at once when any of them gets a sample (a
 // sensor agent serving rank requests until the next tick), instead of polling each in turn.
+// Usage: seen = rings(); look at the inboxes; if nothing to do, wait(seen, deadline) — a ring
+// between the two calls is not lost.
 class Doorbell {
  public:
   void ring() {
@@ -183,10 +186,6 @@ class Latest final : public eprosima::fastdds::dds::DataReaderListener {
       }
       arrived_.notify_all();
     }
-  }
-  std::optional<T> get() {
-    std::lock_guard lock(mutex_);
-    return latest_;
   }
   // The latest sample, waiting for one until `deadline` if none has come yet.
   std::optional<T> get(std::chrono::steady_clock::time_point deadline) {
