@@ -144,7 +144,8 @@ DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const T
                : judge.decide(tick, forecast, ranks, conflict, first.left_out);
   for (const auto& [j, why] : fetcher.turned_away()) log.warn("round {}: {}'s {}; counted as none", tick.round, link.ids[j], why);
   // Where a real-time round spends its Δ: the forecast's journey, then each wait of the judge.
-  log.debug("round {}: forecast {} us old at the start; first proposals in after {} us, verdict after {} us, decision after {} us, {} ranks asked for",
+  log.debug("round {}: forecast {} us old at the start; first proposals in after {} us, verdict after {} us, "
+            "decision after {} us, {} ranks asked for",
             tick.round, forecast_age_us, microseconds(round_start, first_in), microseconds(round_start, verdict_in),
             microseconds(round_start, Clock::now()), fetcher.requested());
   return decision;
