@@ -100,6 +100,15 @@ if(ARGUS_WITH_DDS)
   add_dependencies(fusion_process_test argus-fusion)
   add_test(NAME fusion_process COMMAND fusion_process_test)
   set_tests_properties(fusion_process PROPERTIES TIMEOUT 120)
+  # argus-judge as a process fed by hand (DDS domain 133).
+  add_executable(judge_process_test dds/judge_process_test.cpp)
+  argus_target_options(judge_process_test)
+  target_link_libraries(judge_process_test PRIVATE Argus::dds GTest::gtest GTest::gtest_main)
+  target_compile_definitions(judge_process_test PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             ARGUS_JUDGE_EXE="$<TARGET_FILE:argus-judge>")
+  add_dependencies(judge_process_test argus-judge)
+  add_test(NAME judge_process COMMAND judge_process_test)
+  set_tests_properties(judge_process PROPERTIES TIMEOUT 120)
 endif()
 argus_test(optimize_test optimize/flexible_tolerance_test.cpp optimize/initial_configuration_test.cpp)
 add_test(NAME argus_optimize_cli

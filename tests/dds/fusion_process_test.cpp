@@ -3,6 +3,7 @@
 // sensor that did not read, an unknown sensor id, a stale demand instant) are turned away with
 // a logged reason; the agent keeps fusing and exits cleanly at the end of the run.
 
+#include "agent_process.hpp"
 #include "argus/dds/convert.hpp"
 #include "argus/dds/cluster.hpp"
 #include "argus/dds/node.hpp"
@@ -10,74 +11,14 @@
 
 #include <gtest/gtest.h>
 
-#include <csignal>
-#include <fcntl.h>
-#include <fstream>
-#include <spawn.h>
-#include <sstream>
-#include <sys/wait.h>
-#include <thread>
-
-extern char** environ;
-
 namespace argus::dds {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::DataWriter;
 
 constexpr int kDomain = 130;
 const char* kScenario = ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml";
-
-// The agent process: started with its log going to a file, killed if the test ends early.
-class Agent {
- public:
-  Agent(const std::string& exe, const std::string& log) : log_(log) {
-    const std::vector<std::string> args{exe, "--scenario", kScenario, "--system", "slow", "--seed", "1", "--domain",
-                                        std::to_string(kDomain), "--timeout", "20", "--log-level", "info"};
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    if (posix_spawn(&pid_, exe.c_str(), &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
-  }
-  ~Agent() {
-    if (pid_ > 0 && !exited_) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  bool started() const { return pid_ > 0; }
-  // Exit status once it has exited within `limit`, or -1.
-  int wait_exit(std::chrono::seconds limit) {
-    const auto until = Clock::now() + limit;
-    while (Clock::now() < until) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return -1;
-  }
-  std::string log() const {
-    std::ifstream in(log_);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-
- private:
-  std::string log_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
-};
 
 Measurement good(size_t sensor, int demand) {
   Measurement m;
@@ -115,7 +56,7 @@ TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
   node.reader(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile, &fused);
   node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
 
-  Agent agent(ARGUS_FUSION_EXE, ::testing::TempDir() + "argus-fusion-test.log");
+  AgentProcess agent(ARGUS_FUSION_EXE, kScenario, "slow", kDomain, ::testing::TempDir() + "argus-fusion-test.log");
   ASSERT_TRUE(agent.started());
   const auto never = [] { return false; };
   const auto ready = statuses.take([&](const msg::AgentStatus& m) { return m.agent() == "fusion" && m.state() == "ready"; },

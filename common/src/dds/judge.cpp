@@ -5,7 +5,9 @@
 
 #include "argus/agents/seed002_agents.hpp"
 
+#include <algorithm>
 #include <deque>
+#include <set>
 
 namespace argus::dds {
 
@@ -117,6 +119,18 @@ std::optional<msg::Verdict> verdict_of(JudgeLink& link, std::uint32_t round, std
                                      "the referee's verdict for round " + std::to_string(round));
 }
 
+// Proposals from sensors the scenario does not have: dropped, each sender named once.
+void drop_strangers(JudgeLink& link, std::uint32_t round, spdlog::logger& log) {
+  std::set<std::string> strangers;
+  link.proposals.discard([&](const msg::Proposal& m) {
+    const bool known = std::find(link.ids.begin(), link.ids.end(), m.sensor()) != link.ids.end();
+    if (!known) strangers.insert(m.sensor());
+    return !known;
+  });
+  for (const std::string& id : strangers)
+    log.warn("round {}: dropped proposals from '{}', which is not a sensor of the scenario", round, id);
+}
+
 // A planning round at the judge: first-ranked proposals (screened for feasibility), the
 // referee's verdict, then the IDDFS when there is a conflict; real time within its budgets.
 DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const TickMessage& tick,
@@ -128,6 +142,7 @@ DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const T
   auto first = first_proposals(link.proposals, scenario, link.run, tick.round, forecast.horizon.size(), link.config,
                                round_start + share_of_delta(scenario, 0.2));
   const auto first_in = Clock::now();
+  drop_strangers(link, tick.round, log);
   judge.screen(tick, forecast, first.plans, first.left_out);
   for (const auto& [j, why] : first.left_out) log.warn("round {}: {} left out: {}", tick.round, link.ids[j], why);
   const auto search_deadline = round_start + share_of_delta(scenario, 0.4);

@@ -1,0 +1,142 @@
+// argus-judge as a process, fed by hand over DDS: this test plays the world (the tick, the
+// decision reader), the tracker (the forecast), the referee (a verdict of conflict) and the four
+// sensor agents (proposals: good, malformed, infeasible, and one from a sensor the scenario
+// does not have). The round still ends in a decision, which leaves the malformed and the
+// infeasible proposer out and says why; the stranger is named in the log; the judge exits
+// cleanly at the end of the run.
+
+#include "agent_process.hpp"
+#include "argus/agents/agents.hpp"
+#include "argus/agents/seed002_agents.hpp"
+#include "argus/dds/cluster.hpp"
+#include "argus/dds/convert.hpp"
+#include "argus/dds/node.hpp"
+#include "argus/scenario/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+namespace argus::dds {
+namespace {
+
+using eprosima::fastdds::dds::DataReader;
+using eprosima::fastdds::dds::DataWriter;
+
+constexpr int kDomain = 133;
+const char* kScenario = ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml";
+constexpr const char* kSystem = "slow-agents";
+
+// Waits (up to 20 s) until every endpoint has matched the judge's.
+bool all_matched(const std::vector<DataWriter*>& writers, const std::vector<DataReader*>& readers) {
+  const auto until = Clock::now() + std::chrono::seconds(20);
+  while (Clock::now() < until) {
+    bool all = true;
+    for (DataWriter* w : writers) all = all && matched(w) >= 1;
+    for (DataReader* r : readers) all = all && matched(r) >= 1;
+    if (all) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+TEST(JudgeProcess, ARoundWithBadProposalsStillEndsInADecisionThatSaysWhy) {
+  const Scenario s = load_scenario(kScenario);
+  const SystemSpec& system = s.system(kSystem);
+  AgentConfig config;
+  config.system = kSystem;
+  const std::string run = run_id(s, config);
+  std::vector<std::string> ids;
+  for (const SensorSpec& spec : s.sensors) ids.push_back(spec.sensor.id);
+
+  Inbox<msg::Decision> decisions;
+  Inbox<msg::RankRequest> requests;
+  Node node(kDomain, "judge-test", "");
+  DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
+  DataWriter* forecasts = node.writer(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile);
+  DataWriter* in_force = node.writer(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal);
+  DataWriter* verdicts = node.writer(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile);
+  std::vector<DataWriter*> proposals;  // one writer per sensor agent, as the judge expects
+  std::vector<DataReader*> request_readers;
+  for (size_t j = 0; j < ids.size(); ++j) {
+    proposals.push_back(node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile));
+    request_readers.push_back(
+        node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests));
+  }
+  DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
+
+  AgentProcess judge(ARGUS_JUDGE_EXE, kScenario, kSystem, kDomain, ::testing::TempDir() + "argus-judge-test.log");
+  ASSERT_TRUE(judge.started());
+  std::vector<DataWriter*> writers{ticks, forecasts, in_force, verdicts};
+  writers.insert(writers.end(), proposals.begin(), proposals.end());
+  std::vector<DataReader*> readers{decision_reader};
+  readers.insert(readers.end(), request_readers.begin(), request_readers.end());
+  ASSERT_TRUE(all_matched(writers, readers)) << judge.log();
+
+  // A genuine first round, from the library's world and tracker.
+  WorldAgent world(s, system, 1);
+  const auto tick = world.next_tick();
+  ASSERT_TRUE(tick.has_value());
+  ASSERT_EQ(tick->action, RoundAction::kPlan);
+  const ForecastMessage forecast = TrackerAgent(s).on_tick(*tick);
+  publish(ticks, to_wire(*tick, run));
+  publish(forecasts, to_wire(forecast, run));
+
+  // A stranger first (the same writer keeps its samples in order), then the four sensors:
+  // S1 and S4 honest, every rank they have; S2 malformed (a pose short); S3 infeasible (0.5 m
+  // further along its rail than 0.1 m/s allows by its first serviced instant).
+  msg::Proposal stranger = to_wire(nullptr, "S9", run, tick->round, 1);
+  publish(proposals[0], stranger);
+  for (size_t j = 0; j < ids.size(); ++j) {
+    SensorAgent agent(s, system, j);
+    agent.deliberate(*tick, forecast);
+    ServicePlan first = *agent.ranked(1);
+    msg::Proposal wire = to_wire(&first, ids[j], run, tick->round, 1);
+    if (j == 1) {
+      auto poses = wire.poses();
+      poses.pop_back();
+      wire.poses(poses);
+    }
+    if (j == 2) {
+      const int instant = first.first_serviced();
+      ASSERT_GE(instant, 0);
+      first.poses[static_cast<size_t>(instant)].u -= 0.5;
+      wire = to_wire(&first, ids[j], run, tick->round, 1);
+    }
+    publish(proposals[j], wire);
+    for (std::uint32_t rank = 2; rank <= 64 && (j == 0 || j == 3); ++rank) {  // every deeper rank, unasked
+      const ServicePlan* plan = agent.ranked(rank);
+      publish(proposals[j], to_wire(plan, ids[j], run, tick->round, rank));
+      if (!plan) break;
+    }
+  }
+  msg::Verdict conflict;  // the referee found a conflict: the judge searches
+  conflict.run(run);
+  conflict.round(tick->round);
+  conflict.satisfied(false);
+  publish(verdicts, conflict);
+
+  const auto never = [] { return false; };
+  const auto wire = decisions.take([&](const msg::Decision& d) { return d.run() == run && d.round() == tick->round; },
+                                   Clock::now() + std::chrono::seconds(20), never);
+  ASSERT_TRUE(wire.has_value()) << judge.log();
+  const DecisionMessage decision = from_wire(*wire, ids, s.dimension);
+  ASSERT_EQ(decision.left_out.size(), 2u);
+  EXPECT_EQ(decision.left_out[0].first, 1u);
+  EXPECT_NE(decision.left_out[0].second.find("malformed proposal"), std::string::npos) << decision.left_out[0].second;
+  EXPECT_EQ(decision.left_out[1].first, 2u);
+  EXPECT_NE(decision.left_out[1].second.find("infeasible proposal"), std::string::npos) << decision.left_out[1].second;
+  EXPECT_EQ(decision.plan.tasks[1].role, Role::kIdle);
+  EXPECT_EQ(decision.plan.tasks[2].role, Role::kIdle);
+  for (size_t i : decision.plan.fusion_subset) EXPECT_TRUE(i == 0 || i == 3) << "only S1 and S4 can be assigned";
+
+  TickMessage finish;
+  finish.round = tick->round + 1;
+  finish.action = RoundAction::kFinish;
+  finish.states = tick->states;
+  publish(ticks, to_wire(finish, run));
+  EXPECT_EQ(judge.wait_exit(std::chrono::seconds(20)), 0) << judge.log();
+  EXPECT_NE(judge.log().find("dropped proposals from 'S9', which is not a sensor of the scenario"), std::string::npos)
+      << judge.log();
+}
+
+}  // namespace
+}  // namespace argus::dds
