@@ -91,24 +91,18 @@ endif()
 if(ARGUS_WITH_DDS)
   argus_test(dds_test dds/convert_test.cpp dds/doorbell_test.cpp)
   target_link_libraries(dds_test PRIVATE Argus::dds)
-  # argus-fusion as a process fed by hand (DDS domain 130).
-  add_executable(fusion_process_test dds/fusion_process_test.cpp)
-  argus_target_options(fusion_process_test)
-  target_link_libraries(fusion_process_test PRIVATE Argus::dds GTest::gtest GTest::gtest_main)
-  target_compile_definitions(fusion_process_test PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             ARGUS_FUSION_EXE="$<TARGET_FILE:argus-fusion>")
-  add_dependencies(fusion_process_test argus-fusion)
-  add_test(NAME fusion_process COMMAND fusion_process_test)
-  set_tests_properties(fusion_process PROPERTIES TIMEOUT 120)
-  # argus-judge as a process fed by hand (DDS domain 133).
-  add_executable(judge_process_test dds/judge_process_test.cpp)
-  argus_target_options(judge_process_test)
-  target_link_libraries(judge_process_test PRIVATE Argus::dds GTest::gtest GTest::gtest_main)
-  target_compile_definitions(judge_process_test PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             ARGUS_JUDGE_EXE="$<TARGET_FILE:argus-judge>")
-  add_dependencies(judge_process_test argus-judge)
-  add_test(NAME judge_process COMMAND judge_process_test)
-  set_tests_properties(judge_process PROPERTIES TIMEOUT 120)
+  # An agent as a process fed by hand by tests/dds/<role>_process_test.cpp, which reads the
+  # executable from ARGUS_AGENT_EXE (DDS domains: fusion 130, judge 133).
+  foreach(role fusion judge)
+    add_executable(${role}_process_test dds/${role}_process_test.cpp)
+    argus_target_options(${role}_process_test)
+    target_link_libraries(${role}_process_test PRIVATE Argus::dds GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${role}_process_test PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               ARGUS_AGENT_EXE="$<TARGET_FILE:argus-${role}>")
+    add_dependencies(${role}_process_test argus-${role})
+    add_test(NAME ${role}_process COMMAND ${role}_process_test)
+    set_tests_properties(${role}_process PROPERTIES TIMEOUT 120)
+  endforeach()
 endif()
 argus_test(optimize_test optimize/flexible_tolerance_test.cpp optimize/initial_configuration_test.cpp)
 add_test(NAME argus_optimize_cli

@@ -42,8 +42,7 @@ TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
   AgentConfig config;
   config.system = "slow";
   const std::string run = run_id(s, config);
-  std::vector<std::string> ids;
-  for (const SensorSpec& spec : s.sensors) ids.push_back(spec.sensor.id);
+  const std::vector<std::string> ids = sensor_ids(s);
 
   Inbox<msg::FusedEstimate> fused;
   Inbox<msg::AgentStatus> statuses;
@@ -56,7 +55,7 @@ TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
   node.reader(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile, &fused);
   node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
 
-  AgentProcess agent(ARGUS_FUSION_EXE, kScenario, "slow", kDomain, ::testing::TempDir() + "argus-fusion-test.log");
+  AgentProcess agent(ARGUS_AGENT_EXE, kScenario, "slow", kDomain, ::testing::TempDir() + "argus-fusion-test.log");
   ASSERT_TRUE(agent.started());
   const auto never = [] { return false; };
   const auto ready = statuses.take([&](const msg::AgentStatus& m) { return m.agent() == "fusion" && m.state() == "ready"; },

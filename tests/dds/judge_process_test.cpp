@@ -44,8 +44,7 @@ TEST(JudgeProcess, ARoundWithBadProposalsStillEndsInADecisionThatSaysWhy) {
   AgentConfig config;
   config.system = kSystem;
   const std::string run = run_id(s, config);
-  std::vector<std::string> ids;
-  for (const SensorSpec& spec : s.sensors) ids.push_back(spec.sensor.id);
+  const std::vector<std::string> ids = sensor_ids(s);
 
   Inbox<msg::Decision> decisions;
   Inbox<msg::RankRequest> requests;
@@ -63,7 +62,7 @@ TEST(JudgeProcess, ARoundWithBadProposalsStillEndsInADecisionThatSaysWhy) {
   }
   DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
 
-  AgentProcess judge(ARGUS_JUDGE_EXE, kScenario, kSystem, kDomain, ::testing::TempDir() + "argus-judge-test.log");
+  AgentProcess judge(ARGUS_AGENT_EXE, kScenario, kSystem, kDomain, ::testing::TempDir() + "argus-judge-test.log");
   ASSERT_TRUE(judge.started());
   std::vector<DataWriter*> writers{ticks, forecasts, in_force, verdicts};
   writers.insert(writers.end(), proposals.begin(), proposals.end());

@@ -77,6 +77,7 @@ make_fast "$work/rt100.yaml" 0.01 200 300
 make_fast "$work/rt20.yaml" 0.05 40 60
 echo
 runs=${REALTIME_RUNS:-5}
+[ "$runs" -gt 0 ] || exit 0  # REALTIME_RUNS=0: the lockstep tables only
 echo "| real time | system | runs × demand instants | missed, per run | judge out of time (fallback-timeout), per run | largest agent RSS |"
 echo "|---|---|---|---|---|---|"
 for run in "rt100:fast:Δ = 10 ms (100/s)" "rt100:fast-agents:Δ = 10 ms (100/s)" "rt20:fast-agents:Δ = 50 ms (20/s)"; do

@@ -96,9 +96,6 @@ std::uint64_t monotonic_ns();
 // Microseconds since `published_ns` (a monotonic_ns() of this host).
 long long age_us(std::uint64_t published_ns);
 
-// The scenario's sensor ids, in order: the wire names sensors by id, the library by index.
-std::vector<std::string> sensor_ids(const Scenario& scenario);
-
 // Publishes this agent's `state` (starting, ready, finished, failed) on the status topic.
 void announce(DataWriter* status, const std::string& agent, const std::string& run, const std::string& state,
               const std::string& detail = "");

@@ -61,6 +61,9 @@ std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& sy
 // Identifies one run on the wire: scenario, system and seed.
 std::string run_id(const Scenario& scenario, const AgentConfig& config);
 
+// The scenario's sensor ids, in order: the wire names sensors by id, the library by index.
+std::vector<std::string> sensor_ids(const Scenario& scenario);
+
 // The world: waits for the tracker and coordinator, drives every round, writes
 // OUT/<system>/{demands.csv, sensors.csv, summary.json}.
 void run_world(const Scenario& scenario, const AgentConfig& config, const std::string& out_dir, spdlog::logger& log);
