@@ -104,4 +104,12 @@ double CameraModel::visibility(const SensorPose& pose, const Target& target, Mat
   return 1.0 / principal_norm(principal, norm);
 }
 
+VecN CameraModel::variance_floor(double min_range, double) const {
+  const double lateral =
+      params_.position_variance * std::pow(std::max(min_range, 0.0) / params_.reference_distance, params_.distance_exponent);
+  VecN floor = VecN::Constant(dimension_, lateral);
+  floor(0) = params_.depth_ratio * lateral;
+  return floor;
+}
+
 }  // namespace argus

@@ -1,5 +1,6 @@
 #include "argus/models/proximity_sensor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -138,6 +139,15 @@ double ProximityModel::visibility(const SensorPose& pose, const Target& target, 
   const PolarGeometry g = polar_geometry(pose, target.position);
   if (!in_field_of_view(g)) return 0.0;
   return 1.0 / principal_norm(principal_variances(g), norm);
+}
+
+VecN ProximityModel::variance_floor(double min_range, double max_range) const {
+  const double r = std::max(min_range, 0.0);
+  VecN floor(dimension_);
+  floor(0) = range_variance(std::clamp(params_.r_star, r, std::max(r, max_range)));
+  floor(1) = dimension_ == 2 ? r * r * params_.c : 0.0;
+  if (dimension_ == 3) floor(2) = r * r * params_.e;
+  return floor;
 }
 
 }  // namespace argus

@@ -29,6 +29,8 @@ double SensorModel::visibility(const SensorPose& pose, const Target& target, Mat
   return 1.0 / covariance_norm(*r, norm);
 }
 
+VecN SensorModel::variance_floor(double, double) const { return VecN::Zero(dimension()); }
+
 Eigen::Matrix3d head_frame(double alpha, double beta) {
   const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
   Eigen::Matrix3d r;

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <limits>
 
 namespace argus {
 
@@ -52,6 +53,20 @@ double visibility_from_information(const Covariance& information, MatrixNorm nor
 double principal_norm(const VecN& principal_variances, MatrixNorm norm) {
   if (norm == MatrixNorm::kFrobenius) return principal_variances.norm();
   return principal_variances.maxCoeff();
+}
+
+double visibility_ceiling(const VecN& floor, MatrixNorm norm) {
+  const double n = principal_norm(floor.cwiseMax(0.0), norm);
+  return n > 0.0 ? 1.0 / n : std::numeric_limits<double>::infinity();
+}
+
+double information_trace_ceiling(const VecN& floor) {
+  double trace = 0.0;
+  for (int i = 0; i < floor.size(); ++i) {
+    if (!(floor(i) > 0.0)) return std::numeric_limits<double>::infinity();
+    trace += 1.0 / floor(i);
+  }
+  return trace;
 }
 
 }  // namespace argus

@@ -62,4 +62,15 @@ std::optional<Covariance> sensor_covariance(const SensorCell& cell, size_t senso
 std::optional<Covariance> sensor_information(const SensorCell& cell, size_t sensor, const RailState& state,
                                              const Demand& demand);
 
+// The distances from `target` to the sensor's pan axis at rail positions u in `positions`.
+Interval range_interval(const RailSensor& sensor, const Interval& positions, const Vec3& target);
+
+// Lower bounds of the principal variances of any reading of the demand from rail positions in
+// `positions` at any pan (SensorModel::variance_floor over their range interval).
+VecN variance_floor(const SensorCell& cell, size_t sensor, const Interval& positions, const Demand& demand);
+
+// Sound upper bound of v_s over every pose with u in `positions` and any pan: what pruned
+// searches compare with (occlusion is left out; it only lowers v_s).
+double visibility_ceiling(const SensorCell& cell, size_t sensor, const Interval& positions, const Demand& demand);
+
 }  // namespace argus

@@ -60,6 +60,9 @@ class CameraModel final : public SensorModel {
   Covariance accuracy(const SensorPose& pose, const Target& target) const override;
   std::optional<Covariance> information(const SensorPose& pose, const Target& target) const override;
   double visibility(const SensorPose& pose, const Target& target, MatrixNorm norm) const override;
+  // Lateral variance at least position_variance (d / d0)^p (both other factors of f are >= 1),
+  // depth depth_ratio times that.
+  VecN variance_floor(double min_range, double max_range) const override;
 
  private:
   CameraParams params_;

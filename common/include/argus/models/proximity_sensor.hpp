@@ -58,6 +58,9 @@ class ProximityModel final : public SensorModel {
   // and principal variances lambda_i: R^-1 without inverting R.
   std::optional<Covariance> information(const SensorPose& pose, const Target& target) const override;
   double visibility(const SensorPose& pose, const Target& target, MatrixNorm norm) const override;
+  // Range: eq 2's least value over the ranges; bearing: r^2 c (at least; in 3-D the factor
+  // cos^2 of the elevation has no floor, so neither has that eigenvalue); elevation: r^2 e.
+  VecN variance_floor(double min_range, double max_range) const override;
 
  private:
   ProximityParams params_;

@@ -69,6 +69,13 @@ class SensorModel {
   // Single-sensor visibility 1/||R|| of an unoccluded target (seed 000 eq 1), 0 outside the
   // field of view. Models override it with a faster equivalent of the covariance path.
   virtual double visibility(const SensorPose& pose, const Target& target, MatrixNorm norm) const;
+
+  // Lower bounds of the principal variances (one per eigenvalue of R) of any reading taken
+  // from a distance in [min_range, max_range], whatever the sensor's orientation and the
+  // target's normal. Searches prune with the ceilings they imply (visibility_ceiling,
+  // information_trace_ceiling in matrix_norm.hpp), so a floor must never be above a variance
+  // the model can produce. A zero entry means "no floor known": always sound, never prunes.
+  virtual VecN variance_floor(double min_range, double max_range) const;
 };
 
 using SensorModelPtr = std::shared_ptr<const SensorModel>;

@@ -31,4 +31,11 @@ double visibility_from_information(const Covariance& information, MatrixNorm nor
 // Norm of diag(principal_variances): equals covariance_norm(E diag E^T) for any rotation E.
 double principal_norm(const VecN& principal_variances, MatrixNorm norm);
 
+// The largest visibility 1/||R|| of any covariance whose eigenvalues are at least `floor`
+// (one bound per eigenvalue): both norms grow with every eigenvalue. +inf when every floor is 0.
+double visibility_ceiling(const VecN& floor, MatrixNorm norm);
+
+// The largest trace of R^-1 over the same covariances: sum 1/floor_i (+inf when a floor is 0).
+double information_trace_ceiling(const VecN& floor);
+
 }  // namespace argus
