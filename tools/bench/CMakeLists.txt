@@ -21,3 +21,8 @@ add_executable(argus-bench-learn learn_bench.cpp)
 argus_target_options(argus-bench-learn)
 target_link_libraries(argus-bench-learn PRIVATE Argus::core benchmark::benchmark)
 target_compile_definitions(argus-bench-learn PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(argus-bench-best-possible best_possible_bench.cpp)
+argus_target_options(argus-bench-best-possible)
+target_link_libraries(argus-bench-best-possible PRIVATE Argus::core benchmark::benchmark)
+target_compile_definitions(argus-bench-best-possible PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,11 +13,26 @@ namespace argus {
 double subset_visibility(const SensorCell& cell, const std::vector<size_t>& members,
                          const std::vector<RailState>& states, const Demand& demand);
 
-// v_p: for every fusion subset of size k (k <= n; all C(n, k) are enumerated), its members
-// start in their best-possible poses and are positioned jointly over the whole rail and
-// stage (workspace limits only); the best subset's fused visibility. Seed 001 stops at the
-// individually best poses; the joint step makes v_p a bound that dispatching does not beat
-// by luck of geometry (docs/models.md).
+// v_p and what it cost: `evaluated` subsets were positioned jointly.
+struct BestPossible {
+  double value = 0.0;
+  size_t evaluated = 0;
+};
+
+// v_p by definition: every fusion subset of min(k, n) sensors, listed in index order, starts
+// with its members in their best-possible poses and is positioned jointly over the whole rail
+// and stage (workspace limits only); the best subset's fused visibility. Seed 001 stops at the
+// individually best poses; the joint step makes v_p a bound that dispatching does not beat by
+// luck of geometry (docs/models.md). C(n, k) joint positionings: for tests and measurement.
+BestPossible best_possible_visibility_by_enumeration(const SensorCell& cell, size_t k, const Demand& demand,
+                                                     const PoseSearchOptions& options);
+
+// The same value, bit for bit, by branch and bound over the distinct sequences of
+// interchangeable-sensor classes (docs/models.md, "Best-achievable visibility and v_p").
+BestPossible best_possible_visibility_by_search(const SensorCell& cell, size_t k, const Demand& demand,
+                                                const PoseSearchOptions& options);
+
+// v_p (best_possible_visibility_by_search's value).
 double best_possible_visibility(const SensorCell& cell, size_t k, const Demand& demand,
                                 const PoseSearchOptions& options);
 
