@@ -18,6 +18,7 @@ add_library(argus_core
   src/dispatch/dispatcher.cpp
   src/dispatch/sensor_search.cpp
   src/dispatch/referee.cpp
+  src/dispatch/combination_search.cpp
   src/dispatch/judge.cpp
   src/dispatch/agent_dispatcher.cpp
   src/scenario/yaml_field.cpp

@@ -190,6 +190,12 @@ double brute_force(const std::vector<std::vector<ServicePlan>>& ranked, const Re
   return best;
 }
 
+JudgeOptions iddfs() {
+  JudgeOptions options;
+  options.kind = JudgeKind::kIddfs;
+  return options;
+}
+
 TEST(Judge, IddfsEqualsBruteForceOnSmallCases) {
   const SensorCell cell = cell_of("slow");
   std::mt19937_64 engine(77);
@@ -209,11 +215,15 @@ TEST(Judge, IddfsEqualsBruteForceOnSmallCases) {
       return r <= ranked[j].size() ? &ranked[j][r - 1] : nullptr;
     };
     const RuleContext context{&cell, &h.demands};
-    const JudgeDecision d = judge(cell.size(), provider, referee, context, {}, never_stop());
+    const JudgeDecision d = judge({cell.size(), &provider, &referee, context, &h.weights}, iddfs(), never_stop());
     size_t depth = 0;
     const double expected = brute_force(ranked, referee, context, depth);
     if (expected < 0.0) {
-      EXPECT_EQ(d.status, JudgeStatus::kFallbackNoSolution) << "trial " << trial;
+      // No combination of ranks keeps the rules; standing by (the construction) may.
+      if (d.status == JudgeStatus::kRepaired)
+        EXPECT_TRUE(referee.satisfied(proposals_of({cell.size(), &provider, &referee, context, &h.weights}, d.ranks), context));
+      else
+        EXPECT_EQ(d.status, JudgeStatus::kFallbackNoSolution) << "trial " << trial;
       continue;
     }
     ASSERT_NE(d.status, JudgeStatus::kFallbackNoSolution) << "trial " << trial;
@@ -226,7 +236,7 @@ TEST(Judge, IddfsEqualsBruteForceOnSmallCases) {
   EXPECT_GT(resolved, 10) << "too few conflicts for the comparison to mean much";
 }
 
-TEST(Judge, FallsBackToFirstRanksWhenTimeRunsOut) {
+TEST(Judge, IddfsHandsOverToTheConstructionWhenTimeRunsOut) {
   const SensorCell cell = cell_of("slow");
   std::mt19937_64 engine(3);
   const HorizonInput h = random_horizon(engine, cell, 3);
@@ -243,19 +253,228 @@ TEST(Judge, FallsBackToFirstRanksWhenTimeRunsOut) {
   // ranks can resolve (each sensor must still service one of the three instants).
   const Referee strict = make_referee({{RuleKind::kAtMostKPerInstant, 0.0}}, 2);
   const RuleContext context{&cell, &h.demands};
-  const JudgeDecision timeout = judge(cell.size(), provider, strict, context, {}, step_budget(3));
-  EXPECT_EQ(timeout.status, JudgeStatus::kFallbackTimeout);
-  EXPECT_EQ(timeout.ranks, std::vector<size_t>(cell.size(), 1));
-  EXPECT_FALSE(timeout.violations.empty());
-  const JudgeDecision enough = judge(cell.size(), provider, strict, context, {}, never_stop());
+  const JudgeInput input{cell.size(), &provider, &strict, context, &h.weights};
+  const JudgeDecision timeout = judge(input, iddfs(), step_budget(3));
+  // Out of time at depth 2: the greedy construction keeps the rule instead of the first ranks.
+  EXPECT_EQ(timeout.status, JudgeStatus::kRepaired);
+  EXPECT_TRUE(timeout.violations.empty());
+  EXPECT_TRUE(strict.satisfied(proposals_of(input, timeout.ranks), context));
+  EXPECT_NE(timeout.ranks, std::vector<size_t>(cell.size(), 1));
+  const JudgeDecision enough = judge(input, iddfs(), never_stop());
   EXPECT_EQ(enough.status, JudgeStatus::kResolved);
   EXPECT_GT(enough.depth, 1u);
 
   const Referee impossible = make_referee({{RuleKind::kMinFusedVisibility, 1e12}}, 1);
-  EXPECT_EQ(judge(cell.size(), provider, impossible, context, {}, never_stop()).status,
-            JudgeStatus::kFallbackNoSolution);
+  const JudgeDecision none = judge({cell.size(), &provider, &impossible, context, &h.weights}, iddfs(), never_stop());
+  EXPECT_EQ(none.status, JudgeStatus::kFallbackNoSolution);
+  EXPECT_FALSE(none.violations.empty());
   const Referee easy = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}}, 1);
-  EXPECT_EQ(judge(cell.size(), provider, easy, context, {}, never_stop()).status, JudgeStatus::kNoConflict);
+  EXPECT_EQ(judge({cell.size(), &provider, &easy, context, &h.weights}, iddfs(), never_stop()).status,
+            JudgeStatus::kNoConflict);
+}
+
+// Every combination of every sensor's first `ranks` ranks and standing by: the best objective
+// among those the referee accepts, or -1 when it accepts none.
+double brute_force_best(const JudgeInput& input, JudgeObjective objective, size_t ranks) {
+  const size_t n = input.sensors;
+  std::vector<size_t> choice(n, kStandBy);
+  double best = -1.0;
+  std::function<void(size_t)> walk = [&](size_t j) {
+    if (j == n) {
+      if (!input.referee->satisfied(proposals_of(input, choice), input.context)) return;
+      best = std::max(best, judge_objective(input, objective, choice));
+      return;
+    }
+    for (size_t r = 0; r <= ranks; ++r) {
+      const ServicePlan* plan = r == kStandBy ? nullptr : (*input.ranks)(j, r);
+      if (r != kStandBy && (!plan || plan->first_serviced() < 0)) continue;
+      choice[j] = r;
+      walk(j + 1);
+    }
+  };
+  walk(0);
+  return best;
+}
+
+TEST(Judge, BranchAndBoundEqualsBruteForceOnSmallCases) {
+  std::mt19937_64 engine(91);
+  int compared = 0, infeasible = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const SensorCell cell = cell_of(trial % 2 ? "slow" : "fast");
+    const size_t m = 1 + trial % 3;
+    const HorizonInput h = random_horizon(engine, cell, m);
+    const auto states = random_states(engine, cell);
+    std::vector<RuleSpec> rules{{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}};
+    if (trial % 5 == 0) rules.push_back({RuleKind::kMinFusedVisibility, 1e4 * static_cast<double>(1 + trial % 7)});
+    const Referee referee = make_referee(rules, 1 + trial % 3);
+    SensorSearchOptions search;
+    search.prune = false;
+    std::vector<std::vector<ServicePlan>> ranked;
+    for (size_t j = 0; j < cell.size(); ++j)
+      ranked.push_back(search_service_combinations(cell, j, states[j], h, search, never_stop()).ranked);
+    const RankProvider provider = [&](size_t j, size_t r) -> const ServicePlan* {
+      return r <= ranked[j].size() ? &ranked[j][r - 1] : nullptr;
+    };
+    const JudgeInput input{cell.size(), &provider, &referee, {&cell, &h.demands}, &h.weights};
+    JudgeOptions options;
+    options.ranks = 3;
+    options.objective = trial % 4 == 3 ? JudgeObjective::kSumOfVisibilities : JudgeObjective::kFusedVisibility;
+    const JudgeDecision d = judge(input, options, never_stop());
+    const double expected = brute_force_best(input, options.objective, options.ranks);
+    if (expected < 0.0) {
+      EXPECT_EQ(d.status, JudgeStatus::kFallbackNoSolution) << "trial " << trial;
+      ++infeasible;
+      continue;
+    }
+    ++compared;
+    ASSERT_EQ(d.status, JudgeStatus::kResolved) << "trial " << trial;
+    EXPECT_NEAR(d.total_visibility, expected, 1e-9 * expected) << "trial " << trial;
+    EXPECT_NEAR(judge_objective(input, options.objective, d.ranks), d.total_visibility, 1e-9 * expected);
+    EXPECT_TRUE(referee.satisfied(proposals_of(input, d.ranks), input.context)) << "trial " << trial;
+    EXPECT_DOUBLE_EQ(d.bound, d.total_visibility);
+  }
+  EXPECT_GT(compared, 80);
+  EXPECT_GT(infeasible, 0) << "no case without a solution: the fallback is not exercised";
+}
+
+// Sixteen sensors on the two rails of seed 000's cell, every one wanting every instant.
+SensorCell sixteen_sensor_cell(const std::string& system) {
+  SensorCell cell = cell_of(system);
+  const RailSensor bottom = cell.sensors[0], top = cell.sensors[2];
+  const Dynamics dynamics = cell.dynamics[0];
+  cell.sensors.clear();
+  cell.dynamics.clear();
+  for (size_t j = 0; j < 16; ++j) {
+    cell.sensors.push_back(j % 2 ? top : bottom);
+    cell.sensors.back().id = "S" + std::to_string(j + 1);
+    cell.dynamics.push_back(dynamics);
+  }
+  return cell;
+}
+
+TEST(Judge, KeepsTheRulesUnderATinyBudget) {
+  std::mt19937_64 engine(12);
+  for (int trial = 0; trial < 10; ++trial) {
+    const SensorCell cell = sixteen_sensor_cell(trial % 2 ? "slow" : "fast");
+    const HorizonInput h = random_horizon(engine, cell, 3);
+    const auto states = random_states(engine, cell);
+    const Referee referee =
+        make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}}, 3);
+    AgentOptions agents;
+    const SensorSearchOptions search = search_options(agents, referee);
+    std::vector<std::vector<ServicePlan>> ranked;
+    for (size_t j = 0; j < cell.size(); ++j)
+      ranked.push_back(search_service_combinations(cell, j, states[j], h, search, never_stop()).ranked);
+    const RankProvider provider = [&](size_t j, size_t r) -> const ServicePlan* {
+      return r <= ranked[j].size() ? &ranked[j][r - 1] : nullptr;
+    };
+    const JudgeInput input{cell.size(), &provider, &referee, {&cell, &h.demands}, &h.weights};
+    // The first ranks break "at most 3": every sensor wants every instant.
+    ASSERT_FALSE(referee.satisfied(proposals_of(input, std::vector<size_t>(cell.size(), 1)), input.context));
+    for (const JudgeKind kind : {JudgeKind::kBranchAndBound, JudgeKind::kIddfs}) {
+      JudgeOptions options;
+      options.kind = kind;
+      const JudgeDecision d = judge(input, options, step_budget(0));  // no time at all
+      EXPECT_TRUE(keeps_rules(d.status)) << to_string(kind) << " trial " << trial << ": " << to_string(d.status);
+      EXPECT_TRUE(referee.satisfied(proposals_of(input, d.ranks), input.context)) << to_string(kind) << " trial " << trial;
+      EXPECT_TRUE(d.violations.empty());
+    }
+    JudgeOptions options;
+    const JudgeDecision rushed = judge(input, options, step_budget(0));
+    const JudgeDecision exact = judge(input, options, never_stop());
+    EXPECT_EQ(rushed.status, JudgeStatus::kBestFound);
+    EXPECT_EQ(exact.status, JudgeStatus::kResolved);
+    EXPECT_LE(rushed.total_visibility, exact.total_visibility * (1 + 1e-12));
+    EXPECT_GE(rushed.total_visibility, 0.8 * exact.total_visibility) << "the construction alone is far from the optimum";
+  }
+}
+
+TEST(SensorSearch, KeepingTheBestEqualsTheHeadOfTheFullRanking) {
+  std::mt19937_64 engine(44);
+  size_t bounded = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const SensorCell cell = cell_of(trial % 3 == 0 ? "fast" : "slow");
+    const size_t m = 1 + trial % 6;
+    const HorizonInput h = random_horizon(engine, cell, m);
+    const auto states = random_states(engine, cell);
+    const size_t sensor = trial % cell.size();
+    SensorSearchOptions full, kept;
+    full.prune = kept.prune = trial % 2 == 0;
+    kept.keep = 1 + trial % 5;
+    const SearchOutcome a = search_service_combinations(cell, sensor, states[sensor], h, full, never_stop());
+    const SearchOutcome b = search_service_combinations(cell, sensor, states[sensor], h, kept, never_stop());
+    ASSERT_EQ(b.ranked.size(), std::min(kept.keep, a.ranked.size())) << "trial " << trial;
+    for (size_t r = 0; r < b.ranked.size(); ++r) {
+      EXPECT_EQ(b.ranked[r].serviced, a.ranked[r].serviced) << "trial " << trial << " rank " << r + 1;
+      EXPECT_EQ(b.ranked[r].combined, a.ranked[r].combined) << "trial " << trial << " rank " << r + 1;
+      for (size_t i = 0; i < m; ++i) EXPECT_EQ(b.ranked[r].poses[i].u, a.ranked[r].poses[i].u);
+    }
+    EXPECT_LE(b.pose_searches, a.pose_searches);
+    bounded += b.bounded;
+  }
+  EXPECT_GT(bounded, 0u) << "the bound never cut a subtree: the test proves nothing";
+}
+
+TEST(SensorSearch, AFastSensorSearchesEachInstantOnce) {
+  const SensorCell cell = cell_of("fast");  // 2.5 m/s: the whole rail within any interval
+  std::mt19937_64 engine(2);
+  const HorizonInput h = random_horizon(engine, cell, 6);
+  SensorSearchOptions full;
+  full.prune = false;
+  const SearchOutcome out = search_service_combinations(cell, 0, {0.5, 0.0, kPi / 2}, h, full, never_stop());
+  EXPECT_EQ(out.pose_searches, 6u);
+  EXPECT_EQ(out.nodes, 127u);  // 2^7 - 1 nodes, 2^6 leaves
+}
+
+TEST(SensorSearch, OffersStandingByLastWhenTheRulesMayNeedIt) {
+  const SensorCell cell = cell_of("slow");
+  std::mt19937_64 engine(6);
+  for (const size_t m : {1u, 3u}) {
+    const HorizonInput h = random_horizon(engine, cell, m);
+    const Referee at_most = make_referee({{RuleKind::kAtMostKPerInstant, 0.0}}, 3);
+    const Referee at_least = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}}, 3);
+    AgentOptions agents;
+    const SensorSearchOptions needs = search_options(agents, at_most);
+    const SensorSearchOptions paper = search_options(agents, at_least);
+    EXPECT_TRUE(needs.offer_standby);
+    EXPECT_FALSE(needs.prune);
+    EXPECT_FALSE(paper.offer_standby);
+    const SearchOutcome offered = search_service_combinations(cell, 0, {0.3, 0.0, kPi / 2}, h, needs, never_stop());
+    const SearchOutcome own = search_service_combinations(cell, 0, {0.3, 0.0, kPi / 2}, h, paper, never_stop());
+    ASSERT_GE(offered.ranked.size(), 2u);
+    EXPECT_EQ(offered.ranked.back().first_serviced(), -1) << "m = " << m;
+    EXPECT_EQ(offered.ranked.back().combined, 0.0);
+    for (const ServicePlan& p : own.ranked) EXPECT_GE(p.first_serviced(), 0) << "m = " << m;
+  }
+}
+
+TEST(AgentDispatcher, TheLastInstantKeepsAtMostK) {
+  // One instant left, four sensors that all see it, at most three of them: only standing by
+  // lets a combination keep the rule (the run's final instant, which once assigned all four).
+  const SensorCell cell = cell_of("fast");
+  HorizonInput h;
+  h.times = {0.6};
+  h.weights = horizon_weights(1);
+  h.demands = {cell.demand_at(Vec3(0.5, 0.4, 0.0), 0.6)};
+  const Referee referee = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}}, 3);
+  for (const JudgeKind kind : {JudgeKind::kBranchAndBound, JudgeKind::kIddfs}) {
+    AgentOptions agents;
+    agents.judge.kind = kind;
+    const SensorSearchOptions search = search_options(agents, referee);
+    std::vector<std::vector<ServicePlan>> ranked;
+    for (size_t j = 0; j < cell.size(); ++j)
+      ranked.push_back(search_service_combinations(cell, j, {0.5, 0.0, j < 2 ? kPi / 2 : -kPi / 2}, h, search,
+                                                   never_stop()).ranked);
+    const RankProvider provider = [&](size_t j, size_t r) -> const ServicePlan* {
+      return r <= ranked[j].size() ? &ranked[j][r - 1] : nullptr;
+    };
+    const JudgeInput input{cell.size(), &provider, &referee, {&cell, &h.demands}, &h.weights};
+    const JudgeDecision d = judge(input, agents.judge, never_stop());
+    EXPECT_EQ(d.status, JudgeStatus::kResolved) << to_string(kind);
+    size_t serving = 0;
+    for (const ServicePlan* p : proposals_of(input, d.ranks)) serving += p && p->serviced[0];
+    EXPECT_EQ(serving, 3u) << to_string(kind);
+  }
 }
 
 }  // namespace

@@ -54,8 +54,11 @@ JudgeDecision run_judge(const JudgeCase& c, std::chrono::steady_clock::duration 
   const RankProvider provider = [&](size_t j, size_t r) -> const ServicePlan* {
     return r <= c.ranked[j].size() ? &c.ranked[j][r - 1] : nullptr;
   };
-  const RuleContext context{&c.instance.cell, &c.instance.horizon.demands};
-  return judge(c.ranked.size(), provider, c.referee, context, {}, deadline_after(budget));
+  JudgeOptions iddfs;
+  iddfs.kind = JudgeKind::kIddfs;
+  const JudgeInput input{c.ranked.size(), &provider, &c.referee, {&c.instance.cell, &c.instance.horizon.demands},
+                         &c.instance.horizon.weights};
+  return judge(input, iddfs, deadline_after(budget));
 }
 
 bool met(const JudgeDecision& d) { return d.status == JudgeStatus::kNoConflict || d.status == JudgeStatus::kResolved; }

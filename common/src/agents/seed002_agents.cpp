@@ -23,7 +23,7 @@ HorizonInput round_horizon(const SensorCell& cell, const TickMessage& tick, cons
 SensorAgent::SensorAgent(const Scenario& scenario, const SystemSpec& system, size_t sensor)
     : cell_(make_cell(scenario, system)), sensor_(sensor), agents_(options_of(system)) {
   if (sensor >= cell_.size()) throw ArgusError("sensor agent: no sensor number " + std::to_string(sensor));
-  agents_.search.prune = effective_prune(agents_, make_referee(agents_.rules, scenario.dispatch.k));
+  agents_.search = search_options(agents_, make_referee(agents_.rules, scenario.dispatch.k));
 }
 
 void SensorAgent::deliberate(const TickMessage& tick, const ForecastMessage& forecast) {
@@ -104,19 +104,20 @@ DecisionMessage JudgeAgent::decide(const TickMessage& tick, const ForecastMessag
   DispatchPlan plan = start_plan(cell_, request_of(tick, forecast));
   const HorizonInput horizon = horizon_of(cell_, plan, tick.time, agents_.horizon_weights);
   JudgeDecision decision;
-  if (conflict) {
+  // The paper's judge only acts on a conflict; ours looks for the best combination always.
+  if (conflict || agents_.judge.kind == JudgeKind::kBranchAndBound) {
     decision = arbitrate(cell_, horizon, ranks, referee_, agents_, deadline);
   } else {
     decision.ranks.assign(cell_.size(), 1);  // the referee found the first choices lawful
   }
-  apply_decision(cell_, ranks, decision, plan);
+  apply_decision(cell_, agents_, ranks, decision, tick.states, tick.time, plan);
   plan_ = plan;
   return {tick.round, plan, 0, left_out};
 }
 
 DecisionMessage JudgeAgent::replan(const TickMessage& tick, const ForecastMessage& forecast) {
   if (!plan_) throw ArgusError("judge: round " + std::to_string(tick.round) + " asks to replan before any plan");
-  const int replanned = replan_individually(cell_, search_, threshold_, *plan_, request_of(tick, forecast));
+  const int replanned = replan_agents(cell_, agents_, search_, threshold_, *plan_, request_of(tick, forecast));
   return {tick.round, *plan_, replanned};
 }
 

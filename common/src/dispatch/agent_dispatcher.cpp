@@ -33,13 +33,18 @@ HorizonInput horizon_of(const SensorCell& cell, const DispatchPlan& plan, double
 AgentDispatcher::AgentDispatcher(const SensorCell& cell, const DispatchOptions& dispatch, const AgentOptions& agents)
     : cell_(cell), dispatch_(dispatch), agents_(agents), referee_(make_referee(agents.rules, dispatch.k)),
       threshold_(chi_square_quantile(dispatch.replan_confidence, cell.dimension)) {
-  // Pruning drops combinations that service fewer instants: a rule such as "at most k" may
-  // need exactly those, so the agents search everything then.
-  agents_.search.prune = effective_prune(agents_, referee_);
+  agents_.search = search_options(agents_, referee_);
 }
 
-bool effective_prune(const AgentOptions& agents, const Referee& referee) {
-  return agents.search.prune && referee.monotone_in_service();
+SensorSearchOptions search_options(const AgentOptions& agents, const Referee& referee) {
+  SensorSearchOptions search = agents.search;
+  // Pruning drops combinations that service fewer instants: a rule such as "at most k" may
+  // need exactly those (and [0, ..., 0]), so the agents search and offer everything then.
+  const bool monotone = referee.monotone_in_service();
+  search.prune = search.prune && monotone;
+  search.offer_standby = !monotone;
+  search.keep = ranks_needed(agents.judge);
+  return search;
 }
 
 SearchOutcome deliberate(const SensorCell& cell, size_t sensor, const RailState& state, const HorizonInput& horizon,
@@ -59,13 +64,15 @@ JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, con
 
 JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, const RankProvider& ranks,
                         const Referee& referee, const AgentOptions& agents, const StopPredicate& should_stop) {
-  const RuleContext context{&cell, &horizon.demands};
-  return judge(cell.size(), ranks, referee, context, agents.judge, should_stop);
+  const JudgeInput input{cell.size(), &ranks, &referee, {&cell, &horizon.demands}, &horizon.weights};
+  return judge(input, agents.judge, should_stop);
 }
 
-void apply_decision(const SensorCell& cell, const RankProvider& ranks, const JudgeDecision& decision, DispatchPlan& plan) {
+void apply_decision(const SensorCell& cell, const AgentOptions& agents, const RankProvider& ranks,
+                    const JudgeDecision& decision, const std::vector<RailState>& states, double now, DispatchPlan& plan) {
   plan.coordination = to_string(decision.status);
   for (size_t j = 0; j < cell.size(); ++j) {
+    if (decision.ranks[j] == kStandBy) continue;  // idle where it is (start_plan)
     const ServicePlan* chosen = ranks(j, decision.ranks[j]);
     if (!chosen) continue;
     const int first = chosen->first_serviced();
@@ -79,6 +86,7 @@ void apply_decision(const SensorCell& cell, const RankProvider& ranks, const Jud
   std::stable_sort(plan.fusion_subset.begin(), plan.fusion_subset.end(), [&](size_t a, size_t b) {
     return ranks(a, decision.ranks[a])->visibilities[0] > ranks(b, decision.ranks[b])->visibilities[0];
   });
+  if (agents.joint_positioning) position_fusion_subset(cell, agents.search.positioning, plan, states, now);
 }
 
 DispatchPlan AgentDispatcher::plan(const DispatchRequest& request) const {
@@ -91,18 +99,22 @@ DispatchPlan AgentDispatcher::plan(const DispatchRequest& request) const {
   const RankProvider ranks = [&](size_t j, size_t r) -> const ServicePlan* {
     return r <= outcomes[j].ranked.size() ? &outcomes[j].ranked[r - 1] : nullptr;
   };
-  apply_decision(cell_, ranks, arbitrate(cell_, horizon, ranks, referee_, agents_), plan);
+  apply_decision(cell_, agents_, ranks, arbitrate(cell_, horizon, ranks, referee_, agents_), *request.states, request.now,
+                 plan);
   return plan;
 }
 
 int AgentDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request) const {
-  return replan_individually(cell_, dispatch_.search, threshold_, plan, request);
+  return replan_agents(cell_, agents_, dispatch_.search, threshold_, plan, request);
 }
 
-int replan_individually(const SensorCell& cell, const PoseSearchOptions& search, double threshold, DispatchPlan& plan,
-                        const DispatchRequest& request) {
+int replan_agents(const SensorCell& cell, const AgentOptions& agents, const PoseSearchOptions& search, double threshold,
+                  DispatchPlan& plan, const DispatchRequest& request) {
   const std::vector<size_t> changed = refresh_planned_points(plan, request, threshold);
-  for (size_t s : changed) reposition_slot(cell, search, plan, s, *request.states, request.now);
+  for (size_t s : changed) {
+    reposition_slot(cell, search, plan, s, *request.states, request.now);
+    if (s == 0 && agents.joint_positioning) position_fusion_subset(cell, search, plan, *request.states, request.now);
+  }
   return static_cast<int>(changed.size());
 }
 

@@ -84,6 +84,22 @@ void reposition_slot(const SensorCell& cell, const PoseSearchOptions& search, Di
   }
 }
 
+void position_fusion_subset(const SensorCell& cell, const PoseSearchOptions& search, DispatchPlan& plan,
+                            const std::vector<RailState>& states, double now) {
+  if (plan.fusion_subset.size() < 2) return;
+  const HorizonSlot& slot = plan.slots.front();
+  const Demand demand = planned_demand(cell, slot);
+  const double dt = slot.planned.time - now;
+  std::vector<FeasibleRegion> regions;
+  std::vector<RailState> poses;
+  for (size_t i : plan.fusion_subset) {
+    regions.push_back(feasible_region(cell, i, states[i], dt));
+    poses.push_back(plan.tasks[i].goal);
+  }
+  position_jointly(cell, plan.fusion_subset, regions, demand, search, poses);
+  for (size_t m = 0; m < plan.fusion_subset.size(); ++m) plan.tasks[plan.fusion_subset[m]].goal = poses[m];
+}
+
 PoseChoice answer_pose_query(const SensorCell& cell, const PoseSearchOptions& search, const PoseQuery& query) {
   if (query.sensor >= cell.size()) throw ArgusError("pose query for sensor " + std::to_string(query.sensor) + ": no such sensor");
   return best_achievable_pose(cell, query.sensor, query.from, query.dt, cell.demand_at(query.point, query.time), search);
@@ -114,19 +130,6 @@ std::vector<PoseChoice> HeuristicDispatcher::ask(const std::vector<PoseQuery>& q
   return answers;
 }
 
-// Positions the fusion subset of slot 0 jointly for its fused visibility, each member
-// starting from its best single-sensor pose (`starts`, the sensors' answers) within what it
-// can reach from `states`.
-void HeuristicDispatcher::position_fusion_subset(DispatchPlan& plan, const std::vector<RailState>& states, double now,
-                                                 std::vector<RailState> starts) const {
-  const HorizonSlot& slot = plan.slots.front();
-  const Demand demand = planned_demand(cell_, slot);
-  const double dt = slot.planned.time - now;
-  std::vector<FeasibleRegion> regions;
-  for (size_t i : plan.fusion_subset) regions.push_back(feasible_region(cell_, i, states[i], dt));
-  position_jointly(cell_, plan.fusion_subset, regions, demand, options_.search, starts);
-  for (size_t m = 0; m < plan.fusion_subset.size(); ++m) plan.tasks[plan.fusion_subset[m]].goal = starts[m];
-}
 
 DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
   DispatchPlan plan = start_plan(cell_, request);
@@ -139,14 +142,12 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
   for (size_t i = 0; i < n; ++i) queries.push_back(query_for(i, states[i], request.now, plan.slots[0]));
   choices = ask(queries);
   const std::vector<size_t> ranked = rank_by_visibility(choices);
-  std::vector<RailState> starts;
   for (size_t r = 0; r < options_.k; ++r) {
     const size_t i = ranked[r];
     plan.tasks[i] = {Role::kAssigned, 0, choices[i].state};
     plan.fusion_subset.push_back(i);
-    starts.push_back(choices[i].state);
   }
-  position_fusion_subset(plan, states, request.now, starts);
+  position_fusion_subset(cell_, options_.search, plan, states, request.now);
 
   // Preassignment & prepositioning of the rest over the horizon. A sensor already given a
   // demand instant is evaluated from its desired pose there, and is not taken again.
@@ -186,14 +187,8 @@ int HeuristicDispatcher::replan(DispatchPlan& plan, const DispatchRequest& reque
     }
     if (queries.empty()) continue;
     const std::vector<PoseChoice> answers = ask(queries);
-    if (s == 0) {
-      std::vector<RailState> starts;  // in fusion-subset order
-      for (size_t i : plan.fusion_subset)
-        starts.push_back(answers[static_cast<size_t>(std::find(members.begin(), members.end(), i) - members.begin())].state);
-      position_fusion_subset(plan, states, request.now, starts);
-    } else {
-      for (size_t m = 0; m < members.size(); ++m) plan.tasks[members[m]].goal = answers[m].state;
-    }
+    for (size_t m = 0; m < members.size(); ++m) plan.tasks[members[m]].goal = answers[m].state;
+    if (s == 0) position_fusion_subset(cell_, options_.search, plan, states, request.now);
   }
   return static_cast<int>(changed.size());
 }

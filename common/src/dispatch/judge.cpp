@@ -1,17 +1,56 @@
 #include "argus/dispatch/judge.hpp"
 
+#include "combination_search.hpp"
+
 #include <algorithm>
 
 namespace argus {
+
+std::string to_string(JudgeKind kind) { return kind == JudgeKind::kIddfs ? "iddfs" : "branch-and-bound"; }
+
+std::string to_string(JudgeObjective objective) {
+  return objective == JudgeObjective::kSumOfVisibilities ? "sum" : "fused";
+}
 
 std::string to_string(JudgeStatus status) {
   switch (status) {
     case JudgeStatus::kNoConflict: return "no-conflict";
     case JudgeStatus::kResolved: return "resolved";
+    case JudgeStatus::kBestFound: return "best-found";
+    case JudgeStatus::kRepaired: return "repaired";
     case JudgeStatus::kFallbackTimeout: return "fallback-timeout";
     case JudgeStatus::kFallbackNoSolution: return "fallback-no-solution";
   }
   return "unknown";
+}
+
+bool keeps_rules(JudgeStatus status) {
+  return status != JudgeStatus::kFallbackTimeout && status != JudgeStatus::kFallbackNoSolution;
+}
+
+size_t ranks_needed(const JudgeOptions& options) {
+  return options.kind == JudgeKind::kIddfs ? options.max_depth : options.ranks;
+}
+
+ProposalSet proposals_of(const JudgeInput& input, const std::vector<size_t>& ranks) {
+  ProposalSet set(input.sensors, nullptr);
+  for (size_t j = 0; j < input.sensors; ++j)
+    if (ranks[j] != kStandBy) set[j] = (*input.ranks)(j, ranks[j]);
+  return set;
+}
+
+double judge_objective(const JudgeInput& input, JudgeObjective objective, const std::vector<size_t>& ranks) {
+  JudgeOptions options;
+  options.objective = objective;
+  options.ranks = *std::max_element(ranks.begin(), ranks.end());
+  const detail::CombinationProblem problem(input, options);
+  std::vector<size_t> choice(input.sensors);
+  for (size_t j = 0; j < input.sensors; ++j) {
+    const auto& opts = problem.options(j);
+    const auto it = std::find_if(opts.begin(), opts.end(), [&](const detail::Option& o) { return o.rank == ranks[j]; });
+    choice[j] = it == opts.end() ? problem.standby(j) : static_cast<size_t>(it - opts.begin());
+  }
+  return problem.objective(choice);
 }
 
 namespace {
@@ -95,9 +134,28 @@ class RankSearch {
 
 }  // namespace
 
-JudgeDecision judge(size_t sensors, const RankProvider& ranks, const Referee& referee, const RuleContext& context,
-                    const JudgeOptions& options, const StopPredicate& should_stop) {
-  RankSearch search(sensors, ranks, referee, context, should_stop);
+namespace {
+
+// A combination that keeps the rules when the search found none: the greedy construction
+// over every rank the search saw (kRepaired), or, when even that breaks a rule, the
+// construction's combination anyway (it never exceeds a count limit) with what it breaks.
+void hand_over_to_construction(const JudgeInput& input, JudgeOptions options, size_t ranks_seen, JudgeDecision& decision) {
+  options.ranks = std::max<size_t>(ranks_seen, 1);
+  const detail::CombinationProblem problem(input, options);
+  const detail::Combination c = detail::construct(problem);
+  decision.ranks = problem.ranks_of(c.choice);
+  decision.total_visibility = c.value;
+  if (c.lawful) {
+    decision.status = JudgeStatus::kRepaired;
+    decision.violations.clear();
+  } else {
+    decision.violations = problem.violations(c.choice);
+  }
+}
+
+JudgeDecision iddfs_judge(const JudgeInput& input, const JudgeOptions& options, const StopPredicate& should_stop) {
+  const size_t sensors = input.sensors;
+  RankSearch search(sensors, *input.ranks, *input.referee, input.context, should_stop);
   ProposalSet first(sensors);
   JudgeDecision decision;
   decision.ranks.assign(sensors, 1);
@@ -106,10 +164,11 @@ JudgeDecision judge(size_t sensors, const RankProvider& ranks, const Referee& re
     decision.total_visibility += value(first[j]);
   }
   decision.evaluated = 1;
-  if (referee.satisfied(first, context)) return decision;
+  if (input.referee->satisfied(first, input.context)) return decision;
 
   bool stopped = false;
-  for (size_t depth = 2; depth <= options.max_depth && !search.exhausted(depth); ++depth) {
+  size_t depth = 2;
+  for (; depth <= options.max_depth && !search.exhausted(depth); ++depth) {
     decision.depth = depth;
     if (!search.search_depth(depth)) {
       stopped = true;
@@ -124,10 +183,44 @@ JudgeDecision judge(size_t sensors, const RankProvider& ranks, const Referee& re
     decision.total_visibility = search.best_total();
     return decision;
   }
-  // No rule-satisfying combination in time: keep the sensors' own first choices (no deadlock).
   decision.status = stopped ? JudgeStatus::kFallbackTimeout : JudgeStatus::kFallbackNoSolution;
-  decision.violations = referee.violations(first, context);
+  JudgeOptions sum = options;
+  sum.objective = JudgeObjective::kSumOfVisibilities;  // the paper's objective
+  hand_over_to_construction(input, sum, std::min(decision.depth, options.max_depth), decision);
   return decision;
+}
+
+JudgeDecision branch_and_bound_judge(const JudgeInput& input, const JudgeOptions& options,
+                                     const StopPredicate& should_stop) {
+  const detail::CombinationProblem problem(input, options);
+  const detail::Combination start = detail::construct(problem);
+  const detail::SearchResult result =
+      detail::branch_and_bound(problem, start.lawful ? std::optional(start) : std::nullopt, should_stop);
+  JudgeDecision decision;
+  decision.evaluated = result.nodes;
+  decision.depth = options.ranks;
+  decision.bound = result.bound;
+  const detail::Combination& chosen = result.best ? *result.best : start;
+  decision.ranks = problem.ranks_of(chosen.choice);
+  decision.total_visibility = chosen.value;
+  if (result.best) {
+    decision.status = result.complete ? JudgeStatus::kResolved : JudgeStatus::kBestFound;
+  } else {
+    decision.status = result.complete ? JudgeStatus::kFallbackNoSolution : JudgeStatus::kFallbackTimeout;
+    decision.violations = problem.violations(chosen.choice);
+  }
+  return decision;
+}
+
+}  // namespace
+
+JudgeDecision judge(const JudgeInput& input, const JudgeOptions& options, const StopPredicate& should_stop) {
+  if (!input.ranks || !input.referee || !input.context.cell || !input.context.demands || !input.weights)
+    throw ArgusError("judge: incomplete input");
+  if (input.weights->size() != input.context.demands->size())
+    throw ArgusError("judge: horizon weights and demands differ in length");
+  return options.kind == JudgeKind::kIddfs ? iddfs_judge(input, options, should_stop)
+                                           : branch_and_bound_judge(input, options, should_stop);
 }
 
 }  // namespace argus

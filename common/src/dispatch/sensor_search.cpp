@@ -26,11 +26,25 @@ std::vector<double> horizon_weights(size_t m, const std::vector<double>& given) 
 
 namespace {
 
+// Ranking order of acceptable combinations: higher v_j first; ties: the combination
+// servicing earlier instants first (a strict order, since no two combinations share
+// `serviced`).
+bool ranks_before(const ServicePlan& a, const ServicePlan& b) {
+  if (a.combined != b.combined) return a.combined > b.combined;
+  return a.serviced > b.serviced;
+}
+
+bool same_region(const FeasibleRegion& a, const FeasibleRegion& b) {
+  return a.positions.lo == b.positions.lo && a.positions.hi == b.positions.hi && a.angles.lo == b.angles.lo &&
+         a.angles.hi == b.angles.hi;
+}
+
 class CombinationSearch {
  public:
   CombinationSearch(const SensorCell& cell, size_t sensor, const HorizonInput& horizon,
                     const SensorSearchOptions& options, const StopPredicate& should_stop)
-      : cell_(cell), sensor_(sensor), horizon_(horizon), options_(options), should_stop_(should_stop) {
+      : cell_(cell), sensor_(sensor), horizon_(horizon), options_(options), should_stop_(should_stop),
+        poses_met_(horizon.times.size()) {
     const size_t m = horizon.times.size();
     current_.sensor = sensor;
     current_.serviced.assign(m, false);
@@ -39,12 +53,45 @@ class CombinationSearch {
   }
 
   SearchOutcome run(const RailState& start) {
+    if (options_.keep > 0) best_case_after_ = best_case_ahead(start);
     expand(0, start, horizon_.now, 0.0, false);
-    finish();
+    finish(start);
     return std::move(outcome_);
   }
 
  private:
+  // best_case_after_[i]: the most instants i.. can add, sum a_l * (ceiling of v_s over every
+  // pose reachable by t_l from the start).
+  std::vector<double> best_case_ahead(const RailState& start) const {
+    const size_t m = horizon_.times.size();
+    std::vector<double> ahead(m + 1, 0.0);
+    for (size_t l = m; l-- > 0;) {
+      const FeasibleRegion reach = feasible_region(cell_, sensor_, start, horizon_.times[l] - horizon_.now);
+      ahead[l] = ahead[l + 1] + horizon_.weights[l] * visibility_ceiling(cell_, sensor_, reach.positions, horizon_.demands[l]);
+    }
+    return ahead;
+  }
+
+  // The keep-th best v_j found so far, once `keep` are found.
+  bool cannot_rank(double combined, size_t i) const {
+    if (options_.keep == 0 || outcome_.ranked.size() < options_.keep) return false;
+    return combined + best_case_after_[i] < outcome_.ranked.back().combined;
+  }
+
+  // The best pose for instant `i` from `from` since `since`; one search per feasible region.
+  PoseChoice best_pose(size_t i, const RailState& from, double since) {
+    const FeasibleRegion region = feasible_region(cell_, sensor_, from, horizon_.times[i] - since);
+    auto& met = poses_met_[i];
+    for (const auto& [r, choice] : met)
+      if (same_region(r, region)) return choice;
+    const PoseChoice choice =
+        best_pose_within(cell_, sensor_, region.positions, region.angles, horizon_.demands[i], options_.positioning);
+    ++outcome_.pose_searches;
+    constexpr size_t kRegionsRemembered = 256;  // per instant: a bound on memory and on the scan
+    if (met.size() < kRegionsRemembered) met.emplace_back(region, choice);
+    return choice;
+  }
+
   // Node `i`: the sensor is at `from` since `since`; `skipped_serviceable` says whether an
   // instant skipped since the last serviced one could have been serviced from `from`.
   void expand(size_t i, const RailState& from, double since, double combined, bool skipped_serviceable) {
@@ -58,8 +105,11 @@ class CombinationSearch {
       leaf(from, combined, skipped_serviceable);
       return;
     }
-    const PoseChoice service = best_achievable_pose(cell_, sensor_, from, horizon_.times[i] - since,
-                                                    horizon_.demands[i], options_.positioning);
+    if (cannot_rank(combined, i)) {
+      ++outcome_.bounded;
+      return;
+    }
+    const PoseChoice service = best_pose(i, from, since);
     const bool serviceable = service.visibility > 0.0;  // internal rule 1: never service an occluded instant
     if (serviceable) {
       current_.serviced[i] = true;
@@ -79,10 +129,20 @@ class CombinationSearch {
       ++outcome_.pruned;
       return;
     }
+    if (none) return;  // [0, ..., 0] is offered, if at all, after the others (finish)
     ServicePlan plan = current_;
     plan.combined = combined;
     fill_unserviced_poses(plan, last);
-    (none ? all_skipped_ : outcome_.ranked).push_back(std::move(plan));
+    keep(std::move(plan));
+  }
+
+  void keep(ServicePlan plan) {
+    auto& ranked = outcome_.ranked;
+    if (options_.keep > 0 && ranked.size() == options_.keep) {
+      if (!ranks_before(plan, ranked.back())) return;
+      ranked.pop_back();
+    }
+    ranked.insert(std::upper_bound(ranked.begin(), ranked.end(), plan, ranks_before), std::move(plan));
   }
 
   // An unserviced instant before a serviced one: the sensor is on its way there. After the
@@ -95,15 +155,20 @@ class CombinationSearch {
     }
   }
 
-  void finish() {
-    // Internal rule 2: [0, ..., 0] only when every other combination is occluded.
-    if (outcome_.ranked.empty() && !any_serviceable_) {
-      for (ServicePlan& p : all_skipped_) outcome_.ranked.push_back(std::move(p));
-    }
-    std::stable_sort(outcome_.ranked.begin(), outcome_.ranked.end(), [](const ServicePlan& a, const ServicePlan& b) {
-      if (a.combined != b.combined) return a.combined > b.combined;
-      return a.serviced > b.serviced;  // ties: the combination servicing earlier instants first
-    });
+  ServicePlan standing_by(const RailState& start) const {
+    ServicePlan plan = current_;
+    plan.serviced.assign(plan.serviced.size(), false);
+    plan.visibilities.assign(plan.visibilities.size(), 0.0);
+    plan.poses.assign(plan.poses.size(), start);
+    plan.combined = 0.0;
+    return plan;
+  }
+
+  void finish(const RailState& start) {
+    // Internal rule 2: [0, ..., 0] only when every other combination is occluded, unless the
+    // rules may need it (offer_standby). It ranks last either way (v_j = 0).
+    const bool nothing_else = outcome_.ranked.empty() && !any_serviceable_;
+    if (options_.offer_standby || (nothing_else && !stopped_)) outcome_.ranked.push_back(standing_by(start));
     outcome_.status = stopped_ ? SearchStatus::kStopped : SearchStatus::kComplete;
   }
 
@@ -113,7 +178,8 @@ class CombinationSearch {
   const SensorSearchOptions& options_;
   const StopPredicate& should_stop_;
   ServicePlan current_;
-  std::vector<ServicePlan> all_skipped_;
+  std::vector<double> best_case_after_;
+  std::vector<std::vector<std::pair<FeasibleRegion, PoseChoice>>> poses_met_;
   bool any_serviceable_ = false;
   bool stopped_ = false;
   SearchOutcome outcome_;

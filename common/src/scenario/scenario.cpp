@@ -409,19 +409,43 @@ std::vector<RuleSpec> read_rules(const YamlField& f) {
   return rules;
 }
 
+bool read_boolean(const YamlField& f) {
+  const std::string v = f.text();
+  if (v != "true" && v != "false") f.fail("must be true or false");
+  return v == "true";
+}
+
+JudgeKind read_judge_kind(const YamlField& f) {
+  const std::string v = f.text();
+  if (v == "branch-and-bound") return JudgeKind::kBranchAndBound;
+  if (v != "iddfs") f.fail("unknown judge '" + v + "' (expected branch-and-bound or iddfs)");
+  return JudgeKind::kIddfs;
+}
+
+JudgeObjective read_judge_objective(const YamlField& f) {
+  const std::string v = f.text();
+  if (v == "fused") return JudgeObjective::kFusedVisibility;
+  if (v != "sum") f.fail("unknown judge objective '" + v + "' (expected fused or sum)");
+  return JudgeObjective::kSumOfVisibilities;
+}
+
 AgentOptions read_agents(const YamlField& f, const Scenario& s) {
-  f.only_keys({"rules", "search_budget", "judge_budget", "max_depth", "prune", "unasked_ranks"});
+  f.only_keys({"rules", "search_budget", "judge_budget", "max_depth", "prune", "unasked_ranks", "judge", "objective",
+               "judge_ranks", "joint_positioning"});
   AgentOptions a;
+  if (auto j = f.optional("judge")) a.judge.kind = read_judge_kind(*j);
+  if (auto o = f.optional("objective")) {
+    if (a.judge.kind == JudgeKind::kIddfs) o->fail("the iddfs judge maximises the sum of the sensors' v_j (seed 002); objective is for judge: branch-and-bound");
+    a.judge.objective = read_judge_objective(*o);
+  }
+  if (auto r = f.optional("judge_ranks")) a.judge.ranks = static_cast<size_t>(r->integer_in(1, 1024));
+  if (auto p = f.optional("joint_positioning")) a.joint_positioning = read_boolean(*p);
   if (auto r = f.optional("rules")) a.rules = read_rules(*r);
   if (auto b = f.optional("search_budget")) a.search_budget = static_cast<size_t>(b->integer_in(1, 1L << 40));
   if (auto b = f.optional("judge_budget")) a.judge_budget = static_cast<size_t>(b->integer_in(1, 1L << 40));
   if (auto u = f.optional("unasked_ranks")) a.unasked_ranks = static_cast<size_t>(u->integer_in(1, 1024));
   if (auto d = f.optional("max_depth")) a.judge.max_depth = static_cast<size_t>(d->integer_in(1, 1024));
-  if (auto p = f.optional("prune")) {
-    const std::string v = p->text();
-    if (v != "true" && v != "false") p->fail("must be true or false");
-    a.search.prune = v == "true";
-  }
+  if (auto p = f.optional("prune")) a.search.prune = read_boolean(*p);
   (void)s;
   return a;
 }

@@ -162,14 +162,16 @@ GapSample measure_gap(const GapInstance& g, int positions) {
   const RankProvider provider = [&](size_t j, size_t r) -> const ServicePlan* {
     return r <= ranked[j].size() ? &ranked[j][r - 1] : nullptr;
   };
-  const RuleContext context{&g.cell, &g.horizon.demands};
-  const JudgeDecision decision = judge(g.cell.size(), provider, referee, context, {}, never_stop());
+  JudgeOptions iddfs;
+  iddfs.kind = JudgeKind::kIddfs;
+  const JudgeInput input{g.cell.size(), &provider, &referee, {&g.cell, &g.horizon.demands}, &g.horizon.weights};
+  const JudgeDecision decision = judge(input, iddfs, never_stop());
   const OracleResult oracle = exhaustive_oracle(g.cell, g.states, g.horizon, referee, positions);
 
   GapSample sample;
   sample.status = decision.status;
   sample.oracle_satisfiable = oracle.satisfiable;
-  sample.judge_satisfied = decision.status == JudgeStatus::kNoConflict || decision.status == JudgeStatus::kResolved;
+  sample.judge_satisfied = keeps_rules(decision.status);
   if (oracle.satisfiable && oracle.total > 0.0) {
     sample.ratio = sample.judge_satisfied ? decision.total_visibility / oracle.total : 0.0;
   }

@@ -1,8 +1,12 @@
 #pragma once
 // Seed 002's multi-agent dispatcher as one Dispatcher: every sensor agent searches its 2^m
 // service combinations, the referee checks the first-ranked proposals against the external
-// rules, and the judge resolves conflicts over deeper ranks. The same three pieces run as
-// separate agents over DDS (issue 4); here they are wired directly, in order.
+// rules, and the judge chooses among the ranked proposals (judge.hpp). With
+// joint_positioning (ours, the default) the fusion subset the judge chose then positions
+// itself jointly for its fused visibility, as seed 000's coordinator positions its subset: the
+// sensors' own searches rank poses by their single-sensor visibility, which loses the
+// geometry of crossing lines of sight. The same pieces run as separate agents over DDS
+// (issue 4); here they are wired directly, in order.
 
 #include "argus/dispatch/dispatcher.hpp"
 #include "argus/dispatch/judge.hpp"
@@ -27,10 +31,11 @@ struct AgentOptions {
   std::vector<double> horizon_weights;  // a_i; empty: linearly decreasing (horizon_weights())
   std::vector<RuleSpec> rules{{RuleKind::kAtLeastOnePerInstant, 0.0}};
   JudgeOptions judge;
+  bool joint_positioning = true;  // false: the paper's agents, each at its own best pose
   // Processing budgets in steps (search nodes, judge rank combinations): deterministic
   // stand-ins for the strict time limits a real-time agent uses.
   size_t search_budget = 1u << 20;
-  size_t judge_budget = 1u << 20;
+  size_t judge_budget = 1u << 16;
   // Over DDS only: ranks a sensor agent publishes unasked with its first-ranked proposal, so
   // the judge's IDDFS finds them in its inbox instead of paying a round trip per rank; deeper
   // ranks come on request. The plans, and so the numbers, do not depend on it.
@@ -69,12 +74,17 @@ JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, con
                         const Referee& referee, const AgentOptions& agents);
 JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, const RankProvider& ranks,
                         const Referee& referee, const AgentOptions& agents, const StopPredicate& should_stop);
-// the chosen proposals turned into tasks and the fusion subset of `plan`;
-void apply_decision(const SensorCell& cell, const RankProvider& ranks, const JudgeDecision& decision, DispatchPlan& plan);
-// replanning: each sensor re-positioned alone for its slot's new demand point.
-int replan_individually(const SensorCell& cell, const PoseSearchOptions& search, double threshold, DispatchPlan& plan,
-                        const DispatchRequest& request);
-// Whether the agents may prune: only when every rule is monotone in service.
-bool effective_prune(const AgentOptions& agents, const Referee& referee);
+// the chosen proposals turned into tasks and the fusion subset of `plan` (a sensor told to
+// stand by keeps its pose), and with joint_positioning the fusion subset positioned jointly
+// from the sensors' `states` at `now`;
+void apply_decision(const SensorCell& cell, const AgentOptions& agents, const RankProvider& ranks,
+                    const JudgeDecision& decision, const std::vector<RailState>& states, double now, DispatchPlan& plan);
+// replanning: each sensor re-positioned alone for its slot's new demand point, then, with
+// joint_positioning, the fusion subset jointly.
+int replan_agents(const SensorCell& cell, const AgentOptions& agents, const PoseSearchOptions& search, double threshold,
+                  DispatchPlan& plan, const DispatchRequest& request);
+// How a sensor agent searches under `referee`: dominance pruning only when every rule is
+// monotone in service, [0, ..., 0] offered when one is not, as many ranks as the judge weighs.
+SensorSearchOptions search_options(const AgentOptions& agents, const Referee& referee);
 
 }  // namespace argus

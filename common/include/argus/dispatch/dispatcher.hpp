@@ -105,8 +105,6 @@ class HeuristicDispatcher final : public Dispatcher {
 
  private:
   std::vector<PoseChoice> ask(const std::vector<PoseQuery>& queries) const;
-  void position_fusion_subset(DispatchPlan& plan, const std::vector<RailState>& states, double now,
-                              std::vector<RailState> starts) const;
 
   const SensorCell& cell_;
   DispatchOptions options_;
@@ -129,6 +127,12 @@ class NonDispatcher final : public Dispatcher {
 
 // A plan with one slot per horizon entry and every sensor idle, holding its current pose.
 DispatchPlan start_plan(const SensorCell& cell, const DispatchRequest& request);
+
+// Positions the fusion subset of slot 0 jointly for its fused visibility (seed 000 eq 6, by
+// coordinate ascent: joint_positioning.hpp), each member starting from its goal in `plan`,
+// within what it can reach from `states` by the slot's instant.
+void position_fusion_subset(const SensorCell& cell, const PoseSearchOptions& search, DispatchPlan& plan,
+                            const std::vector<RailState>& states, double now);
 
 // Re-positions every sensor whose task is slot `s` for the slot's (new) planned demand:
 // its best-achievable pose from its current state in the time left.

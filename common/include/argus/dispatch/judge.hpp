@@ -1,15 +1,29 @@
 #pragma once
-// The judge (seed 002 §2.2.3, Fig. 1): when the referee finds the sensors' first-ranked
-// proposals break a rule, it asks for deeper-ranked ones and runs an iterative-deepening
-// depth-first search over the combinations of ranks: depth d lets every sensor use any of
-// its ranks 1..d. At the first depth holding a rule-satisfying combination it takes the one
-// with the highest total visibility (sum of the sensors' v_j). If the time limit passes, or
-// the ranks run out, it falls back to the first-ranked proposals. Outcomes are values.
+// The judge (seed 002 §2.2.3, Fig. 1): it chooses one of the ranked proposals of every sensor
+// so that the combination keeps the referee's rules. Two searches:
+//
+// - `iddfs`, the paper's: when the first-ranked proposals break a rule, an iterative-deepening
+//   depth-first search over the combinations of ranks (depth d lets every sensor use any of
+//   its ranks 1..d); at the first depth holding a rule-satisfying combination it takes the one
+//   with the highest sum of the sensors' v_j. Exponential in the number of sensors.
+// - `branch-and-bound`, ours and the default: every sensor's first `ranks` proposals and
+//   standing by (the judge may always tell a sensor to service nothing), searched depth first
+//   for the combination with the best objective, cutting a branch when an admissible bound
+//   says it cannot beat the best found or cannot keep a counting rule. It starts from a
+//   greedy rule-keeping combination improved by local moves, so it is anytime: stopped early
+//   it returns the best rule-satisfying combination found so far; run to the end, the optimum
+//   over the proposals. The objective is the fused visibility (seed 000 eq 6) of the sensors
+//   servicing each instant, weighted by a_i (eq 5's weights), or the paper's sum of v_j.
+//
+// Both keep the rules whenever they can: a search that ends without a rule-satisfying
+// combination hands over to the greedy construction (`repaired`), and only when that fails
+// too does a decision break a rule, naming it. Outcomes are values, not exceptions.
 
 #include "argus/core/budget.hpp"
 #include "argus/dispatch/referee.hpp"
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,29 +32,67 @@ namespace argus {
 // The r-th ranked proposal of a sensor (r >= 1), or nullptr when it has fewer.
 using RankProvider = std::function<const ServicePlan*(size_t sensor, size_t rank)>;
 
+enum class JudgeKind { kBranchAndBound, kIddfs };
+enum class JudgeObjective {
+  kFusedVisibility,   // sum_i a_i v_f(instant i) of the sensors servicing i, at their proposed poses
+  kSumOfVisibilities  // sum_j v_j, the sensors' own combined visibilities (seed 002)
+};
+std::string to_string(JudgeKind kind);
+std::string to_string(JudgeObjective objective);
+
 enum class JudgeStatus {
-  kNoConflict,          // the first-ranked proposals satisfied every rule
-  kResolved,            // a rule-satisfying combination was found
-  kFallbackTimeout,     // time ran out first: first-ranked proposals
-  kFallbackNoSolution,  // every rank was searched and none satisfies the rules
+  kNoConflict,          // iddfs: the first-ranked proposals satisfied every rule
+  kResolved,            // the best rule-satisfying combination (iddfs: at its depth)
+  kBestFound,           // time ran out: the best rule-satisfying combination found so far
+  kRepaired,            // the search found none; the greedy construction keeps the rules
+  kFallbackTimeout,     // time ran out and no rule-satisfying combination was found
+  kFallbackNoSolution,  // no combination of the proposals satisfies the rules
 };
 std::string to_string(JudgeStatus status);
+// Whether a decision with this status keeps every rule.
+bool keeps_rules(JudgeStatus status);
 
 struct JudgeOptions {
-  size_t max_depth = 16;   // deepest rank ever requested
-  bool all_depths = false;  // keep deepening after a solution, keeping the best (for studies)
+  JudgeKind kind = JudgeKind::kBranchAndBound;
+  JudgeObjective objective = JudgeObjective::kFusedVisibility;
+  size_t ranks = 4;         // branch-and-bound: ranks of every sensor it weighs (besides standing by)
+  size_t max_depth = 16;    // iddfs: deepest rank ever requested
+  bool all_depths = false;  // iddfs: keep deepening after a solution, keeping the best (for studies)
 };
+
+// The ranks a sensor agent must be able to offer for a judge with `options`.
+size_t ranks_needed(const JudgeOptions& options);
+
+// Rank 0 in a decision: the sensor stands by ([0, ..., 0] of the judge's own making).
+constexpr size_t kStandBy = 0;
 
 struct JudgeDecision {
   JudgeStatus status = JudgeStatus::kNoConflict;
-  std::vector<size_t> ranks;  // chosen rank per sensor (1-based)
-  double total_visibility = 0.0;
+  std::vector<size_t> ranks;  // chosen rank per sensor (1-based), or kStandBy
+  double total_visibility = 0.0;  // the objective of the chosen combination
+  // Branch-and-bound: an upper bound of the objective over every combination of the
+  // proposals weighed (equal to total_visibility when resolved). +inf for iddfs.
+  double bound = std::numeric_limits<double>::infinity();
   size_t depth = 1;
-  size_t evaluated = 0;  // rank combinations checked against the rules
-  std::vector<Violation> violations;  // of the chosen combination (empty unless a fallback)
+  size_t evaluated = 0;  // combinations checked against the rules (iddfs) or search nodes (branch-and-bound)
+  std::vector<Violation> violations;  // of the chosen combination: empty unless it breaks a rule
 };
 
-JudgeDecision judge(size_t sensors, const RankProvider& ranks, const Referee& referee, const RuleContext& context,
-                    const JudgeOptions& options, const StopPredicate& should_stop);
+// What the judge decides over: the rules' context and the horizon weights a_i.
+struct JudgeInput {
+  size_t sensors = 0;
+  const RankProvider* ranks = nullptr;
+  const Referee* referee = nullptr;
+  RuleContext context;
+  const std::vector<double>* weights = nullptr;
+};
+
+JudgeDecision judge(const JudgeInput& input, const JudgeOptions& options, const StopPredicate& should_stop);
+
+// The judge's objective for a combination (one rank per sensor, kStandBy allowed).
+double judge_objective(const JudgeInput& input, JudgeObjective objective, const std::vector<size_t>& ranks);
+
+// The proposals of a combination as the referee reads them (nullptr: standing by).
+ProposalSet proposals_of(const JudgeInput& input, const std::vector<size_t>& ranks);
 
 }  // namespace argus

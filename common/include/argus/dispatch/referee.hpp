@@ -5,11 +5,18 @@
 
 #include "argus/dispatch/sensor_search.hpp"
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace argus {
+
+// How many sensors may service each instant under a rule that counts them.
+struct CountLimits {
+  size_t at_least = 0;
+  size_t at_most = std::numeric_limits<size_t>::max();
+};
 
 // What the rules may look at besides the proposals: the cell and the horizon's demands.
 struct RuleContext {
@@ -29,6 +36,12 @@ class RefereeRule {
   // True when servicing more instants can never break the rule. The sensor agents' dominance
   // pruning drops combinations that service less, so it is only safe under such rules.
   virtual bool monotone_in_service() const { return true; }
+  // What a judge may rely on while it builds a combination, beyond checking the finished one
+  // with broken_at: the service counts a counting rule allows at every instant, and the fused
+  // visibility a rule demands at every instant (0: none). A rule of another kind keeps the
+  // defaults, and a judge then only learns at the end whether a combination keeps it.
+  virtual CountLimits count_limits() const { return {}; }
+  virtual double fused_visibility_floor() const { return 0.0; }
 };
 
 // "At least one sensor must be assigned to each demand instant" (the paper's rule).
@@ -36,6 +49,7 @@ class AtLeastOnePerInstant final : public RefereeRule {
  public:
   std::string name() const override { return "at-least-one-per-instant"; }
   std::vector<size_t> broken_at(const ProposalSet& proposals, const RuleContext& context) const override;
+  CountLimits count_limits() const override { return {1, CountLimits{}.at_most}; }
 };
 
 // At most k sensors per demand instant (the fusion-subset size of seed 000).
@@ -45,6 +59,7 @@ class AtMostKPerInstant final : public RefereeRule {
   std::string name() const override { return "at-most-k-per-instant"; }
   std::vector<size_t> broken_at(const ProposalSet& proposals, const RuleContext& context) const override;
   bool monotone_in_service() const override { return false; }
+  CountLimits count_limits() const override { return {0, k_}; }
 
  private:
   size_t k_;
@@ -58,6 +73,7 @@ class MinFusedVisibility final : public RefereeRule {
   explicit MinFusedVisibility(double v_min) : v_min_(v_min) {}
   std::string name() const override { return "min-fused-visibility"; }
   std::vector<size_t> broken_at(const ProposalSet& proposals, const RuleContext& context) const override;
+  double fused_visibility_floor() const override { return v_min_; }
 
  private:
   double v_min_;
@@ -77,6 +93,9 @@ class Referee {
   std::vector<Violation> violations(const ProposalSet& proposals, const RuleContext& context) const;
   bool satisfied(const ProposalSet& proposals, const RuleContext& context) const;
   bool monotone_in_service() const;
+  // Every rule's count limits together (the tightest of each), and the highest fused floor.
+  CountLimits count_limits() const;
+  double fused_visibility_floor() const;
 
  private:
   std::vector<std::shared_ptr<const RefereeRule>> rules_;

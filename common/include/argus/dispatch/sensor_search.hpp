@@ -10,6 +10,14 @@
 // Dominance pruning: a combination whose trailing skipped instants include one the sensor
 // could have serviced from its last pose is never searched to a leaf: servicing that instant
 // instead adds a_i v_ij > 0 and changes nothing before it, so it cannot rank first.
+//
+// Keeping the best `keep` only (what a judge can ask for) turns the walk into a branch and
+// bound: below a node, instant l adds at most a_l times a ceiling of v_s over every pose the
+// sensor can reach by t_l from where it starts (a superset of what any path reaches, and the
+// model's variance floors over those distances: sensor_cell.hpp), so a subtree whose best
+// case stays below the keep-th combination found is cut. The ranks kept equal the first
+// `keep` of the full ranking. Nodes whose feasible region was met before reuse its pose
+// (a fast sensor reaches the whole rail from anywhere: one pose search per instant).
 
 #include "argus/core/budget.hpp"
 #include "argus/dispatch/pose_search.hpp"
@@ -45,11 +53,19 @@ struct SearchOutcome {
   std::vector<ServicePlan> ranked;  // acceptable combinations, best first
   std::size_t nodes = 0;            // search-tree nodes expanded
   std::size_t pruned = 0;           // leaves cut by dominance
+  std::size_t bounded = 0;          // subtrees cut by the bound (keep > 0)
+  std::size_t pose_searches = 0;    // feasible regions searched for a best pose (the cost)
 };
 
 struct SensorSearchOptions {
   PoseSearchOptions positioning;
   bool prune = true;
+  // Rank only the best `keep` combinations (0: all of them).
+  size_t keep = 0;
+  // Always offer [0, ..., 0] (standing by) after the ranked ones, so that a judge can meet
+  // rules that servicing more can break (at most k per instant) at any horizon, the last
+  // instant of a run included; otherwise internal rule 2 holds.
+  bool offer_standby = false;
 };
 
 // Runs the search for one sensor from `state`. `should_stop` is called once per node; when
