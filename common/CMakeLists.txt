@@ -30,6 +30,7 @@ add_library(argus_core
   src/agents/seed002_agents.cpp
   src/agents/fusion_agent.cpp
   src/study/optimality_gap.cpp
+  src/study/judge_at_size.cpp
   src/optimize/flexible_tolerance.cpp
   src/optimize/initial_configuration.cpp
   src/fusion/optimal_region.cpp

@@ -32,7 +32,7 @@ argus_test(agents_test agents/agents_test.cpp)
 # Multi-process tests on loopback. Each uses its own DDS domain so they can run in parallel.
 if(ARGUS_WITH_DDS)
   set(ARGUS_DOMAIN 101)
-  foreach(scenario naish2001-straight naish2001-parabolic bakhtari2008-sim)
+  foreach(scenario naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight)
     add_test(NAME launch_equivalence_${scenario}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_equivalence_test.sh
                      $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim>
@@ -44,7 +44,7 @@ if(ARGUS_WITH_DDS)
   # same numbers as the single-process run too.
   add_test(NAME launch_equivalence_rank_requests
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rank_requests_test.sh
-                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} 104)
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} 105)
   set_tests_properties(launch_equivalence_rank_requests PROPERTIES TIMEOUT 300)
   add_test(NAME launch_faults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_faults_test.sh

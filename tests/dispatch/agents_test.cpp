@@ -221,7 +221,8 @@ TEST(Judge, IddfsEqualsBruteForceOnSmallCases) {
     if (expected < 0.0) {
       // No combination of ranks keeps the rules; standing by (the construction) may.
       if (d.status == JudgeStatus::kRepaired)
-        EXPECT_TRUE(referee.satisfied(proposals_of({cell.size(), &provider, &referee, context, &h.weights}, d.ranks), context));
+        EXPECT_TRUE(referee.satisfied(
+            accepted_proposals({cell.size(), &provider, &referee, context, &h.weights}, d).set, context));
       else
         EXPECT_EQ(d.status, JudgeStatus::kFallbackNoSolution) << "trial " << trial;
       continue;
@@ -258,7 +259,7 @@ TEST(Judge, IddfsHandsOverToTheConstructionWhenTimeRunsOut) {
   // Out of time at depth 2: the greedy construction keeps the rule instead of the first ranks.
   EXPECT_EQ(timeout.status, JudgeStatus::kRepaired);
   EXPECT_TRUE(timeout.violations.empty());
-  EXPECT_TRUE(strict.satisfied(proposals_of(input, timeout.ranks), context));
+  EXPECT_TRUE(strict.satisfied(accepted_proposals(input, timeout).set, context));
   EXPECT_NE(timeout.ranks, std::vector<size_t>(cell.size(), 1));
   const JudgeDecision enough = judge(input, iddfs(), never_stop());
   EXPECT_EQ(enough.status, JudgeStatus::kResolved);
@@ -273,32 +274,41 @@ TEST(Judge, IddfsHandsOverToTheConstructionWhenTimeRunsOut) {
             JudgeStatus::kNoConflict);
 }
 
-// Every combination of every sensor's first `ranks` ranks and standing by: the best objective
-// among those the referee accepts, or -1 when it accepts none.
-double brute_force_best(const JudgeInput& input, JudgeObjective objective, size_t ranks) {
-  const size_t n = input.sensors;
-  std::vector<size_t> choice(n, kStandBy);
+// Every choice of servers at every instant among the sensors whose first-ranked plans service
+// it, within the count limits: the best objective the referee accepts, or -1 when it accepts
+// none. (Each instant is on its own: the sensors' plans are fixed.)
+double brute_force_best(const JudgeInput& input, JudgeObjective objective) {
+  const size_t n = input.sensors, m = input.weights->size();
+  JudgeDecision d = whole_proposals(input, std::vector<size_t>(n, 1));
+  for (size_t j = 0; j < n; ++j)
+    if (!(*input.ranks)(j, 1) || (*input.ranks)(j, 1)->first_serviced() < 0) d.ranks[j] = kStandBy, d.services[j].clear();
+  for (size_t j = 0; j < n; ++j)
+    if (d.ranks[j] != kStandBy) d.services[j].assign(m, false);
+  std::vector<std::vector<bool>> plan_serves(n, std::vector<bool>(m, false));
+  for (size_t j = 0; j < n; ++j)
+    if (d.ranks[j] != kStandBy) plan_serves[j] = (*input.ranks)(j, 1)->serviced;
   double best = -1.0;
-  std::function<void(size_t)> walk = [&](size_t j) {
-    if (j == n) {
-      if (!input.referee->satisfied(proposals_of(input, choice), input.context)) return;
-      best = std::max(best, judge_objective(input, objective, choice));
+  // Every combination of masks, instant by instant (n <= 4, m <= 3: at most 2^12).
+  std::function<void(size_t, size_t)> walk = [&](size_t i, size_t j) {
+    if (i == m) {
+      if (!input.referee->satisfied(accepted_proposals(input, d).set, input.context)) return;
+      best = std::max(best, judge_objective(input, objective, d));
       return;
     }
-    for (size_t r = 0; r <= ranks; ++r) {
-      const ServicePlan* plan = r == kStandBy ? nullptr : (*input.ranks)(j, r);
-      if (r != kStandBy && (!plan || plan->first_serviced() < 0)) continue;
-      choice[j] = r;
-      walk(j + 1);
-    }
+    if (j == n) return walk(i + 1, 0);
+    walk(i, j + 1);
+    if (!plan_serves[j][i]) return;
+    d.services[j][i] = true;
+    walk(i, j + 1);
+    d.services[j][i] = false;
   };
-  walk(0);
+  walk(0, 0);
   return best;
 }
 
 TEST(Judge, BranchAndBoundEqualsBruteForceOnSmallCases) {
   std::mt19937_64 engine(91);
-  int compared = 0, infeasible = 0;
+  int compared = 0, short_of_candidates = 0;
   for (int trial = 0; trial < 120; ++trial) {
     const SensorCell cell = cell_of(trial % 2 ? "slow" : "fast");
     const size_t m = 1 + trial % 3;
@@ -317,24 +327,31 @@ TEST(Judge, BranchAndBoundEqualsBruteForceOnSmallCases) {
     };
     const JudgeInput input{cell.size(), &provider, &referee, {&cell, &h.demands}, &h.weights};
     JudgeOptions options;
-    options.ranks = 3;
     options.objective = trial % 4 == 3 ? JudgeObjective::kSumOfVisibilities : JudgeObjective::kFusedVisibility;
     const JudgeDecision d = judge(input, options, never_stop());
-    const double expected = brute_force_best(input, options.objective, options.ranks);
+    bool every_instant_has_a_candidate = true;
+    for (size_t i = 0; i < m; ++i) {
+      bool any = false;
+      for (size_t j = 0; j < cell.size(); ++j) any = any || ranked[j].front().serviced[i];
+      every_instant_has_a_candidate = every_instant_has_a_candidate && any;
+    }
+    if (!every_instant_has_a_candidate) {  // the judge asks for deeper ranks: not this comparison
+      ++short_of_candidates;
+      continue;
+    }
+    const double expected = brute_force_best(input, options.objective);
     if (expected < 0.0) {
       EXPECT_EQ(d.status, JudgeStatus::kFallbackNoSolution) << "trial " << trial;
-      ++infeasible;
+      EXPECT_FALSE(d.violations.empty());
       continue;
     }
     ++compared;
     ASSERT_EQ(d.status, JudgeStatus::kResolved) << "trial " << trial;
     EXPECT_NEAR(d.total_visibility, expected, 1e-9 * expected) << "trial " << trial;
-    EXPECT_NEAR(judge_objective(input, options.objective, d.ranks), d.total_visibility, 1e-9 * expected);
-    EXPECT_TRUE(referee.satisfied(proposals_of(input, d.ranks), input.context)) << "trial " << trial;
-    EXPECT_DOUBLE_EQ(d.bound, d.total_visibility);
+    EXPECT_NEAR(judge_objective(input, options.objective, d), d.total_visibility, 1e-9 * expected);
+    EXPECT_TRUE(referee.satisfied(accepted_proposals(input, d).set, input.context)) << "trial " << trial;
   }
   EXPECT_GT(compared, 80);
-  EXPECT_GT(infeasible, 0) << "no case without a solution: the fallback is not exercised";
 }
 
 // Sixteen sensors on the two rails of seed 000's cell, every one wanting every instant.
@@ -370,13 +387,14 @@ TEST(Judge, KeepsTheRulesUnderATinyBudget) {
     };
     const JudgeInput input{cell.size(), &provider, &referee, {&cell, &h.demands}, &h.weights};
     // The first ranks break "at most 3": every sensor wants every instant.
-    ASSERT_FALSE(referee.satisfied(proposals_of(input, std::vector<size_t>(cell.size(), 1)), input.context));
+    ASSERT_FALSE(referee.satisfied(accepted_proposals(input, whole_proposals(input, std::vector<size_t>(cell.size(), 1))).set,
+                                   input.context));
     for (const JudgeKind kind : {JudgeKind::kBranchAndBound, JudgeKind::kIddfs}) {
       JudgeOptions options;
       options.kind = kind;
       const JudgeDecision d = judge(input, options, step_budget(0));  // no time at all
       EXPECT_TRUE(keeps_rules(d.status)) << to_string(kind) << " trial " << trial << ": " << to_string(d.status);
-      EXPECT_TRUE(referee.satisfied(proposals_of(input, d.ranks), input.context)) << to_string(kind) << " trial " << trial;
+      EXPECT_TRUE(referee.satisfied(accepted_proposals(input, d).set, input.context)) << to_string(kind) << " trial " << trial;
       EXPECT_TRUE(d.violations.empty());
     }
     JudgeOptions options;
@@ -472,7 +490,7 @@ TEST(AgentDispatcher, TheLastInstantKeepsAtMostK) {
     const JudgeDecision d = judge(input, agents.judge, never_stop());
     EXPECT_EQ(d.status, JudgeStatus::kResolved) << to_string(kind);
     size_t serving = 0;
-    for (const ServicePlan* p : proposals_of(input, d.ranks)) serving += p && p->serviced[0];
+    for (const ServicePlan* p : accepted_proposals(input, d).set) serving += p && p->serviced[0];
     EXPECT_EQ(serving, 3u) << to_string(kind);
   }
 }

@@ -77,8 +77,11 @@ TEST_P(DispatcherContract, PlansAreConsistentAndFeasible) {
     // Every goal is reachable by its demand instant (preassigned ones may use the time of
     // the intervals before theirs, so check against their own slot's instant).
     const double dt = plan.slots[task.slot].planned.time - in.request().now;
+    // A preassigned agent may be released from the instants of its plan before its slot, and
+    // then reach its pose directly: the same region up to rounding (the judge's own slack).
     const FeasibleRegion region = feasible_region(in.cell, i, in.states[i], dt);
-    EXPECT_TRUE(region.positions.contains(task.goal.u)) << "sensor " << i;
+    EXPECT_GE(task.goal.u, region.positions.lo - 1e-9) << "sensor " << i;
+    EXPECT_LE(task.goal.u, region.positions.hi + 1e-9) << "sensor " << i;
     EXPECT_GE(task.goal.alpha, region.angles.lo - 1e-12);
     EXPECT_LE(task.goal.alpha, region.angles.hi + 1e-12);
   }

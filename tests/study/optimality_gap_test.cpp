@@ -1,3 +1,4 @@
+#include "argus/study/judge_at_size.hpp"
 #include "argus/study/optimality_gap.hpp"
 
 #include <gtest/gtest.h>
@@ -38,6 +39,37 @@ TEST(OptimalityGap, OracleFindsTheBestJointChoiceOnAHandCase) {
   EXPECT_EQ(summary.oracle_satisfiable, 2u);
   EXPECT_DOUBLE_EQ(summary.mean_ratio, 0.75);
   EXPECT_DOUBLE_EQ(summary.worst_ratio, 0.5);
+}
+
+// The branch-and-bound judge stopped early against the same search run to its end, on cells of
+// 8 and 16 sensors whose first ranks all break "at most 3": the budget-limited one always keeps
+// the rules and never beats the optimum, and the IDDFS beside it keeps them too (by the
+// hand-over). Seed 002's IDDFS, which takes proposals whole, comes out well below.
+TEST(JudgeAtSize, AnEarlyStopKeepsTheRulesAndComesCloseToTheOptimum) {
+  size_t compared = 0;
+  double iddfs_sum = 0.0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const size_t n = seed % 2 ? 8 : 16;
+    const JudgeCase c = make_judge_case(seed, n, 3, 3);
+    const RankProvider ranks = c.provider();
+    const JudgeInput input = c.input(ranks);
+    JudgeOptions iddfs = c.agents.judge;
+    iddfs.kind = JudgeKind::kIddfs;
+    const JudgeDecision rushed = judge(input, c.agents.judge, step_budget(0));
+    const JudgeDecision paper = judge(input, iddfs, step_budget(50));
+    const JudgeDecision exact = judge(input, c.agents.judge, never_stop());
+    const JudgeComparison cmp = compare_with_exact(c, rushed, paper, exact);
+    EXPECT_TRUE(cmp.exact_complete) << "seed " << seed;
+    if (!cmp.feasible) continue;
+    ++compared;
+    EXPECT_TRUE(cmp.judge_kept_rules) << "seed " << seed;
+    EXPECT_TRUE(cmp.iddfs_kept_rules) << "seed " << seed;
+    EXPECT_LE(cmp.ratio, 1.0 + 1e-12) << "seed " << seed;
+    EXPECT_GE(cmp.ratio, 0.9) << "seed " << seed;
+    iddfs_sum += cmp.iddfs_ratio;
+  }
+  EXPECT_GT(compared, 8u);
+  EXPECT_LT(iddfs_sum / static_cast<double>(compared), 0.95);
 }
 
 }  // namespace

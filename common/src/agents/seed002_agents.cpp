@@ -108,7 +108,9 @@ DecisionMessage JudgeAgent::decide(const TickMessage& tick, const ForecastMessag
   if (conflict || agents_.judge.kind == JudgeKind::kBranchAndBound) {
     decision = arbitrate(cell_, horizon, ranks, referee_, agents_, deadline);
   } else {
-    decision.ranks.assign(cell_.size(), 1);  // the referee found the first choices lawful
+    // The referee found the first choices lawful.
+    const JudgeInput input{cell_.size(), &ranks, &referee_, {&cell_, &horizon.demands}, &horizon.weights};
+    decision = whole_proposals(input, std::vector<size_t>(cell_.size(), 1));
   }
   apply_decision(cell_, agents_, ranks, decision, tick.states, tick.time, plan);
   plan_ = plan;

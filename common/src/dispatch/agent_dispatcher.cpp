@@ -71,21 +71,23 @@ JudgeDecision arbitrate(const SensorCell& cell, const HorizonInput& horizon, con
 void apply_decision(const SensorCell& cell, const AgentOptions& agents, const RankProvider& ranks,
                     const JudgeDecision& decision, const std::vector<RailState>& states, double now, DispatchPlan& plan) {
   plan.coordination = to_string(decision.status);
+  std::vector<double> first_visibility(cell.size(), 0.0);
   for (size_t j = 0; j < cell.size(); ++j) {
     if (decision.ranks[j] == kStandBy) continue;  // idle where it is (start_plan)
     const ServicePlan* chosen = ranks(j, decision.ranks[j]);
     if (!chosen) continue;
-    const int first = chosen->first_serviced();
-    SensorTask& task = plan.tasks[j];
-    task.goal = chosen->poses[first < 0 ? 0 : first];
-    if (first < 0) continue;  // [0, ..., 0]: idle, following
-    task.role = first == 0 ? Role::kAssigned : Role::kPreassigned;
-    task.slot = first;
-    if (first == 0) plan.fusion_subset.push_back(j);
+    const std::vector<bool>& services = decision.services[j];
+    const auto first = std::find(services.begin(), services.end(), true);
+    if (first == services.end()) continue;
+    const int slot = static_cast<int>(first - services.begin());
+    plan.tasks[j] = {slot == 0 ? Role::kAssigned : Role::kPreassigned, slot, chosen->poses[static_cast<size_t>(slot)]};
+    if (slot == 0) {
+      plan.fusion_subset.push_back(j);
+      first_visibility[j] = chosen->visibilities[0];
+    }
   }
-  std::stable_sort(plan.fusion_subset.begin(), plan.fusion_subset.end(), [&](size_t a, size_t b) {
-    return ranks(a, decision.ranks[a])->visibilities[0] > ranks(b, decision.ranks[b])->visibilities[0];
-  });
+  std::stable_sort(plan.fusion_subset.begin(), plan.fusion_subset.end(),
+                   [&](size_t a, size_t b) { return first_visibility[a] > first_visibility[b]; });
   if (agents.joint_positioning) position_fusion_subset(cell, agents.search.positioning, plan, states, now);
 }
 

@@ -1,6 +1,12 @@
 #pragma once
-// The judge's branch and bound over combinations of proposals (judge.hpp), and the greedy
-// construction it starts from, which also repairs the IDDFS's fallback. Private to dispatch/.
+// The branch-and-bound judge's search (judge.hpp), private to dispatch/.
+//
+// Every sensor's proposal may be accepted in part: a sensor told to skip some of the instants
+// its plan services can still reach every pose of the others (it has more time, and the
+// motion through the skipped pose was itself admissible). So once each sensor's plan is fixed,
+// who services an instant is a choice of that instant alone: at most `at_most` and at least
+// `at_least` of the sensors whose plans service it, for the best value there. The search
+// solves those choices one instant at a time, each by a branch and bound over subsets.
 
 #include "argus/dispatch/judge.hpp"
 
@@ -9,78 +15,42 @@
 
 namespace argus::detail {
 
-// What one sensor adds to one instant: its information matrix R^-1 at its proposed pose in
-// the leading d x d block (fused objective), or [v_ij] in the top-left entry (sum objective).
-// Fixed 3 x 3 storage keeps the search's arithmetic free of size checks.
+// What one sensor's plan adds to one instant: its information matrix R^-1 at its proposed
+// pose in the leading d x d block (fused objective), or [v_ij] in the top-left entry (sum
+// objective). Fixed 3 x 3 storage keeps the arithmetic free of size checks.
 using Contribution = Eigen::Matrix3d;
 
-// One way a sensor can take part in a round: one of its proposals, or standing by.
-struct Option {
-  size_t rank = kStandBy;
-  std::vector<bool> serves;                // per horizon instant
-  std::vector<Contribution> contribution;  // per instant (zero where it does not serve)
+struct Candidate {
+  size_t sensor = 0;
+  Contribution contribution = Contribution::Zero();
 };
 
-// The proposals weighed, as contributions to every instant, with the rules' limits.
-class CombinationProblem {
+// The value of an instant under an objective: v_f of the summed information, or the sum.
+class InstantValue {
  public:
-  CombinationProblem(const JudgeInput& input, const JudgeOptions& options);
-
-  size_t sensors() const { return options_.size(); }
-  size_t instants() const { return weights_.size(); }
-  const std::vector<Option>& options(size_t sensor) const { return options_[sensor]; }
-  const Option& option(size_t sensor, size_t index) const { return options_[sensor][index]; }
-  size_t standby(size_t sensor) const { return options_[sensor].size() - 1; }  // always last
-  double weight(size_t instant) const { return weights_[instant]; }
+  InstantValue(JudgeObjective objective, MatrixNorm norm, int dimension);
+  double operator()(const Contribution& total) const;
   int dimension() const { return dimension_; }  // of the contributions: d (fused) or 1 (sum)
-  const CountLimits& limits() const { return limits_; }
-  double fused_floor() const { return fused_floor_; }
   bool fused() const { return objective_ == JudgeObjective::kFusedVisibility; }
 
-  // The value of one instant whose servicing sensors' contributions add up to `total`.
-  double instant_value(const Contribution& total) const;
-  // The objective of a combination (an option index per sensor), summed in sensor order.
-  double objective(const std::vector<size_t>& choice) const;
-  // Whether the combination keeps every rule (the referee's own check).
-  bool lawful(const std::vector<size_t>& choice) const;
-  std::vector<Violation> violations(const std::vector<size_t>& choice) const;
-  std::vector<size_t> ranks_of(const std::vector<size_t>& choice) const;
-  // Whether two sensors' options are the same in every respect but who offers them.
-  bool interchangeable(size_t a, size_t b) const;
-
  private:
-  const JudgeInput& input_;
   JudgeObjective objective_;
   MatrixNorm norm_;
   int dimension_;
-  std::vector<double> weights_;
-  std::vector<std::vector<Option>> options_;
-  CountLimits limits_;
-  double fused_floor_;
 };
 
-struct Combination {
-  std::vector<size_t> choice;  // option index per sensor
+struct InstantChoice {
+  std::vector<size_t> servers;  // indices into the candidates, ascending
   double value = 0.0;
-  bool lawful = false;
+  bool complete = true;  // the search proved it best (false: stopped early, the best found)
+  bool lawful = true;    // the count limits (and a fused floor) hold
 };
 
-// Greedy: stand everyone by, meet the lower count limits with the options that cover the
-// most instants still short (best gain first), never above the upper limits; then steepest
-// ascent over moves of one sensor to another option, or of one in and one out at an instant
-// that is full. Polynomial; it keeps the rules whenever it finds a way to.
-Combination construct(const CombinationProblem& problem);
-
-struct SearchResult {
-  std::optional<Combination> best;  // the best lawful combination found
-  bool complete = false;            // the whole tree was searched: `best` is optimal
-  double bound = 0.0;               // upper bound of the objective at the root
-  size_t nodes = 0;
-};
-
-// Depth first over the sensors (strongest first), each branch one of its options, cut where
-// the admissible bound cannot beat the incumbent or a count limit can no longer be met.
-SearchResult branch_and_bound(const CombinationProblem& problem, std::optional<Combination> incumbent,
-                              const StopPredicate& should_stop);
+// The best servers of one instant: greedy additions and exchanges first, then (unless
+// `should_stop` says stop at once) a depth-first branch and bound over subsets, whose bound
+// is lambda_min(F + sum I) <= <W, F> + (the largest <W, I> of the remaining candidates) for
+// unit-trace positive semi-definite weightings W (v_f <= lambda_min under both norms).
+InstantChoice best_servers(const std::vector<Candidate>& candidates, const InstantValue& value,
+                           const CountLimits& limits, double fused_floor, const StopPredicate& should_stop);
 
 }  // namespace argus::detail

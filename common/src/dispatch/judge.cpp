@@ -3,6 +3,8 @@
 #include "combination_search.hpp"
 
 #include <algorithm>
+#include <numeric>
+#include <optional>
 
 namespace argus {
 
@@ -32,25 +34,79 @@ size_t ranks_needed(const JudgeOptions& options) {
   return options.kind == JudgeKind::kIddfs ? options.max_depth : options.ranks;
 }
 
-ProposalSet proposals_of(const JudgeInput& input, const std::vector<size_t>& ranks) {
-  ProposalSet set(input.sensors, nullptr);
-  for (size_t j = 0; j < input.sensors; ++j)
-    if (ranks[j] != kStandBy) set[j] = (*input.ranks)(j, ranks[j]);
-  return set;
+JudgeDecision whole_proposals(const JudgeInput& input, const std::vector<size_t>& ranks) {
+  JudgeDecision d;
+  d.ranks = ranks;
+  d.services.resize(input.sensors);
+  for (size_t j = 0; j < input.sensors; ++j) {
+    const ServicePlan* plan = ranks[j] == kStandBy ? nullptr : (*input.ranks)(j, ranks[j]);
+    if (plan) d.services[j] = plan->serviced;
+  }
+  return d;
 }
 
-double judge_objective(const JudgeInput& input, JudgeObjective objective, const std::vector<size_t>& ranks) {
-  JudgeOptions options;
-  options.objective = objective;
-  options.ranks = *std::max_element(ranks.begin(), ranks.end());
-  const detail::CombinationProblem problem(input, options);
-  std::vector<size_t> choice(input.sensors);
+AcceptedProposals accepted_proposals(const JudgeInput& input, const JudgeDecision& decision) {
+  AcceptedProposals out;
+  out.plans.reserve(input.sensors);
+  std::vector<bool> taken(input.sensors, false);
   for (size_t j = 0; j < input.sensors; ++j) {
-    const auto& opts = problem.options(j);
-    const auto it = std::find_if(opts.begin(), opts.end(), [&](const detail::Option& o) { return o.rank == ranks[j]; });
-    choice[j] = it == opts.end() ? problem.standby(j) : static_cast<size_t>(it - opts.begin());
+    const ServicePlan* plan = decision.ranks[j] == kStandBy ? nullptr : (*input.ranks)(j, decision.ranks[j]);
+    if (!plan) continue;
+    ServicePlan accepted = *plan;
+    for (size_t i = 0; i < accepted.serviced.size(); ++i) {
+      const bool serves = accepted.serviced[i] && decision.services[j][i];
+      accepted.combined -= serves || !accepted.serviced[i] ? 0.0 : (*input.weights)[i] * accepted.visibilities[i];
+      accepted.serviced[i] = serves;
+      if (!serves) accepted.visibilities[i] = 0.0;
+    }
+    taken[j] = accepted.first_serviced() >= 0;
+    out.plans.push_back(std::move(accepted));
   }
-  return problem.objective(choice);
+  out.set.assign(input.sensors, nullptr);
+  size_t next = 0;
+  for (size_t j = 0; j < input.sensors; ++j) {
+    const ServicePlan* plan = decision.ranks[j] == kStandBy ? nullptr : (*input.ranks)(j, decision.ranks[j]);
+    if (!plan) continue;
+    if (taken[j]) out.set[j] = &out.plans[next];
+    ++next;
+  }
+  return out;
+}
+
+namespace {
+
+detail::Contribution contribution_of(const JudgeInput& input, JudgeObjective objective, const ServicePlan& plan,
+                                     size_t i) {
+  detail::Contribution c = detail::Contribution::Zero();
+  if (objective == JudgeObjective::kSumOfVisibilities) {
+    c(0, 0) = plan.visibilities[i];
+    return c;
+  }
+  const SensorCell& cell = *input.context.cell;
+  const auto info = sensor_information(cell, plan.sensor, plan.poses[i], (*input.context.demands)[i]);
+  if (info) c.topLeftCorner(cell.dimension, cell.dimension) = *info;
+  return c;
+}
+
+detail::InstantValue instant_value(const JudgeInput& input, JudgeObjective objective) {
+  return {objective, input.context.cell->norm, input.context.cell->dimension};
+}
+
+}  // namespace
+
+double judge_objective(const JudgeInput& input, JudgeObjective objective, const JudgeDecision& decision) {
+  const detail::InstantValue value = instant_value(input, objective);
+  double total = 0.0;
+  for (size_t i = 0; i < input.weights->size(); ++i) {
+    detail::Contribution sum = detail::Contribution::Zero();
+    for (size_t j = 0; j < input.sensors; ++j) {
+      if (decision.ranks[j] == kStandBy || !decision.services[j][i]) continue;
+      const ServicePlan* plan = (*input.ranks)(j, decision.ranks[j]);
+      if (plan && plan->serviced[i]) sum += contribution_of(input, objective, *plan, i);
+    }
+    total += (*input.weights)[i] * value(sum);
+  }
+  return total;
 }
 
 namespace {
@@ -136,21 +192,139 @@ class RankSearch {
 
 namespace {
 
-// A combination that keeps the rules when the search found none: the greedy construction
-// over every rank the search saw (kRepaired), or, when even that breaks a rule, the
-// construction's combination anyway (it never exceeds a count limit) with what it breaks.
-void hand_over_to_construction(const JudgeInput& input, JudgeOptions options, size_t ranks_seen, JudgeDecision& decision) {
-  options.ranks = std::max<size_t>(ranks_seen, 1);
-  const detail::CombinationProblem problem(input, options);
-  const detail::Combination c = detail::construct(problem);
-  decision.ranks = problem.ranks_of(c.choice);
-  decision.total_visibility = c.value;
-  if (c.lawful) {
-    decision.status = JudgeStatus::kRepaired;
-    decision.violations.clear();
-  } else {
-    decision.violations = problem.violations(c.choice);
+// The branch-and-bound judge's choice (see judge.hpp): each sensor's plan, who services
+// every instant, and how it went.
+class ServiceChoice {
+ public:
+  ServiceChoice(const JudgeInput& input, JudgeObjective objective, size_t ranks)
+      : input_(input), objective_(objective), value_(instant_value(input, objective)), deepest_(ranks),
+        limits_(input.referee->count_limits()), floor_(input.referee->fused_visibility_floor()),
+        plans_(input.sensors, kStandBy), choices_(input.weights->size()) {
+    for (size_t j = 0; j < input.sensors; ++j) {
+      const ServicePlan* first = (*input.ranks)(j, 1);
+      if (first && first->first_serviced() >= 0) plans_[j] = 1;
+    }
   }
+
+  JudgeDecision decide(const StopPredicate& should_stop) {
+    choose_all(stop_at_once());  // greedy choices, to see which instants are short
+    while (repair_one()) choose_all(stop_at_once());
+    // Then each instant in order of its weight, proved best while the budget lasts.
+    std::vector<size_t> order(choices_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return weight(a) > weight(b); });
+    for (size_t i : order) choices_[i] = detail::best_servers(candidates(i), value_, limits_, floor_, should_stop);
+    return decision();
+  }
+
+ private:
+  static StopPredicate stop_at_once() {
+    return [] { return true; };
+  }
+  double weight(size_t i) const { return (*input_.weights)[i]; }
+  const ServicePlan* plan(size_t j) const { return plans_[j] == kStandBy ? nullptr : (*input_.ranks)(j, plans_[j]); }
+
+  std::vector<detail::Candidate> candidates(size_t i) const {
+    std::vector<detail::Candidate> out;
+    for (size_t j = 0; j < input_.sensors; ++j) {
+      const ServicePlan* p = plan(j);
+      if (p && p->serviced[i]) out.push_back({j, contribution_of(input_, objective_, *p, i)});
+    }
+    return out;
+  }
+
+  void choose_all(const StopPredicate& should_stop) {
+    for (size_t i = 0; i < choices_.size(); ++i)
+      choices_[i] = detail::best_servers(candidates(i), value_, limits_, floor_, should_stop);
+  }
+
+  std::vector<bool> servicing_anything() const {
+    std::vector<bool> busy(input_.sensors, false);
+    for (size_t i = 0; i < choices_.size(); ++i) {
+      const auto c = candidates(i);
+      for (size_t s : choices_[i].servers) busy[c[s].sensor] = true;
+    }
+    return busy;
+  }
+
+  // An instant with fewer candidates than a rule asks for: a sensor that services nothing
+  // takes its best deeper rank that services it (the highest v_ij there, then the shallowest
+  // rank, then the lowest index). Returns false when no instant is short or none can help.
+  bool repair_one() {
+    const std::vector<bool> busy = servicing_anything();
+    for (size_t i = 0; i < choices_.size(); ++i) {
+      if (candidates(i).size() >= limits_.at_least) continue;
+      std::optional<std::pair<size_t, size_t>> pick;
+      double best = 0.0;
+      for (size_t j = 0; j < input_.sensors; ++j) {
+        if (busy[j]) continue;
+        for (size_t r = 1; r <= deepest_; ++r) {
+          const ServicePlan* p = (*input_.ranks)(j, r);
+          if (!p) break;
+          if (p->serviced[i] && p->visibilities[i] > best) best = p->visibilities[i], pick = std::pair(j, r);
+        }
+      }
+      if (!pick) continue;
+      plans_[pick->first] = pick->second;
+      return true;
+    }
+    return false;
+  }
+
+  JudgeDecision decision() const {
+    JudgeDecision d;
+    d.ranks = plans_;
+    d.services.assign(input_.sensors, std::vector<bool>(choices_.size(), false));
+    bool lawful = true, proved = true;
+    for (size_t i = 0; i < choices_.size(); ++i) {
+      const auto c = candidates(i);
+      for (size_t s : choices_[i].servers) d.services[c[s].sensor][i] = true;
+      d.total_visibility += weight(i) * choices_[i].value;
+      lawful = lawful && choices_[i].lawful;
+      proved = proved && choices_[i].complete;
+      d.evaluated += choices_[i].complete;
+    }
+    for (size_t j = 0; j < input_.sensors; ++j)
+      if (std::find(d.services[j].begin(), d.services[j].end(), true) == d.services[j].end()) {
+        d.ranks[j] = kStandBy;  // asked for nothing
+        d.services[j].clear();
+      }
+    const AcceptedProposals accepted = accepted_proposals(input_, d);
+    d.violations = input_.referee->violations(accepted.set, input_.context);
+    if (d.violations.empty()) d.status = proved ? JudgeStatus::kResolved : JudgeStatus::kBestFound;
+    else d.status = proved || lawful ? JudgeStatus::kFallbackNoSolution : JudgeStatus::kFallbackTimeout;
+    return d;
+  }
+
+  const JudgeInput& input_;
+  JudgeObjective objective_;
+  detail::InstantValue value_;
+  size_t deepest_;
+  CountLimits limits_;
+  double floor_;
+  std::vector<size_t> plans_;
+  std::vector<detail::InstantChoice> choices_;
+};
+
+// The branch-and-bound judge's choice when the IDDFS found none, under the IDDFS's own
+// objective (the sum of visibilities): kRepaired when it keeps the rules.
+void hand_over(const JudgeInput& input, size_t ranks_seen, const StopPredicate& should_stop, JudgeDecision& decision) {
+  JudgeDecision choice = ServiceChoice(input, JudgeObjective::kSumOfVisibilities, std::max<size_t>(ranks_seen, 1))
+                             .decide(should_stop);
+  if (!keeps_rules(choice.status)) {
+    decision.violations = choice.violations;
+    return;
+  }
+  choice.status = JudgeStatus::kRepaired;
+  choice.depth = decision.depth;
+  choice.evaluated = decision.evaluated;
+  decision = std::move(choice);
+}
+
+// Every proposal taken whole (the IDDFS's decisions).
+JudgeDecision with_services(const JudgeInput& input, JudgeDecision decision) {
+  decision.services = whole_proposals(input, decision.ranks).services;
+  return decision;
 }
 
 JudgeDecision iddfs_judge(const JudgeInput& input, const JudgeOptions& options, const StopPredicate& should_stop) {
@@ -164,7 +338,7 @@ JudgeDecision iddfs_judge(const JudgeInput& input, const JudgeOptions& options, 
     decision.total_visibility += value(first[j]);
   }
   decision.evaluated = 1;
-  if (input.referee->satisfied(first, input.context)) return decision;
+  if (input.referee->satisfied(first, input.context)) return with_services(input, decision);
 
   bool stopped = false;
   size_t depth = 2;
@@ -181,35 +355,21 @@ JudgeDecision iddfs_judge(const JudgeInput& input, const JudgeOptions& options, 
     decision.status = JudgeStatus::kResolved;
     decision.ranks = search.best_ranks();
     decision.total_visibility = search.best_total();
-    return decision;
+    return with_services(input, decision);
   }
   decision.status = stopped ? JudgeStatus::kFallbackTimeout : JudgeStatus::kFallbackNoSolution;
-  JudgeOptions sum = options;
-  sum.objective = JudgeObjective::kSumOfVisibilities;  // the paper's objective
-  hand_over_to_construction(input, sum, std::min(decision.depth, options.max_depth), decision);
+  decision = with_services(input, decision);
+  decision.violations = input.referee->violations(first, input.context);
+  hand_over(input, std::min(decision.depth, options.max_depth), stopped ? StopPredicate([] { return true; }) : should_stop,
+            decision);
   return decision;
 }
 
 JudgeDecision branch_and_bound_judge(const JudgeInput& input, const JudgeOptions& options,
                                      const StopPredicate& should_stop) {
-  const detail::CombinationProblem problem(input, options);
-  const detail::Combination start = detail::construct(problem);
-  const detail::SearchResult result =
-      detail::branch_and_bound(problem, start.lawful ? std::optional(start) : std::nullopt, should_stop);
-  JudgeDecision decision;
-  decision.evaluated = result.nodes;
-  decision.depth = options.ranks;
-  decision.bound = result.bound;
-  const detail::Combination& chosen = result.best ? *result.best : start;
-  decision.ranks = problem.ranks_of(chosen.choice);
-  decision.total_visibility = chosen.value;
-  if (result.best) {
-    decision.status = result.complete ? JudgeStatus::kResolved : JudgeStatus::kBestFound;
-  } else {
-    decision.status = result.complete ? JudgeStatus::kFallbackNoSolution : JudgeStatus::kFallbackTimeout;
-    decision.violations = problem.violations(chosen.choice);
-  }
-  return decision;
+  JudgeDecision d = ServiceChoice(input, options.objective, options.ranks).decide(should_stop);
+  d.depth = options.ranks;
+  return d;
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ struct AgentOptions {
   // Processing budgets in steps (search nodes, judge rank combinations): deterministic
   // stand-ins for the strict time limits a real-time agent uses.
   size_t search_budget = 1u << 20;
-  size_t judge_budget = 1u << 16;
+  size_t judge_budget = 1u << 13;
   // Over DDS only: ranks a sensor agent publishes unasked with its first-ranked proposal, so
   // the judge's IDDFS finds them in its inbox instead of paying a round trip per rank; deeper
   // ranks come on request. The plans, and so the numbers, do not depend on it.

@@ -6,18 +6,24 @@
 //   depth-first search over the combinations of ranks (depth d lets every sensor use any of
 //   its ranks 1..d); at the first depth holding a rule-satisfying combination it takes the one
 //   with the highest sum of the sensors' v_j. Exponential in the number of sensors.
-// - `branch-and-bound`, ours and the default: every sensor's first `ranks` proposals and
-//   standing by (the judge may always tell a sensor to service nothing), searched depth first
-//   for the combination with the best objective, cutting a branch when an admissible bound
-//   says it cannot beat the best found or cannot keep a counting rule. It starts from a
-//   greedy rule-keeping combination improved by local moves, so it is anytime: stopped early
-//   it returns the best rule-satisfying combination found so far; run to the end, the optimum
-//   over the proposals. The objective is the fused visibility (seed 000 eq 6) of the sensors
-//   servicing each instant, weighted by a_i (eq 5's weights), or the paper's sum of v_j.
+// - `branch-and-bound`, ours and the default: a proposal may be accepted in part. A sensor
+//   told to skip some instants its plan services can still reach every pose of the others (it
+//   has more time, and the motion through the skipped pose was itself admissible), so the judge
+//   decides, instant by instant, which of the sensors whose first-ranked plans service it do
+//   (at most and at least as many as the counting rules say): the best subset for the
+//   objective, by greedy additions and exchanges, then a branch and bound over subsets with an
+//   admissible bound (combination_search.hpp). A sensor asked for nothing stands by. When an
+//   instant has fewer candidates than a rule asks for, a sensor servicing nothing is asked for
+//   its best deeper rank (up to `ranks`) that services it. Anytime: stopped early it returns
+//   the best rule-keeping choice found so far (the instants in order of their weight); run to
+//   the end, the optimum over the proposals. The objective is the fused visibility (seed 000
+//   eq 6) of the sensors servicing each instant, weighted by a_i (eq 5's weights), or the
+//   paper's sum of the sensors' v_ij.
 //
-// Both keep the rules whenever they can: a search that ends without a rule-satisfying
-// combination hands over to the greedy construction (`repaired`), and only when that fails
-// too does a decision break a rule, naming it. Outcomes are values, not exceptions.
+// Both keep the rules whenever they can: an IDDFS that ends without a rule-satisfying
+// combination hands over to the branch-and-bound's choice under its own sum objective
+// (`repaired`), and only when that fails too does a decision break a rule, naming it.
+// Outcomes are values, not exceptions.
 
 #include "argus/core/budget.hpp"
 #include "argus/dispatch/referee.hpp"
@@ -44,7 +50,7 @@ enum class JudgeStatus {
   kNoConflict,          // iddfs: the first-ranked proposals satisfied every rule
   kResolved,            // the best rule-satisfying combination (iddfs: at its depth)
   kBestFound,           // time ran out: the best rule-satisfying combination found so far
-  kRepaired,            // the search found none; the greedy construction keeps the rules
+  kRepaired,            // iddfs found none; the branch-and-bound's choice keeps the rules
   kFallbackTimeout,     // time ran out and no rule-satisfying combination was found
   kFallbackNoSolution,  // no combination of the proposals satisfies the rules
 };
@@ -55,7 +61,7 @@ bool keeps_rules(JudgeStatus status);
 struct JudgeOptions {
   JudgeKind kind = JudgeKind::kBranchAndBound;
   JudgeObjective objective = JudgeObjective::kFusedVisibility;
-  size_t ranks = 4;         // branch-and-bound: ranks of every sensor it weighs (besides standing by)
+  size_t ranks = 4;         // branch-and-bound: deepest rank it asks for (first ranks, then repairs)
   size_t max_depth = 16;    // iddfs: deepest rank ever requested
   bool all_depths = false;  // iddfs: keep deepening after a solution, keeping the best (for studies)
 };
@@ -68,13 +74,13 @@ constexpr size_t kStandBy = 0;
 
 struct JudgeDecision {
   JudgeStatus status = JudgeStatus::kNoConflict;
-  std::vector<size_t> ranks;  // chosen rank per sensor (1-based), or kStandBy
+  std::vector<size_t> ranks;  // the proposal taken per sensor (1-based), or kStandBy
+  // Per sensor and horizon instant: whether it services the instant, a part of its proposal's
+  // (all of it under iddfs). Empty for a sensor standing by.
+  std::vector<std::vector<bool>> services;
   double total_visibility = 0.0;  // the objective of the chosen combination
-  // Branch-and-bound: an upper bound of the objective over every combination of the
-  // proposals weighed (equal to total_visibility when resolved). +inf for iddfs.
-  double bound = std::numeric_limits<double>::infinity();
   size_t depth = 1;
-  size_t evaluated = 0;  // combinations checked against the rules (iddfs) or search nodes (branch-and-bound)
+  size_t evaluated = 0;  // combinations checked against the rules (iddfs) or instants proved best (branch-and-bound)
   std::vector<Violation> violations;  // of the chosen combination: empty unless it breaks a rule
 };
 
@@ -89,10 +95,18 @@ struct JudgeInput {
 
 JudgeDecision judge(const JudgeInput& input, const JudgeOptions& options, const StopPredicate& should_stop);
 
-// The judge's objective for a combination (one rank per sensor, kStandBy allowed).
-double judge_objective(const JudgeInput& input, JudgeObjective objective, const std::vector<size_t>& ranks);
+// A decision taking every sensor's proposal of `ranks` whole (kStandBy allowed).
+JudgeDecision whole_proposals(const JudgeInput& input, const std::vector<size_t>& ranks);
 
-// The proposals of a combination as the referee reads them (nullptr: standing by).
-ProposalSet proposals_of(const JudgeInput& input, const std::vector<size_t>& ranks);
+// The judge's objective for a decision.
+double judge_objective(const JudgeInput& input, JudgeObjective objective, const JudgeDecision& decision);
+
+// The proposals as a decision accepts them, each limited to the instants it services; `set`
+// is what the referee reads (nullptr: standing by). Keep it alive while `set` is used.
+struct AcceptedProposals {
+  std::vector<ServicePlan> plans;
+  ProposalSet set;
+};
+AcceptedProposals accepted_proposals(const JudgeInput& input, const JudgeDecision& decision);
 
 }  // namespace argus
