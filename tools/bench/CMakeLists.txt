@@ -3,6 +3,11 @@ argus_target_options(argus-bench-episode)
 target_link_libraries(argus-bench-episode PRIVATE Argus::core benchmark::benchmark)
 target_compile_definitions(argus-bench-episode PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(argus-bench-planning planning_bench.cpp)
+argus_target_options(argus-bench-planning)
+target_link_libraries(argus-bench-planning PRIVATE Argus::core benchmark::benchmark)
+target_compile_definitions(argus-bench-planning PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(argus-bench-agents agents_bench.cpp)
 argus_target_options(argus-bench-agents)
 target_link_libraries(argus-bench-agents PRIVATE Argus::core benchmark::benchmark)
