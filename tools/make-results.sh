@@ -11,13 +11,30 @@ for tool in tools/argus-sim tools/argus-oracle-gap tools/argus-optimize tools/ar
 done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim; do
+# Every scenario with seed 002's own judge beside ours: the IDDFS over whole proposals, each
+# agent at its own best pose (appended to a copy; the systems list ends each shipped scenario).
+mkdir -p "$work/scenarios"
+ln -s "$root/deploy/policies" "$work/policies"  # the scenarios' relative policy paths
+for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight cell64-straight-m8 cell64-loop; do
+  cp "$root/deploy/scenarios/$scenario.yaml" "$work/scenarios/$scenario.yaml"
+  case $scenario in bakhtari2008-sim) continue ;; esac
+  cat >> "$work/scenarios/$scenario.yaml" <<'YAML'
+  - {name: fast-agents-iddfs, dispatcher: agents, dynamics: {max_speed: 2.5, max_rot_speed: 2*pi}, agents: {rules: [at-least-one-per-instant, at-most-k-per-instant], judge: iddfs, joint_positioning: false}}
+  - {name: slow-agents-iddfs, dispatcher: agents, dynamics: {max_speed: 0.1, max_rot_speed: pi/3}, agents: {rules: [at-least-one-per-instant, at-most-k-per-instant], judge: iddfs, joint_positioning: false}}
+YAML
+done
+for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight cell64-straight-m8 cell64-loop; do
   for seed in $(seq 1 "$seeds"); do
-    "$root/build/tools/argus-sim" --scenario "$root/deploy/scenarios/$scenario.yaml" \
+    "$root/build/tools/argus-sim" --scenario "$work/scenarios/$scenario.yaml" \
       --out "$work/$scenario/seed-$seed" --seed "$seed" --log-level warn > /dev/null
   done
 done
-"$root/build/tools/argus-oracle-gap" --instances 200 --seed 1 --log-level warn > "$work/gap.txt"
+"$root/build/tools/argus-oracle-gap" exhaustive --instances 200 --seed 1 --log-level warn > "$work/gap.txt"
+# The judge at size: under a 20 ms budget against the exact optimum, m = 3 and m = 8.
+"$root/build/tools/argus-oracle-gap" at-size --sizes 8,16,32,64 --instances 20 --budget-ms 20 --log-level warn \
+  > "$work/gap-at-size.txt"
+"$root/build/tools/argus-oracle-gap" at-size --sizes 16,64 --instants 8 --instances 20 --budget-ms 20 --log-level warn \
+  | tail -n +3 >> "$work/gap-at-size.txt"
 
 # Seed 003: a policy per system (static to 0.2 m/s, pi/2 rad/s) trained by argus-train on noisy
 # copies of the straight line; then the learned, heuristic and agent-based dispatchers with the

@@ -88,9 +88,9 @@ double percentile(std::vector<double> v, double q) {
 void run_at_size(const AtSizeFlags& flags, spdlog::logger& log) {
   const auto budget = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(flags.budget_ms));
   const auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(flags.exact_limit_s));
-  std::printf("| n | cases | rules can be kept | exact proved | judge kept the rules | judge / optimum: mean, worst | "
+  std::printf("| n | m | cases | rules can be kept | exact proved | judge kept the rules | judge / optimum: mean, worst | "
               "judge time: median, max | IDDFS kept the rules | IDDFS / optimum: mean, worst | exact time: median, max |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const size_t n : flags.sizes) {
     SizeRow row;
     for (size_t i = 0; i < flags.instances; ++i) {
@@ -116,8 +116,8 @@ void run_at_size(const AtSizeFlags& flags, spdlog::logger& log) {
       row.worst_iddfs = std::min(row.worst_iddfs, cmp.iddfs_ratio);
     }
     const double feasible = std::max<double>(1.0, static_cast<double>(row.feasible));
-    std::printf("| %zu | %zu | %zu | %zu | %zu | %.4f, %.4f | %.2f ms, %.2f ms | %zu | %.4f, %.4f | %.1f ms, %.1f ms |\n", n,
-                flags.instances, row.feasible, row.exact_complete, row.kept, row.sum_ratio / feasible, row.worst_ratio,
+    std::printf("| %zu | %zu | %zu | %zu | %zu | %zu | %.4f, %.4f | %.2f ms, %.2f ms | %zu | %.4f, %.4f | %.1f ms, %.1f ms |\n", n,
+                flags.instants, flags.instances, row.feasible, row.exact_complete, row.kept, row.sum_ratio / feasible, row.worst_ratio,
                 percentile(row.judge_ms, 0.5), percentile(row.judge_ms, 1.0), row.iddfs_kept, row.sum_iddfs / feasible,
                 row.worst_iddfs, percentile(row.exact_ms, 0.5), percentile(row.exact_ms, 1.0));
     std::fflush(stdout);

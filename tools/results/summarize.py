@@ -20,7 +20,12 @@ SYSTEMS = [  # name, (x_dot m/s, alpha_dot rad/s), seed 001 Table 1 (v_c, v_n) w
     ("non-dispatching", "0, 0 (all 4 fused)", None),
     ("fast-agents", "2.5, 2π (seed 002 agents)", None),
     ("slow-agents", "0.1, π/3 (seed 002 agents)", None),
+    ("fast-agents-iddfs", "2.5, 2π (seed 002's own judge)", None),
+    ("slow-agents-iddfs", "0.1, π/3 (seed 002's own judge)", None),
 ]
+CELLS = [("cell16-straight", "16 sensors, m = 3"), ("cell64-straight-m8", "64 sensors, m = 8"),
+         ("cell64-loop", "64 sensors, m = 3, 100 instants 0.2 s apart")]
+CELL_SYSTEMS = ["fast", "fast-agents", "fast-agents-iddfs", "slow", "slow-agents", "slow-agents-iddfs", "static"]
 SCENARIOS = [("naish2001-straight", "Straight line"), ("naish2001-parabolic", "Parabola (configured for the straight line)")]
 
 
@@ -82,6 +87,7 @@ def main():
             out.append(text)
         out += ["", "The papers' orderings on these numbers (mean v_n):", ""] + checks(means) + [""]
     out += agents_against_heuristic(runs)
+    out += cells_section(runs, seeds)
     out += bakhtari(runs, seeds)
     out += fusion_section(runs, seeds)
     out += learning_section(runs, seeds)
@@ -94,19 +100,63 @@ def main():
 def agents_against_heuristic(runs: Path):
     out = ["## Agent-based against heuristic dispatching on the seed 000 cell", "",
            "Same cell, speeds and seeds; the agents' referee enforces seed 000's k as "
-           "`at-most-k-per-instant` beside seed 002's `at-least-one-per-instant`.", "",
-           "| scenario | speeds | heuristic mean v_n | agents mean v_n | heuristic min v_n | agents min v_n |",
-           "|---|---|---|---|---|---|"]
+           "`at-most-k-per-instant` beside seed 002's `at-least-one-per-instant`. *Agents* is our default "
+           "(the branch-and-bound judge, which may accept a proposal in part and weighs the fused "
+           "visibility of each instant, then the fusion subset positioned jointly); *seed 002's judge* is the "
+           "paper's IDDFS over whole proposals with each agent at its own best pose (`judge: iddfs, "
+           "joint_positioning: false`), which is what this table showed before (mean v_n 0.68 for the fast "
+           "agents on the straight line).", "",
+           "| scenario | speeds | heuristic mean v_n | agents mean v_n | seed 002's judge mean v_n | "
+           "agents / heuristic | heuristic min v_n | agents min v_n | seed 002's judge min v_n |",
+           "|---|---|---|---|---|---|---|---|---|"]
     for scenario, title in SCENARIOS:
         table = load(runs, scenario)
-        for heuristic, agents, speeds in (("fast", "fast-agents", "2.5, 2π"), ("slow", "slow-agents", "0.1, π/3")):
-            h, a = table[heuristic], table[agents]
-            out.append(f"| {scenario} | {speeds} | {mean(r['mean_v_n'] for r in h):.4f} | {mean(r['mean_v_n'] for r in a):.4f} | "
-                       f"{mean(r['min_v_n'] for r in h):.4f} | {mean(r['min_v_n'] for r in a):.4f} |")
-    out += ["", "The heuristic positions its fusion subset jointly for their fused visibility "
-            "(docs/models.md); each agent maximises its own visibility over the horizon, so agents "
-            "cluster where each sees best and lose what crossing lines of sight would give. The "
-            "agents' slow system is close to their fast one for the same reason.", ""]
+        for heuristic, speeds in (("fast", "2.5, 2π"), ("slow", "0.1, π/3")):
+            h, a, p = table[heuristic], table[heuristic + "-agents"], table[heuristic + "-agents-iddfs"]
+            hm, am, pm = (mean(r["mean_v_n"] for r in x) for x in (h, a, p))
+            out.append(f"| {scenario} | {speeds} | {hm:.4f} | {am:.4f} | {pm:.4f} | {am / hm:.3f} | "
+                       f"{mean(r['min_v_n'] for r in h):.4f} | {mean(r['min_v_n'] for r in a):.4f} | "
+                       f"{mean(r['min_v_n'] for r in p):.4f} |")
+    out += ["", "Seed 002's agents each maximise their own visibility over the horizon, so they cluster where "
+            "each sees best and lose what crossing lines of sight would give; the heuristic positions its "
+            "fusion subset jointly for the fused visibility (docs/models.md). Ours let the judge weigh the "
+            "fused visibility and the chosen subset position itself jointly, each agent still searching its "
+            "own poses, and they reach the heuristic.", ""]
+    return out
+
+
+def rules_kept(runs: Path, scenario: str, system: str, k: int):
+    """Demand rows, and those whose decision kept the rules (1..k sensors assigned, no fallback)."""
+    rows = kept = 0
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        with open(seed_dir / system / "demands.csv") as f:
+            for r in csv.DictReader(f):
+                rows += 1
+                assigned = [x for x in r["assigned"].split(";") if x]
+                kept += 1 <= len(assigned) <= k and not r["coordination"].startswith("fallback")
+    return rows, kept
+
+
+def cells_section(runs: Path, seeds: int):
+    out = ["## Cells with many sensors", "",
+           "The cells of `deploy/scenarios/` made by `tools/cells/make-cells.py`: seed 000's workspace and "
+           "proximity sensors, n sensors alternately on the bottom and top rails, evenly spaced, k = 3, the "
+           f"shipped systems; seeds 1..{seeds}. 'Rules kept': demand instants whose decision assigned 1 to k "
+           "sensors and was no fallback.", "",
+           "| cell | system | mean v_n | min v_n | mean v_n(true) | rules kept |", "|---|---|---|---|---|---|"]
+    for scenario, title in CELLS:
+        for system in CELL_SYSTEMS:
+            runs_of = [json.loads((d / system / "summary.json").read_text())
+                       for d in sorted((runs / scenario).glob("seed-*"))]
+            rows, kept = rules_kept(runs, scenario, system, 3)
+            out.append(f"| {title} | {system} | {mean(r['mean_v_n'] for r in runs_of):.4f} | "
+                       f"{mean(r['min_v_n'] for r in runs_of):.4f} | {mean(r['mean_v_n_true'] for r in runs_of):.4f} | "
+                       f"{kept} of {rows} |")
+    out += ["", "Before issue 13 the fast agents assigned all n sensors at every instant of these cells "
+            "(a judge that ran out of time published the first-ranked proposals), for a mean v_n of 2.95 (16 "
+            "sensors) and 11.8 (64). Seed 002's judge now hands over to ours when its search ends without a "
+            "lawful combination, so it keeps the rules too; what it loses is the fused geometry and, at m = 8, "
+            "the instants a whole proposal ties together.", ""]
     return out
 
 
@@ -393,10 +443,12 @@ def positions_of(scenario: Path, system: str):
 
 def gap_section(runs: Path):
     text = (runs / "gap.txt").read_text().rstrip()
+    at_size = (runs / "gap-at-size.txt").read_text().rstrip()
     return ["## How close the agents come to the optimum", "",
-            "`argus-oracle-gap --instances 200 --seed 1` (also run by `tools/make-results.sh`): random small "
-            "instances (proximity sensors on random edges, random dynamics, start poses, static obstacles and "
-            "straight-line horizons; rules at least one and at most n − 1 sensors per instant). The agents "
+            "`argus-oracle-gap exhaustive --instances 200 --seed 1`: seed 002's own agents and judge (IDDFS) on "
+            "random small instances (proximity sensors on random edges, random dynamics, start poses, static "
+            "obstacles and straight-line horizons; rules at least one and at most n − 1 sensors per instant) "
+            "against an exhaustive oracle over every service combination and discretised pose. The agents "
             "search with the oracle's discretisation (6 rail positions per feasible region, no refinement, "
             "no pruning); the judge runs without a time limit. Ratio: the judge's total visibility Σ_j v_j over "
             "the exhaustive optimum; 'rules met': instances where the judge's decision satisfies the rules.",
@@ -404,7 +456,18 @@ def gap_section(runs: Path):
             "Where the judge falls short it is for two reasons the paper accepts: each agent positions greedily, "
             "instant after instant (the oracle may take a worse pose now for a much better one later), and the "
             "judge stops at the first depth that satisfies the rules rather than searching deeper ranks for a "
-            "higher total.", ""]
+            "higher total.", "",
+            "### The judge at size", "",
+            "`argus-oracle-gap at-size --sizes 8,16,32,64 --instances 20 --budget-ms 20` (and `--instants 8` for "
+            "the last rows): random cells of n sensors on random stretches of the four edges, m demand "
+            "instants, rules at least one and at most 3 per instant, every sensor agent's proposals as the "
+            "agents make them. The judge (branch and bound, fused objective) and seed 002's IDDFS each get a "
+            "20 ms wall-clock budget; the optimum is the same branch and bound run to its end (`exact "
+            "proved`: it ended), which the unit tests check against brute force on small cases. Ratios are "
+            "of the fused objective Σ a_i v_f(instant i).", "", at_size, "",
+            "The IDDFS rows show why the paper's judge breaks at size: its depth-2 search alone has 2^n "
+            "combinations, so it runs out of time and hands over to our choice under its own sum objective "
+            "(which keeps the rules but not the geometry).", ""]
 
 
 DISCUSSION = """## Beside the papers
