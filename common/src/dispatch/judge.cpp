@@ -47,28 +47,19 @@ JudgeDecision whole_proposals(const JudgeInput& input, const std::vector<size_t>
 
 AcceptedProposals accepted_proposals(const JudgeInput& input, const JudgeDecision& decision) {
   AcceptedProposals out;
-  out.plans.reserve(input.sensors);
-  std::vector<bool> taken(input.sensors, false);
-  for (size_t j = 0; j < input.sensors; ++j) {
-    const ServicePlan* plan = decision.ranks[j] == kStandBy ? nullptr : (*input.ranks)(j, decision.ranks[j]);
-    if (!plan) continue;
-    ServicePlan accepted = *plan;
-    for (size_t i = 0; i < accepted.serviced.size(); ++i) {
-      const bool serves = accepted.serviced[i] && decision.services[j][i];
-      accepted.combined -= serves || !accepted.serviced[i] ? 0.0 : (*input.weights)[i] * accepted.visibilities[i];
-      accepted.serviced[i] = serves;
-      if (!serves) accepted.visibilities[i] = 0.0;
-    }
-    taken[j] = accepted.first_serviced() >= 0;
-    out.plans.push_back(std::move(accepted));
-  }
+  out.plans.resize(input.sensors);  // one per sensor; `set` points into it
   out.set.assign(input.sensors, nullptr);
-  size_t next = 0;
   for (size_t j = 0; j < input.sensors; ++j) {
     const ServicePlan* plan = decision.ranks[j] == kStandBy ? nullptr : (*input.ranks)(j, decision.ranks[j]);
     if (!plan) continue;
-    if (taken[j]) out.set[j] = &out.plans[next];
-    ++next;
+    ServicePlan& accepted = out.plans[j] = *plan;
+    for (size_t i = 0; i < accepted.serviced.size(); ++i) {
+      if (!accepted.serviced[i] || decision.services[j][i]) continue;
+      accepted.serviced[i] = false;  // released from instant i
+      accepted.combined -= (*input.weights)[i] * accepted.visibilities[i];
+      accepted.visibilities[i] = 0.0;
+    }
+    if (accepted.first_serviced() >= 0) out.set[j] = &accepted;
   }
   return out;
 }
