@@ -87,6 +87,11 @@ if(ARGUS_WITH_DDS)
                      $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} ${domain} ${system} ${roles})
     set_tests_properties(${name} PROPERTIES TIMEOUT 300)
   endforeach()
+  # 16 sensor agents over a discovery server in real time (domain 134; its server's port from it).
+  add_test(NAME scale_discovery_server
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/scale_test.sh
+                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 134)
+  set_tests_properties(scale_discovery_server PROPERTIES TIMEOUT 600)
 endif()
 if(ARGUS_WITH_DDS)
   argus_test(dds_test dds/convert_test.cpp dds/doorbell_test.cpp)

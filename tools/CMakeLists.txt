@@ -14,7 +14,8 @@ target_link_libraries(argus-oracle-gap PRIVATE Argus::core CLI11::CLI11 spdlog::
 if(ARGUS_WITH_DDS)
   add_executable(argus-launch launch/main.cpp launch/process_group.cpp)
   argus_target_options(argus-launch)
-  target_link_libraries(argus-launch PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+  # Argus::dds: the discovery server a profile names (--discovery-server).
+  target_link_libraries(argus-launch PRIVATE Argus::core Argus::dds CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 endif()
 
 # argus-report: OpenCV draws the workspace, Debian's matplotlib the charts.

@@ -47,13 +47,13 @@ TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
   Inbox<msg::FusedEstimate> fused;
   Inbox<msg::AgentStatus> statuses;
   Node node(kDomain, "fusion-test", "");
-  DataWriter* world_status = node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
+  DataWriter* world_status = node.writer(node.topic<msg::AgentStatusPubSubType>(kWorldStatusTopic), Durability::kTransientLocal);
   DataWriter* world_readings = node.writer(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile);
   std::vector<DataWriter*> sensors;  // one writer per sensor agent, as the agent expects
   for (size_t i = 0; i < ids.size(); ++i)
     sensors.push_back(node.writer(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile));
   node.reader(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile, &fused);
-  node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
+  node.reader(node.topic<msg::AgentStatusPubSubType>(kAgentStatusTopic), Durability::kTransientLocal, &statuses);
 
   AgentProcess agent(ARGUS_AGENT_EXE, kScenario, "slow", kDomain, ::testing::TempDir() + "argus-fusion-test.log");
   ASSERT_TRUE(agent.started());

@@ -1,9 +1,12 @@
 // argus-launch: the whole local cluster of a run as separate processes over DDS, one system
 // after another: argus-world, argus-tracker, argus-coordinator (heuristic and non-dispatching
 // systems) or argus-referee and argus-judge (systems dispatched by agents), one argus-sensor
-// per sensor, and argus-fusion. Writes the same result files as argus-sim.
+// per sensor, and argus-fusion; with --discovery-server, first the Fast DDS discovery server
+// the profile's participants are clients of. Writes the same result files as argus-sim.
 
 #include "process_group.hpp"
+
+#include "argus/dds/node.hpp"
 
 #include "argus/scenario/yaml_field.hpp"
 #include "argus/learn/policy.hpp"
@@ -21,6 +24,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <unistd.h>
 
 namespace {
@@ -41,7 +45,33 @@ struct LaunchFlags {
   std::string bin_dir;
   std::string policy;
   bool print_commands = false;
+  bool discovery_server = false;
+  std::string discovery_server_exe = "fast-discovery-server";
 };
+
+// The discovery server's command line for the one server `profile` names: the id its GUID
+// prefix stands for, the address and the port its clients reach it at. Throws ArgusError (bad
+// input) when the profile names none, several, or one no `fast-discovery-server -i` can be.
+struct ServerCommand {
+  argus::dds::DiscoveryServer server;
+  std::vector<std::string> argv;
+};
+ServerCommand discovery_server_command(const LaunchFlags& f) {
+  if (f.profile.empty())
+    throw argus::ScenarioError("--discovery-server needs --profile, a profile whose participants are clients of the "
+                               "server (deploy/dds/discovery-server.xml)");
+  const auto servers = argus::dds::discovery_servers_of(f.profile);
+  if (servers.size() != 1)
+    throw argus::ScenarioError(f.profile + ": --discovery-server needs a profile whose participant 'argus' is the CLIENT "
+                               "of exactly one discovery server (it names " + std::to_string(servers.size()) + ")");
+  const argus::dds::DiscoveryServer& s = servers.front();
+  if (s.id < 0)
+    throw argus::ScenarioError(f.profile + ": the discovery server's GUID prefix " + s.guid_prefix +
+                               " is not 44.53.<id>.5f.45.50.52.4f.53.49.4d.41, the form fast-discovery-server -i <id> gives");
+  if (s.address.empty() || s.port <= 0)
+    throw argus::ScenarioError(f.profile + ": the discovery server has no UDPv4 address and port");
+  return {s, {f.discovery_server_exe, "-i", std::to_string(s.id), "-l", s.address, "-p", std::to_string(s.port)}};
+}
 
 // The agents sit in ../agents beside this executable's tools/ directory in a build tree.
 std::string default_bin_dir() {
@@ -95,11 +125,23 @@ std::vector<AgentCommand> cluster_of(const argus::Scenario& scenario, const Laun
   return out;
 }
 
-// Each agent's exit status and peak resident memory, beside the result files.
-void write_agent_report(const fs::path& path, const std::vector<argus::launch::Child>& children) {
+// Each agent's exit status and peak resident memory, beside the result files; the discovery
+// server's, with where it listened, in discovery-server.json.
+void write_agent_report(const fs::path& dir, const std::vector<argus::launch::Child>& children,
+                        const std::optional<ServerCommand>& server) {
   nlohmann::ordered_json agents = nlohmann::json::array();
-  for (const auto& c : children) agents.push_back({{"agent", c.name}, {"exit", c.exit_code}, {"max_rss_kb", c.max_rss_kb}});
-  std::ofstream(path) << agents.dump(2) << "\n";
+  for (const auto& c : children) {
+    if (c.service) continue;
+    agents.push_back({{"agent", c.name}, {"exit", c.exit_code}, {"max_rss_kb", c.max_rss_kb}});
+  }
+  std::ofstream(dir / "agents.json") << agents.dump(2) << "\n";
+  for (const auto& c : children) {
+    if (!c.service || !server) continue;
+    const nlohmann::ordered_json j{{"process", c.name}, {"guid_prefix", server->server.guid_prefix},
+                                   {"id", server->server.id}, {"address", server->server.address},
+                                   {"port", server->server.port}, {"exit", c.exit_code}, {"max_rss_kb", c.max_rss_kb}};
+    std::ofstream(dir / "discovery-server.json") << j.dump(2) << "\n";
+  }
 }
 
 void print_table(const fs::path& out, const std::vector<std::string>& systems) {
@@ -132,6 +174,13 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_flag("--print-commands", f.print_commands,
                "Print each agent's role and command line (one per line) instead of running them");
+  app.add_flag("--discovery-server", f.discovery_server,
+               "Start the Fast DDS discovery server that --profile's participants are clients of (its id, address "
+               "and port from the profile, e.g. deploy/dds/discovery-server.xml: id 0 on 127.0.0.1:11811) before the "
+               "agents, wait until it listens, and stop it after the run; with --print-commands, print its command "
+               "first (role discovery-server)");
+  app.add_option("--discovery-server-exe", f.discovery_server_exe,
+                 "The discovery server executable, looked up on the PATH (Debian's fastdds-tools)");
   CLI11_PARSE(app, argc, argv);
 
   auto log = spdlog::stderr_color_mt("argus-launch");
@@ -152,10 +201,17 @@ int main(int argc, char** argv) {
         }
         const std::uint64_t seed = f.seed.value_or(scenario.seed);
         const std::string bin = f.bin_dir.empty() ? default_bin_dir() : f.bin_dir;
+        std::optional<ServerCommand> server;
+        if (f.discovery_server) server = discovery_server_command(f);
         bool lost_any = false;
         for (const std::string& system : systems) {
           const std::vector<AgentCommand> commands = cluster_of(scenario, f, bin, system, seed);
           if (f.print_commands) {
+            if (server) {
+              std::printf("discovery-server");
+              for (const std::string& a : server->argv) std::printf(" %s", a.c_str());
+              std::printf("\n");
+            }
             for (const AgentCommand& c : commands) {
               std::printf("%s", c.role.c_str());
               for (const std::string& a : c.argv) std::printf(" %s", a.c_str());
@@ -164,6 +220,15 @@ int main(int argc, char** argv) {
             continue;
           }
           argus::launch::ProcessGroup group;
+          if (server) {
+            // Clients that start before their server only retry later (every 450 ms): start it first.
+            fs::create_directories(fs::path(f.out) / system);
+            const std::string output = (fs::path(f.out) / system / "discovery-server.log").string();
+            group.start_service(server->argv[0], server->argv, output);
+            group.wait_for_output(server->argv[0], "Server is running", std::chrono::seconds(10));
+            log->info("{}: discovery server {} listening on {}:{} (output in {})", system, server->server.guid_prefix,
+                      server->server.address, server->server.port, output);
+          }
           for (const AgentCommand& c : commands) group.start(c.name, c.argv);
           log->info("{}: {} agent processes on domain {}", system, group.children().size(), f.domain);
           // In real time a sensor agent may die without stopping the run: the judge leaves it out.
@@ -178,7 +243,7 @@ int main(int argc, char** argv) {
             log->error("{}: {}; the other agents were terminated", system, outcome.failure);
             return argus::kExitFailure;
           }
-          write_agent_report(fs::path(f.out) / system / "agents.json", group.children());
+          write_agent_report(fs::path(f.out) / system, group.children(), server);
           for (const std::string& lost : outcome.lost) {
             log->error("{}: {}; the run went on without it", system, lost);
             lost_any = true;

@@ -1,7 +1,9 @@
 #pragma once
 // A group of child processes started together and supervised together: if one fails, or
 // the launcher is asked to stop, the rest are terminated (SIGTERM, then SIGKILL after a
-// grace period), so no orphan is left behind.
+// grace period), so no orphan is left behind. A service (the DDS discovery server) runs for
+// the others: it is started first, must not exit while they run, and is stopped once they
+// have all exited.
 
 #include <chrono>
 #include <string>
@@ -15,6 +17,8 @@ struct Child {
   pid_t pid = -1;
   int exit_code = -1;  // set once reaped; 128 + signal when killed by one
   long max_rss_kb = 0;  // peak resident set size, from the kernel when reaped
+  bool service = false;  // runs until the others are done (then it is stopped)
+  std::string output;  // file taking its stdout and stderr, or empty (inherited)
 };
 
 struct GroupOutcome {
@@ -33,6 +37,12 @@ class ProcessGroup {
 
   // Starts `argv[0]` (a path) with `argv`; throws std::runtime_error if it cannot.
   void start(const std::string& name, const std::vector<std::string>& argv);
+  // Starts a service: `argv[0]` is looked up on the PATH, its stdout and stderr go to the file
+  // `output`. Throws std::runtime_error if it cannot.
+  void start_service(const std::string& name, const std::vector<std::string>& argv, const std::string& output);
+  // Waits until the service `name` has written `text` to its output, up to `timeout`; throws
+  // std::runtime_error naming what it last wrote if the service exits or the time passes first.
+  void wait_for_output(const std::string& name, const std::string& text, std::chrono::milliseconds timeout);
 
   // Waits until every child has exited 0 (ok), one fails (the others are terminated), or
   // `stop_requested()` turns true (all are terminated). A child `expendable(name)` says yes
@@ -54,6 +64,7 @@ class ProcessGroup {
         return {false, false, name + " " + how, outcome.lost};
       }
       if (all_done()) {
+        stop_services();
         outcome.ok = true;
         return outcome;
       }
@@ -63,11 +74,15 @@ class ProcessGroup {
 
   void terminate_all(std::chrono::milliseconds grace = std::chrono::milliseconds(3000));
   const std::vector<Child>& children() const { return children_; }
+  // The child `name`; throws std::runtime_error if there is none.
+  const Child& child(const std::string& name) const;
 
  private:
   // Reaps exited children; returns each newly failed one's name and how it failed.
   std::vector<std::pair<std::string, std::string>> reap();
-  bool all_done() const;
+  bool all_done() const;  // every child but the services has exited
+  void stop_services();   // SIGTERM, then SIGKILL after a grace period; their exit is no failure
+  void spawn(Child child, const std::vector<std::string>& argv, bool search_path);
   static void pause_briefly();
 
   std::vector<Child> children_;

@@ -27,12 +27,16 @@ class RemotePositioning {
     round_ = round;
     step_ = 0;
     left_out_.clear();
+    steps_.clear();
     offers_.discard([&](const msg::PoseOffer& m) { return m.run() != run_ || m.round() < round; });
   }
   const std::vector<std::pair<size_t, std::string>>& left_out() const { return left_out_; }
+  // The round's steps so far, for the debug log: "sensors asked: microseconds until the last answer".
+  const std::string& steps() const { return steps_; }
 
   std::vector<PoseChoice> ask(const std::vector<PoseQuery>& queries) {
     const std::uint32_t step = ++step_;
+    const auto asked_at = Clock::now();
     publish(requests_, to_wire(queries, run_, round_, step, ids_));
     std::map<size_t, std::vector<size_t>> asked;  // sensor -> indices of its queries
     for (size_t q = 0; q < queries.size(); ++q) asked[queries[q].sensor].push_back(q);
@@ -63,6 +67,8 @@ class RemotePositioning {
       const bool named = std::any_of(left_out_.begin(), left_out_.end(), [&](const auto& l) { return l.first == sensor; });
       if (!why.empty() && !named) left_out_.emplace_back(sensor, why);  // once per round
     }
+    steps_ += (steps_.empty() ? "" : ", ") + std::to_string(asked.size()) + ": " +
+              std::to_string(microseconds(asked_at, Clock::now())) + " us";
     return answers;
   }
 
@@ -76,6 +82,7 @@ class RemotePositioning {
   std::uint32_t round_ = 0;
   std::uint32_t step_ = 0;
   std::vector<std::pair<size_t, std::string>> left_out_;
+  std::string steps_;
 };
 
 }  // namespace
@@ -102,12 +109,18 @@ void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog
   RemotePositioning positioning(requests, offers, scenario, config, run);
   CoordinatorAgent coordinator(scenario, system, [&](const std::vector<PoseQuery>& q) { return positioning.ask(q); });
   while (const auto round = next_round(feed, scenario, run, config, log)) {
+    const auto taken_up = Clock::now();
+    const long long forecast_age_us = age_us(round->second.published_ns);
     positioning.start_round(round->first.round);
     DecisionMessage decision = coordinator.on_round(round->first, round->second);
     for (const auto& [sensor, why] : positioning.left_out()) log.warn("round {}: {} left out: {}", decision.round, ids[sensor], why);
     decision.left_out = positioning.left_out();
     decision.forecast_published_ns = round->second.published_ns;
     publish(decisions, to_wire(decision, run, ids));
+    log.debug("round {} ({}): forecast {} us old when taken up, decision out after {} us; pose steps (sensors asked: "
+              "all answers in or deadline) {}",
+              decision.round, round->first.action == RoundAction::kPlan ? "plan" : "replan", forecast_age_us,
+              microseconds(taken_up, Clock::now()), positioning.steps().empty() ? "none" : positioning.steps());
   }
   announce(status, "coordinator", run, "finished");
   log.info("run {} done", run);

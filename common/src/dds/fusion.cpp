@@ -38,13 +38,16 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
   const std::string run = run_id(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
   FusionAgent fusion(scenario);
+  Doorbell readings_or_end;  // between instants it waits for either
   Inbox<msg::AgentStatus> statuses;
+  statuses.ring_also(&readings_or_end);
   Inbox<msg::Readings> readings;
+  readings.ring_also(&readings_or_end);
   Inbox<msg::Measurement> measurements;
   Node node(config.domain, "argus-fusion", config.profile);
   DataWriter* fused = node.writer(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
-  node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
+  node.reader(node.topic<msg::AgentStatusPubSubType>(kWorldStatusTopic), Durability::kTransientLocal, &statuses);
   DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
   DataReader* measurement_reader =
       node.reader(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile, &measurements);
@@ -57,11 +60,13 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
   const auto deadline = [&] { return Clock::now() + config.timeout; };
   auto heard_from_world = Clock::now();
   while (!world_finished(statuses, run) || readings.has(ours)) {
-    const auto wire = readings.take(ours, Clock::now() + std::chrono::milliseconds(5), config.stop);
+    const std::uint64_t seen = readings_or_end.rings();
+    const auto wire = readings.take(ours, Clock::now(), config.stop);
     if (config.stop()) throw ArgusError("stopped while waiting for readings");
     if (!wire) {
       if (Clock::now() - heard_from_world > config.timeout)
         throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting for the world's readings or the end of the run");
+      readings_or_end.wait(seen, Clock::now() + std::chrono::milliseconds(50));  // 50 ms: to look at stop()
       continue;
     }
     heard_from_world = Clock::now();

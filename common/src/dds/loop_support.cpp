@@ -30,8 +30,11 @@ std::optional<msg::Forecast> forecast_unless_overtaken(RoundFeed& feed, std::uin
   const auto newer_tick = [&](const msg::Tick& m) { return m.run() == run; };
   const auto deadline = Clock::now() + config.timeout;
   while (Clock::now() < deadline && !config.stop()) {
-    if (auto f = feed.forecasts.take(its, Clock::now() + std::chrono::milliseconds(2), config.stop)) return f;
+    const std::uint64_t seen = feed.arrivals.rings();
+    if (auto f = feed.forecasts.take(its, Clock::now(), config.stop)) return f;
     if (feed.ticks.has(newer_tick)) return std::nullopt;
+    // Until a forecast or a tick comes (at most 50 ms, to look at stop()).
+    feed.arrivals.wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
   }
   throw ArgusError((config.stop() ? "stopped while waiting for " : "timed out after " +
                     std::to_string(config.timeout.count()) + " ms waiting for ") +
@@ -70,6 +73,9 @@ void announce(DataWriter* status, const std::string& agent, const std::string& r
   s.state(state);
   s.detail(detail);
   publish(status, s);
+  // An agent exits soon after its last word (the latencies it measured travel with
+  // "finished"): let the world acknowledge it first, or it may be lost with the participant.
+  if (state == "finished" || state == "failed") status->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
 }
 
 // Waits until `ready()` holds, polling; throws `what` after the timeout.
@@ -80,6 +86,18 @@ void wait_until(const std::function<bool()>& ready, const AgentConfig& config, c
     if (Clock::now() >= deadline)
       throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting: " + what);
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+void wait_until(const std::function<bool()>& ready, Doorbell& bell, const AgentConfig& config, const std::string& what) {
+  const auto deadline = Clock::now() + config.timeout;
+  for (;;) {
+    const std::uint64_t seen = bell.rings();
+    if (ready()) return;
+    if (config.stop()) throw ArgusError("stopped while waiting: " + what);
+    if (Clock::now() >= deadline)
+      throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting: " + what);
+    bell.wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));  // 50 ms: to look at stop()
   }
 }
 
@@ -100,11 +118,15 @@ void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& conf
     return list;
   };
   const auto deadline = Clock::now() + config.timeout;
-  for (std::string missing = short_ones(); !missing.empty(); missing = short_ones()) {
+  for (;;) {
+    const std::uint64_t seen = match_bell().rings();
+    const std::string missing = short_ones();
+    if (missing.empty()) return;
     if (config.stop()) throw ArgusError("stopped while waiting: " + what + " (" + missing + ")");
     if (Clock::now() >= deadline)
       throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting: " + what + " (" + missing + ")");
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    // Wakes at every match change; 100 ms at most, to look at stop().
+    match_bell().wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(100)));
   }
 }
 
@@ -117,7 +139,11 @@ Clock::duration share_of_delta(const Scenario& scenario, double share) {
 }
 
 DataWriter* status_writer(Node& node) {
-  return node.writer(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal);
+  return node.writer(node.topic<msg::AgentStatusPubSubType>(kAgentStatusTopic), Durability::kTransientLocal);
+}
+
+DataWriter* world_status_writer(Node& node) {
+  return node.writer(node.topic<msg::AgentStatusPubSubType>(kWorldStatusTopic), Durability::kTransientLocal);
 }
 
 // Waits for the tick of the next round and the tracker's forecast for it; nothing at the end.

@@ -59,8 +59,14 @@ void drop_foreign(Inbox<T>& inbox, const std::string& run, spdlog::logger& log, 
 struct RoundFeed {
   Inbox<msg::Tick> ticks;
   Inbox<msg::Forecast> forecasts;
+  Doorbell arrivals;  // rung by a tick or a forecast (waiting for a forecast, a newer tick ends the wait)
   DataReader* tick_reader = nullptr;
   DataReader* forecast_reader = nullptr;
+
+  RoundFeed() {
+    ticks.ring_also(&arrivals);
+    forecasts.ring_also(&arrivals);
+  }
 
   // Every round, or (plans_only) the PLAN and FINISH rounds alone.
   void attach(Node& node, bool plans_only = false) {
@@ -102,10 +108,13 @@ void announce(DataWriter* status, const std::string& agent, const std::string& r
 
 // Waits until `ready()` holds, polling; throws `what` after the timeout.
 void wait_until(const std::function<bool()>& ready, const AgentConfig& config, const std::string& what);
+// The same, looking again whenever `bell` rings (an inbox that `ready()` reads rings it).
+void wait_until(const std::function<bool()>& ready, Doorbell& bell, const AgentConfig& config, const std::string& what);
 
-// Waits until every match holds. After the timeout the error names `what` it waited for and
-// each endpoint still short ("argus.proposal reader: 3 of 4 matched"), so that a peer that
-// never came, or a network that does not carry discovery, is named.
+// Waits until every match holds, looking again at every match change (match_bell). After the
+// timeout the error names `what` it waited for and each endpoint still short
+// ("argus.proposal reader: 3 of 4 matched"), so that a peer that never came, or a network that
+// does not carry discovery, is named.
 void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& config, const std::string& what);
 
 // Real-time budgets, as shares of the demand spacing Δ counted from when an agent takes up
@@ -114,8 +123,11 @@ void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& conf
 // before the demand instant even when the agents start the round late.
 Clock::duration share_of_delta(const Scenario& scenario, double share);
 
-// The agent-status writer every agent has (durable: late joiners see who is ready).
+// The agent-status writer every agent but the world has (kAgentStatusTopic; durable: a world
+// that starts last still sees who is ready).
 DataWriter* status_writer(Node& node);
+// The world's status writer (kWorldStatusTopic; durable: a late joiner sees that the run ended).
+DataWriter* world_status_writer(Node& node);
 
 // Waits for the tick of the next round and the tracker's forecast for it; nothing at the end.
 std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& feed, const Scenario& scenario,

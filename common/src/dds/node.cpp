@@ -1,26 +1,58 @@
 #include "argus/dds/node.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/common/Locator.h>
+
+#include <sstream>
 
 namespace argus::dds {
 
 using namespace eprosima::fastdds::dds;
 
-Node::Node(int domain, const std::string& name, const std::string& profile) : name_(name) {
+Doorbell& match_bell() {
+  static Doorbell bell;
+  return bell;
+}
+
+// The participant's listener for match changes only: readers are created with their own
+// listener's mask short of subscription_matched and writers without a listener, so Fast DDS
+// hands every match change of the participant's endpoints up to this listener.
+class MatchListener final : public DomainParticipantListener {
+ public:
+  void on_publication_matched(DataWriter*, const PublicationMatchedStatus&) override { match_bell().ring(); }
+  void on_subscription_matched(DataReader*, const SubscriptionMatchedStatus&) override { match_bell().ring(); }
+};
+
+namespace {
+
+// The participant profile "argus" of `profile` (loaded once per process by Fast DDS).
+DomainParticipantQos profile_qos(const std::string& profile) {
+  auto* factory = DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(profile) != ReturnCode_t::RETCODE_OK)
+    throw ArgusError("DDS: cannot load the XML profile file " + profile);
+  DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("argus", qos) != ReturnCode_t::RETCODE_OK)
+    throw ArgusError("DDS: the XML profile file " + profile + " has no participant profile 'argus'");
+  return qos;
+}
+
+}  // namespace
+
+Node::Node(int domain, const std::string& name, const std::string& profile)
+    : name_(name), match_listener_(std::make_unique<MatchListener>()) {
   if (domain < 0 || domain > 232) throw ArgusError("DDS: domain id must be in [0, 232] (got " + std::to_string(domain) + ")");
   auto* factory = DomainParticipantFactory::get_instance();
-  if (!profile.empty()) {
-    if (factory->load_XML_profiles_file(profile) != ReturnCode_t::RETCODE_OK)
-      throw ArgusError("DDS: cannot load the XML profile file " + profile);
-    participant_ = factory->create_participant_with_profile(static_cast<DomainId_t>(domain), "argus");
-  } else {
-    DomainParticipantQos qos = PARTICIPANT_QOS_DEFAULT;
-    qos.name(name);
-    participant_ = factory->create_participant(static_cast<DomainId_t>(domain), qos);
-  }
+  DomainParticipantQos qos = profile.empty() ? PARTICIPANT_QOS_DEFAULT : profile_qos(profile);
+  // The profile names every participant "argus"; discovery data and tools should show the agent.
+  qos.name(name);
+  StatusMask matches = StatusMask::publication_matched();
+  matches << StatusMask::subscription_matched();
+  participant_ = factory->create_participant(static_cast<DomainId_t>(domain), qos, match_listener_.get(), matches);
   if (!participant_) throw ArgusError("DDS: cannot create the participant of " + name + " on domain " + std::to_string(domain));
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
@@ -91,7 +123,10 @@ DataWriter* Node::writer(Topic* topic, Durability durability) {
 DataReader* Node::reader(Topic* topic, Durability durability, DataReaderListener* listener) {
   DataReaderQos qos = subscriber_->get_default_datareader_qos();
   set_protocol_qos(qos, durability);
-  DataReader* r = subscriber_->create_datareader(topic, qos, listener);
+  // Match changes go up to the participant's listener (match_bell), data to `listener`.
+  StatusMask mask = StatusMask::all();
+  mask >> StatusMask::subscription_matched();
+  DataReader* r = subscriber_->create_datareader(topic, qos, listener, mask);
   if (!r) throw ArgusError("DDS: " + name_ + " cannot create a reader on " + topic->get_name());
   return r;
 }
@@ -106,6 +141,40 @@ int matched(DataReader* reader) {
   SubscriptionMatchedStatus status;
   reader->get_subscription_matched_status(status);
   return status.current_count;
+}
+
+std::vector<DiscoveryServer> discovery_servers_of(const std::string& profile) {
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  using eprosima::fastrtps::rtps::GuidPrefix_t;
+  using eprosima::fastrtps::rtps::IPLocator;
+  using eprosima::fastrtps::rtps::Locator_t;
+  const DomainParticipantQos qos = profile_qos(profile);
+  const auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  std::vector<DiscoveryServer> servers;
+  if (discovery.discoveryProtocol != DiscoveryProtocol_t::CLIENT &&
+      discovery.discoveryProtocol != DiscoveryProtocol_t::SUPER_CLIENT)
+    return servers;
+  for (const auto& remote : discovery.m_DiscoveryServers) {
+    DiscoveryServer server;
+    std::ostringstream prefix;
+    prefix << remote.guidPrefix;
+    server.guid_prefix = prefix.str();
+    for (int id = 0; id < 256; ++id) {
+      GuidPrefix_t candidate;
+      if (eprosima::fastrtps::rtps::get_server_client_default_guidPrefix(id, candidate) && candidate == remote.guidPrefix) {
+        server.id = id;
+        break;
+      }
+    }
+    for (const Locator_t& locator : remote.metatrafficUnicastLocatorList) {
+      if (locator.kind != LOCATOR_KIND_UDPv4) continue;
+      server.address = IPLocator::toIPv4string(locator);
+      server.port = static_cast<int>(locator.port);
+      break;
+    }
+    servers.push_back(server);
+  }
+  return servers;
 }
 
 }  // namespace argus::dds

@@ -7,18 +7,51 @@
 
 #include <nlohmann/json.hpp>
 
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
-#include <algorithm>
-#include <chrono>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace argus::dds {
 
 namespace {
+
+// Seconds since this process started (the kernel's start time in /proc/self/stat against
+// CLOCK_BOOTTIME, the clock it counts in; 10 ms resolution). argus-launch starts the world
+// first, so this is the cluster's start-up time as far as 10 ms go; a world started by hand
+// counts from its own start.
+double seconds_since_process_start() {
+  std::ifstream stat("/proc/self/stat");
+  std::string line;
+  std::getline(stat, line);
+  // Field 22 (starttime); the command name (field 2) is in parentheses and may hold spaces.
+  std::istringstream rest(line.substr(line.rfind(')') + 2));
+  std::string field;
+  for (int i = 3; i < 22 && rest >> field; ++i) {
+  }
+  unsigned long long start_ticks = 0;
+  if (!(rest >> start_ticks)) return -1.0;
+  timespec now{};
+  clock_gettime(CLOCK_BOOTTIME, &now);
+  const double ticks_per_s = static_cast<double>(sysconf(_SC_CLK_TCK));
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec) - static_cast<double>(start_ticks) / ticks_per_s;
+}
+
+// When the cluster was ready: every agent had announced `ready` and the world's own endpoints
+// had matched theirs (the first tick follows at once), in seconds since the world started.
+struct Startup {
+  double all_ready_s = 0.0;
+  double matched_s = 0.0;
+  std::string last_ready;
+};
 
 double quantile(std::vector<double> us, double q) {
   if (us.empty()) return 0.0;
@@ -34,10 +67,12 @@ RoundLatencies decision_to_every_sensor(Inbox<msg::AgentStatus>& statuses, const
                                         const SystemSpec& system, const std::string& run, const AgentConfig& config) {
   RoundLatencies slowest;
   if (system.dispatcher == DispatcherKind::kNonDispatching) return slowest;  // nobody is told to move
+  // One deadline for all: a lost sensor agent reports nothing, and 64 of them must not cost 64 waits.
+  const auto deadline = Clock::now() + std::chrono::seconds(3);
   for (const SensorSpec& s : scenario.sensors) {
     const std::string agent = "sensor:" + s.sensor.id;
     const auto done = statuses.take([&](const msg::AgentStatus& m) { return m.run() == run && m.agent() == agent && m.state() == "finished"; },
-                                    Clock::now() + std::chrono::seconds(3), config.stop);
+                                    deadline, config.stop);
     if (!done) continue;  // a lost sensor agent reports nothing
     const nlohmann::json latencies = nlohmann::json::parse(done->detail());
     for (auto it = latencies.begin(); it != latencies.end(); ++it) {
@@ -62,10 +97,13 @@ void add_quantiles(nlohmann::ordered_json& j, const std::string& prefix, const R
 // Wall-clock round latencies, beside (not inside) the result files: they differ from run to
 // run, the results do not. Planning rounds, which carry the whole search, also on their own.
 void write_round_timing(const std::filesystem::path& path, const RoundLatencies& world, const RoundLatencies& sensors,
-                        const std::set<std::uint32_t>& plans) {
+                        const std::set<std::uint32_t>& plans, const Startup& startup) {
   const auto every = [](std::uint32_t) { return true; };
   const auto planning = [&](std::uint32_t round) { return plans.count(round) > 0; };
   nlohmann::ordered_json j;
+  j["startup_all_ready_s"] = startup.all_ready_s;
+  j["startup_matched_s"] = startup.matched_s;
+  j["startup_last_ready"] = startup.last_ready;
   add_quantiles(j, "", world, every);
   double max_us = 0.0;
   for (const auto& [round, us] : world) max_us = std::max(max_us, us);
@@ -98,9 +136,12 @@ struct TickWriters {
 // Declare it before the Node it attaches to: its inbox must outlive the reader.
 struct FusionLink {
   Inbox<msg::FusedEstimate> fused;
+  Doorbell& arrivals;  // rung by every estimate (and by whatever else the world waits on)
   DataWriter* readings = nullptr;
   DataReader* fused_reader = nullptr;
   std::set<int> outstanding;  // demand instants published, estimate not yet in
+
+  explicit FusionLink(Doorbell& bell) : arrivals(bell) { fused.ring_also(&arrivals); }
 
   void attach(Node& node) {
     readings = node.writer(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile);
@@ -136,16 +177,17 @@ struct FusionLink {
     publish_readings(world, run, ids);
     if (outstanding.empty()) return;
     const std::string what = "the data-fusion agent's estimate of demand instant " + std::to_string(*outstanding.begin());
-    wait_until([&] { record_arrived(world, run, ids, log); return outstanding.empty(); }, config, what);
+    wait_until([&] { record_arrived(world, run, ids, log); return outstanding.empty(); }, arrivals, config, what);
   }
   // Real time, at the end: waits up to `grace` for the estimates still on their way.
   void drain(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids, Clock::duration grace,
              spdlog::logger& log) {
     const auto until = Clock::now() + grace;
-    while (!outstanding.empty() && Clock::now() < until) {
-      fused.take([](const msg::FusedEstimate&) { return false; }, std::min(until, Clock::now() + std::chrono::milliseconds(2)),
-                 [] { return false; });
+    for (;;) {
+      const std::uint64_t seen = arrivals.rings();
       record_arrived(world, run, ids, log);
+      if (outstanding.empty() || Clock::now() >= until) break;
+      arrivals.wait(seen, until);
     }
     if (!outstanding.empty()) log.warn("{} demand instant(s) got no fused estimate in time", outstanding.size());
   }
@@ -169,14 +211,16 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks
   };
   for (;;) {
     const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(world.next_event_time() - t0));
-    while (Clock::now() < due) {
-      if (config.stop()) throw ArgusError("stopped during the run");
-      decisions.take([](const msg::Decision&) { return false; }, std::min(due, Clock::now() + std::chrono::milliseconds(1)),
-                     config.stop);  // sleep, waking for arrivals
+    // Until the event is due, applying decisions and recording estimates as they arrive (each
+    // rings the doorbell; 50 ms at most between looks at stop()).
+    for (;;) {
+      const std::uint64_t seen = fusion.arrivals.rings();
       apply_arrived();
+      fusion.record_arrived(world, run, ids, log);
+      if (Clock::now() >= due) break;
+      if (config.stop()) throw ArgusError("stopped during the run");
+      fusion.arrivals.wait(seen, std::min(due, Clock::now() + std::chrono::milliseconds(50)));
     }
-    apply_arrived();
-    fusion.record_arrived(world, run, ids, log);
     const auto tick = world.tick_without_waiting();
     // The tick first: the round's decision has a deadline, the readings' estimate does not.
     if (tick) ticks.publish_tick(to_wire(*tick, run));
@@ -195,21 +239,24 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   const SystemSpec& system = scenario.system(config.system);
   const std::string run = run_id(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
+  Doorbell arrivals;  // a decision or a fused estimate came
   Inbox<msg::Decision> decisions;
+  decisions.ring_also(&arrivals);
   Inbox<msg::AgentStatus> statuses;
-  FusionLink fusion;
+  FusionLink fusion(arrivals);
   Node node(config.domain, "argus-world", config.profile);
   DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
   DataWriter* plan_ticks = node.writer(node.topic<msg::TickPubSubType>(kPlanTickTopic), Durability::kVolatile);
   // Every observation a tick carries, kept for the run: a tracker that joins late catches up.
   DataWriter* observations = node.writer(node.topic<msg::ObservedPositionPubSubType>(kObservationTopic), Durability::kDurableHistory);
-  DataWriter* status = status_writer(node);
+  DataWriter* status = world_status_writer(node);
   DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
   DataWriter* in_force = node.writer(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal);
-  node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
+  node.reader(node.topic<msg::AgentStatusPubSubType>(kAgentStatusTopic), Durability::kTransientLocal, &statuses);
   fusion.attach(node);
   announce(status, "world", run, "starting");
 
+  Startup startup;
   std::set<std::string> ready;
   for (const std::string& agent : peers_of(scenario, system)) {
     while (!ready.count(agent)) {
@@ -217,14 +264,19 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
           statuses, [&](const msg::AgentStatus& m) { return m.run() == run && m.state() == "ready"; }, config,
           "the " + agent + " agent to report ready for run " + run);
       ready.insert(s.agent());
+      startup.last_ready = s.agent();
       log.info("{} is ready", s.agent());
     }
   }
+  startup.all_ready_s = seconds_since_process_start();
   const int readers = tick_readers(scenario, config);
   const int planners = plan_readers(scenario, config);
   std::vector<Match> needed = fusion.matches(scenario);
   needed.insert(needed.end(), {match_of(ticks, readers), match_of(plan_ticks, planners), match_of(decision_reader, 1)});
   wait_for_matches(needed, config, "every agent to match the tick, decision, readings and fused-estimate topics");
+  startup.matched_s = seconds_since_process_start();
+  log.info("every agent ready {:.2f} s and matched {:.2f} s after the world started (last ready: {})", startup.all_ready_s,
+           startup.matched_s, startup.last_ready);
 
   const TickWriters tick_writers{ticks, plan_ticks, observations};
   WorldAgent world(scenario, system, config.seed);
@@ -258,7 +310,7 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   announce(status, "world", run, "ending");
   write_results(out_dir, scenario, {world.result()}, config.seed);
   write_round_timing(std::filesystem::path(out_dir) / config.system / "timing.json", latencies_us,
-                     decision_to_every_sensor(statuses, scenario, system, run, config), plan_rounds);
+                     decision_to_every_sensor(statuses, scenario, system, run, config), plan_rounds, startup);
   log.info("run {} done: {} rounds, results in {}", run, rounds, out_dir);
   announce(status, "world", run, "finished");
   // Let the FINISH tick reach both agents before the participant goes away.

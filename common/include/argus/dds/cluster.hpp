@@ -42,7 +42,14 @@ inline constexpr const char* kPlanForecastTopic = "argus.forecast.plan";
 inline constexpr const char* kDecisionTopic = "argus.decision";
 // The decision the world applied last, kept for a judge that restarts mid-run.
 inline constexpr const char* kInForceTopic = "argus.decision.in_force";
-inline constexpr const char* kStatusTopic = "argus.status";
+// Start-up and end. Each agent's own state (ready, finished with its figures, failed) goes to
+// the world alone on kAgentStatusTopic; the world's (starting, ending, finished) goes to the
+// agents that take no ticks on kWorldStatusTopic. One shared topic would match every agent's
+// writer with every agent's reader: n² endpoint pairs to discover (4422 at n = 64, against 132).
+inline constexpr const char* kAgentStatusTopic = "argus.status";
+inline constexpr const char* kWorldStatusTopic = "argus.status.world";
+// What an agent other than the world reads for the run's end: the world's status.
+inline constexpr const char* kStatusTopic = kWorldStatusTopic;
 inline constexpr const char* kObservationTopic = "argus.observation";
 inline constexpr const char* kProposalTopic = "argus.proposal";
 inline constexpr const char* kRankRequestTopic = "argus.rank_request";

@@ -3,7 +3,8 @@
 // entities in order, throws naming the entity that failed, and deletes them all in its
 // destructor (Fast DDS crashes if they outlive main). `Inbox` is a reader's listener that
 // queues samples for the agent's loop to wait on; `Latest` keeps only the newest; a
-// `Doorbell` lets one loop wait on several inboxes.
+// `Doorbell` lets one loop wait on several inboxes; `match_bell()` rings when an endpoint of
+// the process gains or loses a match, so that start-up waits wake on discovery, not on a poll.
 //
 // QoS set here is what the protocol relies on and must never change (docs/protocol.md):
 // lockstep topics are RELIABLE, KEEP_ALL, VOLATILE; agent status is RELIABLE,
@@ -29,9 +30,11 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace argus::dds {
 
@@ -40,10 +43,13 @@ namespace argus::dds {
 // overhead observations, from which a restarted tracker rebuilds its track).
 enum class Durability { kVolatile, kTransientLocal, kDurableHistory };
 
+class MatchListener;
+
 class Node {
  public:
   // `profile`: a Fast DDS XML file whose participant profile "argus" sets transports and
-  // discovery; empty for Fast DDS defaults.
+  // discovery; empty for Fast DDS defaults. The participant is named `name` either way (the
+  // name other participants' discovery data and Fast DDS's tools show).
   Node(int domain, const std::string& name, const std::string& profile);
   ~Node();
   Node(const Node&) = delete;
@@ -65,6 +71,7 @@ class Node {
                                             const std::string& type_name);
 
   std::string name_;
+  std::unique_ptr<MatchListener> match_listener_;  // outlives the participant
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
@@ -74,6 +81,20 @@ class Node {
 // Number of remote endpoints matched (readers of a writer, writers of a reader).
 int matched(eprosima::fastdds::dds::DataWriter* writer);
 int matched(eprosima::fastdds::dds::DataReader* reader);
+
+// A discovery server that a profile's participants are clients of: its GUID prefix, the id
+// `fast-discovery-server -i ID` gives that prefix (-1 when the prefix is not of that form),
+// and the UDPv4 address and port it listens on.
+struct DiscoveryServer {
+  std::string guid_prefix;
+  int id = -1;
+  std::string address;
+  int port = 0;
+};
+
+// The discovery servers of the participant profile "argus" in the Fast DDS XML file
+// `profile`: none under simple discovery. Throws when the file cannot be read.
+std::vector<DiscoveryServer> discovery_servers_of(const std::string& profile);
 
 // Writes one sample; throws naming the topic when the middleware refuses it.
 template <typename T>
@@ -110,6 +131,10 @@ class Doorbell {
   std::uint64_t rings_ = 0;
 };
 
+// Rings whenever an endpoint of this process gains or loses a match (every Node's participant
+// listener rings it; an agent process has one Node).
+Doorbell& match_bell();
+
 // Queues every valid sample a reader receives.
 template <typename T>
 class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
@@ -121,15 +146,15 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
       if (!info.valid_data) continue;
       {
         std::lock_guard lock(mutex_);
-        queue_.push_back(sample);
+        queue_.push_back(std::move(sample));
         arrived_.notify_all();
       }
-      if (bell_) bell_->ring();
+      for (Doorbell* bell : bells_) bell->ring();
     }
   }
 
-  // Also rings `bell` at every sample; set before the reader is created.
-  void ring_also(Doorbell* bell) { bell_ = bell; }
+  // Also rings `bell` at every sample (each bell added); add them before the reader is created.
+  void ring_also(Doorbell* bell) { bells_.push_back(bell); }
 
   // Removes and returns the first queued sample `accept` says yes to, waiting until
   // `deadline`, or until `stop` says so (checked every 50 ms). Samples it says no to stay.
@@ -139,7 +164,7 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
     for (;;) {
       for (auto it = queue_.begin(); it != queue_.end(); ++it) {
         if (!accept(*it)) continue;
-        T found = *it;
+        T found = std::move(*it);
         queue_.erase(it);
         return found;
       }
@@ -165,7 +190,7 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
   std::mutex mutex_;
   std::condition_variable arrived_;
   std::deque<T> queue_;
-  Doorbell* bell_ = nullptr;
+  std::vector<Doorbell*> bells_;
 };
 
 // Keeps only the latest valid sample a reader receives that `accept` says yes to (memory stays
