@@ -22,12 +22,18 @@ msg::Tick next_tick(RoundFeed& feed, const std::string& run, const AgentConfig& 
   return wire;
 }
 
-// Real time: the round's forecast, or nothing once a newer tick is there first (a tracker that
-// was down and is catching up: the round will not matter any more).
-std::optional<msg::Forecast> forecast_unless_overtaken(RoundFeed& feed, std::uint32_t round, const std::string& run,
+// Real time: the round's forecast, or nothing once a tick that overtakes the round is there
+// first (a tracker that was down and is catching up: the round will not matter any more). A
+// replanning round is overtaken by any newer tick; a planning round only by the next planning
+// round (or the end), since the replanning rounds after it replan the plan it is to make: on a
+// busy host the tracker's forecast can come after the next frame's tick, and giving up the plan
+// then missed its demand instant (5 of 100 in a run of the 64-sensor cell beside a build).
+std::optional<msg::Forecast> forecast_unless_overtaken(RoundFeed& feed, const msg::Tick& tick, const std::string& run,
                                                        const AgentConfig& config) {
+  const std::uint32_t round = tick.round();
+  const bool plans = tick.action() == msg::PLAN;
   const auto its = [&](const msg::Forecast& m) { return m.run() == run && m.round() == round; };
-  const auto newer_tick = [&](const msg::Tick& m) { return m.run() == run; };
+  const auto newer_tick = [&](const msg::Tick& m) { return m.run() == run && (!plans || m.action() != msg::REPLAN); };
   const auto deadline = Clock::now() + config.timeout;
   while (Clock::now() < deadline && !config.stop()) {
     const std::uint64_t seen = feed.arrivals.rings();
@@ -153,7 +159,8 @@ std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& fee
   drop_foreign(feed.ticks, run, log, "tick");
   drop_foreign(feed.forecasts, run, log, "forecast");
   for (;;) {
-    const TickMessage tick = from_wire(next_tick(feed, run, config), scenario.sensors.size());
+    const msg::Tick wire = next_tick(feed, run, config);
+    const TickMessage tick = from_wire(wire, scenario.sensors.size());
     if (tick.action == RoundAction::kFinish) return std::nullopt;
     if (config.clock == ClockMode::kLockstep) {
       const msg::Forecast f = take_or_throw<msg::Forecast>(
@@ -161,9 +168,10 @@ std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& fee
           "the tracker's forecast for round " + std::to_string(tick.round));
       return std::make_pair(tick, from_wire(f, scenario.dimension));
     }
-    if (const auto f = forecast_unless_overtaken(feed, tick.round, run, config))
+    if (const auto f = forecast_unless_overtaken(feed, wire, run, config))
       return std::make_pair(tick, from_wire(*f, scenario.dimension));
-    log.warn("round {}: no forecast before the next tick; round skipped", tick.round);
+    log.warn("round {}: no forecast before the next tick{}; round skipped", tick.round,
+             tick.action == RoundAction::kPlan ? " of a planning round" : "");
   }
 }
 
