@@ -407,6 +407,129 @@ TEST(Judge, KeepsTheRulesUnderATinyBudget) {
   }
 }
 
+// Ranks a hand-made judge sees: a list of plans per sensor (empty: no proposal).
+struct HandRanks {
+  std::vector<std::vector<ServicePlan>> ranked;
+  RankProvider provider() const {
+    return [this](size_t j, size_t r) -> const ServicePlan* { return r <= ranked[j].size() ? &ranked[j][r - 1] : nullptr; };
+  }
+};
+
+ServicePlan hand_plan(size_t sensor, std::vector<bool> serviced) {
+  ServicePlan p;
+  p.sensor = sensor;
+  p.visibilities.assign(serviced.size(), 0.0);
+  p.poses.assign(serviced.size(), RailState{0.5, 0.0, sensor < 2 ? kPi / 2 : -kPi / 2});
+  for (size_t i = 0; i < serviced.size(); ++i) p.visibilities[i] = serviced[i] ? 1.0 : 0.0;
+  p.serviced = std::move(serviced);
+  return p;
+}
+
+TEST(Judge, ChangesABusySensorsRankWhenThatIsTheOnlyWayToCoverAnInstant) {
+  // S1 offers [1, 0] then [0, 1]; S2 only [1, 0]; S3 and S4 nothing. Every instant needs a
+  // sensor: S1 must take its second rank, which leaves instant 0 to S2.
+  const SensorCell cell = cell_of("slow");
+  const std::vector<Demand> demands{cell.demand_at(Vec3(0.5, 0.4, 0.0), 0.6), cell.demand_at(Vec3(0.5, 0.5, 0.0), 1.2)};
+  const std::vector<double> weights = horizon_weights(2);
+  HandRanks h{{{hand_plan(0, {true, false}), hand_plan(0, {false, true})}, {hand_plan(1, {true, false})}, {}, {}}};
+  const RankProvider ranks = h.provider();
+  const Referee referee = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}}, 4);
+  const JudgeInput input{cell.size(), &ranks, &referee, {&cell, &demands}, &weights};
+  const JudgeDecision d = judge(input, {}, never_stop());
+  EXPECT_EQ(d.status, JudgeStatus::kResolved);
+  EXPECT_EQ(d.ranks, (std::vector<size_t>{2, 1, kStandBy, kStandBy}));
+  EXPECT_TRUE(referee.satisfied(accepted_proposals(input, d).set, input.context));
+
+  // Nobody offers instant 1 at all: no choice keeps the rule, and the decision says so.
+  HandRanks none{{{hand_plan(0, {true, false})}, {hand_plan(1, {true, false})}, {}, {}}};
+  const RankProvider none_ranks = none.provider();
+  const JudgeInput impossible{cell.size(), &none_ranks, &referee, {&cell, &demands}, &weights};
+  const JudgeDecision n = judge(impossible, {}, never_stop());
+  EXPECT_EQ(n.status, JudgeStatus::kFallbackNoSolution);
+  ASSERT_EQ(n.violations.size(), 1u);
+  EXPECT_EQ(n.violations[0].instants, std::vector<size_t>{1});
+}
+
+TEST(Judge, ContradictoryCountsEndAtOnce) {
+  // At least one and at most none per instant: no choice can keep both; the judge must say so
+  // and not search for ever.
+  const SensorCell cell = cell_of("slow");
+  const std::vector<Demand> demands{cell.demand_at(Vec3(0.5, 0.4, 0.0), 0.6), cell.demand_at(Vec3(0.5, 0.5, 0.0), 1.2)};
+  const std::vector<double> weights = horizon_weights(2);
+  HandRanks h{{{hand_plan(0, {true, false}), hand_plan(0, {false, true})}, {hand_plan(1, {false, true})}, {}, {}}};
+  const RankProvider ranks = h.provider();
+  Referee referee;
+  referee.add(std::make_unique<AtLeastOnePerInstant>());
+  referee.add(std::make_unique<AtMostKPerInstant>(0));
+  const JudgeInput input{cell.size(), &ranks, &referee, {&cell, &demands}, &weights};
+  EXPECT_FALSE(keeps_rules(judge(input, {}, step_budget(10)).status));
+  EXPECT_FALSE(keeps_rules(judge(input, iddfs(), step_budget(10)).status));
+}
+
+TEST(Judge, ASensorWithoutProposalsIsStandingBy) {
+  // Real time: a sensor whose proposals did not come has no rank 1; the IDDFS still decides,
+  // and its decision can be read back.
+  const SensorCell cell = cell_of("slow");
+  const std::vector<Demand> demands{cell.demand_at(Vec3(0.5, 0.4, 0.0), 0.6)};
+  const std::vector<double> weights = horizon_weights(1);
+  HandRanks h{{{hand_plan(0, {true})}, {}, {hand_plan(2, {true})}, {}}};
+  const RankProvider ranks = h.provider();
+  const Referee referee = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}}, 4);
+  const JudgeInput input{cell.size(), &ranks, &referee, {&cell, &demands}, &weights};
+  for (const JudgeOptions& options : {JudgeOptions{}, iddfs()}) {
+    const JudgeDecision d = judge(input, options, never_stop());
+    EXPECT_TRUE(keeps_rules(d.status));
+    EXPECT_GT(judge_objective(input, JudgeObjective::kFusedVisibility, d), 0.0);
+    EXPECT_EQ(accepted_proposals(input, d).set[1], nullptr);
+  }
+}
+
+TEST(SensorSearch, KeepingTheBestHoldsForAMovingStartWithLimitedAcceleration) {
+  // The feasible region lets a sensor that cannot stop in time be at rest at its stopping
+  // point at once; from there a path reaches past the region of the start, and the bound
+  // must allow for it (a moving start, an early first instant, 0.2 m/s^2).
+  SensorCell cell = cell_of("slow");
+  for (Dynamics& d : cell.dynamics) d = Dynamics{0.3, 0.2, kPi};
+  std::mt19937_64 engine(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 3000; ++trial) {
+    HorizonInput h;
+    const size_t m = 2 + trial % 3;
+    const Vec3 a(0.1 + 0.8 * unit(engine), 0.1 + 0.675 * unit(engine), 0.0);
+    const Vec3 step(0.4 * (unit(engine) - 0.5), 0.4 * (unit(engine) - 0.5), 0.0);
+    double t = 0.02 + 0.2 * unit(engine);
+    for (size_t i = 0; i < m; ++i, t += 0.3 + 1.2 * unit(engine)) {
+      h.times.push_back(t);
+      h.demands.push_back(cell.demand_at(a + static_cast<double>(i) * step, t));
+    }
+    h.weights = horizon_weights(m);
+    const size_t j = trial % cell.size();
+    const RailSensor& s = cell.sensors[j];
+    const RailState start{unit(engine) * s.rail.length(), 0.3 * (2 * unit(engine) - 1), s.pan.lo + unit(engine) * (s.pan.hi - s.pan.lo)};
+    SensorSearchOptions full, kept;
+    full.prune = kept.prune = false;
+    kept.keep = 1 + trial % 3;
+    const SearchOutcome x = search_service_combinations(cell, j, start, h, full, never_stop());
+    const SearchOutcome y = search_service_combinations(cell, j, start, h, kept, never_stop());
+    ASSERT_EQ(y.ranked.size(), std::min(kept.keep, x.ranked.size()));
+    for (size_t r = 0; r < y.ranked.size(); ++r)
+      ASSERT_EQ(y.ranked[r].serviced, x.ranked[r].serviced) << "trial " << trial << " rank " << r + 1;
+  }
+}
+
+TEST(SensorSearch, TheIddfsReachesStandingByWithinItsDeepestRank) {
+  const SensorCell cell = cell_of("slow");
+  std::mt19937_64 engine(4);
+  const HorizonInput h = random_horizon(engine, cell, 6);  // 2^6 combinations: more than 16
+  AgentOptions agents;
+  agents.judge.kind = JudgeKind::kIddfs;
+  const Referee referee = make_referee({{RuleKind::kAtMostKPerInstant, 0.0}}, 3);
+  const SearchOutcome out =
+      search_service_combinations(cell, 0, {0.3, 0.0, kPi / 2}, h, search_options(agents, referee), never_stop());
+  ASSERT_EQ(out.ranked.size(), agents.judge.max_depth);
+  EXPECT_EQ(out.ranked.back().first_serviced(), -1);
+}
+
 TEST(SensorSearch, KeepingTheBestEqualsTheHeadOfTheFullRanking) {
   std::mt19937_64 engine(44);
   size_t bounded = 0;

@@ -77,8 +77,9 @@ class MeasurementRelay {
   void loop() {
     const auto stop = [this] { return done_.load() || config_.stop(); };
     while (!stop()) {
+      // It wakes on every arrival; the period only bounds how long a stop takes.
       const auto r = readings_.take([&](const msg::Readings& m) { return m.run() == run_; },
-                                    Clock::now() + std::chrono::milliseconds(20), stop);
+                                    Clock::now() + std::chrono::milliseconds(100), stop);
       if (!r) continue;
       last_ = Clock::now().time_since_epoch().count();
       relay(*r);
@@ -177,19 +178,23 @@ void propose_until_finished(SensorAgent& agent, ProposerLink& link, const Scenar
 // says the run is over. It gives up after `--timeout` without a word from the coordinator or
 // the world.
 void position_until_finished(const SensorCell& cell, const PoseSearchOptions& search, Inbox<msg::AgentStatus>& statuses,
-                             Inbox<msg::PoseRequest>& requests, DataWriter* offers, const MeasurementRelay& relay,
-                             size_t me, ActionChooser* policy, const Scenario& scenario, const AgentConfig& config,
-                             const std::string& run, spdlog::logger& log) {
+                             Inbox<msg::PoseRequest>& requests, Doorbell& request_or_end, DataWriter* offers,
+                             const MeasurementRelay& relay, size_t me, ActionChooser* policy, const Scenario& scenario,
+                             const AgentConfig& config, const std::string& run, spdlog::logger& log) {
   const std::vector<std::string> ids = sensor_ids(scenario);
   auto last_request = Clock::now();
   while (!world_finished(statuses, run)) {
     if (Clock::now() - std::max(last_request, relay.last_readings()) > config.timeout)
       throw ArgusError("timed out after " + std::to_string(config.timeout.count()) +
                        " ms without a pose request or a reading from the world");
-    const auto request = requests.take([&](const msg::PoseRequest& m) { return m.run() == run; },
-                                       Clock::now() + std::chrono::milliseconds(5), config.stop);
+    const std::uint64_t seen = request_or_end.rings();
+    const auto request = requests.take([&](const msg::PoseRequest& m) { return m.run() == run; }, Clock::now(), config.stop);
     if (config.stop()) throw ArgusError("stopped while serving pose requests");
-    if (!request) continue;
+    if (!request) {
+      // A request or the world's status rings; the period only bounds the timeout checks.
+      request_or_end.wait(seen, Clock::now() + std::chrono::milliseconds(50));
+      continue;
+    }
     last_request = Clock::now();
     std::vector<PoseChoice> answers;
     try {
@@ -225,11 +230,14 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   Inbox<msg::PoseRequest> pose_requests;
   Inbox<msg::Readings> readings;
   Inbox<msg::AgentStatus> statuses;
+  Doorbell request_or_end;  // seed 000's positioning waits for either
+  pose_requests.ring_also(&request_or_end);
+  statuses.ring_also(&request_or_end);
   DecisionArrivals arrivals(run);
   Node node(config.domain, "argus-sensor-" + sensor_id, config.profile);
   DataWriter* measurements = node.writer(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile);
   DataWriter* status = status_writer(node);
-  node.reader(node.topic<msg::AgentStatusPubSubType>(kStatusTopic), Durability::kTransientLocal, &statuses);
+  node.reader(node.topic<msg::AgentStatusPubSubType>(kWorldStatusTopic), Durability::kTransientLocal, &statuses);
   DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
   // When each round's decision reaches this sensor agent (the decision-round benchmark).
   node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &arrivals);
@@ -268,8 +276,8 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
     std::unique_ptr<GreedyChooser> policy;
     if (system.positioning == Positioning::kLearned)
       policy = std::make_unique<GreedyChooser>(std::make_shared<const QFunction>(load_rail_policy(system.policy).q));
-    position_until_finished(cell, scenario.dispatch.search, statuses, pose_requests, pose_offers, relay, me, policy.get(),
-                            scenario, config, run, log);
+    position_until_finished(cell, scenario.dispatch.search, statuses, pose_requests, request_or_end, pose_offers, relay, me,
+                            policy.get(), scenario, config, run, log);
   }
   // Forecast published -> decision received here, per round, for the world's timing file.
   announce(status, name, run, "finished", arrivals.latencies_us().dump());

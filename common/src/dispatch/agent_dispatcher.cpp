@@ -43,7 +43,10 @@ SensorSearchOptions search_options(const AgentOptions& agents, const Referee& re
   const bool monotone = referee.monotone_in_service();
   search.prune = search.prune && monotone;
   search.offer_standby = !monotone;
-  search.keep = ranks_needed(agents.judge);
+  // The IDDFS reaches [0, ..., 0] only within its deepest rank; ours stands sensors by itself.
+  const size_t needed = ranks_needed(agents.judge);
+  const bool standby_is_a_rank = search.offer_standby && agents.judge.kind == JudgeKind::kIddfs;
+  search.keep = standby_is_a_rank ? std::max<size_t>(needed - 1, 1) : needed;
   return search;
 }
 

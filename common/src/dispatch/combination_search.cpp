@@ -29,8 +29,9 @@ Eigenpair smallest_eigenpair(const Contribution& m, int d) {
     if (v.squaredNorm() < 1e-300) v = a <= c ? Vec3::UnitX() : Vec3::UnitY();
     return {lambda, v.normalized()};
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-  solver.computeDirect(m);
+  // The iterative solver: the closed form loses about 1e-9 of the trace on the smallest
+  // eigenvalue, which is all of it for a nearly singular sum.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(m);
   return {solver.eigenvalues()(0), solver.eigenvectors().col(0)};
 }
 

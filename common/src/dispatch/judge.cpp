@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <limits>
 #include <optional>
 
 namespace argus {
@@ -54,7 +55,7 @@ AcceptedProposals accepted_proposals(const JudgeInput& input, const JudgeDecisio
     if (!plan) continue;
     ServicePlan& accepted = out.plans[j] = *plan;
     for (size_t i = 0; i < accepted.serviced.size(); ++i) {
-      if (!accepted.serviced[i] || decision.services[j][i]) continue;
+      if (!accepted.serviced[i] || (i < decision.services[j].size() && decision.services[j][i])) continue;
       accepted.serviced[i] = false;  // released from instant i
       accepted.combined -= (*input.weights)[i] * accepted.visibilities[i];
       accepted.visibilities[i] = 0.0;
@@ -91,7 +92,7 @@ double judge_objective(const JudgeInput& input, JudgeObjective objective, const 
   for (size_t i = 0; i < input.weights->size(); ++i) {
     detail::Contribution sum = detail::Contribution::Zero();
     for (size_t j = 0; j < input.sensors; ++j) {
-      if (decision.ranks[j] == kStandBy || !decision.services[j][i]) continue;
+      if (decision.ranks[j] == kStandBy || decision.services[j].size() <= i || !decision.services[j][i]) continue;
       const ServicePlan* plan = (*input.ranks)(j, decision.ranks[j]);
       if (plan && plan->serviced[i]) sum += contribution_of(input, objective, *plan, i);
     }
@@ -190,17 +191,11 @@ class ServiceChoice {
   ServiceChoice(const JudgeInput& input, JudgeObjective objective, size_t ranks)
       : input_(input), objective_(objective), value_(instant_value(input, objective)), deepest_(ranks),
         limits_(input.referee->count_limits()), floor_(input.referee->fused_visibility_floor()),
-        plans_(input.sensors, kStandBy), choices_(input.weights->size()) {
-    for (size_t j = 0; j < input.sensors; ++j) {
-      const ServicePlan* first = (*input.ranks)(j, 1);
-      if (first && first->first_serviced() >= 0) plans_[j] = 1;
-    }
-  }
+        plans_(first_ranks()), choices_(input.weights->size()) {}
 
   JudgeDecision decide(const StopPredicate& should_stop) {
-    choose_all(stop_at_once());  // greedy choices, to see which instants are short
-    while (repair_one()) choose_all(stop_at_once());
-    // Then each instant in order of its weight, proved best while the budget lasts.
+    cover_every_instant();
+    // Each instant in order of its weight, proved best while the budget lasts.
     std::vector<size_t> order(choices_.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return weight(a) > weight(b); });
@@ -209,69 +204,89 @@ class ServiceChoice {
   }
 
  private:
-  static StopPredicate stop_at_once() {
-    return [] { return true; };
-  }
   double weight(size_t i) const { return (*input_.weights)[i]; }
-  const ServicePlan* plan(size_t j) const { return plans_[j] == kStandBy ? nullptr : (*input_.ranks)(j, plans_[j]); }
+  size_t instants() const { return choices_.size(); }
+  const ServicePlan* plan(size_t j, size_t rank) const { return rank == kStandBy ? nullptr : (*input_.ranks)(j, rank); }
+  static bool services_something(const ServicePlan* p) { return p && p->first_serviced() >= 0; }
+
+  std::vector<size_t> first_ranks() const {
+    std::vector<size_t> plans(input_.sensors, kStandBy);
+    for (size_t j = 0; j < input_.sensors; ++j)
+      if (services_something(plan(j, 1))) plans[j] = 1;
+    return plans;
+  }
 
   std::vector<detail::Candidate> candidates(size_t i) const {
     std::vector<detail::Candidate> out;
     for (size_t j = 0; j < input_.sensors; ++j) {
-      const ServicePlan* p = plan(j);
+      const ServicePlan* p = plan(j, plans_[j]);
       if (p && p->serviced[i]) out.push_back({j, contribution_of(input_, objective_, *p, i)});
     }
     return out;
   }
 
-  void choose_all(const StopPredicate& should_stop) {
-    for (size_t i = 0; i < choices_.size(); ++i)
-      choices_[i] = detail::best_servers(candidates(i), value_, limits_, floor_, should_stop);
-  }
-
-  std::vector<bool> servicing_anything() const {
-    std::vector<bool> busy(input_.sensors, false);
-    for (size_t i = 0; i < choices_.size(); ++i) {
-      const auto c = candidates(i);
-      for (size_t s : choices_[i].servers) busy[c[s].sensor] = true;
+  // How many candidates every instant has, each capped at the lower limit, as one number in
+  // base (at_least + 1): the state of the dynamic program below.
+  size_t with(size_t state, const ServicePlan* p) const {
+    const size_t base = limits_.at_least + 1;
+    size_t out = 0, scale = 1;
+    for (size_t i = 0; i < instants(); ++i, state /= base, scale *= base) {
+      const size_t count = std::min(state % base + (p && p->serviced[i] ? 1 : 0), limits_.at_least);
+      out += count * scale;
     }
-    return busy;
+    return out;
   }
 
-  // An instant with fewer candidates than a rule asks for: a sensor that services nothing
-  // takes its best deeper rank that services it (the highest v_ij there, then the shallowest
-  // rank, then the lowest index). Returns false when no instant is short or none can help.
-  bool repair_one() {
-    const std::vector<bool> busy = servicing_anything();
-    for (size_t i = 0; i < choices_.size(); ++i) {
-      if (candidates(i).size() >= limits_.at_least) continue;
-      std::optional<std::pair<size_t, size_t>> pick;
-      double best = 0.0;
-      for (size_t j = 0; j < input_.sensors; ++j) {
-        if (busy[j]) continue;
-        for (size_t r = 1; r <= deepest_; ++r) {
-          const ServicePlan* p = (*input_.ranks)(j, r);
-          if (!p) break;
-          if (p->serviced[i] && p->visibilities[i] > best) best = p->visibilities[i], pick = std::pair(j, r);
+  // When the first ranks leave an instant short of the lower limit, the fewest sensors change
+  // to a deeper rank (<= deepest_) so that every instant has enough candidates: a dynamic
+  // program over the sensors and the capped counts, exact while the states stay few (else
+  // the first ranks stand, and the instants short of candidates break the rule).
+  void cover_every_instant() {
+    if (limits_.at_least == 0) return;
+    size_t states = 1;
+    for (size_t i = 0; i < instants() && states <= kMostStates; ++i) states *= limits_.at_least + 1;
+    if (states > kMostStates) return;
+    const size_t full = states - 1;  // every count at the lower limit
+    constexpr size_t kNever = std::numeric_limits<size_t>::max();
+    std::vector<size_t> changes(states, kNever);
+    changes[0] = 0;
+    // through[j][state]: (the state before sensor j, its rank) on a cheapest way to `state`.
+    std::vector<std::vector<std::pair<size_t, size_t>>> through(input_.sensors);
+    for (size_t j = 0; j < input_.sensors; ++j) {
+      std::vector<size_t> next(states, kNever);
+      through[j].assign(states, {0, kStandBy});
+      for (size_t state = 0; state < states; ++state) {
+        if (changes[state] == kNever) continue;
+        for (size_t rank = 0; rank <= deepest_; ++rank) {
+          const ServicePlan* p = plan(j, rank);
+          if (rank != plans_[j] && !services_something(p)) continue;
+          if (rank > 0 && !p) break;
+          const size_t to = with(state, p);
+          const size_t cost = changes[state] + (rank == plans_[j] ? 0 : 1);
+          if (cost < next[to]) next[to] = cost, through[j][to] = {state, rank};
         }
       }
-      if (!pick) continue;
-      plans_[pick->first] = pick->second;
-      return true;
+      changes = std::move(next);
     }
-    return false;
+    if (changes[full] == kNever) {
+      covered_impossible_ = true;  // no choice of ranks gives every instant enough candidates
+      return;
+    }
+    for (size_t j = input_.sensors, state = full; j-- > 0;) {
+      plans_[j] = through[j][state].second;
+      state = through[j][state].first;
+    }
   }
 
   JudgeDecision decision() const {
     JudgeDecision d;
     d.ranks = plans_;
-    d.services.assign(input_.sensors, std::vector<bool>(choices_.size(), false));
-    bool lawful = true, proved = true;
-    for (size_t i = 0; i < choices_.size(); ++i) {
+    d.services.assign(input_.sensors, std::vector<bool>(instants(), false));
+    bool proved = true;
+    for (size_t i = 0; i < instants(); ++i) {
       const auto c = candidates(i);
       for (size_t s : choices_[i].servers) d.services[c[s].sensor][i] = true;
       d.total_visibility += weight(i) * choices_[i].value;
-      lawful = lawful && choices_[i].lawful;
       proved = proved && choices_[i].complete;
       d.evaluated += choices_[i].complete;
     }
@@ -283,9 +298,11 @@ class ServiceChoice {
     const AcceptedProposals accepted = accepted_proposals(input_, d);
     d.violations = input_.referee->violations(accepted.set, input_.context);
     if (d.violations.empty()) d.status = proved ? JudgeStatus::kResolved : JudgeStatus::kBestFound;
-    else d.status = proved || lawful ? JudgeStatus::kFallbackNoSolution : JudgeStatus::kFallbackTimeout;
+    else d.status = proved || covered_impossible_ ? JudgeStatus::kFallbackNoSolution : JudgeStatus::kFallbackTimeout;
     return d;
   }
+
+  static constexpr size_t kMostStates = size_t{1} << 14;
 
   const JudgeInput& input_;
   JudgeObjective objective_;
@@ -295,13 +312,16 @@ class ServiceChoice {
   double floor_;
   std::vector<size_t> plans_;
   std::vector<detail::InstantChoice> choices_;
+  bool covered_impossible_ = false;
 };
 
-// The branch-and-bound judge's choice when the IDDFS found none, under the IDDFS's own
-// objective (the sum of visibilities): kRepaired when it keeps the rules.
+// The branch-and-bound judge's choice when the IDDFS found none: kRepaired when it keeps the
+// rules. Under the IDDFS's own objective, the sum of visibilities, unless a rule asks for a
+// fused visibility, which only the fused objective can tell.
 void hand_over(const JudgeInput& input, size_t ranks_seen, const StopPredicate& should_stop, JudgeDecision& decision) {
-  JudgeDecision choice = ServiceChoice(input, JudgeObjective::kSumOfVisibilities, std::max<size_t>(ranks_seen, 1))
-                             .decide(should_stop);
+  const JudgeObjective objective = input.referee->fused_visibility_floor() > 0.0 ? JudgeObjective::kFusedVisibility
+                                                                                : JudgeObjective::kSumOfVisibilities;
+  JudgeDecision choice = ServiceChoice(input, objective, std::max<size_t>(ranks_seen, 1)).decide(should_stop);
   if (!keeps_rules(choice.status)) {
     decision.violations = choice.violations;
     return;

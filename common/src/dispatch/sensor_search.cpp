@@ -1,6 +1,7 @@
 #include "argus/dispatch/sensor_search.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace argus {
@@ -66,10 +67,25 @@ class CombinationSearch {
     const size_t m = horizon_.times.size();
     std::vector<double> ahead(m + 1, 0.0);
     for (size_t l = m; l-- > 0;) {
-      const FeasibleRegion reach = feasible_region(cell_, sensor_, start, horizon_.times[l] - horizon_.now);
-      ahead[l] = ahead[l + 1] + horizon_.weights[l] * visibility_ceiling(cell_, sensor_, reach.positions, horizon_.demands[l]);
+      const Interval reach = reach_of_any_path(start, horizon_.times[l] - horizon_.now);
+      ahead[l] = ahead[l + 1] + horizon_.weights[l] * visibility_ceiling(cell_, sensor_, reach, horizon_.demands[l]);
     }
     return ahead;
+  }
+
+  // Every rail position at which a path through earlier stops can have the sensor at rest
+  // after dt: the feasible region from the start (the motion through the stops is itself
+  // admissible), and, because the feasible region lets a sensor that cannot stop in time be at
+  // rest at its stopping point at once, the region from that point at rest too.
+  Interval reach_of_any_path(const RailState& start, double dt) const {
+    const RailSensor& s = cell_.sensors[sensor_];
+    const Dynamics& limits = cell_.dynamics[sensor_];
+    Interval reach = reachable_positions(start, limits, dt, s.rail.length());
+    const double v0 = std::clamp(start.u_dot, -limits.max_speed, limits.max_speed);
+    if (std::isinf(limits.max_accel) || v0 == 0.0) return reach;
+    const double stop = std::clamp(start.u + v0 * std::abs(v0) / (2.0 * limits.max_accel), 0.0, s.rail.length());
+    const Interval from_stop = reachable_positions({stop, 0.0, start.alpha}, limits, dt, s.rail.length());
+    return {std::min(reach.lo, from_stop.lo), std::max(reach.hi, from_stop.hi)};
   }
 
   // The keep-th best v_j found so far, once `keep` are found.

@@ -48,8 +48,6 @@ inline constexpr const char* kInForceTopic = "argus.decision.in_force";
 // writer with every agent's reader: n² endpoint pairs to discover (4422 at n = 64, against 132).
 inline constexpr const char* kAgentStatusTopic = "argus.status";
 inline constexpr const char* kWorldStatusTopic = "argus.status.world";
-// What an agent other than the world reads for the run's end: the world's status.
-inline constexpr const char* kStatusTopic = kWorldStatusTopic;
 inline constexpr const char* kObservationTopic = "argus.observation";
 inline constexpr const char* kProposalTopic = "argus.proposal";
 inline constexpr const char* kRankRequestTopic = "argus.rank_request";

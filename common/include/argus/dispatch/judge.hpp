@@ -12,17 +12,17 @@
 //   decides, instant by instant, which of the sensors whose first-ranked plans service it do
 //   (at most and at least as many as the counting rules say): the best subset for the
 //   objective, by greedy additions and exchanges, then a branch and bound over subsets with an
-//   admissible bound (combination_search.hpp). A sensor asked for nothing stands by. When an
-//   instant has fewer candidates than a rule asks for, a sensor servicing nothing is asked for
-//   its best deeper rank (up to `ranks`) that services it. Anytime: stopped early it returns
+//   admissible bound (combination_search.hpp). A sensor asked for nothing stands by. When the
+//   first ranks leave an instant with fewer candidates than a rule asks for, the fewest
+//   sensors change to a deeper rank (up to `ranks`) so that every instant has enough. Anytime: stopped early it returns
 //   the best rule-keeping choice found so far (the instants in order of their weight); run to
 //   the end, the optimum over the proposals. The objective is the fused visibility (seed 000
 //   eq 6) of the sensors servicing each instant, weighted by a_i (eq 5's weights), or the
 //   paper's sum of the sensors' v_ij.
 //
 // Both keep the rules whenever they can: an IDDFS that ends without a rule-satisfying
-// combination hands over to the branch-and-bound's choice under its own sum objective
-// (`repaired`), and only when that fails too does a decision break a rule, naming it.
+// combination hands over to the branch-and-bound's choice (`repaired`), and only when that
+// fails too does a decision break a rule, naming it.
 // Outcomes are values, not exceptions.
 
 #include "argus/core/budget.hpp"
@@ -104,6 +104,12 @@ double judge_objective(const JudgeInput& input, JudgeObjective objective, const 
 // The proposals as a decision accepts them, each limited to the instants it services; `set`
 // is what the referee reads (nullptr: standing by). Keep it alive while `set` is used.
 struct AcceptedProposals {
+  AcceptedProposals() = default;
+  AcceptedProposals(AcceptedProposals&&) = default;
+  AcceptedProposals& operator=(AcceptedProposals&&) = default;
+  AcceptedProposals(const AcceptedProposals&) = delete;  // a copy's `set` would point into the original
+  AcceptedProposals& operator=(const AcceptedProposals&) = delete;
+
   std::vector<ServicePlan> plans;
   ProposalSet set;
 };
