@@ -131,6 +131,7 @@ int main(int argc, char** argv) {
                "Examples: argus-oracle-gap at-size --sizes 8,16,32,64 --instances 20 --budget-ms 20\n"
                "          argus-oracle-gap exhaustive --instances 200"};
   app.require_subcommand(1);
+  app.fallthrough();  // --log-level after the subcommand too
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
