@@ -65,7 +65,10 @@ for role in "${roles[@]}"; do
   for _ in $(seq 1 100); do grep -q "done" "$work/$role-again.err" && break; sleep 0.1; done
   grep -q "done" "$work/$role-again.err" || fail "the restarted $role did not finish: $(tail -3 "$work/$role-again.err")"
   case $role in
-    tracker) grep -q "no forecast before the next tick" "$work"/*.err || fail "no dispatcher ever missed the tracker" ;;
+    # A dispatcher waiting for the round's forecast gives it up when the next tick comes; one
+    # that has fallen behind (a loaded host) skips the rounds a newer tick overtook.
+    tracker) grep -Eq "no forecast before the next tick|overtaken by round" "$work"/*.err ||
+               fail "no dispatcher ever missed the tracker" ;;
     fusion) awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "e_position_information") c = i; next }
                      { last = $c } END { exit !(c && last != "") }' "$demands" ||
               fail "the last demand instant got no fused estimate after the data-fusion agent came back" ;;

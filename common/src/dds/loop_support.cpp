@@ -11,13 +11,14 @@ namespace {
 // The run's next tick. Real time: an agent that has fallen behind skips replanning rounds a
 // newer tick has overtaken (their decisions would arrive too late to matter); planning rounds
 // it skips only when their forecast never comes (next_round).
-msg::Tick next_tick(RoundFeed& feed, const std::string& run, const AgentConfig& config) {
+msg::Tick next_tick(RoundFeed& feed, const std::string& run, const AgentConfig& config, spdlog::logger& log) {
   const auto ours = [&](const msg::Tick& m) { return m.run() == run; };
   msg::Tick wire = take_or_throw<msg::Tick>(feed.ticks, ours, config, "the world's next tick");
   while (config.clock == ClockMode::kRealtime && wire.action() == msg::REPLAN && feed.ticks.has(ours)) {
     const std::uint32_t skipped = wire.round();
     feed.forecasts.discard([&](const msg::Forecast& m) { return m.round() == skipped; });
     wire = take_or_throw<msg::Tick>(feed.ticks, ours, config, "the world's next tick");
+    log.info("round {}: overtaken by round {} before it was taken up; round skipped", skipped, wire.round());
   }
   return wire;
 }
@@ -159,7 +160,7 @@ std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& fee
   drop_foreign(feed.ticks, run, log, "tick");
   drop_foreign(feed.forecasts, run, log, "forecast");
   for (;;) {
-    const msg::Tick wire = next_tick(feed, run, config);
+    const msg::Tick wire = next_tick(feed, run, config, log);
     const TickMessage tick = from_wire(wire, scenario.sensors.size());
     if (tick.action == RoundAction::kFinish) return std::nullopt;
     if (config.clock == ClockMode::kLockstep) {
