@@ -54,6 +54,7 @@ target_link_libraries(argus_core
 # agent's DDS entities, and runs each agent's loop over its topics (one file per agent).
 if(ARGUS_WITH_DDS)
   add_library(argus_dds
+    src/dds/contract.cpp
     src/dds/convert.cpp
     src/dds/node.cpp
     src/dds/loop_support.cpp

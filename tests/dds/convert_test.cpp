@@ -2,6 +2,8 @@
 // the round and the reason, never half-applied.
 
 #include "argus/dds/convert.hpp"
+#include "argus/dds/contract.hpp"
+#include "argus/dispatch/judge.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,7 +37,7 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 TEST(Convert, DecisionRoundTrips) {
-  const DecisionMessage d = from_wire(to_wire(two_sensor_decision(), "run", kIds), kIds, 2);
+  const DecisionMessage d = from_wire(to_wire(two_sensor_decision(), kIds), kIds, 2);
   EXPECT_EQ(d.round, 7u);
   EXPECT_EQ(d.plan.fusion_subset, std::vector<size_t>{0});
   EXPECT_EQ(d.plan.tasks[0].role, Role::kAssigned);
@@ -45,7 +47,7 @@ TEST(Convert, DecisionRoundTrips) {
 }
 
 TEST(Convert, BadDecisionsAreRefusedWithRoundAndReason) {
-  msg::Decision w = to_wire(two_sensor_decision(), "run", kIds);
+  msg::Decision w = to_wire(two_sensor_decision(), kIds);
   auto tasks = w.tasks();
   tasks[1].sensor("S9");
   w.tasks(tasks);
@@ -56,18 +58,25 @@ TEST(Convert, BadDecisionsAreRefusedWithRoundAndReason) {
   tasks.pop_back();
   w.tasks(tasks);
   EXPECT_NE(error_of([&] { from_wire(w, kIds, 2); }).find("leaves a sensor without a task"), std::string::npos);
-  w = to_wire(two_sensor_decision(), "run", kIds);
+  w = to_wire(two_sensor_decision(), kIds);
   tasks = w.tasks();
-  tasks[0].role("boss");
+  tasks[0].role(static_cast<msg::TaskRole>(7));  // a value the contract does not name
   w.tasks(tasks);
-  EXPECT_NE(error_of([&] { from_wire(w, kIds, 2); }).find("unknown role 'boss'"), std::string::npos);
+  EXPECT_NE(error_of([&] { from_wire(w, kIds, 2); }).find("an unknown task role"), std::string::npos);
+  w = to_wire(two_sensor_decision(), kIds);
+  w.coordination(static_cast<msg::Coordination>(42));
+  EXPECT_NE(error_of([&] { from_wire(w, kIds, 2); }).find("an unknown coordination outcome"), std::string::npos);
+  DecisionMessage odd = two_sensor_decision();
+  odd.plan.coordination = "improvised";
+  EXPECT_NE(error_of([&] { to_wire(odd, kIds); }).find("coordination 'improvised' is not in the wire contract"),
+            std::string::npos);
 }
 
 TEST(Convert, BadTicksForecastsAndProposalsAreRefused) {
   TickMessage tick;
   tick.round = 3;
   tick.states = {RailState{}, RailState{}};
-  EXPECT_NE(error_of([&] { from_wire(to_wire(tick, "run"), 3); }).find("tick of round 3: carries 2 sensor states for 3 sensors"),
+  EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 3); }).find("tick of round 3: carries 2 sensor states for 3 sensors"),
             std::string::npos);
   msg::Forecast empty;
   empty.round(4);
@@ -78,12 +87,30 @@ TEST(Convert, BadTicksForecastsAndProposalsAreRefused) {
   plan.poses = {RailState{0.1, 0.0, 1.0}, RailState{0.1, 0.0, 1.0}};
   plan.visibilities = {5.0, 0.0};
   plan.combined = 2.5;
-  msg::Proposal p = to_wire(&plan, "S1", "run", 5, 1);
+  msg::Proposal p = to_wire(&plan, "S1", 5, 1);
   EXPECT_TRUE(from_wire(p, 0, 2).has_value());
   EXPECT_NE(error_of([&] { from_wire(p, 0, 3); }).find("does not cover the 3 instants"), std::string::npos);
   p.visibilities({std::nan(""), 0.0});
   EXPECT_NE(error_of([&] { from_wire(p, 0, 2); }).find("non-finite or negative"), std::string::npos);
-  EXPECT_FALSE(from_wire(to_wire(nullptr, "S1", "run", 5, 9), 0, 2).has_value());  // exhausted
+  EXPECT_FALSE(from_wire(to_wire(nullptr, "S1", 5, 9), 0, 2).has_value());  // exhausted
+}
+
+TEST(Convert, EveryCoordinationOutcomeOfTheLibraryIsInTheContract) {
+  for (const std::string c : {"heuristic", "heuristic+rl", "all-sensors", "no-conflict", "resolved", "best-found",
+                              "repaired", "fallback-timeout", "fallback-no-solution"})
+    EXPECT_EQ(coordination_from_wire(coordination_to_wire(c)), c);
+  for (const JudgeStatus s : {JudgeStatus::kNoConflict, JudgeStatus::kResolved, JudgeStatus::kBestFound,
+                              JudgeStatus::kRepaired, JudgeStatus::kFallbackTimeout, JudgeStatus::kFallbackNoSolution})
+    EXPECT_NO_THROW(coordination_to_wire(to_string(s))) << to_string(s);
+}
+
+TEST(Convert, AStatusCarriesThisBuildsProtocolVersion) {
+  const msg::AgentStatus s = status_of("judge", msg::AGENT_READY, {{3, 120.5}});
+  EXPECT_EQ(s.protocol(), protocol_version());
+  EXPECT_EQ(protocol_version(), msg::PROTOCOL_VERSION);
+  ASSERT_EQ(s.latencies().size(), 1u);
+  EXPECT_EQ(s.latencies()[0].round(), 3u);
+  EXPECT_EQ(to_string(s.state()), "ready");
 }
 
 }  // namespace

@@ -46,36 +46,35 @@ TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
 
   Inbox<msg::FusedEstimate> fused;
   Inbox<msg::AgentStatus> statuses;
-  Node node(kDomain, "fusion-test", "");
-  DataWriter* world_status = node.writer(node.topic<msg::AgentStatusPubSubType>(kWorldStatusTopic), Durability::kTransientLocal);
-  DataWriter* world_readings = node.writer(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile);
+  Node node(kDomain, "fusion-test", "", run_partition(run));
+  DataWriter* world_status = node.writer<msg::AgentStatusPubSubType>(TopicId::kWorldStatus);
+  DataWriter* world_readings = node.writer<msg::ReadingSetPubSubType>(TopicId::kReadings);
   std::vector<DataWriter*> sensors;  // one writer per sensor agent, as the agent expects
-  for (size_t i = 0; i < ids.size(); ++i)
-    sensors.push_back(node.writer(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile));
-  node.reader(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile, &fused);
-  node.reader(node.topic<msg::AgentStatusPubSubType>(kAgentStatusTopic), Durability::kTransientLocal, &statuses);
+  for (size_t i = 0; i < ids.size(); ++i) sensors.push_back(node.writer<msg::MeasurementPubSubType>(TopicId::kMeasurement));
+  node.reader<msg::FusedEstimatePubSubType>(TopicId::kFused, &fused);
+  node.reader<msg::AgentStatusPubSubType>(TopicId::kAgentStatus, &statuses);
 
   AgentProcess agent(ARGUS_AGENT_EXE, kScenario, "slow", kDomain, ::testing::TempDir() + "argus-fusion-test.log");
   ASSERT_TRUE(agent.started());
   const auto never = [] { return false; };
-  const auto ready = statuses.take([&](const msg::AgentStatus& m) { return m.agent() == "fusion" && m.state() == "ready"; },
+  const auto ready = statuses.take([&](const msg::AgentStatus& m) { return m.agent() == "fusion" && m.state() == msg::AGENT_READY; },
                                    Clock::now() + std::chrono::seconds(20), never);
   ASSERT_TRUE(ready.has_value()) << agent.log();
 
-  publish(world_readings, to_wire(readings(0, {0, 1, 2}), run, ids));
+  publish(world_readings, to_wire(readings(0, {0, 1, 2}), ids));
   // DDS does not order samples across writers: the agent holds a measurement that comes before
   // its instant's readings until they arrive.
   Measurement nan = good(1, 0);
   nan.position.x() = std::nan("");
   // One writer keeps its samples in order: S3's measurement, which completes the instant, comes
   // after every bad one.
-  publish(sensors[0], to_wire(good(0, 0), run, ids));
-  publish(sensors[0], to_wire(nan, run, ids));
-  publish(sensors[0], to_wire(good(3, 0), run, ids));  // S4 did not read at demand 0
-  msg::Measurement unknown = to_wire(good(0, 0), run, ids);
+  publish(sensors[0], to_wire(good(0, 0), ids));
+  publish(sensors[0], to_wire(nan, ids));
+  publish(sensors[0], to_wire(good(3, 0), ids));  // S4 did not read at demand 0
+  msg::Measurement unknown = to_wire(good(0, 0), ids);
   unknown.sensor("S9");
   publish(sensors[0], unknown);
-  publish(sensors[0], to_wire(good(2, 0), run, ids));
+  publish(sensors[0], to_wire(good(2, 0), ids));
   const auto first = fused.take([](const msg::FusedEstimate& f) { return f.demand() == 0; },
                                 Clock::now() + std::chrono::seconds(20), never);
   ASSERT_TRUE(first.has_value()) << agent.log();
@@ -86,24 +85,52 @@ TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
   EXPECT_EQ(f0.rejected[0].first, 1u);
   EXPECT_NE(f0.rejected[0].second.find("not a finite number"), std::string::npos);
 
-  publish(sensors[0], to_wire(good(2, 0), run, ids));  // stale: demand 0 is fused
-  publish(sensors[0], to_wire(good(0, 1), run, ids));  // maybe before its readings: it is held
-  publish(world_readings, to_wire(readings(1, {0}), run, ids));
+  publish(sensors[0], to_wire(good(2, 0), ids));  // stale: demand 0 is fused
+  publish(sensors[0], to_wire(good(0, 1), ids));  // maybe before its readings: it is held
+  publish(world_readings, to_wire(readings(1, {0}), ids));
   const auto second = fused.take([](const msg::FusedEstimate& f) { return f.demand() == 1; },
                                  Clock::now() + std::chrono::seconds(20), never);
   ASSERT_TRUE(second.has_value()) << agent.log();
   EXPECT_EQ(from_wire(*second, ids).estimates.size(), 2u);
 
-  msg::AgentStatus ending;  // the world's word that the run is over
-  ending.agent("world");
-  ending.run(run);
-  ending.state("ending");
-  publish(world_status, ending);
+  publish(world_status, status_of("world", msg::AGENT_ENDING));  // the world's word that the run is over
   EXPECT_EQ(agent.wait_exit(std::chrono::seconds(20)), 0) << agent.log();
   const std::string log = agent.log();
   EXPECT_NE(log.find("did not read at demand instant 0"), std::string::npos) << log;
   EXPECT_NE(log.find("unknown sensor 'S9'"), std::string::npos) << log;
   EXPECT_NE(log.find("stale demand instant 0"), std::string::npos) << log;
+}
+
+// A world built from another version of the protocol: the agent refuses to go on with it and
+// says which versions met.
+TEST(FusionProcess, RefusesAWorldOfAnotherProtocolVersion) {
+  const Scenario s = load_scenario(kScenario);
+  AgentConfig config;
+  config.system = "slow";
+  const std::string run = run_id(s, config);
+  const std::vector<std::string> ids = sensor_ids(s);
+  Inbox<msg::AgentStatus> statuses;
+  Node node(kDomain + 1, "fusion-test", "", run_partition(run));
+  DataWriter* world_status = node.writer<msg::AgentStatusPubSubType>(TopicId::kWorldStatus);
+  node.writer<msg::ReadingSetPubSubType>(TopicId::kReadings);
+  for (size_t i = 0; i < ids.size(); ++i) node.writer<msg::MeasurementPubSubType>(TopicId::kMeasurement);
+  Inbox<msg::FusedEstimate> fused;
+  node.reader<msg::FusedEstimatePubSubType>(TopicId::kFused, &fused);
+  node.reader<msg::AgentStatusPubSubType>(TopicId::kAgentStatus, &statuses);
+
+  AgentProcess agent(ARGUS_AGENT_EXE, kScenario, "slow", kDomain + 1, ::testing::TempDir() + "argus-fusion-version.log");
+  ASSERT_TRUE(agent.started());
+  const auto ready = statuses.take([](const msg::AgentStatus& m) { return m.state() == msg::AGENT_READY; },
+                                   Clock::now() + std::chrono::seconds(20), [] { return false; });
+  ASSERT_TRUE(ready.has_value()) << agent.log();
+  EXPECT_EQ(ready->protocol(), protocol_version());
+  msg::AgentStatus old_world = status_of("world", msg::AGENT_STARTING);
+  old_world.protocol(protocol_version() - 1);
+  publish(world_status, old_world);
+  EXPECT_EQ(agent.wait_exit(std::chrono::seconds(20)), 1) << agent.log();
+  const std::string expected = "the world agent speaks protocol version " + std::to_string(protocol_version() - 1) +
+                               ", this agent version " + std::to_string(protocol_version());
+  EXPECT_NE(agent.log().find(expected), std::string::npos) << agent.log();
 }
 
 }  // namespace

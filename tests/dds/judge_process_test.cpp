@@ -48,19 +48,20 @@ TEST(JudgeProcess, ARoundWithBadProposalsStillEndsInADecisionThatSaysWhy) {
 
   Inbox<msg::Decision> decisions;
   Inbox<msg::RankRequest> requests;
-  Node node(kDomain, "judge-test", "");
-  DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
-  DataWriter* forecasts = node.writer(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile);
-  DataWriter* in_force = node.writer(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal);
-  DataWriter* verdicts = node.writer(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile);
+  Node node(kDomain, "judge-test", "", run_partition(run));
+  DataWriter* ticks = node.writer<msg::TickPubSubType>(TopicId::kTick);
+  DataWriter* forecasts = node.writer<msg::ForecastPubSubType>(TopicId::kForecast);
+  DataWriter* in_force = node.writer<msg::DecisionPubSubType>(TopicId::kInForce);
+  DataWriter* verdicts = node.writer<msg::VerdictPubSubType>(TopicId::kVerdict);
   std::vector<DataWriter*> proposals;  // one writer per sensor agent, as the judge expects
-  std::vector<DataReader*> request_readers;
+  std::vector<DataReader*> request_readers, sensor_decision_readers;
+  Inbox<msg::Decision> sensors_decisions;  // every sensor agent reads the decisions too
   for (size_t j = 0; j < ids.size(); ++j) {
-    proposals.push_back(node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile));
-    request_readers.push_back(
-        node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests));
+    proposals.push_back(node.writer<msg::ProposalPubSubType>(TopicId::kProposal));
+    request_readers.push_back(node.reader<msg::RankRequestPubSubType>(TopicId::kRankRequest, &requests));
+    sensor_decision_readers.push_back(node.reader<msg::DecisionPubSubType>(TopicId::kDecision, &sensors_decisions));
   }
-  DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
+  DataReader* decision_reader = node.reader<msg::DecisionPubSubType>(TopicId::kDecision, &decisions);
 
   AgentProcess judge(ARGUS_AGENT_EXE, kScenario, kSystem, kDomain, ::testing::TempDir() + "argus-judge-test.log");
   ASSERT_TRUE(judge.started());
@@ -68,6 +69,7 @@ TEST(JudgeProcess, ARoundWithBadProposalsStillEndsInADecisionThatSaysWhy) {
   writers.insert(writers.end(), proposals.begin(), proposals.end());
   std::vector<DataReader*> readers{decision_reader};
   readers.insert(readers.end(), request_readers.begin(), request_readers.end());
+  readers.insert(readers.end(), sensor_decision_readers.begin(), sensor_decision_readers.end());
   ASSERT_TRUE(all_matched(writers, readers)) << judge.log();
 
   // A genuine first round, from the library's world and tracker.
@@ -76,19 +78,19 @@ TEST(JudgeProcess, ARoundWithBadProposalsStillEndsInADecisionThatSaysWhy) {
   ASSERT_TRUE(tick.has_value());
   ASSERT_EQ(tick->action, RoundAction::kPlan);
   const ForecastMessage forecast = TrackerAgent(s).on_tick(*tick);
-  publish(ticks, to_wire(*tick, run));
-  publish(forecasts, to_wire(forecast, run));
+  publish(ticks, to_wire(*tick));
+  publish(forecasts, to_wire(forecast));
 
   // A stranger first (the same writer keeps its samples in order), then the four sensors:
   // S1 and S4 honest, every rank they have; S2 malformed (a pose short); S3 infeasible (0.5 m
   // further along its rail than 0.1 m/s allows by its first serviced instant).
-  msg::Proposal stranger = to_wire(nullptr, "S9", run, tick->round, 1);
+  msg::Proposal stranger = to_wire(nullptr, "S9", tick->round, 1);
   publish(proposals[0], stranger);
   for (size_t j = 0; j < ids.size(); ++j) {
     SensorAgent agent(s, system, j);
     agent.deliberate(*tick, forecast);
     ServicePlan first = *agent.ranked(1);
-    msg::Proposal wire = to_wire(&first, ids[j], run, tick->round, 1);
+    msg::Proposal wire = to_wire(&first, ids[j], tick->round, 1);
     if (j == 1) {
       auto poses = wire.poses();
       poses.pop_back();
@@ -98,23 +100,22 @@ TEST(JudgeProcess, ARoundWithBadProposalsStillEndsInADecisionThatSaysWhy) {
       const int instant = first.first_serviced();
       ASSERT_GE(instant, 0);
       first.poses[static_cast<size_t>(instant)].u -= 0.5;
-      wire = to_wire(&first, ids[j], run, tick->round, 1);
+      wire = to_wire(&first, ids[j], tick->round, 1);
     }
     publish(proposals[j], wire);
     for (std::uint32_t rank = 2; rank <= 64 && (j == 0 || j == 3); ++rank) {  // every deeper rank, unasked
       const ServicePlan* plan = agent.ranked(rank);
-      publish(proposals[j], to_wire(plan, ids[j], run, tick->round, rank));
+      publish(proposals[j], to_wire(plan, ids[j], tick->round, rank));
       if (!plan) break;
     }
   }
   msg::Verdict conflict;  // the referee found a conflict: the judge searches
-  conflict.run(run);
   conflict.round(tick->round);
   conflict.satisfied(false);
   publish(verdicts, conflict);
 
   const auto never = [] { return false; };
-  const auto wire = decisions.take([&](const msg::Decision& d) { return d.run() == run && d.round() == tick->round; },
+  const auto wire = decisions.take([&](const msg::Decision& d) { return d.round() == tick->round; },
                                    Clock::now() + std::chrono::seconds(20), never);
   ASSERT_TRUE(wire.has_value()) << judge.log();
   const DecisionMessage decision = from_wire(*wire, ids, s.dimension);
@@ -131,7 +132,7 @@ TEST(JudgeProcess, ARoundWithBadProposalsStillEndsInADecisionThatSaysWhy) {
   finish.round = tick->round + 1;
   finish.action = RoundAction::kFinish;
   finish.states = tick->states;
-  publish(ticks, to_wire(finish, run));
+  publish(ticks, to_wire(finish));
   EXPECT_EQ(judge.wait_exit(std::chrono::seconds(20)), 0) << judge.log();
   EXPECT_NE(judge.log().find("dropped proposals from 'S9', which is not a sensor of the scenario"), std::string::npos)
       << judge.log();

@@ -67,7 +67,7 @@ timeout 60 "$agents/argus-judge" --scenario "$scenario" --system fast-agents --d
 code=$?
 set -e
 [ $code -eq 1 ] || fail "a judge without peers gave status $code: $(cat "$work/alone.err")"
-for short in "argus.tick reader: 0 of 1 matched" "argus.proposal reader: 0 of 4 matched" "argus.rank_request writer: 0 of 4 matched"; do
+for short in "argus/tick reader: 0 of 1 matched" "argus/proposal reader: 0 of 4 matched" "argus/rank_request writer: 0 of 4 matched"; do
   grep -q "$short" "$work/alone.err" || fail "the judge's timeout does not name '$short': $(cat "$work/alone.err")"
 done
 echo "argus-launch fault handling: all checks passed"

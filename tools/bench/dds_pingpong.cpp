@@ -27,7 +27,6 @@ using Clock = std::chrono::steady_clock;
 
 msg::Tick ping(std::uint32_t seq) {
   msg::Tick t;
-  t.run("pingpong");
   t.round(seq);
   t.states(std::vector<msg::RailState>(4));
   return t;
@@ -35,12 +34,12 @@ msg::Tick ping(std::uint32_t seq) {
 
 int pong(int domain, const std::string& profile) {
   argus::dds::Inbox<msg::Tick> inbox;
-  argus::dds::Node node(domain, "argus-pong", profile);
-  auto* writer = node.writer(node.topic<msg::TickPubSubType>("argus.bench.pong"), argus::dds::Durability::kVolatile);
-  node.reader(node.topic<msg::TickPubSubType>("argus.bench.ping"), argus::dds::Durability::kVolatile, &inbox);
+  argus::dds::Node node(domain, "argus-pong", profile, "argus-bench");
+  auto* writer = node.writer(node.topic<msg::TickPubSubType>("argus/bench/pong"), argus::dds::Durability::kVolatile);
+  node.reader(node.topic<msg::TickPubSubType>("argus/bench/ping"), argus::dds::Durability::kVolatile, &inbox);
   for (;;) {
     auto sample = inbox.take([](const msg::Tick&) { return true; }, Clock::now() + std::chrono::seconds(30), [] { return false; });
-    if (!sample || sample->action() == msg::FINISH) return sample ? 0 : 1;
+    if (!sample || sample->action() == msg::ROUND_FINISH) return sample ? 0 : 1;
     argus::dds::publish(writer, *sample);
   }
 }
@@ -70,9 +69,9 @@ int main(int argc, char** argv) {
   std::vector<double> us;
   {
     argus::dds::Inbox<msg::Tick> inbox;
-    argus::dds::Node node(domain, "argus-ping", profile);
-    auto* writer = node.writer(node.topic<msg::TickPubSubType>("argus.bench.ping"), argus::dds::Durability::kVolatile);
-    auto* reader = node.reader(node.topic<msg::TickPubSubType>("argus.bench.pong"), argus::dds::Durability::kVolatile, &inbox);
+    argus::dds::Node node(domain, "argus-ping", profile, "argus-bench");
+    auto* writer = node.writer(node.topic<msg::TickPubSubType>("argus/bench/ping"), argus::dds::Durability::kVolatile);
+    auto* reader = node.reader(node.topic<msg::TickPubSubType>("argus/bench/pong"), argus::dds::Durability::kVolatile, &inbox);
     const auto deadline = Clock::now() + std::chrono::seconds(30);
     while ((argus::dds::matched(writer) < 1 || argus::dds::matched(reader) < 1) && Clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -85,7 +84,7 @@ int main(int argc, char** argv) {
       if (i >= 100) us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent).count());
     }
     msg::Tick finish = ping(0);
-    finish.action(msg::FINISH);
+    finish.action(msg::ROUND_FINISH);
     argus::dds::publish(writer, finish);
     writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   }

@@ -1,5 +1,7 @@
 #include "argus/dds/convert.hpp"
 
+#include "argus/dds/contract.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -55,11 +57,38 @@ PointPrediction local(const msg::DemandPrediction& w, int dimension, const std::
   return p;
 }
 
-Role role_of(const std::string& name, std::uint32_t round) {
-  if (name == "assigned") return Role::kAssigned;
-  if (name == "preassigned") return Role::kPreassigned;
-  if (name == "idle") return Role::kIdle;
-  bad("decision", round, "unknown role '" + name + "'");
+argus::Role role_of(msg::TaskRole role, std::uint32_t round) {
+  switch (role) {
+    case msg::TASK_ASSIGNED: return argus::Role::kAssigned;
+    case msg::TASK_PREASSIGNED: return argus::Role::kPreassigned;
+    case msg::TASK_IDLE: return argus::Role::kIdle;
+  }
+  bad("decision", round, "an unknown task role");
+}
+
+msg::TaskRole wire(argus::Role role) {
+  switch (role) {
+    case argus::Role::kAssigned: return msg::TASK_ASSIGNED;
+    case argus::Role::kPreassigned: return msg::TASK_PREASSIGNED;
+    case argus::Role::kIdle: break;
+  }
+  return msg::TASK_IDLE;
+}
+
+// The coordination outcomes of the library's plans (DispatchPlan::coordination) and the wire's.
+const std::vector<std::pair<const char*, msg::Coordination>>& coordinations() {
+  static const std::vector<std::pair<const char*, msg::Coordination>> table = {
+      {"heuristic", msg::COORDINATION_HEURISTIC},
+      {"heuristic+rl", msg::COORDINATION_HEURISTIC_LEARNED},
+      {"all-sensors", msg::COORDINATION_ALL_SENSORS},
+      {"no-conflict", msg::COORDINATION_NO_CONFLICT},
+      {"resolved", msg::COORDINATION_RESOLVED},
+      {"best-found", msg::COORDINATION_BEST_FOUND},
+      {"repaired", msg::COORDINATION_REPAIRED},
+      {"fallback-timeout", msg::COORDINATION_FALLBACK_TIMEOUT},
+      {"fallback-no-solution", msg::COORDINATION_FALLBACK_NO_SOLUTION},
+  };
+  return table;
 }
 
 size_t index_of(const std::vector<std::string>& ids, const std::string& id, std::uint32_t round) {
@@ -70,12 +99,13 @@ size_t index_of(const std::vector<std::string>& ids, const std::string& id, std:
 
 }  // namespace
 
-msg::Tick to_wire(const TickMessage& tick, const std::string& run) {
+msg::Tick to_wire(const TickMessage& tick) {
   msg::Tick w;
-  w.run(run);
   w.round(tick.round);
   w.time(tick.time);
-  w.action(tick.action == RoundAction::kPlan ? msg::PLAN : tick.action == RoundAction::kReplan ? msg::REPLAN : msg::FINISH);
+  w.action(tick.action == RoundAction::kPlan     ? msg::ROUND_PLAN
+           : tick.action == RoundAction::kReplan ? msg::ROUND_REPLAN
+                                                 : msg::ROUND_FINISH);
   w.has_observation(tick.observation.has_value());
   w.observation(wire(tick.observation.value_or(Vec3::Zero())));
   w.window_start(tick.window_start);
@@ -89,7 +119,12 @@ TickMessage from_wire(const msg::Tick& w, size_t sensors) {
   TickMessage t;
   t.round = w.round();
   t.time = w.time();
-  t.action = w.action() == msg::PLAN ? RoundAction::kPlan : w.action() == msg::REPLAN ? RoundAction::kReplan : RoundAction::kFinish;
+  switch (w.action()) {
+    case msg::ROUND_PLAN: t.action = RoundAction::kPlan; break;
+    case msg::ROUND_REPLAN: t.action = RoundAction::kReplan; break;
+    case msg::ROUND_FINISH: t.action = RoundAction::kFinish; break;
+    default: bad("tick", t.round, "an unknown round action");
+  }
   if (w.has_observation()) t.observation = local(w.observation());
   t.window_start = w.window_start();
   if (t.action != RoundAction::kFinish && w.states().size() != sensors)
@@ -98,9 +133,8 @@ TickMessage from_wire(const msg::Tick& w, size_t sensors) {
   return t;
 }
 
-msg::Forecast to_wire(const ForecastMessage& f, const std::string& run) {
+msg::Forecast to_wire(const ForecastMessage& f) {
   msg::Forecast w;
-  w.run(run);
   w.round(f.round);
   w.window_start(f.window_start);
   std::vector<msg::DemandPrediction> horizon;
@@ -123,11 +157,10 @@ ForecastMessage from_wire(const msg::Forecast& w, int dimension) {
   return f;
 }
 
-msg::Decision to_wire(const DecisionMessage& d, const std::string& run, const std::vector<std::string>& ids) {
+msg::Decision to_wire(const DecisionMessage& d, const std::vector<std::string>& ids) {
   msg::Decision w;
-  w.run(run);
   w.round(d.round);
-  w.coordination(d.plan.coordination);
+  w.coordination(coordination_to_wire(d.plan.coordination));
   std::vector<std::string> subset;
   for (size_t i : d.plan.fusion_subset) subset.push_back(ids[i]);
   w.fusion_subset(subset);
@@ -138,7 +171,7 @@ msg::Decision to_wire(const DecisionMessage& d, const std::string& run, const st
   for (size_t i = 0; i < d.plan.tasks.size(); ++i) {
     msg::Task t;
     t.sensor(ids[i]);
-    t.role(to_string(d.plan.tasks[i].role));
+    t.role(wire(d.plan.tasks[i].role));
     t.slot(d.plan.tasks[i].slot);
     msg::Pose goal;
     goal.u(d.plan.tasks[i].goal.u);
@@ -165,7 +198,7 @@ DecisionMessage from_wire(const msg::Decision& w, const std::vector<std::string>
   d.round = w.round();
   d.replanned = w.replanned();
   d.forecast_published_ns = w.forecast_published_ns();
-  d.plan.coordination = w.coordination();
+  d.plan.coordination = coordination_from_wire(w.coordination());
   for (const msg::DemandPrediction& p : w.planned())
     d.plan.slots.push_back({static_cast<int>(p.demand()), local(p, dimension, "decision", d.round)});
   if (d.plan.slots.empty()) bad("decision", d.round, "plans no horizon slot");
@@ -188,11 +221,10 @@ DecisionMessage from_wire(const msg::Decision& w, const std::vector<std::string>
   return d;
 }
 
-msg::Proposal to_wire(const ServicePlan* plan, const std::string& sensor, const std::string& run, std::uint32_t round,
+msg::Proposal to_wire(const ServicePlan* plan, const std::string& sensor, std::uint32_t round,
                       std::uint32_t rank) {
   msg::Proposal w;
   w.sensor(sensor);
-  w.run(run);
   w.round(round);
   w.rank(rank);
   w.exhausted(plan == nullptr);
@@ -232,9 +264,8 @@ std::optional<ServicePlan> from_wire(const msg::Proposal& w, size_t sensor, size
   return p;
 }
 
-msg::Verdict to_wire(const std::vector<Violation>& violations, const std::string& run, std::uint32_t round) {
+msg::Verdict to_wire(const std::vector<Violation>& violations, std::uint32_t round) {
   msg::Verdict w;
-  w.run(run);
   w.round(round);
   w.satisfied(violations.empty());
   std::vector<msg::RuleViolation> out;
@@ -268,9 +299,8 @@ std::string instant(const char* what, std::uint32_t demand) {
 
 }  // namespace
 
-msg::Readings to_wire(const ReadingsMessage& readings, const std::string& run, const std::vector<std::string>& ids) {
-  msg::Readings w;
-  w.run(run);
+msg::ReadingSet to_wire(const ReadingsMessage& readings, const std::vector<std::string>& ids) {
+  msg::ReadingSet w;
   w.demand(static_cast<std::uint32_t>(readings.demand));
   w.time(readings.time);
   std::vector<msg::SensorReading> out;
@@ -287,7 +317,7 @@ msg::Readings to_wire(const ReadingsMessage& readings, const std::string& run, c
   return w;
 }
 
-ReadingsMessage from_wire(const msg::Readings& w, const std::vector<std::string>& ids) {
+ReadingsMessage from_wire(const msg::ReadingSet& w, const std::vector<std::string>& ids) {
   const std::string what = instant("readings", w.demand());
   ReadingsMessage m;
   m.demand = static_cast<int>(w.demand());
@@ -306,10 +336,9 @@ ReadingsMessage from_wire(const msg::Readings& w, const std::vector<std::string>
   return m;
 }
 
-msg::Measurement to_wire(const Measurement& m, const std::string& run, const std::vector<std::string>& ids) {
+msg::Measurement to_wire(const Measurement& m, const std::vector<std::string>& ids) {
   msg::Measurement w;
   w.sensor(id_of(ids, m.sensor));
-  w.run(run);
   w.demand(static_cast<std::uint32_t>(m.demand));
   w.time(m.time);
   w.position(wire(m.position));
@@ -337,14 +366,13 @@ Measurement from_wire(const msg::Measurement& w, const std::vector<std::string>&
   return m;
 }
 
-msg::FusedEstimate to_wire(const FusedMessage& fused, const std::string& run, const std::vector<std::string>& ids) {
+msg::FusedEstimate to_wire(const FusedMessage& fused, const std::vector<std::string>& ids) {
   msg::FusedEstimate w;
-  w.run(run);
   w.demand(static_cast<std::uint32_t>(fused.demand));
   std::vector<msg::MethodEstimate> estimates;
   for (const Estimate& e : fused.estimates) {
     msg::MethodEstimate x;
-    x.method(to_string(e.method));
+    x.method(e.method == FusionMethod::kInformation ? msg::FUSION_INFORMATION : msg::FUSION_OPTIMAL_REGION);
     x.position(wire(e.position));
     x.has_normal(e.normal.has_value());
     x.normal(wire(e.normal.value_or(Vec3::Zero())));
@@ -372,9 +400,9 @@ FusedMessage from_wire(const msg::FusedEstimate& w, const std::vector<std::strin
   f.demand = static_cast<int>(w.demand());
   for (const msg::MethodEstimate& x : w.estimates()) {
     Estimate e;
-    if (x.method() == "information") e.method = FusionMethod::kInformation;
-    else if (x.method() == "optimal-region") e.method = FusionMethod::kOptimalRegion;
-    else throw ArgusError(what + ": unknown method '" + x.method() + "'");
+    if (x.method() == msg::FUSION_INFORMATION) e.method = FusionMethod::kInformation;
+    else if (x.method() == msg::FUSION_OPTIMAL_REGION) e.method = FusionMethod::kOptimalRegion;
+    else throw ArgusError(what + ": an unknown fusion method");
     e.position = local(x.position());
     if (x.has_normal()) e.normal = local(x.normal());
     if (!e.position.allFinite() || (e.normal && !e.normal->allFinite()))
@@ -387,10 +415,9 @@ FusedMessage from_wire(const msg::FusedEstimate& w, const std::vector<std::strin
   return f;
 }
 
-msg::PoseRequest to_wire(const std::vector<PoseQuery>& queries, const std::string& run, std::uint32_t round,
+msg::PoseRequest to_wire(const std::vector<PoseQuery>& queries, std::uint32_t round,
                          std::uint32_t step, const std::vector<std::string>& ids) {
   msg::PoseRequest w;
-  w.run(run);
   w.round(round);
   w.step(step);
   std::vector<msg::PoseQuery> out;
@@ -432,11 +459,10 @@ std::vector<PoseQuery> from_wire(const msg::PoseRequest& w, const std::vector<st
   return out;
 }
 
-msg::PoseOffer to_wire(const std::vector<PoseChoice>& answers, const std::string& sensor, const std::string& run,
+msg::PoseOffer to_wire(const std::vector<PoseChoice>& answers, const std::string& sensor,
                        std::uint32_t round, std::uint32_t step) {
   msg::PoseOffer w;
   w.sensor(sensor);
-  w.run(run);
   w.round(round);
   w.step(step);
   std::vector<msg::Pose> poses;
@@ -472,7 +498,6 @@ std::vector<PoseChoice> from_wire(const msg::PoseOffer& w, size_t expected) {
 msg::ObservedPosition observation_of(const msg::Tick& tick) {
   if (!tick.has_observation()) bad("tick", tick.round(), "carries no observation");
   msg::ObservedPosition o;
-  o.run(tick.run());
   o.time(tick.time());
   o.position(tick.observation());
   return o;
@@ -482,6 +507,44 @@ std::pair<double, Vec3> from_wire(const msg::ObservedPosition& o) {
   const Vec3 p = local(o.position());
   if (!std::isfinite(o.time()) || !p.allFinite()) throw ArgusError("observation: holds a non-finite number");
   return {o.time(), p};
+}
+
+msg::Coordination coordination_to_wire(const std::string& coordination) {
+  for (const auto& [name, wire] : coordinations())
+    if (coordination == name) return wire;
+  throw ArgusError("decision: coordination '" + coordination + "' is not in the wire contract");
+}
+
+std::string coordination_from_wire(msg::Coordination coordination) {
+  for (const auto& [name, wire] : coordinations())
+    if (coordination == wire) return name;
+  throw ArgusError("decision: an unknown coordination outcome");
+}
+
+msg::AgentStatus status_of(const std::string& agent, msg::AgentState state, const std::map<std::uint32_t, double>& latencies) {
+  msg::AgentStatus s;
+  s.agent(agent);
+  s.state(state);
+  s.protocol(protocol_version());
+  std::vector<msg::DecisionLatency> out;
+  for (const auto& [round, us] : latencies) {
+    msg::DecisionLatency l;
+    l.round(round);
+    l.microseconds(us);
+    out.push_back(l);
+  }
+  s.latencies(out);
+  return s;
+}
+
+std::string to_string(msg::AgentState state) {
+  switch (state) {
+    case msg::AGENT_STARTING: return "starting";
+    case msg::AGENT_READY: return "ready";
+    case msg::AGENT_ENDING: return "ending";
+    case msg::AGENT_FINISHED: return "finished";
+  }
+  return "unknown";
 }
 
 }  // namespace argus::dds

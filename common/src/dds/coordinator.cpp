@@ -19,16 +19,15 @@ namespace {
 class RemotePositioning {
  public:
   RemotePositioning(DataWriter* requests, Inbox<msg::PoseOffer>& offers, const Scenario& scenario,
-                    const AgentConfig& config, std::string run)
-      : requests_(requests), offers_(offers), scenario_(scenario), config_(config), ids_(sensor_ids(scenario)),
-        run_(std::move(run)) {}
+                    const AgentConfig& config)
+      : requests_(requests), offers_(offers), scenario_(scenario), config_(config), ids_(sensor_ids(scenario)) {}
 
   void start_round(std::uint32_t round) {
     round_ = round;
     step_ = 0;
     left_out_.clear();
     steps_.clear();
-    offers_.discard([&](const msg::PoseOffer& m) { return m.run() != run_ || m.round() < round; });
+    offers_.discard([&](const msg::PoseOffer& m) { return m.round() < round; });
   }
   const std::vector<std::pair<size_t, std::string>>& left_out() const { return left_out_; }
   // The round's steps so far, for the debug log: "sensors asked: microseconds until the last answer".
@@ -37,14 +36,15 @@ class RemotePositioning {
   std::vector<PoseChoice> ask(const std::vector<PoseQuery>& queries) {
     const std::uint32_t step = ++step_;
     const auto asked_at = Clock::now();
-    publish(requests_, to_wire(queries, run_, round_, step, ids_));
+    if (!requests_) throw ArgusError("pose queries in a system whose sensors are never asked to position");
+    publish(requests_, to_wire(queries, round_, step, ids_));
     std::map<size_t, std::vector<size_t>> asked;  // sensor -> indices of its queries
     for (size_t q = 0; q < queries.size(); ++q) asked[queries[q].sensor].push_back(q);
     std::vector<PoseChoice> answers(queries.size());
     const auto deadline = Clock::now() + share_of_delta(scenario_, 0.1);
     for (const auto& [sensor, indices] : asked) {
       const auto theirs = [&](const msg::PoseOffer& m) {
-        return m.run() == run_ && m.round() == round_ && m.step() == step && m.sensor() == ids_[sensor];
+        return m.round() == round_ && m.step() == step && m.sensor() == ids_[sensor];
       };
       // Lockstep never drops a live agent's answer: a silent one fails the run after the timeout.
       const auto offer = config_.clock == ClockMode::kRealtime
@@ -78,7 +78,6 @@ class RemotePositioning {
   const Scenario& scenario_;
   const AgentConfig& config_;
   std::vector<std::string> ids_;
-  std::string run_;
   std::uint32_t round_ = 0;
   std::uint32_t step_ = 0;
   std::vector<std::pair<size_t, std::string>> left_out_;
@@ -90,25 +89,29 @@ class RemotePositioning {
 void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const SystemSpec& system = scenario.system(config.system);
   const std::string run = run_id(scenario, config);
+  const ClusterShape shape = shape_of(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
   RoundFeed feed;
   Inbox<msg::PoseOffer> offers;
-  Node node(config.domain, "argus-coordinator", config.profile);
-  DataWriter* decisions = node.writer(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile);
+  Node node(config.domain, "argus-coordinator", config.profile, run_partition(run));
+  DataWriter* decisions = node.writer<msg::DecisionPubSubType>(TopicId::kDecision);
   DataWriter* status = status_writer(node);
   feed.attach(node);
-  DataWriter* requests = node.writer(node.topic<msg::PoseRequestPubSubType>(kPoseRequestTopic), Durability::kVolatile);
-  DataReader* offer_reader = node.reader(node.topic<msg::PoseOfferPubSubType>(kPoseOfferTopic), Durability::kVolatile, &offers);
+  std::vector<Match> needed = feed.matches(shape);
+  needed.push_back(match_of(decisions, TopicId::kDecision, shape));
   // Only the heuristic positions through the sensor agents; the non-dispatching baseline asks nothing.
-  const int sensors = system.dispatcher == DispatcherKind::kHeuristic ? static_cast<int>(ids.size()) : 0;
-  std::vector<Match> needed = feed.matches();
-  needed.insert(needed.end(), {match_of(decisions, 1), match_of(requests, sensors), match_of(offer_reader, sensors)});
+  DataWriter* requests = nullptr;
+  if (writes(AgentRole::kCoordinator, TopicId::kPoseRequest, shape)) {
+    requests = node.writer<msg::PoseRequestPubSubType>(TopicId::kPoseRequest);
+    DataReader* offer_reader = node.reader<msg::PoseOfferPubSubType>(TopicId::kPoseOffer, &offers);
+    needed.insert(needed.end(), {match_of(requests, TopicId::kPoseRequest, shape), match_of(offer_reader, TopicId::kPoseOffer, shape)});
+  }
   wait_for_matches(needed, config, "the world, tracker and every sensor agent to match the coordinator's topics");
-  announce(status, "coordinator", run, "ready");
+  announce(status, "coordinator", msg::AGENT_READY);
 
-  RemotePositioning positioning(requests, offers, scenario, config, run);
+  RemotePositioning positioning(requests, offers, scenario, config);
   CoordinatorAgent coordinator(scenario, system, [&](const std::vector<PoseQuery>& q) { return positioning.ask(q); });
-  while (const auto round = next_round(feed, scenario, run, config, log)) {
+  while (const auto round = next_round(feed, scenario, config, log)) {
     const auto taken_up = Clock::now();
     const long long forecast_age_us = age_us(round->second.published_ns);
     positioning.start_round(round->first.round);
@@ -116,13 +119,13 @@ void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog
     for (const auto& [sensor, why] : positioning.left_out()) log.warn("round {}: {} left out: {}", decision.round, ids[sensor], why);
     decision.left_out = positioning.left_out();
     decision.forecast_published_ns = round->second.published_ns;
-    publish(decisions, to_wire(decision, run, ids));
+    publish(decisions, to_wire(decision, ids));
     log.debug("round {} ({}): forecast {} us old when taken up, decision out after {} us; pose steps (sensors asked: "
               "all answers in or deadline) {}",
               decision.round, round->first.action == RoundAction::kPlan ? "plan" : "replan", forecast_age_us,
               microseconds(taken_up, Clock::now()), positioning.steps().empty() ? "none" : positioning.steps());
   }
-  announce(status, "coordinator", run, "finished");
+  announce(status, "coordinator", msg::AGENT_FINISHED);
   log.info("run {} done", run);
   decisions->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }

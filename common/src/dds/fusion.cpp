@@ -11,10 +11,10 @@ namespace {
 // Takes the measurements of an opened demand instant into the agent until every sensor read
 // there has answered or `deadline` passes. Measurements of later instants wait in the inbox;
 // older ones are offered too, so that they are turned away as stale with a logged reason.
-void collect_measurements(FusionAgent& fusion, Inbox<msg::Measurement>& inbox, int demand, const std::string& run,
+void collect_measurements(FusionAgent& fusion, Inbox<msg::Measurement>& inbox, int demand,
                           const std::vector<std::string>& ids, int dimension, Clock::time_point deadline,
                           const AgentConfig& config, spdlog::logger& log) {
-  const auto due = [&](const msg::Measurement& m) { return m.run() == run && static_cast<int>(m.demand()) <= demand; };
+  const auto due = [&](const msg::Measurement& m) { return static_cast<int>(m.demand()) <= demand; };
   const auto offer = [&](const msg::Measurement& wire) {
     try {
       if (const auto why = fusion.offer(from_wire(wire, ids, dimension)))
@@ -36,30 +36,31 @@ void collect_measurements(FusionAgent& fusion, Inbox<msg::Measurement>& inbox, i
 
 void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const std::string run = run_id(scenario, config);
+  const ClusterShape shape = shape_of(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
   FusionAgent fusion(scenario);
   Doorbell readings_or_end;  // between instants it waits for either
   Inbox<msg::AgentStatus> statuses;
   statuses.ring_also(&readings_or_end);
-  Inbox<msg::Readings> readings;
+  Inbox<msg::ReadingSet> readings;
   readings.ring_also(&readings_or_end);
   Inbox<msg::Measurement> measurements;
-  Node node(config.domain, "argus-fusion", config.profile);
-  DataWriter* fused = node.writer(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile);
+  Node node(config.domain, "argus-fusion", config.profile, run_partition(run));
+  DataWriter* fused = node.writer<msg::FusedEstimatePubSubType>(TopicId::kFused);
   DataWriter* status = status_writer(node);
-  node.reader(node.topic<msg::AgentStatusPubSubType>(kWorldStatusTopic), Durability::kTransientLocal, &statuses);
-  DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
-  DataReader* measurement_reader =
-      node.reader(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile, &measurements);
-  const int sensors = static_cast<int>(ids.size());
-  wait_for_matches({match_of(fused, 1), match_of(readings_reader, 1), match_of(measurement_reader, sensors)}, config,
-                   "the world and every sensor agent to match the data-fusion agent's topics");
-  announce(status, "fusion", run, "ready");
+  DataReader* world_reader = node.reader<msg::AgentStatusPubSubType>(TopicId::kWorldStatus, &statuses);
+  DataReader* readings_reader = node.reader<msg::ReadingSetPubSubType>(TopicId::kReadings, &readings);
+  DataReader* measurement_reader = node.reader<msg::MeasurementPubSubType>(TopicId::kMeasurement, &measurements);
+  wait_for_matches({match_of(fused, TopicId::kFused, shape), match_of(world_reader, TopicId::kWorldStatus, shape),
+                    match_of(readings_reader, TopicId::kReadings, shape),
+                    match_of(measurement_reader, TopicId::kMeasurement, shape)},
+                   config, "the world and every sensor agent to match the data-fusion agent's topics");
+  announce(status, "fusion", msg::AGENT_READY);
 
-  const auto ours = [&](const msg::Readings& m) { return m.run() == run; };
+  const auto ours = [](const msg::ReadingSet&) { return true; };
   const auto deadline = [&] { return Clock::now() + config.timeout; };
   auto heard_from_world = Clock::now();
-  while (!world_finished(statuses, run) || readings.has(ours)) {
+  while (!world_finished(statuses) || readings.has(ours)) {
     const std::uint64_t seen = readings_or_end.rings();
     const auto wire = readings.take(ours, Clock::now(), config.stop);
     if (config.stop()) throw ArgusError("stopped while waiting for readings");
@@ -80,7 +81,7 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
     }
     const bool realtime = config.clock == ClockMode::kRealtime;
     // Real time: fuse what has come by a third of the demand spacing; lockstep waits for all.
-    collect_measurements(fusion, measurements, expected.demand, run, ids, scenario.dimension,
+    collect_measurements(fusion, measurements, expected.demand, ids, scenario.dimension,
                          realtime ? Clock::now() + share_of_delta(scenario, 0.3) : deadline(), config, log);
     if (!realtime && !fusion.complete(expected.demand)) {
       std::string who;
@@ -88,9 +89,9 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
       throw ArgusError("timed out waiting for the measurements of demand instant " + std::to_string(expected.demand) +
                        " from " + who);
     }
-    publish(fused, to_wire(fusion.fuse(expected.demand, "no measurement by the deadline"), run, ids));
+    publish(fused, to_wire(fusion.fuse(expected.demand, "no measurement by the deadline"), ids));
   }
-  announce(status, "fusion", run, "finished");
+  announce(status, "fusion", msg::AGENT_FINISHED);
   log.info("run {} done", run);
   fused->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }

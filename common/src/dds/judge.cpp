@@ -38,7 +38,6 @@ struct JudgeLink {
   const Scenario& scenario;
   const AgentConfig& config;
   std::vector<std::string> ids;
-  std::string run;
   size_t unasked_ranks;
 };
 
@@ -73,14 +72,13 @@ class RankFetcher {
     if (rank > link_.unasked_ranks) {
       msg::RankRequest request;
       request.sensor(id);
-      request.run(link_.run);
       request.round(round_);
       request.rank(rank);
       publish(link_.requests, request);
       ++requested_;
     }
     const auto match = [&](const msg::Proposal& m) {
-      return m.run() == link_.run && m.round() == round_ && m.sensor() == id && m.rank() == rank;
+      return m.round() == round_ && m.sensor() == id && m.rank() == rank;
     };
     const auto wire = deadline_ ? link_.proposals.take(match, *deadline_, link_.config.stop)
                                 : take_or_throw<msg::Proposal>(link_.proposals, match, link_.config,
@@ -113,7 +111,7 @@ class RankFetcher {
 
 // The referee's verdict on the round; in real time none if it has not come by `deadline`.
 std::optional<msg::Verdict> verdict_of(JudgeLink& link, std::uint32_t round, std::optional<Clock::time_point> deadline) {
-  const auto matches = [&](const msg::Verdict& m) { return m.run() == link.run && m.round() == round; };
+  const auto matches = [&](const msg::Verdict& m) { return m.round() == round; };
   if (deadline) return link.verdicts.take(matches, *deadline, link.config.stop);
   return take_or_throw<msg::Verdict>(link.verdicts, matches, link.config,
                                      "the referee's verdict for round " + std::to_string(round));
@@ -139,7 +137,7 @@ DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const T
   const bool realtime = link.config.clock == ClockMode::kRealtime;
   const auto round_start = Clock::now();
   const long long forecast_age_us = age_us(forecast.published_ns);
-  auto first = first_proposals(link.proposals, scenario, link.run, tick.round, forecast.horizon.size(), link.config,
+  auto first = first_proposals(link.proposals, scenario, tick.round, forecast.horizon.size(), link.config,
                                round_start + share_of_delta(scenario, 0.2));
   const auto first_in = Clock::now();
   drop_strangers(link, tick.round, log);
@@ -171,34 +169,32 @@ DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const T
 void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   JudgeAgent judge(scenario, scenario.system(config.system));
   const std::string run = run_id(scenario, config);
+  const ClusterShape shape = shape_of(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
   RoundFeed feed;
   Inbox<msg::Proposal> proposals;
   Inbox<msg::Verdict> verdicts;
-  Latest<msg::Decision> in_force([&](const msg::Decision& d) { return d.run() == run; });
-  Node node(config.domain, "argus-judge", config.profile);
-  DataWriter* decisions = node.writer(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile);
-  DataWriter* requests = node.writer(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile);
+  Latest<msg::Decision> in_force([](const msg::Decision&) { return true; });
+  Node node(config.domain, "argus-judge", config.profile, run_partition(run));
+  DataWriter* decisions = node.writer<msg::DecisionPubSubType>(TopicId::kDecision);
+  DataWriter* requests = node.writer<msg::RankRequestPubSubType>(TopicId::kRankRequest);
   DataWriter* status = status_writer(node);
   feed.attach(node);
-  DataReader* proposal_reader =
-      node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
-  DataReader* verdict_reader = node.reader(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile, &verdicts);
-  DataReader* in_force_reader =
-      node.reader(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal, &in_force);
-  const int sensors = static_cast<int>(ids.size());
-  std::vector<Match> needed = feed.matches();
-  needed.insert(needed.end(), {match_of(decisions, 1), match_of(in_force_reader, 1), match_of(requests, sensors),
-                               match_of(proposal_reader, sensors), match_of(verdict_reader, 1)});
+  DataReader* proposal_reader = node.reader<msg::ProposalPubSubType>(TopicId::kProposal, &proposals);
+  DataReader* verdict_reader = node.reader<msg::VerdictPubSubType>(TopicId::kVerdict, &verdicts);
+  DataReader* in_force_reader = node.reader<msg::DecisionPubSubType>(TopicId::kInForce, &in_force);
+  std::vector<Match> needed = feed.matches(shape);
+  needed.insert(needed.end(), {match_of(decisions, TopicId::kDecision, shape), match_of(in_force_reader, TopicId::kInForce, shape),
+                               match_of(requests, TopicId::kRankRequest, shape), match_of(proposal_reader, TopicId::kProposal, shape),
+                               match_of(verdict_reader, TopicId::kVerdict, shape)});
   wait_for_matches(needed, config, "the world, tracker, referee and every sensor agent to match the judge's topics");
-  announce(status, "judge", run, "ready");
+  announce(status, "judge", msg::AGENT_READY);
 
-  JudgeLink link{proposals, verdicts, requests, scenario, config, ids, run,
-                 scenario.system(config.system).agents.unasked_ranks};
-  while (const auto round = next_round(feed, scenario, run, config, log)) {
+  JudgeLink link{proposals, verdicts, requests, scenario, config, ids, scenario.system(config.system).agents.unasked_ranks};
+  while (const auto round = next_round(feed, scenario, config, log)) {
     const auto& [tick, forecast] = *round;
-    proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round; });
-    verdicts.discard([&](const msg::Verdict& m) { return m.run() != run || m.round() < tick.round; });
+    proposals.discard([&](const msg::Proposal& m) { return m.round() < tick.round; });
+    verdicts.discard([&](const msg::Verdict& m) { return m.round() < tick.round; });
     if (!judge.has_plan())
       resume_from_in_force(judge, in_force, ids, scenario.dimension, tick.round, share_of_delta(scenario, 0.1), log);
     if (tick.action != RoundAction::kPlan && !judge.has_plan()) {
@@ -208,9 +204,9 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
     DecisionMessage decision = tick.action == RoundAction::kPlan ? judge_planning_round(judge, link, tick, forecast, log)
                                                                  : judge.replan(tick, forecast);
     decision.forecast_published_ns = forecast.published_ns;
-    publish(decisions, to_wire(decision, run, ids));
+    publish(decisions, to_wire(decision, ids));
   }
-  announce(status, "judge", run, "finished");
+  announce(status, "judge", msg::AGENT_FINISHED);
   log.info("run {} done", run);
   decisions->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }

@@ -11,10 +11,10 @@ namespace {
 // The run's next tick. Real time: an agent that has fallen behind skips replanning rounds a
 // newer tick has overtaken (their decisions would arrive too late to matter); planning rounds
 // it skips only when their forecast never comes (next_round).
-msg::Tick next_tick(RoundFeed& feed, const std::string& run, const AgentConfig& config, spdlog::logger& log) {
-  const auto ours = [&](const msg::Tick& m) { return m.run() == run; };
+msg::Tick next_tick(RoundFeed& feed, const AgentConfig& config, spdlog::logger& log) {
+  const auto ours = [](const msg::Tick&) { return true; };
   msg::Tick wire = take_or_throw<msg::Tick>(feed.ticks, ours, config, "the world's next tick");
-  while (config.clock == ClockMode::kRealtime && wire.action() == msg::REPLAN && feed.ticks.has(ours)) {
+  while (config.clock == ClockMode::kRealtime && wire.action() == msg::ROUND_REPLAN && feed.ticks.has(ours)) {
     const std::uint32_t skipped = wire.round();
     feed.forecasts.discard([&](const msg::Forecast& m) { return m.round() == skipped; });
     wire = take_or_throw<msg::Tick>(feed.ticks, ours, config, "the world's next tick");
@@ -29,12 +29,11 @@ msg::Tick next_tick(RoundFeed& feed, const std::string& run, const AgentConfig& 
 // round (or the end), since the replanning rounds after it replan the plan it is to make: on a
 // busy host the tracker's forecast can come after the next frame's tick, and giving up the plan
 // then missed its demand instant (5 of 100 in a run of the 64-sensor cell beside a build).
-std::optional<msg::Forecast> forecast_unless_overtaken(RoundFeed& feed, const msg::Tick& tick, const std::string& run,
-                                                       const AgentConfig& config) {
+std::optional<msg::Forecast> forecast_unless_overtaken(RoundFeed& feed, const msg::Tick& tick, const AgentConfig& config) {
   const std::uint32_t round = tick.round();
-  const bool plans = tick.action() == msg::PLAN;
-  const auto its = [&](const msg::Forecast& m) { return m.run() == run && m.round() == round; };
-  const auto newer_tick = [&](const msg::Tick& m) { return m.run() == run && (!plans || m.action() != msg::REPLAN); };
+  const bool plans = tick.action() == msg::ROUND_PLAN;
+  const auto its = [&](const msg::Forecast& m) { return m.round() == round; };
+  const auto newer_tick = [&](const msg::Tick& m) { return !plans || m.action() != msg::ROUND_REPLAN; };
   const auto deadline = Clock::now() + config.timeout;
   while (Clock::now() < deadline && !config.stop()) {
     const std::uint64_t seen = feed.arrivals.rings();
@@ -72,17 +71,19 @@ std::vector<std::string> sensor_ids(const Scenario& scenario) {
   return ids;
 }
 
-void announce(DataWriter* status, const std::string& agent, const std::string& run, const std::string& state,
-              const std::string& detail) {
-  msg::AgentStatus s;
-  s.agent(agent);
-  s.run(run);
-  s.state(state);
-  s.detail(detail);
-  publish(status, s);
+void announce(DataWriter* status, const std::string& agent, msg::AgentState state,
+              const std::map<std::uint32_t, double>& latencies) {
+  publish(status, status_of(agent, state, latencies));
   // An agent exits soon after its last word (the latencies it measured travel with
   // "finished"): let the world acknowledge it first, or it may be lost with the participant.
-  if (state == "finished" || state == "failed") status->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  if (state == msg::AGENT_FINISHED) status->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+}
+
+void check_protocol(const msg::AgentStatus& status) {
+  if (status.protocol() == protocol_version()) return;
+  throw ArgusError("the " + status.agent() + " agent speaks protocol version " + std::to_string(status.protocol()) +
+                   ", this agent version " + std::to_string(protocol_version()) +
+                   " (idl/argus.idl's PROTOCOL_VERSION): build every agent of a run from the same Argus");
 }
 
 // Waits until `ready()` holds, polling; throws `what` after the timeout.
@@ -116,6 +117,14 @@ Match match_of(DataReader* reader, int want) {
   return {reader->get_topicdescription()->get_name() + " reader", [reader] { return matched(reader); }, want};
 }
 
+Match match_of(DataWriter* writer, TopicId topic, const ClusterShape& shape) {
+  return match_of(writer, readers_of(topic, shape));
+}
+
+Match match_of(DataReader* reader, TopicId topic, const ClusterShape& shape) {
+  return match_of(reader, writers_of(topic, shape));
+}
+
 void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& config, const std::string& what) {
   const auto short_ones = [&] {
     std::string list;
@@ -145,31 +154,24 @@ Clock::duration share_of_delta(const Scenario& scenario, double share) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share * scenario.schedule.delta));
 }
 
-DataWriter* status_writer(Node& node) {
-  return node.writer(node.topic<msg::AgentStatusPubSubType>(kAgentStatusTopic), Durability::kTransientLocal);
-}
+DataWriter* status_writer(Node& node) { return node.writer<msg::AgentStatusPubSubType>(TopicId::kAgentStatus); }
 
-DataWriter* world_status_writer(Node& node) {
-  return node.writer(node.topic<msg::AgentStatusPubSubType>(kWorldStatusTopic), Durability::kTransientLocal);
-}
+DataWriter* world_status_writer(Node& node) { return node.writer<msg::AgentStatusPubSubType>(TopicId::kWorldStatus); }
 
 // Waits for the tick of the next round and the tracker's forecast for it; nothing at the end.
 std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& feed, const Scenario& scenario,
-                                                                  const std::string& run, const AgentConfig& config,
-                                                                  spdlog::logger& log) {
-  drop_foreign(feed.ticks, run, log, "tick");
-  drop_foreign(feed.forecasts, run, log, "forecast");
+                                                                  const AgentConfig& config, spdlog::logger& log) {
   for (;;) {
-    const msg::Tick wire = next_tick(feed, run, config, log);
+    const msg::Tick wire = next_tick(feed, config, log);
     const TickMessage tick = from_wire(wire, scenario.sensors.size());
     if (tick.action == RoundAction::kFinish) return std::nullopt;
     if (config.clock == ClockMode::kLockstep) {
       const msg::Forecast f = take_or_throw<msg::Forecast>(
-          feed.forecasts, [&](const msg::Forecast& m) { return m.run() == run && m.round() == tick.round; }, config,
+          feed.forecasts, [&](const msg::Forecast& m) { return m.round() == tick.round; }, config,
           "the tracker's forecast for round " + std::to_string(tick.round));
       return std::make_pair(tick, from_wire(f, scenario.dimension));
     }
-    if (const auto f = forecast_unless_overtaken(feed, wire, run, config))
+    if (const auto f = forecast_unless_overtaken(feed, wire, config))
       return std::make_pair(tick, from_wire(*f, scenario.dimension));
     log.warn("round {}: no forecast before the next tick{}; round skipped", tick.round,
              tick.action == RoundAction::kPlan ? " of a planning round" : "");
@@ -192,30 +194,24 @@ std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& sy
 // The end of the run as the world's status says it ("ending", then "finished"): the agents that
 // take no ticks (the data-fusion agent, the sensor agents of a system not dispatched by
 // agents) end on it.
-bool world_finished(Inbox<msg::AgentStatus>& statuses, const std::string& run) {
-  return statuses.has([&](const msg::AgentStatus& m) {
-    return m.run() == run && m.agent() == "world" && (m.state() == "ending" || m.state() == "finished");
+bool world_finished(Inbox<msg::AgentStatus>& statuses) {
+  bool over = false;
+  statuses.discard([&](const msg::AgentStatus& m) {
+    if (m.agent() != "world") return true;
+    check_protocol(m);
+    over = over || m.state() == msg::AGENT_ENDING || m.state() == msg::AGENT_FINISHED;
+    return false;
   });
+  return over;
 }
 
 bool agent_based(const Scenario& scenario, const AgentConfig& config) {
   return scenario.system(config.system).dispatcher == DispatcherKind::kAgents;
 }
 
-// Readers of every forecast: the coordinator or the judge.
-int forecast_readers(const Scenario&, const AgentConfig&) { return 1; }
-
-// Readers of the planning rounds' forecasts and ticks: seed 002's sensor agents and referee.
-int plan_readers(const Scenario& scenario, const AgentConfig& config) {
-  return agent_based(scenario, config) ? static_cast<int>(scenario.sensors.size()) + 1 : 0;
+ClusterShape shape_of(const Scenario& scenario, const AgentConfig& config) {
+  return shape_of(scenario, scenario.system(config.system));
 }
-
-// Readers of every tick: the tracker and the coordinator or judge. The data-fusion agent and
-// the sensor agents of a system not dispatched by agents take none: fewer processes to wake.
-int tick_readers(const Scenario& scenario, const AgentConfig& config) { return forecast_readers(scenario, config) + 1; }
-
-// Readers of the world's readings: every sensor agent and the data-fusion agent.
-int readings_readers(const Scenario& scenario) { return static_cast<int>(scenario.sensors.size()) + 1; }
 
 std::string run_id(const Scenario& scenario, const AgentConfig& config) {
   return scenario.name + "/" + config.system + "/" + std::to_string(config.seed);
@@ -223,14 +219,13 @@ std::string run_id(const Scenario& scenario, const AgentConfig& config) {
 
 // The first-ranked proposal of every sensor for `round`. In lockstep every sensor must answer
 // (within the timeout); in real time whoever has not answered by `deadline` is left out.
-FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scenario, const std::string& run,
-                               std::uint32_t round, size_t instants, const AgentConfig& config,
-                               Clock::time_point deadline) {
+FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scenario, std::uint32_t round,
+                               size_t instants, const AgentConfig& config, Clock::time_point deadline) {
   FirstProposals first;
   first.plans.resize(scenario.sensors.size());
   for (size_t j = 0; j < first.plans.size(); ++j) {
     const std::string& id = scenario.sensors[j].sensor.id;
-    const auto mine = [&](const msg::Proposal& m) { return m.run() == run && m.round() == round && m.sensor() == id && m.rank() == 1; };
+    const auto mine = [&](const msg::Proposal& m) { return m.round() == round && m.sensor() == id && m.rank() == 1; };
     std::optional<msg::Proposal> p;
     if (config.clock == ClockMode::kRealtime) {
       p = inbox.take(mine, deadline, config.stop);

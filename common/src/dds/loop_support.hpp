@@ -13,6 +13,8 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -27,12 +29,16 @@ using eprosima::fastdds::dds::DataWriter;
 // A start-up condition: `want` remote endpoints matched to one of this agent's (readers of a
 // writer, writers of a reader).
 struct Match {
-  std::string endpoint;  // "argus.decision writer", for messages
+  std::string endpoint;  // "argus/decision writer", for messages
   std::function<int()> have;
   int want = 1;
 };
 Match match_of(DataWriter* writer, int want);
 Match match_of(DataReader* reader, int want);
+// As many as the wire contract says the cluster has: readers of the writer's topic, writers
+// of the reader's.
+Match match_of(DataWriter* writer, TopicId topic, const ClusterShape& shape);
+Match match_of(DataReader* reader, TopicId topic, const ClusterShape& shape);
 
 // The first queued sample `accept` takes, waiting up to the agent's timeout; throws naming
 // `what` it waited for (or that it was stopped).
@@ -45,13 +51,6 @@ T take_or_throw(Inbox<T>& inbox, const std::function<bool(const T&)>& accept, co
                       std::to_string(config.timeout.count()) + " ms waiting for ") + what);
   }
   return *sample;
-}
-
-// Drops messages of other runs sharing the domain, saying so once per message.
-template <typename T>
-void drop_foreign(Inbox<T>& inbox, const std::string& run, spdlog::logger& log, const char* topic) {
-  const size_t dropped = inbox.discard([&](const T& m) { return m.run() != run; });
-  if (dropped) log.warn("dropped {} {} message(s) of another run", dropped, topic);
 }
 
 // The rounds as a dispatching agent hears them: the world's ticks and the tracker's forecasts.
@@ -70,20 +69,24 @@ struct RoundFeed {
 
   // Every round, or (plans_only) the PLAN and FINISH rounds alone.
   void attach(Node& node, bool plans_only = false) {
-    tick_reader = node.reader(node.topic<msg::TickPubSubType>(plans_only ? kPlanTickTopic : kTickTopic),
-                              Durability::kVolatile, &ticks);
-    forecast_reader = node.reader(node.topic<msg::ForecastPubSubType>(plans_only ? kPlanForecastTopic : kForecastTopic),
-                                  Durability::kVolatile, &forecasts);
+    tick_topic = plans_only ? TopicId::kPlanTick : TopicId::kTick;
+    forecast_topic = plans_only ? TopicId::kPlanForecast : TopicId::kForecast;
+    tick_reader = node.reader<msg::TickPubSubType>(tick_topic, &ticks);
+    forecast_reader = node.reader<msg::ForecastPubSubType>(forecast_topic, &forecasts);
   }
-  std::vector<Match> matches() const { return {match_of(tick_reader, 1), match_of(forecast_reader, 1)}; }
+  std::vector<Match> matches(const ClusterShape& shape) const {
+    return {match_of(tick_reader, tick_topic, shape), match_of(forecast_reader, forecast_topic, shape)};
+  }
+  TopicId tick_topic = TopicId::kTick;
+  TopicId forecast_topic = TopicId::kForecast;
 };
 
 // A round's message on its topic, and on the planning rounds' topic too when it plans or ends
 // the run.
 template <typename Message>
-void publish_round(DataWriter* every, DataWriter* plans, const Message& wire, msg::Action action) {
+void publish_round(DataWriter* every, DataWriter* plans, const Message& wire, msg::RoundAction action) {
   publish(every, wire);
-  if (action != msg::REPLAN) publish(plans, wire);
+  if (action != msg::ROUND_REPLAN) publish(plans, wire);
 }
 
 // The first-ranked proposals of a round, as the referee and the judge collect them.
@@ -102,9 +105,13 @@ std::uint64_t monotonic_ns();
 // Microseconds since `published_ns` (a monotonic_ns() of this host).
 long long age_us(std::uint64_t published_ns);
 
-// Publishes this agent's `state` (starting, ready, finished, failed) on the status topic.
-void announce(DataWriter* status, const std::string& agent, const std::string& run, const std::string& state,
-              const std::string& detail = "");
+// Publishes this agent's `state` on its status topic, with this build's protocol version.
+void announce(DataWriter* status, const std::string& agent, msg::AgentState state,
+              const std::map<std::uint32_t, double>& latencies = {});
+
+// Throws, naming both versions, when `status` comes from an agent that speaks another version
+// of the protocol than this build: it would misread what this agent writes, and the reverse.
+void check_protocol(const msg::AgentStatus& status);
 
 // Waits until `ready()` holds, polling; throws `what` after the timeout.
 void wait_until(const std::function<bool()>& ready, const AgentConfig& config, const std::string& what);
@@ -113,7 +120,7 @@ void wait_until(const std::function<bool()>& ready, Doorbell& bell, const AgentC
 
 // Waits until every match holds, looking again at every match change (match_bell). After the
 // timeout the error names `what` it waited for and each endpoint still short
-// ("argus.proposal reader: 3 of 4 matched"), so that a peer that never came, or a network that
+// ("argus/proposal reader: 3 of 4 matched"), so that a peer that never came, or a network that
 // does not carry discovery, is named.
 void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& config, const std::string& what);
 
@@ -131,35 +138,23 @@ DataWriter* world_status_writer(Node& node);
 
 // Waits for the tick of the next round and the tracker's forecast for it; nothing at the end.
 std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& feed, const Scenario& scenario,
-                                                                  const std::string& run, const AgentConfig& config,
-                                                                  spdlog::logger& log);
+                                                                  const AgentConfig& config, spdlog::logger& log);
 
 // The end of the run as the world's status says it ("ending", then "finished"): the agents that
 // take no ticks (the data-fusion agent, the sensor agents of a system not dispatched by
-// agents) end on it.
-bool world_finished(Inbox<msg::AgentStatus>& statuses, const std::string& run);
+// agents) end on it. Throws when the world speaks another protocol version.
+bool world_finished(Inbox<msg::AgentStatus>& statuses);
 
 // Whether seed 002's agents dispatch the system being run (else a coordinator does).
 bool agent_based(const Scenario& scenario, const AgentConfig& config);
 
-// Readers of every forecast: the coordinator or the judge.
-int forecast_readers(const Scenario&, const AgentConfig&);
-
-// Readers of the planning rounds' forecasts and ticks: seed 002's sensor agents and referee.
-int plan_readers(const Scenario& scenario, const AgentConfig& config);
-
-// Readers of every tick: the tracker and the coordinator or judge. The data-fusion agent and
-// the sensor agents of a system not dispatched by agents take none: fewer processes to wake.
-int tick_readers(const Scenario& scenario, const AgentConfig& config);
-
-// Readers of the world's readings: every sensor agent and the data-fusion agent.
-int readings_readers(const Scenario& scenario);
+// The cluster of the system being run (the wire contract's counts).
+ClusterShape shape_of(const Scenario& scenario, const AgentConfig& config);
 
 // The first-ranked proposal of every sensor for `round`. In lockstep every sensor must answer
 // (within the timeout); in real time whoever has not answered by `deadline` is left out.
-FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scenario, const std::string& run,
-                               std::uint32_t round, size_t instants, const AgentConfig& config,
-                               Clock::time_point deadline);
+FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scenario, std::uint32_t round,
+                               size_t instants, const AgentConfig& config, Clock::time_point deadline);
 
 // The plans as the referee's rules take them: a null pointer for a sensor without one.
 ProposalSet pointers(const std::vector<std::optional<ServicePlan>>& plans);

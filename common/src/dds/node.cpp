@@ -4,6 +4,8 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/common/Locator.h>
@@ -43,7 +45,7 @@ DomainParticipantQos profile_qos(const std::string& profile) {
 
 }  // namespace
 
-Node::Node(int domain, const std::string& name, const std::string& profile)
+Node::Node(int domain, const std::string& name, const std::string& profile, const std::string& partition)
     : name_(name), match_listener_(std::make_unique<MatchListener>()) {
   if (domain < 0 || domain > 232) throw ArgusError("DDS: domain id must be in [0, 232] (got " + std::to_string(domain) + ")");
   auto* factory = DomainParticipantFactory::get_instance();
@@ -54,8 +56,14 @@ Node::Node(int domain, const std::string& name, const std::string& profile)
   matches << StatusMask::subscription_matched();
   participant_ = factory->create_participant(static_cast<DomainId_t>(domain), qos, match_listener_.get(), matches);
   if (!participant_) throw ArgusError("DDS: cannot create the participant of " + name + " on domain " + std::to_string(domain));
-  publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  PublisherQos publisher_qos = PUBLISHER_QOS_DEFAULT;
+  SubscriberQos subscriber_qos = SUBSCRIBER_QOS_DEFAULT;
+  if (!partition.empty()) {
+    publisher_qos.partition().push_back(partition.c_str());
+    subscriber_qos.partition().push_back(partition.c_str());
+  }
+  publisher_ = participant_->create_publisher(publisher_qos);
+  subscriber_ = participant_->create_subscriber(subscriber_qos);
   if (!publisher_ || !subscriber_) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
@@ -85,6 +93,10 @@ namespace {
 template <typename Qos>
 void set_protocol_qos(Qos& qos, Durability durability) {
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  // Payloads allocated as samples come, not reserved up front at the type's largest size:
+  // an unbounded sequence counts as 100 elements, strings as 255 characters, so a fused
+  // estimate's largest is 2.6 MB, and a reader of unkeyed samples reserved 268 MB of them.
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
   // Instances are keyed by agent or sensor name: Fast DDS's default of 10 instances per
   // reader would silently drop the status of the 11th agent.
   constexpr int kInstances = 1024;

@@ -9,32 +9,31 @@ namespace argus::dds {
 void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const RefereeAgent referee(scenario, scenario.system(config.system));
   const std::string run = run_id(scenario, config);
+  const ClusterShape shape = shape_of(scenario, config);
   RoundFeed feed;
   Inbox<msg::Proposal> proposals;
-  Node node(config.domain, "argus-referee", config.profile);
-  DataWriter* verdicts = node.writer(node.topic<msg::VerdictPubSubType>(kVerdictTopic), Durability::kVolatile);
+  Node node(config.domain, "argus-referee", config.profile, run_partition(run));
+  DataWriter* verdicts = node.writer<msg::VerdictPubSubType>(TopicId::kVerdict);
   DataWriter* status = status_writer(node);
   feed.attach(node, /*plans_only=*/true);  // it checks planning rounds only
-  DataReader* proposal_reader =
-      node.reader(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile, &proposals);
-  const int sensors = static_cast<int>(scenario.sensors.size());
-  std::vector<Match> needed = feed.matches();
-  needed.insert(needed.end(), {match_of(verdicts, 1), match_of(proposal_reader, sensors)});
+  DataReader* proposal_reader = node.reader<msg::ProposalPubSubType>(TopicId::kProposal, &proposals);
+  std::vector<Match> needed = feed.matches(shape);
+  needed.insert(needed.end(), {match_of(verdicts, TopicId::kVerdict, shape), match_of(proposal_reader, TopicId::kProposal, shape)});
   wait_for_matches(needed, config, "the judge, world, tracker and every sensor agent to match the referee's topics");
-  announce(status, "referee", run, "ready");
+  announce(status, "referee", msg::AGENT_READY);
 
-  while (const auto round = next_round(feed, scenario, run, config, log)) {
+  while (const auto round = next_round(feed, scenario, config, log)) {
     const auto& [tick, forecast] = *round;
     // Deeper ranks go to the judge; the referee watches first choices only.
-    proposals.discard([&](const msg::Proposal& m) { return m.run() != run || m.round() < tick.round || m.rank() > 1; });
+    proposals.discard([&](const msg::Proposal& m) { return m.round() < tick.round || m.rank() > 1; });
     if (tick.action != RoundAction::kPlan) continue;
-    const auto first = first_proposals(proposals, scenario, run, tick.round, forecast.horizon.size(), config,
+    const auto first = first_proposals(proposals, scenario, tick.round, forecast.horizon.size(), config,
                                        Clock::now() + share_of_delta(scenario, 0.2));
     const std::vector<Violation> violations = referee.check(tick, forecast, pointers(first.plans));
     for (const Violation& v : violations) log.debug("round {}: rule {} broken", tick.round, v.rule);
-    publish(verdicts, to_wire(violations, run, tick.round));
+    publish(verdicts, to_wire(violations, tick.round));
   }
-  announce(status, "referee", run, "finished");
+  announce(status, "referee", msg::AGENT_FINISHED);
   log.info("run {} done", run);
   verdicts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
 }

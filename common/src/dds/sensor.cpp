@@ -10,8 +10,6 @@
 #include "argus/learn/policy.hpp"
 #include "argus/scenario/yaml_field.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <atomic>
 #include <map>
 #include <memory>
@@ -26,26 +24,23 @@ namespace {
 // arriving at this agent, taken in the listener, not when the agent's loop gets to it.
 class DecisionArrivals final : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  explicit DecisionArrivals(std::string run) : run_(std::move(run)) {}
+  DecisionArrivals() = default;
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     msg::Decision d;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&d, &info) == ReturnCode_t::RETCODE_OK) {
       const std::uint64_t now = monotonic_ns();
-      if (!info.valid_data || d.run() != run_ || d.forecast_published_ns() == 0 || now < d.forecast_published_ns()) continue;
+      if (!info.valid_data || d.forecast_published_ns() == 0 || now < d.forecast_published_ns()) continue;
       std::lock_guard lock(mutex_);
       latencies_us_.emplace(d.round(), static_cast<double>(now - d.forecast_published_ns()) / 1000.0);
     }
   }
-  nlohmann::json latencies_us() {
+  std::map<std::uint32_t, double> latencies_us() {
     std::lock_guard lock(mutex_);
-    nlohmann::json out = nlohmann::json::object();
-    for (const auto& [round, us] : latencies_us_) out[std::to_string(round)] = us;
-    return out;
+    return latencies_us_;
   }
 
  private:
-  std::string run_;
   std::mutex mutex_;
   std::map<std::uint32_t, double> latencies_us_;
 };
@@ -62,10 +57,10 @@ size_t sensor_index(const Scenario& scenario, const std::string& id) {
 // through the node's writer until it is destroyed.
 class MeasurementRelay {
  public:
-  MeasurementRelay(Inbox<msg::Readings>& readings, DataWriter* out, const Scenario& scenario, const AgentConfig& config,
-                   size_t me, std::string run, spdlog::logger& log)
+  MeasurementRelay(Inbox<msg::ReadingSet>& readings, DataWriter* out, const Scenario& scenario, const AgentConfig& config,
+                   size_t me, spdlog::logger& log)
       : readings_(readings), out_(out), sensor_(scenario.sensors[me].sensor), dimension_(scenario.dimension), me_(me),
-        ids_(sensor_ids(scenario)), run_(std::move(run)), config_(config), log_(log), thread_([this] { loop(); }) {}
+        ids_(sensor_ids(scenario)), config_(config), log_(log), thread_([this] { loop(); }) {}
   ~MeasurementRelay() {
     done_ = true;
     thread_.join();
@@ -78,29 +73,28 @@ class MeasurementRelay {
     const auto stop = [this] { return done_.load() || config_.stop(); };
     while (!stop()) {
       // It wakes on every arrival; the period only bounds how long a stop takes.
-      const auto r = readings_.take([&](const msg::Readings& m) { return m.run() == run_; },
+      const auto r = readings_.take([](const msg::ReadingSet&) { return true; },
                                     Clock::now() + std::chrono::milliseconds(100), stop);
       if (!r) continue;
       last_ = Clock::now().time_since_epoch().count();
       relay(*r);
     }
   }
-  void relay(const msg::Readings& wire) {
+  void relay(const msg::ReadingSet& wire) {
     try {
       for (const Reading& reading : from_wire(wire, ids_).readings)
-        if (reading.sensor == me_) publish(out_, to_wire(to_world(sensor_, dimension_, reading), run_, ids_));
+        if (reading.sensor == me_) publish(out_, to_wire(to_world(sensor_, dimension_, reading), ids_));
     } catch (const ArgusError& e) {
       log_.error("readings of demand instant {} left unanswered: {}", wire.demand(), e.what());
     }
   }
 
-  Inbox<msg::Readings>& readings_;
+  Inbox<msg::ReadingSet>& readings_;
   DataWriter* out_;
   RailSensor sensor_;
   int dimension_;
   size_t me_;
   std::vector<std::string> ids_;
-  std::string run_;
   const AgentConfig& config_;
   spdlog::logger& log_;
   std::atomic<bool> done_{false};
@@ -111,10 +105,10 @@ class MeasurementRelay {
 // Ranks 1..`count` of the agent's last deliberation, or up to its last rank, whose `exhausted`
 // message tells the judge there is no more.
 void publish_unasked_ranks(const SensorAgent& agent, DataWriter* proposals, size_t count, const std::string& sensor_id,
-                           const std::string& run, std::uint32_t round) {
+                           std::uint32_t round) {
   for (size_t rank = 1; rank <= count; ++rank) {
     const ServicePlan* plan = agent.ranked(rank);
-    publish(proposals, to_wire(plan, sensor_id, run, round, static_cast<std::uint32_t>(rank)));
+    publish(proposals, to_wire(plan, sensor_id, round, static_cast<std::uint32_t>(rank)));
     if (!plan) return;
   }
 }
@@ -130,9 +124,9 @@ struct ProposerLink {
 
 // Answers the judge's requests for deeper ranks of `round` until the world's next tick is there.
 void serve_rank_requests(const SensorAgent& agent, ProposerLink& link, std::uint32_t round, const AgentConfig& config,
-                         const std::string& sensor_id, const std::string& run, spdlog::logger& log) {
-  const auto mine = [&](const msg::RankRequest& r) { return r.run() == run && r.sensor() == sensor_id; };
-  const auto next_tick_queued = [&](const msg::Tick& m) { return m.run() == run; };
+                         const std::string& sensor_id, spdlog::logger& log) {
+  const auto mine = [&](const msg::RankRequest& r) { return r.sensor() == sensor_id; };
+  const auto next_tick_queued = [](const msg::Tick&) { return true; };
   const auto deadline = Clock::now() + config.timeout;
   for (;;) {
     const std::uint64_t seen = link.request_or_tick.rings();
@@ -148,16 +142,16 @@ void serve_rank_requests(const SensorAgent& agent, ProposerLink& link, std::uint
       log.warn("ignored a rank request for round {} during round {}", request->round(), round);
       continue;
     }
-    publish(link.proposals, to_wire(agent.ranked(request->rank()), sensor_id, run, round, request->rank()));
+    publish(link.proposals, to_wire(agent.ranked(request->rank()), sensor_id, round, request->rank()));
   }
 }
 
 // Seed 002's part of a sensor agent: deliberates on each planning round, offers its first-ranked
 // plans and answers the judge's requests for deeper ranks until the world moves on.
 void propose_until_finished(SensorAgent& agent, ProposerLink& link, const Scenario& scenario, const AgentConfig& config,
-                            const std::string& sensor_id, const std::string& run, spdlog::logger& log) {
+                            const std::string& sensor_id, spdlog::logger& log) {
   const size_t unasked_ranks = scenario.system(config.system).agents.unasked_ranks;
-  while (const auto round = next_round(link.feed, scenario, run, config, log)) {
+  while (const auto round = next_round(link.feed, scenario, config, log)) {
     const auto& [tick, forecast] = *round;
     if (tick.action != RoundAction::kPlan) continue;
     const auto taken_up = Clock::now();
@@ -165,10 +159,10 @@ void propose_until_finished(SensorAgent& agent, ProposerLink& link, const Scenar
     if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.1)));
     else agent.deliberate(tick, forecast);
     const auto deliberated = Clock::now();
-    publish_unasked_ranks(agent, link.proposals, unasked_ranks, sensor_id, run, tick.round);
+    publish_unasked_ranks(agent, link.proposals, unasked_ranks, sensor_id, tick.round);
     log.debug("round {}: forecast {} us old when taken up, deliberated in {} us, proposals out in {} us", tick.round,
               forecast_age_us, microseconds(taken_up, deliberated), microseconds(deliberated, Clock::now()));
-    serve_rank_requests(agent, link, tick.round, config, sensor_id, run, log);
+    serve_rank_requests(agent, link, tick.round, config, sensor_id, log);
   }
 }
 
@@ -180,15 +174,15 @@ void propose_until_finished(SensorAgent& agent, ProposerLink& link, const Scenar
 void position_until_finished(const SensorCell& cell, const PoseSearchOptions& search, Inbox<msg::AgentStatus>& statuses,
                              Inbox<msg::PoseRequest>& requests, Doorbell& request_or_end, DataWriter* offers,
                              const MeasurementRelay& relay, size_t me, ActionChooser* policy, const Scenario& scenario,
-                             const AgentConfig& config, const std::string& run, spdlog::logger& log) {
+                             const AgentConfig& config, spdlog::logger& log) {
   const std::vector<std::string> ids = sensor_ids(scenario);
   auto last_request = Clock::now();
-  while (!world_finished(statuses, run)) {
+  while (!world_finished(statuses)) {
     if (Clock::now() - std::max(last_request, relay.last_readings()) > config.timeout)
       throw ArgusError("timed out after " + std::to_string(config.timeout.count()) +
                        " ms without a pose request or a reading from the world");
     const std::uint64_t seen = request_or_end.rings();
-    const auto request = requests.take([&](const msg::PoseRequest& m) { return m.run() == run; }, Clock::now(), config.stop);
+    const auto request = requests.take([](const msg::PoseRequest&) { return true; }, Clock::now(), config.stop);
     if (config.stop()) throw ArgusError("stopped while serving pose requests");
     if (!request) {
       // A request or the world's status rings; the period only bounds the timeout checks.
@@ -207,7 +201,7 @@ void position_until_finished(const SensorCell& cell, const PoseSearchOptions& se
       log.warn("pose request of round {} turned away: {}", request->round(), e.what());
       continue;
     }
-    if (!answers.empty()) publish(offers, to_wire(answers, ids[me], run, request->round(), request->step()));
+    if (!answers.empty()) publish(offers, to_wire(answers, ids[me], request->round(), request->step()));
   }
 }
 
@@ -216,8 +210,9 @@ void position_until_finished(const SensorCell& cell, const PoseSearchOptions& se
 void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::string& sensor_id, spdlog::logger& log) {
   const size_t me = sensor_index(scenario, sensor_id);
   const SystemSpec& system = scenario.system(config.system);
-  const bool by_agents = system.dispatcher == DispatcherKind::kAgents;
-  const bool heuristic = system.dispatcher == DispatcherKind::kHeuristic;
+  const ClusterShape shape = shape_of(scenario, config);
+  const bool by_agents = writes(AgentRole::kSensor, TopicId::kProposal, shape);
+  const bool heuristic = writes(AgentRole::kSensor, TopicId::kPoseOffer, shape);
   std::optional<SensorAgent> agent;
   if (by_agents) agent.emplace(scenario, system, me);
   const std::string run = run_id(scenario, config);
@@ -228,48 +223,45 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   requests.ring_also(&request_or_tick);
   feed.ticks.ring_also(&request_or_tick);
   Inbox<msg::PoseRequest> pose_requests;
-  Inbox<msg::Readings> readings;
+  Inbox<msg::ReadingSet> readings;
   Inbox<msg::AgentStatus> statuses;
   Doorbell request_or_end;  // seed 000's positioning waits for either
   pose_requests.ring_also(&request_or_end);
   statuses.ring_also(&request_or_end);
-  DecisionArrivals arrivals(run);
-  Node node(config.domain, "argus-sensor-" + sensor_id, config.profile);
-  DataWriter* measurements = node.writer(node.topic<msg::MeasurementPubSubType>(kMeasurementTopic), Durability::kVolatile);
+  DecisionArrivals arrivals;
+  Node node(config.domain, "argus-sensor-" + sensor_id, config.profile, run_partition(run));
+  DataWriter* measurements = node.writer<msg::MeasurementPubSubType>(TopicId::kMeasurement);
   DataWriter* status = status_writer(node);
-  node.reader(node.topic<msg::AgentStatusPubSubType>(kWorldStatusTopic), Durability::kTransientLocal, &statuses);
-  DataReader* readings_reader = node.reader(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile, &readings);
+  DataReader* world_reader = node.reader<msg::AgentStatusPubSubType>(TopicId::kWorldStatus, &statuses);
+  DataReader* readings_reader = node.reader<msg::ReadingSetPubSubType>(TopicId::kReadings, &readings);
   // When each round's decision reaches this sensor agent (the decision-round benchmark).
-  node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &arrivals);
+  DataReader* decision_reader = node.reader<msg::DecisionPubSubType>(TopicId::kDecision, &arrivals);
+  std::vector<Match> needed{match_of(measurements, TopicId::kMeasurement, shape), match_of(world_reader, TopicId::kWorldStatus, shape),
+                            match_of(readings_reader, TopicId::kReadings, shape),
+                            match_of(decision_reader, TopicId::kDecision, shape)};
   DataWriter* proposals = nullptr;
-  DataReader* request_reader = nullptr;
   DataWriter* pose_offers = nullptr;
-  DataReader* pose_request_reader = nullptr;
   if (by_agents) {
     // Seed 002's sensor agent deliberates on the planning rounds itself: it takes their ticks and forecasts.
     feed.attach(node, /*plans_only=*/true);
-    proposals = node.writer(node.topic<msg::ProposalPubSubType>(kProposalTopic), Durability::kVolatile);
-    request_reader = node.reader(node.topic<msg::RankRequestPubSubType>(kRankRequestTopic), Durability::kVolatile, &requests);
+    proposals = node.writer<msg::ProposalPubSubType>(TopicId::kProposal);
+    DataReader* request_reader = node.reader<msg::RankRequestPubSubType>(TopicId::kRankRequest, &requests);
+    needed.insert(needed.end(), {match_of(proposals, TopicId::kProposal, shape), match_of(request_reader, TopicId::kRankRequest, shape)});
+    for (const Match& m : feed.matches(shape)) needed.push_back(m);
   }
   if (heuristic) {
-    pose_offers = node.writer(node.topic<msg::PoseOfferPubSubType>(kPoseOfferTopic), Durability::kVolatile);
-    pose_request_reader =
-        node.reader(node.topic<msg::PoseRequestPubSubType>(kPoseRequestTopic), Durability::kVolatile, &pose_requests);
-  }
-  std::vector<Match> needed{match_of(measurements, 1), match_of(readings_reader, 1)};
-  if (heuristic) needed.insert(needed.end(), {match_of(pose_offers, 1), match_of(pose_request_reader, 1)});
-  if (by_agents) {
-    needed.insert(needed.end(), {match_of(proposals, 2), match_of(request_reader, 1)});  // referee and judge
-    for (const Match& m : feed.matches()) needed.push_back(m);
+    pose_offers = node.writer<msg::PoseOfferPubSubType>(TopicId::kPoseOffer);
+    DataReader* pose_request_reader = node.reader<msg::PoseRequestPubSubType>(TopicId::kPoseRequest, &pose_requests);
+    needed.insert(needed.end(), {match_of(pose_offers, TopicId::kPoseOffer, shape), match_of(pose_request_reader, TopicId::kPoseRequest, shape)});
   }
   const std::string peers = by_agents ? ", tracker, referee and judge" : heuristic ? " and coordinator" : "";
   wait_for_matches(needed, config, "the world, data-fusion agent" + peers + " to match " + name + "'s topics");
-  MeasurementRelay relay(readings, measurements, scenario, config, me, run, log);
-  announce(status, name, run, "ready");
+  MeasurementRelay relay(readings, measurements, scenario, config, me, log);
+  announce(status, name, msg::AGENT_READY);
 
   if (by_agents) {
     ProposerLink link{feed, requests, request_or_tick, proposals};
-    propose_until_finished(*agent, link, scenario, config, sensor_id, run, log);
+    propose_until_finished(*agent, link, scenario, config, sensor_id, log);
   } else {
     const SensorCell cell = make_cell(scenario, system);
     // Seed 003: this sensor's own copy of the learned policy picks its actions.
@@ -277,10 +269,10 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
     if (system.positioning == Positioning::kLearned)
       policy = std::make_unique<GreedyChooser>(std::make_shared<const QFunction>(load_rail_policy(system.policy).q));
     position_until_finished(cell, scenario.dispatch.search, statuses, pose_requests, request_or_end, pose_offers, relay, me,
-                            policy.get(), scenario, config, run, log);
+                            policy.get(), scenario, config, log);
   }
   // Forecast published -> decision received here, per round, for the world's timing file.
-  announce(status, name, run, "finished", arrivals.latencies_us().dump());
+  announce(status, name, msg::AGENT_FINISHED, arrivals.latencies_us());
   log.info("run {} done", run);
   measurements->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   if (proposals) proposals->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));

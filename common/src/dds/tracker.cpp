@@ -8,29 +8,29 @@ namespace argus::dds {
 
 void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const std::string run = run_id(scenario, config);
+  const ClusterShape shape = shape_of(scenario, config);
   Inbox<msg::Tick> ticks;
   Inbox<msg::ObservedPosition> history;
-  Node node(config.domain, "argus-tracker", config.profile);
-  DataWriter* forecasts = node.writer(node.topic<msg::ForecastPubSubType>(kForecastTopic), Durability::kVolatile);
-  DataWriter* plan_forecasts = node.writer(node.topic<msg::ForecastPubSubType>(kPlanForecastTopic), Durability::kVolatile);
+  Node node(config.domain, "argus-tracker", config.profile, run_partition(run));
+  DataWriter* forecasts = node.writer<msg::ForecastPubSubType>(TopicId::kForecast);
+  DataWriter* plan_forecasts = node.writer<msg::ForecastPubSubType>(TopicId::kPlanForecast);
   DataWriter* status = status_writer(node);
-  DataReader* tick_reader = node.reader(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile, &ticks);
-  node.reader(node.topic<msg::ObservedPositionPubSubType>(kObservationTopic), Durability::kDurableHistory, &history);
-  const int readers = forecast_readers(scenario, config), planners = plan_readers(scenario, config);
-  wait_for_matches({match_of(forecasts, readers), match_of(plan_forecasts, planners), match_of(tick_reader, 1)}, config,
-                   "the dispatching agents and the world to match the forecast and tick topics");
-  announce(status, "tracker", run, "ready");
+  DataReader* tick_reader = node.reader<msg::TickPubSubType>(TopicId::kTick, &ticks);
+  node.reader<msg::ObservedPositionPubSubType>(TopicId::kObservation, &history);
+  wait_for_matches({match_of(forecasts, TopicId::kForecast, shape), match_of(plan_forecasts, TopicId::kPlanForecast, shape),
+                    match_of(tick_reader, TopicId::kTick, shape)},
+                   config, "the dispatching agents and the world to match the forecast and tick topics");
+  announce(status, "tracker", msg::AGENT_READY);
 
   TrackerAgent tracker(scenario);
+  const auto any = [](const auto&) { return true; };
   for (;;) {
-    drop_foreign(ticks, run, log, "tick");
-    const msg::Tick wire = take_or_throw<msg::Tick>(ticks, [&](const msg::Tick& m) { return m.run() == run; }, config,
-                                                    "the world's next tick");
+    const msg::Tick wire = take_or_throw<msg::Tick>(ticks, any, config, "the world's next tick");
     const TickMessage tick = from_wire(wire, scenario.sensors.size());
     if (tick.action == RoundAction::kFinish) break;
     // Catch up on the observations of the run before this tick (a tracker that joined late);
     // from the start of a run they are the ticks' own, already taken.
-    while (const auto o = history.take([&](const msg::ObservedPosition& m) { return m.run() == run; }, Clock::now(), config.stop)) {
+    while (const auto o = history.take(any, Clock::now(), config.stop)) {
       try {
         const auto [time, position] = from_wire(*o);
         if (time < tick.time) tracker.observe(time, position);
@@ -40,9 +40,9 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
     }
     ForecastMessage forecast = tracker.on_tick(tick);
     forecast.published_ns = monotonic_ns();
-    publish_round(forecasts, plan_forecasts, to_wire(forecast, run), wire.action());
+    publish_round(forecasts, plan_forecasts, to_wire(forecast), wire.action());
   }
-  announce(status, "tracker", run, "finished");
+  announce(status, "tracker", msg::AGENT_FINISHED);
   log.info("run {} done", run);
   forecasts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   plan_forecasts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));

@@ -64,20 +64,20 @@ double quantile(std::vector<double> us, double q) {
 using RoundLatencies = std::map<std::uint32_t, double>;  // round -> microseconds
 
 RoundLatencies decision_to_every_sensor(Inbox<msg::AgentStatus>& statuses, const Scenario& scenario,
-                                        const SystemSpec& system, const std::string& run, const AgentConfig& config) {
+                                        const SystemSpec& system, const AgentConfig& config) {
   RoundLatencies slowest;
   if (system.dispatcher == DispatcherKind::kNonDispatching) return slowest;  // nobody is told to move
   // One deadline for all: a lost sensor agent reports nothing, and 64 of them must not cost 64 waits.
   const auto deadline = Clock::now() + std::chrono::seconds(3);
   for (const SensorSpec& s : scenario.sensors) {
     const std::string agent = "sensor:" + s.sensor.id;
-    const auto done = statuses.take([&](const msg::AgentStatus& m) { return m.run() == run && m.agent() == agent && m.state() == "finished"; },
-                                    deadline, config.stop);
+    const auto done = statuses.take(
+        [&](const msg::AgentStatus& m) { return m.agent() == agent && m.state() == msg::AGENT_FINISHED; }, deadline,
+        config.stop);
     if (!done) continue;  // a lost sensor agent reports nothing
-    const nlohmann::json latencies = nlohmann::json::parse(done->detail());
-    for (auto it = latencies.begin(); it != latencies.end(); ++it) {
-      double& us = slowest[static_cast<std::uint32_t>(std::stoul(it.key()))];
-      us = std::max(us, it.value().get<double>());
+    for (const msg::DecisionLatency& l : done->latencies()) {
+      double& us = slowest[l.round()];
+      us = std::max(us, l.microseconds());
     }
   }
   return slowest;
@@ -144,22 +144,22 @@ struct FusionLink {
   explicit FusionLink(Doorbell& bell) : arrivals(bell) { fused.ring_also(&arrivals); }
 
   void attach(Node& node) {
-    readings = node.writer(node.topic<msg::ReadingsPubSubType>(kReadingsTopic), Durability::kVolatile);
-    fused_reader = node.reader(node.topic<msg::FusedEstimatePubSubType>(kFusedTopic), Durability::kVolatile, &fused);
+    readings = node.writer<msg::ReadingSetPubSubType>(TopicId::kReadings);
+    fused_reader = node.reader<msg::FusedEstimatePubSubType>(TopicId::kFused, &fused);
   }
-  std::vector<Match> matches(const Scenario& scenario) const {
-    return {match_of(readings, readings_readers(scenario)), match_of(fused_reader, 1)};
+  std::vector<Match> matches(const ClusterShape& shape) const {
+    return {match_of(readings, TopicId::kReadings, shape), match_of(fused_reader, TopicId::kFused, shape)};
   }
-  void publish_readings(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids) {
+  void publish_readings(WorldAgent& world, const std::vector<std::string>& ids) {
     while (const auto r = world.take_readings()) {
-      publish(readings, to_wire(*r, run, ids));
+      publish(readings, to_wire(*r, ids));
       outstanding.insert(r->demand);
     }
   }
   // Records every estimate that has arrived; true when one did.
-  bool record_arrived(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids, spdlog::logger& log) {
+  bool record_arrived(WorldAgent& world, const std::vector<std::string>& ids, spdlog::logger& log) {
     bool any = false;
-    while (auto f = fused.take([&](const msg::FusedEstimate& m) { return m.run() == run; }, Clock::now(), [] { return false; })) {
+    while (auto f = fused.take([](const msg::FusedEstimate&) { return true; }, Clock::now(), [] { return false; })) {
       const FusedMessage message = from_wire(*f, ids);
       if (!outstanding.erase(message.demand)) {
         log.warn("ignored a fused estimate of demand instant {}, which has none outstanding", message.demand);
@@ -172,20 +172,18 @@ struct FusionLink {
     return any;
   }
   // Lockstep: publishes the readings the world took and waits for every estimate.
-  void exchange(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids, const AgentConfig& config,
-                spdlog::logger& log) {
-    publish_readings(world, run, ids);
+  void exchange(WorldAgent& world, const std::vector<std::string>& ids, const AgentConfig& config, spdlog::logger& log) {
+    publish_readings(world, ids);
     if (outstanding.empty()) return;
     const std::string what = "the data-fusion agent's estimate of demand instant " + std::to_string(*outstanding.begin());
-    wait_until([&] { record_arrived(world, run, ids, log); return outstanding.empty(); }, arrivals, config, what);
+    wait_until([&] { record_arrived(world, ids, log); return outstanding.empty(); }, arrivals, config, what);
   }
   // Real time, at the end: waits up to `grace` for the estimates still on their way.
-  void drain(WorldAgent& world, const std::string& run, const std::vector<std::string>& ids, Clock::duration grace,
-             spdlog::logger& log) {
+  void drain(WorldAgent& world, const std::vector<std::string>& ids, Clock::duration grace, spdlog::logger& log) {
     const auto until = Clock::now() + grace;
     for (;;) {
       const std::uint64_t seen = arrivals.rings();
-      record_arrived(world, run, ids, log);
+      record_arrived(world, ids, log);
       if (outstanding.empty() || Clock::now() >= until) break;
       arrivals.wait(seen, until);
     }
@@ -196,16 +194,15 @@ struct FusionLink {
 // Real time: simulated time follows the wall clock from the first event; a tick goes out at
 // each event whatever the agents are doing, and decisions are applied when they arrive.
 std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks, Inbox<msg::Decision>& decisions,
-                                     DataWriter* in_force, FusionLink& fusion, const std::string& run,
-                                     const std::vector<std::string>& ids, const Scenario& scenario, const AgentConfig& config,
-                                     spdlog::logger& log) {
+                                     DataWriter* in_force, FusionLink& fusion, const std::vector<std::string>& ids,
+                                     const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const auto start = Clock::now();
   const double t0 = world.next_event_time();
   std::uint32_t rounds = 0, applied = 0, stale = 0;
   auto apply_arrived = [&] {
-    while (auto d = decisions.take([&](const msg::Decision& m) { return m.run() == run; }, Clock::now(), config.stop)) {
+    while (auto d = decisions.take([](const msg::Decision&) { return true; }, Clock::now(), config.stop)) {
       const bool taken = world.offer_decision(from_wire(*d, ids, scenario.dimension));
-      if (taken) publish(in_force, *d);
+      if (taken && in_force) publish(in_force, *d);
       (taken ? applied : stale) += 1;
     }
   };
@@ -216,63 +213,72 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks
     for (;;) {
       const std::uint64_t seen = fusion.arrivals.rings();
       apply_arrived();
-      fusion.record_arrived(world, run, ids, log);
+      fusion.record_arrived(world, ids, log);
       if (Clock::now() >= due) break;
       if (config.stop()) throw ArgusError("stopped during the run");
       fusion.arrivals.wait(seen, std::min(due, Clock::now() + std::chrono::milliseconds(50)));
     }
     const auto tick = world.tick_without_waiting();
     // The tick first: the round's decision has a deadline, the readings' estimate does not.
-    if (tick) ticks.publish_tick(to_wire(*tick, run));
-    fusion.publish_readings(world, run, ids);
+    if (tick) ticks.publish_tick(to_wire(*tick));
+    fusion.publish_readings(world, ids);
     if (!tick) break;
     rounds = tick->round;
   }
-  fusion.drain(world, run, ids, share_of_delta(scenario, 1.0), log);
+  fusion.drain(world, ids, share_of_delta(scenario, 1.0), log);
   log.info("real time: {} rounds, {} decisions applied, {} arrived too late", rounds, applied, stale);
   return rounds;
 }
 
 }  // namespace
 
+// Waits until every agent of the run has said it is ready, refusing one that speaks another
+// protocol version.
+void wait_for_every_agent(Inbox<msg::AgentStatus>& statuses, const Scenario& scenario, const SystemSpec& system,
+                          const std::string& run, const AgentConfig& config, Startup& startup, spdlog::logger& log) {
+  std::set<std::string> ready;
+  for (const std::string& agent : peers_of(scenario, system)) {
+    while (!ready.count(agent)) {
+      const msg::AgentStatus s = take_or_throw<msg::AgentStatus>(
+          statuses, [](const msg::AgentStatus& m) { return m.state() == msg::AGENT_READY; }, config,
+          "the " + agent + " agent to report ready for run " + run);
+      check_protocol(s);
+      ready.insert(s.agent());
+      startup.last_ready = s.agent();
+      log.info("{} is ready", s.agent());
+    }
+  }
+}
+
 void run_world(const Scenario& scenario, const AgentConfig& config, const std::string& out_dir, spdlog::logger& log) {
   const SystemSpec& system = scenario.system(config.system);
   const std::string run = run_id(scenario, config);
+  const ClusterShape shape = shape_of(scenario, system);
   const std::vector<std::string> ids = sensor_ids(scenario);
   Doorbell arrivals;  // a decision or a fused estimate came
   Inbox<msg::Decision> decisions;
   decisions.ring_also(&arrivals);
   Inbox<msg::AgentStatus> statuses;
   FusionLink fusion(arrivals);
-  Node node(config.domain, "argus-world", config.profile);
-  DataWriter* ticks = node.writer(node.topic<msg::TickPubSubType>(kTickTopic), Durability::kVolatile);
-  DataWriter* plan_ticks = node.writer(node.topic<msg::TickPubSubType>(kPlanTickTopic), Durability::kVolatile);
+  Node node(config.domain, "argus-world", config.profile, run_partition(run));
+  DataWriter* ticks = node.writer<msg::TickPubSubType>(TopicId::kTick);
+  DataWriter* plan_ticks = node.writer<msg::TickPubSubType>(TopicId::kPlanTick);
   // Every observation a tick carries, kept for the run: a tracker that joins late catches up.
-  DataWriter* observations = node.writer(node.topic<msg::ObservedPositionPubSubType>(kObservationTopic), Durability::kDurableHistory);
+  DataWriter* observations = node.writer<msg::ObservedPositionPubSubType>(TopicId::kObservation);
   DataWriter* status = world_status_writer(node);
-  DataReader* decision_reader = node.reader(node.topic<msg::DecisionPubSubType>(kDecisionTopic), Durability::kVolatile, &decisions);
-  DataWriter* in_force = node.writer(node.topic<msg::DecisionPubSubType>(kInForceTopic), Durability::kTransientLocal);
-  node.reader(node.topic<msg::AgentStatusPubSubType>(kAgentStatusTopic), Durability::kTransientLocal, &statuses);
+  DataReader* decision_reader = node.reader<msg::DecisionPubSubType>(TopicId::kDecision, &decisions);
+  // The decision in force, for a judge that joins mid-run (no judge, no copy).
+  DataWriter* in_force = writes(AgentRole::kWorld, TopicId::kInForce, shape) ? node.writer<msg::DecisionPubSubType>(TopicId::kInForce) : nullptr;
+  node.reader<msg::AgentStatusPubSubType>(TopicId::kAgentStatus, &statuses);
   fusion.attach(node);
-  announce(status, "world", run, "starting");
+  announce(status, "world", msg::AGENT_STARTING);
 
   Startup startup;
-  std::set<std::string> ready;
-  for (const std::string& agent : peers_of(scenario, system)) {
-    while (!ready.count(agent)) {
-      const msg::AgentStatus s = take_or_throw<msg::AgentStatus>(
-          statuses, [&](const msg::AgentStatus& m) { return m.run() == run && m.state() == "ready"; }, config,
-          "the " + agent + " agent to report ready for run " + run);
-      ready.insert(s.agent());
-      startup.last_ready = s.agent();
-      log.info("{} is ready", s.agent());
-    }
-  }
+  wait_for_every_agent(statuses, scenario, system, run, config, startup, log);
   startup.all_ready_s = seconds_since_process_start();
-  const int readers = tick_readers(scenario, config);
-  const int planners = plan_readers(scenario, config);
-  std::vector<Match> needed = fusion.matches(scenario);
-  needed.insert(needed.end(), {match_of(ticks, readers), match_of(plan_ticks, planners), match_of(decision_reader, 1)});
+  std::vector<Match> needed = fusion.matches(shape);
+  needed.insert(needed.end(), {match_of(ticks, TopicId::kTick, shape), match_of(plan_ticks, TopicId::kPlanTick, shape),
+                               match_of(decision_reader, TopicId::kDecision, shape)});
   wait_for_matches(needed, config, "every agent to match the tick, decision, readings and fused-estimate topics");
   startup.matched_s = seconds_since_process_start();
   log.info("every agent ready {:.2f} s and matched {:.2f} s after the world started (last ready: {})", startup.all_ready_s,
@@ -284,35 +290,34 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   RoundLatencies latencies_us;  // tick published -> decision taken
   std::set<std::uint32_t> plan_rounds;
   if (config.clock == ClockMode::kRealtime) {
-    rounds = run_world_in_real_time(world, tick_writers, decisions, in_force, fusion, run, ids, scenario, config, log);
+    rounds = run_world_in_real_time(world, tick_writers, decisions, in_force, fusion, ids, scenario, config, log);
   }
   while (config.clock == ClockMode::kLockstep) {
     const auto tick = world.next_tick();
-    fusion.exchange(world, run, ids, config, log);
+    fusion.exchange(world, ids, config, log);
     if (!tick) break;
     const auto sent = Clock::now();
-    tick_writers.publish_tick(to_wire(*tick, run));
-    drop_foreign(decisions, run, log, "decision");
+    tick_writers.publish_tick(to_wire(*tick));
     const msg::Decision d = take_or_throw<msg::Decision>(
-        decisions, [&](const msg::Decision& m) { return m.run() == run && m.round() == tick->round; }, config,
+        decisions, [&](const msg::Decision& m) { return m.round() == tick->round; }, config,
         std::string(agent_based(scenario, config) ? "the judge's" : "the coordinator's") + " decision for round " +
             std::to_string(tick->round));
     latencies_us[tick->round] = std::chrono::duration<double, std::micro>(Clock::now() - sent).count();
     if (tick->action == RoundAction::kPlan) plan_rounds.insert(tick->round);
     world.on_decision(from_wire(d, ids, scenario.dimension));
-    publish(in_force, d);
+    if (in_force) publish(in_force, d);
     rounds = tick->round;
   }
   TickMessage finish;
   finish.round = rounds + 1;
   finish.action = RoundAction::kFinish;
-  publish_round(ticks, plan_ticks, to_wire(finish, run), msg::FINISH);
-  announce(status, "world", run, "ending");
+  publish_round(ticks, plan_ticks, to_wire(finish), msg::ROUND_FINISH);
+  announce(status, "world", msg::AGENT_ENDING);
   write_results(out_dir, scenario, {world.result()}, config.seed);
   write_round_timing(std::filesystem::path(out_dir) / config.system / "timing.json", latencies_us,
-                     decision_to_every_sensor(statuses, scenario, system, run, config), plan_rounds, startup);
+                     decision_to_every_sensor(statuses, scenario, system, config), plan_rounds, startup);
   log.info("run {} done: {} rounds, results in {}", run, rounds, out_dir);
-  announce(status, "world", run, "finished");
+  announce(status, "world", msg::AGENT_FINISHED);
   // Let the FINISH tick reach both agents before the participant goes away.
   const auto acknowledged = [](DataWriter* w) {
     return w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 10000000)) == ReturnCode_t::RETCODE_OK;

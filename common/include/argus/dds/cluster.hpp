@@ -3,7 +3,7 @@
 // agent's loop (the library object of argus/agents behind its topics; common/src/dds/<agent>.cpp)
 // until the run ends, and throws ArgusError with a message naming what failed: a peer that
 // never became ready, a round that got no answer within the timeout, a malformed message.
-// Messages of other runs are dropped and logged.
+// Agents of other runs on the same domain are in other partitions and never match.
 
 #include "argus/scenario/scenario.hpp"
 
@@ -32,38 +32,14 @@ struct AgentConfig {
   std::function<bool()> stop = [] { return false; };  // set by a signal handler
 };
 
-// Topic names (docs/protocol.md).
-inline constexpr const char* kTickTopic = "argus.tick";
-inline constexpr const char* kForecastTopic = "argus.forecast";
-// The PLAN and FINISH rounds only, for the agents that act on planning rounds alone (seed 002's
-// sensor agents and referee): a replanning round does not wake them.
-inline constexpr const char* kPlanTickTopic = "argus.tick.plan";
-inline constexpr const char* kPlanForecastTopic = "argus.forecast.plan";
-inline constexpr const char* kDecisionTopic = "argus.decision";
-// The decision the world applied last, kept for a judge that restarts mid-run.
-inline constexpr const char* kInForceTopic = "argus.decision.in_force";
-// Start-up and end. Each agent's own state (ready, finished with its figures, failed) goes to
-// the world alone on kAgentStatusTopic; the world's (starting, ending, finished) goes to the
-// agents that take no ticks on kWorldStatusTopic. One shared topic would match every agent's
-// writer with every agent's reader: n² endpoint pairs to discover (4422 at n = 64, against 132).
-inline constexpr const char* kAgentStatusTopic = "argus.status";
-inline constexpr const char* kWorldStatusTopic = "argus.status.world";
-inline constexpr const char* kObservationTopic = "argus.observation";
-inline constexpr const char* kProposalTopic = "argus.proposal";
-inline constexpr const char* kRankRequestTopic = "argus.rank_request";
-inline constexpr const char* kVerdictTopic = "argus.verdict";
-inline constexpr const char* kPoseRequestTopic = "argus.pose_request";
-inline constexpr const char* kPoseOfferTopic = "argus.pose_offer";
-inline constexpr const char* kReadingsTopic = "argus.readings";
-inline constexpr const char* kMeasurementTopic = "argus.measurement";
-inline constexpr const char* kFusedTopic = "argus.fused";
+// Topics, their names, types and QoS: the wire contract (argus/dds/contract.hpp).
 
 // The agents a run needs besides the world: the tracker, the coordinator (unless agents
 // dispatch the system), one sensor agent per sensor ("sensor:ID"), the referee and the judge
 // (when agents dispatch it), and the data-fusion agent.
 std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& system);
 
-// Identifies one run on the wire: scenario, system and seed.
+// Identifies one run: scenario, system and seed (its partition is run_partition(run_id)).
 std::string run_id(const Scenario& scenario, const AgentConfig& config);
 
 // The scenario's sensor ids, in order: the wire names sensors by id, the library by index.

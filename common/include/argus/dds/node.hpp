@@ -9,9 +9,12 @@
 // QoS set here is what the protocol relies on and must never change (docs/protocol.md):
 // lockstep topics are RELIABLE, KEEP_ALL, VOLATILE; agent status is RELIABLE,
 // TRANSIENT_LOCAL, KEEP_LAST 1 per agent so a late joiner sees who is ready. Transports,
-// discovery and timing come from the XML profile chosen with --profile.
+// discovery and timing come from the XML profile chosen with --profile. Each topic's name,
+// type and durability come from the wire contract (contract.hpp); a Node's publisher and
+// subscriber are in its run's partition, so runs sharing a domain never match.
 
 #include "argus/core/types.hpp"
+#include "argus/dds/contract.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -38,19 +41,15 @@
 
 namespace argus::dds {
 
-// kVolatile: KEEP_ALL, for live readers only. kTransientLocal: the last sample of each instance,
-// for late joiners too. kDurableHistory: every sample, late joiners get them all (a run's
-// overhead observations, from which a restarted tracker rebuilds its track).
-enum class Durability { kVolatile, kTransientLocal, kDurableHistory };
-
 class MatchListener;
 
 class Node {
  public:
   // `profile`: a Fast DDS XML file whose participant profile "argus" sets transports and
   // discovery; empty for Fast DDS defaults. The participant is named `name` either way (the
-  // name other participants' discovery data and Fast DDS's tools show).
-  Node(int domain, const std::string& name, const std::string& profile);
+  // name other participants' discovery data and Fast DDS's tools show). Its endpoints are in
+  // `partition` (run_partition(run id); empty: the default partition).
+  Node(int domain, const std::string& name, const std::string& profile, const std::string& partition);
   ~Node();
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
@@ -66,9 +65,30 @@ class Node {
   eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* topic, Durability durability,
                                              eprosima::fastdds::dds::DataReaderListener* listener);
 
+  // A writer or reader of a topic of the wire contract: its name and durability from the
+  // table, its type `PubSub`, which must be the one the table names.
+  template <typename PubSub>
+  eprosima::fastdds::dds::DataWriter* writer(TopicId topic) {
+    const TopicContract& c = checked<PubSub>(topic);
+    return writer(this->topic<PubSub>(c.name), c.durability);
+  }
+  template <typename PubSub>
+  eprosima::fastdds::dds::DataReader* reader(TopicId topic, eprosima::fastdds::dds::DataReaderListener* listener) {
+    const TopicContract& c = checked<PubSub>(topic);
+    return reader(this->topic<PubSub>(c.name), c.durability, listener);
+  }
+
  private:
   eprosima::fastdds::dds::Topic* make_topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type,
                                             const std::string& type_name);
+  template <typename PubSub>
+  const TopicContract& checked(TopicId topic) const {
+    const TopicContract& c = contract_of(topic);
+    PubSub type_support;
+    if (type_support.getName() != std::string(c.type))
+      throw ArgusError("DDS: topic " + std::string(c.name) + " carries " + c.type + ", not " + type_support.getName());
+    return c;
+  }
 
   std::string name_;
   std::unique_ptr<MatchListener> match_listener_;  // outlives the participant

@@ -1,0 +1,211 @@
+// The wire contract (argus/dds/contract.hpp): the one table of topics.
+
+#include "argus/dds/contract.hpp"
+
+#include "argus.h"
+
+#include <sstream>
+
+namespace argus::dds {
+
+std::uint32_t protocol_version() { return msg::PROTOCOL_VERSION; }
+
+namespace {
+
+constexpr unsigned kCoordinated = kHeuristic | kNonDispatching;
+
+const std::vector<TopicContract> kContract = {
+    {TopicId::kTick, "argus/tick", "argus::msg::Tick", Durability::kVolatile,
+     {{AgentRole::kWorld}},
+     {{AgentRole::kTracker}, {AgentRole::kCoordinator, kCoordinated}, {AgentRole::kJudge, kAgents}},
+     "the lockstep clock: one per round, with the overhead frame (once) and the sensors' states; a lost tick "
+     "would stall or desynchronise the run"},
+    {TopicId::kPlanTick, "argus/tick/plan", "argus::msg::Tick", Durability::kVolatile,
+     {{AgentRole::kWorld}},
+     {{AgentRole::kSensor, kAgents}, {AgentRole::kReferee, kAgents}},
+     "the same ticks for PLAN and FINISH rounds only: the agents that act on planning rounds alone are not "
+     "woken by the replanning rounds (one per overhead frame)"},
+    {TopicId::kForecast, "argus/forecast", "argus::msg::Forecast", Durability::kVolatile,
+     {{AgentRole::kTracker}},
+     {{AgentRole::kCoordinator, kCoordinated}, {AgentRole::kJudge, kAgents}},
+     "the rolling horizon's predicted demand points with covariances, for the round of the tick it answers"},
+    {TopicId::kPlanForecast, "argus/forecast/plan", "argus::msg::Forecast", Durability::kVolatile,
+     {{AgentRole::kTracker}},
+     {{AgentRole::kSensor, kAgents}, {AgentRole::kReferee, kAgents}},
+     "the forecasts of the planning rounds alone, for the same agents as `argus/tick/plan`"},
+    {TopicId::kDecision, "argus/decision", "argus::msg::Decision", Durability::kVolatile,
+     {{AgentRole::kCoordinator, kCoordinated}, {AgentRole::kJudge, kAgents}},
+     {{AgentRole::kWorld}, {AgentRole::kSensor}},
+     "the round's plan: tasks (role, slot, goal pose), fusion subset, planned demand points, coordination "
+     "outcome, replanned slots, sensors left out and why; the world applies it, each sensor agent times its "
+     "arrival (the decision-round benchmark)"},
+    {TopicId::kInForce, "argus/decision/in_force", "argus::msg::Decision", Durability::kTransientLocal,
+     {{AgentRole::kWorld, kAgents}},
+     {{AgentRole::kJudge, kAgents}},
+     "the decision the world applied last, republished as it applies it: a judge that joins mid-run takes up "
+     "that plan and replans it (a dead judge's own history would have died with it, so the world, which "
+     "outlives it, keeps the copy)"},
+    {TopicId::kAgentStatus, "argus/status", "argus::msg::AgentStatus", Durability::kTransientLocal,
+     {{AgentRole::kTracker}, {AgentRole::kCoordinator, kCoordinated}, {AgentRole::kSensor}, {AgentRole::kReferee, kAgents},
+      {AgentRole::kJudge, kAgents}, {AgentRole::kFusion}},
+     {{AgentRole::kWorld}},
+     "start-up and end, and the protocol each agent speaks: an agent says `ready` once its own endpoints "
+     "have matched their peers, and `finished` (with the decision latencies it measured) when it ends; "
+     "transient-local lets a world that starts last still see who is ready"},
+    {TopicId::kWorldStatus, "argus/status/world", "argus::msg::AgentStatus", Durability::kTransientLocal,
+     {{AgentRole::kWorld}},
+     {{AgentRole::kSensor}, {AgentRole::kFusion}},
+     "the world's `starting`, `ending` and `finished`, and its protocol: the agents that take no ticks end on "
+     "it, and one that joins late learns whether the run is over. Apart from `argus/status` so that n agents "
+     "do not match n² status endpoints (4422 pairs at 64 sensors instead of 132)"},
+    {TopicId::kObservation, "argus/observation", "argus::msg::ObservedPosition", Durability::kDurableHistory,
+     {{AgentRole::kWorld}},
+     {{AgentRole::kTracker}},
+     "every overhead observation a tick has carried, kept for the run: a tracker that joins late rebuilds "
+     "its track from them"},
+    {TopicId::kProposal, "argus/proposal", "argus::msg::Proposal", Durability::kVolatile,
+     {{AgentRole::kSensor, kAgents}},
+     {{AgentRole::kReferee, kAgents}, {AgentRole::kJudge, kAgents}},
+     "a sensor agent's r-th ranked service plan for a PLAN round: ranks 1 to `unasked_ranks` (scenario "
+     "`agents:`, default 4) come unasked, at once, deeper ones on request; `exhausted` when it has no such rank"},
+    {TopicId::kRankRequest, "argus/rank_request", "argus::msg::RankRequest", Durability::kVolatile,
+     {{AgentRole::kJudge, kAgents}},
+     {{AgentRole::kSensor, kAgents}},
+     "the judge asks one sensor agent for one rank deeper than those sent unasked: as the IDDFS reaches it, "
+     "or where our judge needs a deeper rank to cover an instant"},
+    {TopicId::kVerdict, "argus/verdict", "argus::msg::Verdict", Durability::kVolatile,
+     {{AgentRole::kReferee, kAgents}},
+     {{AgentRole::kJudge, kAgents}},
+     "the referee's check of the first-ranked proposals: satisfied, or which rules break at which instants; "
+     "a violation starts the IDDFS's search (our judge searches in every planning round)"},
+    {TopicId::kPoseRequest, "argus/pose_request", "argus::msg::PoseRequest", Durability::kVolatile,
+     {{AgentRole::kCoordinator, kHeuristic}},
+     {{AgentRole::kSensor, kHeuristic}},
+     "seed 000's positioning: one step of a round's questions, each to one sensor: its best-achievable pose "
+     "for a demand point from a given state in a given time (or, learned, the goal its policy leads to)"},
+    {TopicId::kPoseOffer, "argus/pose_offer", "argus::msg::PoseOffer", Durability::kVolatile,
+     {{AgentRole::kSensor, kHeuristic}},
+     {{AgentRole::kCoordinator, kHeuristic}},
+     "a sensor agent's answers to its questions of a step (pose and v_s), in the order asked"},
+    {TopicId::kReadings, "argus/readings", "argus::msg::ReadingSet", Durability::kVolatile,
+     {{AgentRole::kWorld}},
+     {{AgentRole::kSensor}, {AgentRole::kFusion}},
+     "what each member of the fusion subset that sees the object reports in its own head frame at a serviced "
+     "demand instant, with its encoders; each sensor agent takes its own, the fusion agent learns whose "
+     "measurements to wait for"},
+    {TopicId::kMeasurement, "argus/measurement", "argus::msg::Measurement", Durability::kVolatile,
+     {{AgentRole::kSensor}},
+     {{AgentRole::kFusion}},
+     "a reading in world coordinates (rotation-centre offset applied) with the covariance and normal "
+     "variance its sensor states for it"},
+    {TopicId::kFused, "argus/fused", "argus::msg::FusedEstimate", Durability::kVolatile,
+     {{AgentRole::kFusion}},
+     {{AgentRole::kWorld}},
+     "the instant's estimates by both methods (inverse covariance, Optimal Region with its guarantee and the "
+     "sensors it found inconsistent) and the measurements it turned away; the world records the errors "
+     "(eqs 20-21)"},
+};
+
+unsigned kind_bit(DispatcherKind kind) {
+  switch (kind) {
+    case DispatcherKind::kHeuristic: return kHeuristic;
+    case DispatcherKind::kNonDispatching: return kNonDispatching;
+    case DispatcherKind::kAgents: return kAgents;
+  }
+  return 0;
+}
+
+int count(const std::vector<Party>& parties, const ClusterShape& shape) {
+  int n = 0;
+  for (const Party& p : parties)
+    if (p.systems & kind_bit(shape.dispatcher)) n += p.role == AgentRole::kSensor ? static_cast<int>(shape.sensors) : 1;
+  return n;
+}
+
+bool among(AgentRole role, const std::vector<Party>& parties, const ClusterShape& shape) {
+  for (const Party& p : parties)
+    if (p.role == role && (p.systems & kind_bit(shape.dispatcher))) return true;
+  return false;
+}
+
+// "argus-coordinator (heuristic, non-dispatching)", "every argus-sensor", ...
+std::string describe(const Party& p) {
+  std::string who = p.role == AgentRole::kSensor ? "every argus-sensor" : "argus-" + to_string(p.role);
+  if (p.systems == kAnySystem) return who;
+  std::vector<std::string> kinds;
+  if (p.systems & kHeuristic) kinds.push_back("heuristic");
+  if (p.systems & kNonDispatching) kinds.push_back("non-dispatching");
+  if (p.systems & kAgents) kinds.push_back("agents");
+  std::string list;
+  for (const std::string& k : kinds) list += (list.empty() ? "" : ", ") + k;
+  return who + " (" + list + ")";
+}
+
+std::string describe(const std::vector<Party>& parties) {
+  std::string out;
+  for (const Party& p : parties) out += (out.empty() ? "" : "; ") + describe(p);
+  return out;
+}
+
+std::string history_of(const TopicContract& c) {
+  if (c.durability != Durability::kTransientLocal) return "KEEP_ALL";
+  return c.topic == TopicId::kAgentStatus ? "KEEP_LAST 1 per agent" : "KEEP_LAST 1";
+}
+
+}  // namespace
+
+const std::vector<TopicContract>& wire_contract() { return kContract; }
+
+const TopicContract& contract_of(TopicId topic) {
+  for (const TopicContract& c : kContract)
+    if (c.topic == topic) return c;
+  throw ArgusError("wire contract: a topic without an entry");
+}
+
+ClusterShape shape_of(const Scenario& scenario, const SystemSpec& system) {
+  return {system.dispatcher, scenario.sensors.size()};
+}
+
+int writers_of(TopicId topic, const ClusterShape& shape) { return count(contract_of(topic).writers, shape); }
+int readers_of(TopicId topic, const ClusterShape& shape) { return count(contract_of(topic).readers, shape); }
+bool writes(AgentRole role, TopicId topic, const ClusterShape& shape) { return among(role, contract_of(topic).writers, shape); }
+bool reads(AgentRole role, TopicId topic, const ClusterShape& shape) { return among(role, contract_of(topic).readers, shape); }
+
+std::string to_string(AgentRole role) {
+  switch (role) {
+    case AgentRole::kWorld: return "world";
+    case AgentRole::kTracker: return "tracker";
+    case AgentRole::kCoordinator: return "coordinator";
+    case AgentRole::kSensor: return "sensor";
+    case AgentRole::kReferee: return "referee";
+    case AgentRole::kJudge: return "judge";
+    case AgentRole::kFusion: return "fusion";
+  }
+  return "unknown";
+}
+
+std::string to_string(Durability durability) {
+  switch (durability) {
+    case Durability::kVolatile: return "VOLATILE";
+    case Durability::kTransientLocal: return "TRANSIENT_LOCAL";
+    case Durability::kDurableHistory: return "TRANSIENT_LOCAL";
+  }
+  return "unknown";
+}
+
+std::string contract_markdown() {
+  std::ostringstream out;
+  out << "| topic | type | writers | readers | reliability | durability | history | why |\n"
+      << "|---|---|---|---|---|---|---|---|\n";
+  for (const TopicContract& c : kContract) {
+    std::string type = c.type;
+    type = type.substr(type.rfind(':') + 1);
+    out << "| `" << c.name << "` | `" << type << "` | " << describe(c.writers) << " | " << describe(c.readers)
+        << " | RELIABLE | " << to_string(c.durability) << " | " << history_of(c) << " | " << c.why << " |\n";
+  }
+  return out.str();
+}
+
+std::string run_partition(const std::string& run_id) { return "argus/" + run_id; }
+
+}  // namespace argus::dds
