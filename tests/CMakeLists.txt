@@ -94,7 +94,11 @@ if(ARGUS_WITH_DDS)
   set_tests_properties(scale_discovery_server PROPERTIES TIMEOUT 600)
 endif()
 if(ARGUS_WITH_DDS)
-  argus_test(dds_test dds/convert_test.cpp dds/doorbell_test.cpp)
+  # docs/protocol.md's topic table is the wire contract's (argus-contract prints it).
+  add_test(NAME contract_docs COMMAND $<TARGET_FILE:argus-contract> --check ${PROJECT_SOURCE_DIR}/docs/protocol.md)
+endif()
+if(ARGUS_WITH_DDS)
+  argus_test(dds_test dds/convert_test.cpp dds/contract_test.cpp dds/doorbell_test.cpp)
   target_link_libraries(dds_test PRIVATE Argus::dds)
   # An agent as a process fed by hand by tests/dds/<role>_process_test.cpp, which reads the
   # executable from ARGUS_AGENT_EXE (DDS domains: fusion 130, judge 133).

@@ -16,6 +16,10 @@ if(ARGUS_WITH_DDS)
   argus_target_options(argus-launch)
   # Argus::dds: the discovery server a profile names (--discovery-server).
   target_link_libraries(argus-launch PRIVATE Argus::core Argus::dds CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+  # argus-contract: the topic table of docs/protocol.md, from the table the agents use.
+  add_executable(argus-contract contract/main.cpp)
+  argus_target_options(argus-contract)
+  target_link_libraries(argus-contract PRIVATE Argus::dds CLI11::CLI11)
 endif()
 
 # argus-report: OpenCV draws the workspace, Debian's matplotlib the charts.
