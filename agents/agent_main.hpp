@@ -1,17 +1,20 @@
 #pragma once
-// What every agent executable shares: its flags, its logger, the signal handler that only
-// asks the loop to stop, and guarded_main's mapping of failures to exit statuses.
+// What every agent executable shares: its flags, its logger, the signal watcher that only asks
+// the loop to stop, and guarded_main's mapping of failures to exit statuses.
 
 #include "argus/app/exit_status.hpp"
 #include "argus/dds/cluster.hpp"
+#include "argus/dds/node.hpp"
 #include "argus/scenario/yaml_field.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <atomic>
+#include <pthread.h>
+
 #include <csignal>
+#include <thread>
 #include <string>
 
 namespace argus::agents {
@@ -49,14 +52,21 @@ inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
       ->check(CLI::ExistingFile);
 }
 
-inline std::atomic<bool>& stop_requested() {
-  static std::atomic<bool> flag{false};
-  return flag;
-}
-
-inline void install_signal_handlers() {
-  std::signal(SIGINT, [](int) { stop_requested() = true; });
-  std::signal(SIGTERM, [](int) { stop_requested() = true; });
+// SIGINT and SIGTERM ask the agent to stop: a thread of its own takes them (they are blocked
+// in every other thread, DDS's included, which inherit the mask) and wakes every wait at once
+// (dds::request_stop), which a signal handler could not do safely. Call it before any thread
+// starts.
+inline void watch_signals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  std::thread([signals] {
+    int signal = 0;
+    sigwait(&signals, &signal);
+    dds::request_stop();
+  }).detach();
 }
 
 inline dds::AgentConfig config_from(const AgentFlags& f, const Scenario& scenario) {
@@ -67,7 +77,7 @@ inline dds::AgentConfig config_from(const AgentFlags& f, const Scenario& scenari
   c.profile = f.profile;
   c.timeout = std::chrono::milliseconds(static_cast<long>(f.timeout_s * 1000.0));
   c.clock = f.clock == "realtime" ? dds::ClockMode::kRealtime : dds::ClockMode::kLockstep;
-  c.stop = [] { return stop_requested().load(); };
+  c.stop = [] { return dds::stop_requested(); };
   return c;
 }
 
@@ -76,7 +86,7 @@ template <typename Body>
 int run_agent(const std::string& name, const AgentFlags& flags, Body body) {
   auto log = spdlog::stderr_color_mt(name);
   log->set_level(spdlog::level::from_str(flags.log_level));
-  install_signal_handlers();
+  watch_signals();
   return guarded_main(
       *log,
       [&] {
@@ -86,7 +96,7 @@ int run_agent(const std::string& name, const AgentFlags& flags, Body body) {
         body(scenario, config_from(flags, scenario), *log);
         return kExitOk;
       },
-      [] { return stop_requested().load(); });
+      [] { return dds::stop_requested(); });
 }
 
 }  // namespace argus::agents

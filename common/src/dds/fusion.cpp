@@ -67,7 +67,7 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
     if (!wire) {
       if (Clock::now() - heard_from_world > config.timeout)
         throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting for the world's readings or the end of the run");
-      readings_or_end.wait(seen, Clock::now() + std::chrono::milliseconds(50));  // 50 ms: to look at stop()
+      readings_or_end.wait(seen, heard_from_world + config.timeout);
       continue;
     }
     heard_from_world = Clock::now();

@@ -39,8 +39,7 @@ std::optional<msg::Forecast> forecast_unless_overtaken(RoundFeed& feed, const ms
     const std::uint64_t seen = feed.arrivals.rings();
     if (auto f = feed.forecasts.take(its, Clock::now(), config.stop)) return f;
     if (feed.ticks.has(newer_tick)) return std::nullopt;
-    // Until a forecast or a tick comes (at most 50 ms, to look at stop()).
-    feed.arrivals.wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
+    feed.arrivals.wait(seen, deadline);  // until a forecast, a tick or the stop request
   }
   throw ArgusError((config.stop() ? "stopped while waiting for " : "timed out after " +
                     std::to_string(config.timeout.count()) + " ms waiting for ") +
@@ -86,17 +85,6 @@ void check_protocol(const msg::AgentStatus& status) {
                    " (idl/argus.idl's PROTOCOL_VERSION): build every agent of a run from the same Argus");
 }
 
-// Waits until `ready()` holds, polling; throws `what` after the timeout.
-void wait_until(const std::function<bool()>& ready, const AgentConfig& config, const std::string& what) {
-  const auto deadline = Clock::now() + config.timeout;
-  while (!ready()) {
-    if (config.stop()) throw ArgusError("stopped while waiting: " + what);
-    if (Clock::now() >= deadline)
-      throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting: " + what);
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-}
-
 void wait_until(const std::function<bool()>& ready, Doorbell& bell, const AgentConfig& config, const std::string& what) {
   const auto deadline = Clock::now() + config.timeout;
   for (;;) {
@@ -105,7 +93,7 @@ void wait_until(const std::function<bool()>& ready, Doorbell& bell, const AgentC
     if (config.stop()) throw ArgusError("stopped while waiting: " + what);
     if (Clock::now() >= deadline)
       throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting: " + what);
-    bell.wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));  // 50 ms: to look at stop()
+    bell.wait(seen, deadline);
   }
 }
 
@@ -141,8 +129,7 @@ void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& conf
     if (config.stop()) throw ArgusError("stopped while waiting: " + what + " (" + missing + ")");
     if (Clock::now() >= deadline)
       throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting: " + what + " (" + missing + ")");
-    // Wakes at every match change; 100 ms at most, to look at stop().
-    match_bell().wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(100)));
+    match_bell().wait(seen, deadline);  // wakes at every match change and at the stop request
   }
 }
 

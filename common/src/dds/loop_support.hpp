@@ -113,9 +113,8 @@ void announce(DataWriter* status, const std::string& agent, msg::AgentState stat
 // of the protocol than this build: it would misread what this agent writes, and the reverse.
 void check_protocol(const msg::AgentStatus& status);
 
-// Waits until `ready()` holds, polling; throws `what` after the timeout.
-void wait_until(const std::function<bool()>& ready, const AgentConfig& config, const std::string& what);
-// The same, looking again whenever `bell` rings (an inbox that `ready()` reads rings it).
+// Waits until `ready()` holds, looking again whenever `bell` rings (an inbox that `ready()`
+// reads rings it); throws `what` after the timeout or at the stop request.
 void wait_until(const std::function<bool()>& ready, Doorbell& bell, const AgentConfig& config, const std::string& what);
 
 // Waits until every match holds, looking again at every match change (match_bell). After the

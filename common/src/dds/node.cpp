@@ -10,11 +10,54 @@
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/common/Locator.h>
 
+#include <atomic>
 #include <sstream>
 
 namespace argus::dds {
 
 using namespace eprosima::fastdds::dds;
+
+namespace {
+
+// The conditions of every live wait, and whether the agent was told to stop.
+struct StopRegistry {
+  std::mutex mutex;
+  std::set<StopWaker*> wakers;
+  std::atomic<bool> requested{false};
+};
+
+StopRegistry& stop_registry() {
+  static StopRegistry registry;
+  return registry;
+}
+
+}  // namespace
+
+void request_stop() {
+  StopRegistry& r = stop_registry();
+  r.requested = true;
+  std::lock_guard lock(r.mutex);
+  for (StopWaker* w : r.wakers) w->wake();
+}
+
+bool stop_requested() { return stop_registry().requested.load(); }
+
+StopWaker::StopWaker(std::mutex& mutex, std::condition_variable& condition) : mutex_(mutex), condition_(condition) {
+  std::lock_guard lock(stop_registry().mutex);
+  stop_registry().wakers.insert(this);
+}
+
+StopWaker::~StopWaker() {
+  std::lock_guard lock(stop_registry().mutex);
+  stop_registry().wakers.erase(this);
+}
+
+void StopWaker::wake() {
+  // Under the waiter's own lock: a waiter between its look at the flag and its wait cannot
+  // miss the notification.
+  std::lock_guard lock(mutex_);
+  condition_.notify_all();
+}
 
 Doorbell& match_bell() {
   static Doorbell bell;

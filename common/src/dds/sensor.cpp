@@ -135,7 +135,7 @@ void serve_rank_requests(const SensorAgent& agent, ProposerLink& link, std::uint
     if (config.stop()) throw ArgusError("stopped while serving round " + std::to_string(round));
     const auto request = link.requests.take(mine, Clock::now(), config.stop);
     if (!request) {
-      link.request_or_tick.wait(seen, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
+      link.request_or_tick.wait(seen, deadline);
       continue;
     }
     if (request->round() != round) {
@@ -185,8 +185,9 @@ void position_until_finished(const SensorCell& cell, const PoseSearchOptions& se
     const auto request = requests.take([](const msg::PoseRequest&) { return true; }, Clock::now(), config.stop);
     if (config.stop()) throw ArgusError("stopped while serving pose requests");
     if (!request) {
-      // A request or the world's status rings; the period only bounds the timeout checks.
-      request_or_end.wait(seen, Clock::now() + std::chrono::milliseconds(50));
+      // A request or the world's status rings; the readings, which come on another thread,
+      // may have moved the timeout on when it ends.
+      request_or_end.wait(seen, std::max(last_request, relay.last_readings()) + config.timeout);
       continue;
     }
     last_request = Clock::now();

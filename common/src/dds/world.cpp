@@ -209,14 +209,14 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks
   for (;;) {
     const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(world.next_event_time() - t0));
     // Until the event is due, applying decisions and recording estimates as they arrive (each
-    // rings the doorbell; 50 ms at most between looks at stop()).
+    // rings the doorbell, and so does the stop request).
     for (;;) {
       const std::uint64_t seen = fusion.arrivals.rings();
       apply_arrived();
       fusion.record_arrived(world, ids, log);
       if (Clock::now() >= due) break;
       if (config.stop()) throw ArgusError("stopped during the run");
-      fusion.arrivals.wait(seen, std::min(due, Clock::now() + std::chrono::milliseconds(50)));
+      fusion.arrivals.wait(seen, due);
     }
     const auto tick = world.tick_without_waiting();
     // The tick first: the round's decision has a deadline, the readings' estimate does not.
@@ -319,11 +319,10 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   log.info("run {} done: {} rounds, results in {}", run, rounds, out_dir);
   announce(status, "world", msg::AGENT_FINISHED);
   // Let the FINISH tick reach both agents before the participant goes away.
-  const auto acknowledged = [](DataWriter* w) {
-    return w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 10000000)) == ReturnCode_t::RETCODE_OK;
-  };
-  wait_until([&] { return acknowledged(ticks) && acknowledged(plan_ticks); },
-             config, "the agents to acknowledge the end of the run");
+  const eprosima::fastrtps::Duration_t timeout(static_cast<double>(config.timeout.count()) / 1000.0);
+  for (DataWriter* w : {ticks, plan_ticks})
+    if (w->wait_for_acknowledgments(timeout) != ReturnCode_t::RETCODE_OK)
+      throw ArgusError("timed out after " + std::to_string(config.timeout.count()) + " ms waiting for the agents to acknowledge the end of the run");
 }
 
 }  // namespace argus::dds

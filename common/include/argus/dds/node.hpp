@@ -36,6 +36,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -122,6 +123,27 @@ void publish(eprosima::fastdds::dds::DataWriter* writer, T sample) {
   if (!writer->write(&sample)) throw ArgusError("DDS: write on topic " + writer->get_topic()->get_name() + " failed");
 }
 
+// Every wait of the process (each Doorbell, Inbox and Latest enrolls its condition) is woken
+// at once when the agent is told to stop, so that no wait has to look at a stop flag on a
+// period: a wait ends at its deadline, at what it waits for, or at the stop request. Call
+// request_stop() from an ordinary thread (the agents' signal watcher), not from a signal
+// handler.
+void request_stop();
+bool stop_requested();
+
+class StopWaker {
+ public:
+  StopWaker(std::mutex& mutex, std::condition_variable& condition);
+  ~StopWaker();
+  StopWaker(const StopWaker&) = delete;
+  StopWaker& operator=(const StopWaker&) = delete;
+  void wake();
+
+ private:
+  std::mutex& mutex_;
+  std::condition_variable& condition_;
+};
+
 // Wakes a loop that waits on several inboxes at once when any of them gets a sample (a
 // sensor agent serving rank requests until the next tick), instead of polling each in turn.
 // Usage: seen = rings(); look at the inboxes; if nothing to do, wait(seen, deadline) — a ring
@@ -139,16 +161,17 @@ class Doorbell {
     std::lock_guard lock(mutex_);
     return rings_;
   }
-  // Waits until a ring after the count `seen` (from rings()) or until `deadline`.
+  // Waits until a ring after the count `seen` (from rings()), the stop request, or `deadline`.
   void wait(std::uint64_t seen, std::chrono::steady_clock::time_point deadline) {
     std::unique_lock lock(mutex_);
-    rung_.wait_until(lock, deadline, [&] { return rings_ != seen; });
+    rung_.wait_until(lock, deadline, [&] { return rings_ != seen || stop_requested(); });
   }
 
  private:
   std::mutex mutex_;
   std::condition_variable rung_;
   std::uint64_t rings_ = 0;
+  StopWaker waker_{mutex_, rung_};
 };
 
 // Rings whenever an endpoint of this process gains or loses a match (every Node's participant
@@ -177,7 +200,8 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
   void ring_also(Doorbell* bell) { bells_.push_back(bell); }
 
   // Removes and returns the first queued sample `accept` says yes to, waiting until
-  // `deadline`, or until `stop` says so (checked every 50 ms). Samples it says no to stay.
+  // `deadline`, or until `stop` says so (looked at whenever a sample or the stop request
+  // wakes the wait). Samples it says no to stay.
   std::optional<T> take(const std::function<bool(const T&)>& accept, std::chrono::steady_clock::time_point deadline,
                         const std::function<bool()>& stop) {
     std::unique_lock lock(mutex_);
@@ -189,7 +213,7 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
         return found;
       }
       if (stop() || std::chrono::steady_clock::now() >= deadline) return std::nullopt;
-      arrived_.wait_until(lock, std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
+      arrived_.wait_until(lock, deadline);
     }
   }
 
@@ -211,6 +235,7 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
   std::condition_variable arrived_;
   std::deque<T> queue_;
   std::vector<Doorbell*> bells_;
+  StopWaker waker_{mutex_, arrived_};
 };
 
 // Keeps only the latest valid sample a reader receives that `accept` says yes to (memory stays
@@ -232,10 +257,10 @@ class Latest final : public eprosima::fastdds::dds::DataReaderListener {
       arrived_.notify_all();
     }
   }
-  // The latest sample, waiting for one until `deadline` if none has come yet.
+  // The latest sample, waiting for one until `deadline` (or the stop request) if none has come yet.
   std::optional<T> get(std::chrono::steady_clock::time_point deadline) {
     std::unique_lock lock(mutex_);
-    arrived_.wait_until(lock, deadline, [&] { return latest_.has_value(); });
+    arrived_.wait_until(lock, deadline, [&] { return latest_.has_value() || stop_requested(); });
     return latest_;
   }
 
@@ -244,6 +269,7 @@ class Latest final : public eprosima::fastdds::dds::DataReaderListener {
   std::mutex mutex_;
   std::condition_variable arrived_;
   std::optional<T> latest_;
+  StopWaker waker_{mutex_, arrived_};
 };
 
 }  // namespace argus::dds
