@@ -124,3 +124,46 @@ if(ARGUS_WITH_DDS)
                    $<TARGET_FILE:argus-train> $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR})
   set_tests_properties(argus_train_cli PROPERTIES TIMEOUT 300)
 endif()
+
+# Interoperability with another vendor's DDS (tests/interop/): a C program on Eclipse Cyclone
+# DDS plays seed 002's referee in a live lockstep run of the Argus agents, its types generated
+# from idl/argus.idl by Cyclone's idlc here (nothing generated is committed). Built only where
+# Cyclone DDS is found: Debian's cyclonedds-dev (C API, CMake package) and cyclonedds-tools
+# (idlc), both installed by tools/install-deps.sh. DDS domain 140.
+if(ARGUS_WITH_DDS)
+  find_package(CycloneDDS CONFIG QUIET)
+  find_program(ARGUS_CYCLONE_IDLC idlc)
+  include(CheckLanguage)
+  check_language(C)
+  if(NOT CycloneDDS_FOUND OR NOT TARGET CycloneDDS::ddsc)
+    message(STATUS "Cyclone DDS not found (Debian: cyclonedds-dev): the test interop_cyclone_referee is skipped")
+  elseif(NOT ARGUS_CYCLONE_IDLC)
+    message(STATUS "Cyclone DDS's idlc not found (Debian: cyclonedds-tools): the test interop_cyclone_referee is skipped")
+  elseif(NOT CMAKE_C_COMPILER)
+    message(STATUS "No C compiler: the test interop_cyclone_referee is skipped")
+  else()
+    enable_language(C)
+    set(ARGUS_CYCLONE_OUT ${CMAKE_CURRENT_BINARY_DIR}/interop/generated)
+    add_custom_command(
+      OUTPUT ${ARGUS_CYCLONE_OUT}/argus.c ${ARGUS_CYCLONE_OUT}/argus.h
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${ARGUS_CYCLONE_OUT}
+      COMMAND ${ARGUS_CYCLONE_IDLC} -o ${ARGUS_CYCLONE_OUT} ${PROJECT_SOURCE_DIR}/idl/argus.idl
+      DEPENDS ${PROJECT_SOURCE_DIR}/idl/argus.idl
+      COMMENT "idlc (Cyclone DDS): generating C types from argus.idl"
+      VERBATIM)
+    # Generated code: the standard, not our warnings.
+    add_library(argus_cyclone_msgs STATIC ${ARGUS_CYCLONE_OUT}/argus.c)
+    set_target_properties(argus_cyclone_msgs PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    target_include_directories(argus_cyclone_msgs SYSTEM PUBLIC ${ARGUS_CYCLONE_OUT})
+    target_link_libraries(argus_cyclone_msgs PUBLIC CycloneDDS::ddsc)
+    add_executable(cyclone_referee interop/cyclone_referee.c)
+    set_target_properties(cyclone_referee PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    target_compile_options(cyclone_referee PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes)
+    target_link_libraries(cyclone_referee PRIVATE argus_cyclone_msgs m)
+    add_test(NAME interop_cyclone_referee
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_referee_test.sh
+                     $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> $<TARGET_FILE:cyclone_referee>
+                     ${PROJECT_SOURCE_DIR} 140)
+    set_tests_properties(interop_cyclone_referee PROPERTIES TIMEOUT 300)
+  endif()
+endif()

@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev fastddsgen fastdds-tools
+  cyclonedds-dev cyclonedds-tools
   libopencv-dev python3-matplotlib chromium
   iproute2 procps python3
 )
