@@ -30,6 +30,7 @@ struct AgentFlags {
   double timeout_s = 60.0;
   std::string clock = "lockstep";
   std::string policy;  // overrides the scenario's policy of systems with positioning: rl
+  std::string security;  // DDS-Security directory (deploy/security/make-keys.sh), or empty
 };
 
 inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
@@ -50,6 +51,11 @@ inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
   app.add_option("--policy", f.policy, "Learned policy file (argus-train) for a system with positioning: rl, instead of "
                                        "the scenario's")
       ->check(CLI::ExistingFile);
+  app.add_option("--security", f.security,
+                 "DDS-Security directory written by deploy/security/make-keys.sh: the agent authenticates with its "
+                 "own certificate there and may publish only what its permissions grant (docs/security.md); every "
+                 "agent of a run needs it, or none")
+      ->check(CLI::ExistingDirectory);
 }
 
 // SIGINT and SIGTERM ask the agent to stop: a thread of its own takes them (they are blocked
@@ -75,6 +81,7 @@ inline dds::AgentConfig config_from(const AgentFlags& f, const Scenario& scenari
   c.seed = f.seed_given ? f.seed : scenario.seed;
   c.domain = f.domain;
   c.profile = f.profile;
+  c.security = f.security;
   c.timeout = std::chrono::milliseconds(static_cast<long>(f.timeout_s * 1000.0));
   c.clock = f.clock == "realtime" ? dds::ClockMode::kRealtime : dds::ClockMode::kLockstep;
   c.stop = [] { return dds::stop_requested(); };
@@ -86,6 +93,7 @@ template <typename Body>
 int run_agent(const std::string& name, const AgentFlags& flags, Body body) {
   auto log = spdlog::stderr_color_mt(name);
   log->set_level(spdlog::level::from_str(flags.log_level));
+  spdlog::set_default_logger(log);  // the library's own lines (a peer lost, found again) under the agent's name
   watch_signals();
   return guarded_main(
       *log,

@@ -65,6 +65,7 @@ if(ARGUS_WITH_DDS)
     src/dds/referee.cpp
     src/dds/judge.cpp
     src/dds/fusion.cpp
+    src/dds/security.cpp
   )
   add_library(Argus::dds ALIAS argus_dds)
   argus_target_options(argus_dds)

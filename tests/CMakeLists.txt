@@ -56,6 +56,12 @@ if(ARGUS_WITH_DDS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/multihost_test.sh
                    ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:argus-world> $<TARGET_FILE:argus-sim> 120)
   set_tests_properties(multihost_netns PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # The same across a lossy network: an 8 s outage and 50 % loss (domain 138).
+  add_test(NAME lossy_network
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/lossy_network_test.sh
+                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:argus-world> $<TARGET_FILE:argus-sim>
+                   $<TARGET_FILE:argus-launch> 138)
+  set_tests_properties(lossy_network PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
 argus_test(deploy_test deploy/compose_test.cpp)
 if(TARGET argus-report)
@@ -73,9 +79,11 @@ if(ARGUS_WITH_DDS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rejoin_test.sh
                    $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 126)
   set_tests_properties(rejoin PROPERTIES TIMEOUT 300)
-  # Restarted agents catch up (tests/integration/restart_test.sh), one DDS domain each.
+  # argus-launch restarts crashed agents, which catch up (tests/integration/restart_test.sh),
+  # one DDS domain each.
   foreach(restart "tracker_rejoin:127:fast:tracker" "coordinator_rejoin:128:fast:coordinator"
-                  "judge_rejoin:129:fast-agents:judge referee" "fusion_rejoin:132:fast:fusion")
+                  "judge_rejoin:129:fast-agents:judge referee" "fusion_rejoin:132:fast:fusion"
+                  "referee_rejoin:135:fast-agents:referee" "sensor_rejoin:136:fast-agents:sensor")
     string(REPLACE ":" ";" parts "${restart}")
     list(GET parts 0 name)
     list(GET parts 1 domain)
@@ -87,6 +95,11 @@ if(ARGUS_WITH_DDS)
                      $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} ${domain} ${system} ${roles})
     set_tests_properties(${name} PROPERTIES TIMEOUT 300)
   endforeach()
+  # The agents die with argus-launch; a stopped run keeps what it recorded (domain 137).
+  add_test(NAME launcher_death
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher_death_test.sh
+                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 137)
+  set_tests_properties(launcher_death PROPERTIES TIMEOUT 300)
   # 16 sensor agents over a discovery server in real time (domain 134; its server's port from it).
   add_test(NAME scale_discovery_server
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/scale_test.sh
@@ -124,6 +137,41 @@ if(ARGUS_WITH_DDS)
                    $<TARGET_FILE:argus-train> $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR})
   set_tests_properties(argus_train_cli PROPERTIES TIMEOUT 300)
 endif()
+
+# Hostile participants without security (tests/integration/intruder_test.sh): forged
+# decisions, verdicts and a proposal flood, each refused with its sender named (domain 139).
+if(ARGUS_WITH_DDS)
+  add_executable(argus-test-intruder dds/intruder.cpp)
+  argus_target_options(argus-test-intruder)
+  target_link_libraries(argus-test-intruder PRIVATE Argus::dds CLI11::CLI11)
+  add_test(NAME intruders
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/intruder_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-test-intruder>
+                   ${PROJECT_SOURCE_DIR} 139)
+  set_tests_properties(intruders PROPERTIES TIMEOUT 600)
+  # The same intruder against a run under DDS-Security, which must equal argus-sim's (domain 157).
+  add_test(NAME secured_run
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/secured_run_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-contract>
+                   $<TARGET_FILE:argus-test-intruder> ${PROJECT_SOURCE_DIR} 157)
+  set_tests_properties(secured_run PROPERTIES TIMEOUT 600)
+endif()
+
+# >>> DDS-Security (tests/dds/security_test.cpp, docs/security.md) >>>
+# The documents derived from the wire contract, and real participants over UDP on loopback
+# with keys that deploy/security/make-keys.sh makes for the run (it calls argus-contract). The
+# test runs itself again as its peer processes, so it has a main of its own. DDS domains 150-156.
+if(ARGUS_WITH_DDS)
+  add_executable(security_test dds/security_test.cpp)
+  argus_target_options(security_test)
+  target_link_libraries(security_test PRIVATE Argus::dds GTest::gtest)
+  target_compile_definitions(security_test PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             ARGUS_MAKE_KEYS="${PROJECT_SOURCE_DIR}/deploy/security/make-keys.sh"
+                             ARGUS_CONTRACT_EXE="$<TARGET_FILE:argus-contract>")
+  add_dependencies(security_test argus-contract)
+  gtest_discover_tests(security_test TEST_PREFIX "Security." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+endif()
+# <<< DDS-Security <<<
 
 # Interoperability with another vendor's DDS (tests/interop/): a C program on Eclipse Cyclone
 # DDS plays seed 002's referee in a live lockstep run of the Argus agents, its types generated

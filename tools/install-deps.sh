@@ -12,7 +12,7 @@ packages=(
   libfastrtps-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools
   libopencv-dev python3-matplotlib chromium
-  iproute2 procps python3
+  iproute2 nftables procps python3
 )
 
 missing=()

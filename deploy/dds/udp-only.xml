@@ -5,7 +5,7 @@
      the default multicast simple discovery (for large cells see discovery-server.xml). Socket
      buffers of 1 MiB (the kernel's default is 208 KiB): a burst from many agents at once, such as
      64 sensor agents answering one pose request, or 68 participants announcing themselves at
-     start-up, overflowed the default. Select it with `--profile deploy/dds/udp-only.xml`. -->
+     start-up, overflowed the default. Select it with the agents' profile option: deploy/dds/udp-only.xml. -->
 <profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <transport_descriptors>
     <transport_descriptor>

@@ -27,6 +27,40 @@ TEST(Agents, WorldRefusesOutOfOrderDecisions) {
   EXPECT_THROW(world.on_decision(decision), ArgusError);
 }
 
+// The checks the world makes of a decision from the network before it acts on it.
+TEST(Agents, WorldRefusesDecisionsNoDispatcherCouldSend) {
+  const Scenario s = shipped("naish2001-straight");
+  for (const std::string system : {"slow", "fast-agents"}) {
+    WorldAgent world(s, s.system(system), 1);
+    TrackerAgent tracker(s);
+    CoordinatorAgent coordinator(s, s.system("slow"));
+    const auto tick = world.next_tick();
+    ASSERT_TRUE(tick.has_value());
+    const DecisionMessage genuine = coordinator.on_round(*tick, tracker.on_tick(*tick));
+    EXPECT_FALSE(world.refusal(genuine).has_value()) << system << ": " << *world.refusal(genuine);
+
+    DecisionMessage future = genuine;  // round 0xFFFFFFFF would make every later decision late
+    future.round = 0xFFFFFFFFu;
+    ASSERT_TRUE(world.refusal(future).has_value());
+    EXPECT_NE(world.refusal(future)->find("has not been ticked"), std::string::npos);
+
+    DecisionMessage twice = genuine;
+    twice.plan.fusion_subset = {0, 0};
+    ASSERT_TRUE(world.refusal(twice).has_value());
+    EXPECT_NE(world.refusal(twice)->find("twice"), std::string::npos);
+
+    DecisionMessage too_many = genuine;  // k = 3 under both the heuristic and at-most-k
+    too_many.plan.fusion_subset = {0, 1, 2, 3};
+    ASSERT_TRUE(world.refusal(too_many).has_value()) << system;
+    EXPECT_NE(world.refusal(too_many)->find("fuses 4 sensors where the system allows 3"), std::string::npos);
+
+    DecisionMessage short_of_tasks = genuine;
+    short_of_tasks.plan.tasks.pop_back();
+    EXPECT_TRUE(world.refusal(short_of_tasks).has_value());
+    world.on_decision(genuine);  // the genuine one is still taken after the refusals
+  }
+}
+
 TEST(Agents, TrackerNeedsAnObservationFirst) {
   const Scenario s = shipped("naish2001-straight");
   TrackerAgent tracker(s);

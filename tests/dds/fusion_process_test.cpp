@@ -85,7 +85,11 @@ TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
   EXPECT_EQ(f0.rejected[0].first, 1u);
   EXPECT_NE(f0.rejected[0].second.find("not a finite number"), std::string::npos);
 
-  publish(sensors[0], to_wire(good(2, 0), ids));  // stale: demand 0 is fused
+  // Stale: demand 0 is fused. A new measurement (an exact copy would be a writer's resend of
+  // its history after a lost peer came back: Inbox drops those without a word).
+  Measurement late = good(2, 0);
+  late.position.x() = 0.51;
+  publish(sensors[0], to_wire(late, ids));
   publish(sensors[0], to_wire(good(0, 1), ids));  // maybe before its readings: it is held
   publish(world_readings, to_wire(readings(1, {0}), ids));
   const auto second = fused.take([](const msg::FusedEstimate& f) { return f.demand() == 1; },

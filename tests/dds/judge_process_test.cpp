@@ -134,7 +134,7 @@ TEST(JudgeProcess, ARoundWithBadProposalsStillEndsInADecisionThatSaysWhy) {
   finish.states = tick->states;
   publish(ticks, to_wire(finish));
   EXPECT_EQ(judge.wait_exit(std::chrono::seconds(20)), 0) << judge.log();
-  EXPECT_NE(judge.log().find("dropped proposals from 'S9', which is not a sensor of the scenario"), std::string::npos)
+  EXPECT_NE(judge.log().find("refused a proposal: sensor 'S9' is not in the scenario from judge-test"), std::string::npos)
       << judge.log();
 }
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A real-time run survives a dead sensor agent, under seed 002's agents and under seed 000's
 # heuristic: kill one argus-sensor mid-run; the other
-# agents finish, later decisions leave the dead sensor out and say why, argus-launch names it
+# agents finish, later decisions leave the dead sensor out and say why, argus-launch (told not
+# to restart it, --restart 0) names it
 # and exits 3 ("finished, an agent was lost"). Waits on conditions, with timeouts.
 # Usage: realtime_fault_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN
 set -euo pipefail
@@ -16,7 +17,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 run_and_kill() {
   local system=$1 reason=$2
   timeout 180 "$launch" --scenario "$src/deploy/scenarios/naish2001-straight.yaml" --out "$work/out-$system" \
-    --system "$system" --clock realtime --domain "$domain" --timeout 20 --log-level info 2> "$work/$system.err" > /dev/null &
+    --system "$system" --clock realtime --domain "$domain" --timeout 20 --log-level info --restart 0 \
+    2> "$work/$system.err" > /dev/null &
   launcher=$!
   # Wait (at most 30 s) until the run is under way: the world has logged its first agent ready.
   for _ in $(seq 1 300); do
@@ -39,6 +41,14 @@ run_and_kill() {
   [ "$rows" -eq 9 ] || fail "expected 9 demand instants, got $rows"
   tail -n 3 "$demands" | grep -q "S2: $reason" || fail "$system: late decisions do not leave S2 out: $(tail -n 3 "$demands")"
   ! tail -n 3 "$demands" | cut -d, -f9 | grep -q "S2" || fail "$system: a dead sensor was still assigned"
+  # The outage is counted, not hidden among the served instants: the rows without S2 are
+  # served-short, and summary.json's counts cover every instant once.
+  tail -n 3 "$demands" | awk -F, '$NF != "served-short" && $NF != "missed" && $NF != "no-sensor" { bad = 1 } END { exit bad }' \
+    || fail "$system: instants without S2 counted as fully served: $(tail -n 3 "$demands" | awk -F, '{ print $NF }')"
+  summary=$work/out-$system/$system/summary.json
+  read -r served short nobody missed <<< "$(/usr/bin/python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); print(s["served"], s["served_short"], s["no_sensor"], s["missed"])' "$summary")"
+  [ $((served + short + nobody + missed)) -eq 9 ] || fail "$system: outcome counts $served + $short + $nobody + $missed are not the 9 instants"
+  [ $((short + nobody + missed)) -ge 3 ] || fail "$system: summary.json counts fewer than 3 instants short of S2 ($short, $nobody, $missed)"
   ! pgrep -f -- "--domain $domain " > /dev/null || fail "agents left running"
 }
 

@@ -17,9 +17,10 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 sed -e 's/^name: naish2001-straight/name: naish2001-rejoin/' -e 's/^  first_demand: 0.6 /  first_demand: 0.6\n  demands: 20\n /' \
   "$src/deploy/scenarios/naish2001-straight.yaml" > "$work/long.yaml"
 grep -q "demands: 20" "$work/long.yaml" || fail "could not make the long scenario"
-# Over UDP only, as tests/integration/restart_test.sh explains.
+# Over UDP only, as tests/integration/restart_test.sh explains; the launcher told not to restart
+# S2 itself (--restart 0): here a person does, by hand, with the same command.
 flags=(--scenario "$work/long.yaml" --out "$work/out" --system fast --clock realtime --domain "$domain" --timeout 20
-       --profile "$src/deploy/dds/udp-only.xml")
+       --profile "$src/deploy/dds/udp-only.xml" --restart 0)
 s2=$("$launch" --print-commands "${flags[@]}" | awk '$1 == "sensor" && /--id S2/ { $1 = ""; print }')
 [ -n "$s2" ] || fail "no S2 command"
 

@@ -11,8 +11,9 @@
 //
 // Usage: cyclone_referee --domain D --partition argus/<scenario>/<system>/<seed> --sensors N --k K
 //                        [--timeout SECONDS] [--always-satisfied]
-// --always-satisfied is the test's negative control: a referee that finds every round lawful,
-// whatever the proposals, must change the run of a judge that acts on the verdict.
+// --always-satisfied makes it a lying referee, for the test's control: it finds every round
+// lawful, whatever the proposals. Seed 002's judge would then keep first ranks that break the
+// rules; Argus's judge checks a "satisfied" against the rules itself and refuses the lie.
 // Exit status: 0 at the run's FINISH tick; 1 when a wait times out or DDS fails; 2 on bad usage.
 
 #include "argus.h"
@@ -36,7 +37,7 @@ typedef struct {
   uint32_t sensors;  // n: rank-1 proposals a round waits for
   uint32_t k;        // at most k sensors per instant
   dds_duration_t timeout;
-  bool always_satisfied;  // the negative control: never report a violation
+  bool always_satisfied;  // the control: never report a violation
 } options;
 
 static void usage(const char *program) {
@@ -111,27 +112,40 @@ typedef struct {
 static const dds_data_representation_id_t kXcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
 
 // Argus's topics are RELIABLE on both ends (a Fast DDS reader would default to BEST_EFFORT, a
-// Cyclone one too). Volatile topics keep every sample (KEEP_ALL: a lockstep round never loses
-// one); argus/status keeps the last sample of each agent for late joiners (TRANSIENT_LOCAL,
-// KEEP_LAST 1), so that a world that starts after this referee still sees it ready.
-static dds_qos_t *protocol_qos(bool durable_status) {
+// Cyclone one too). Its round topics are TRANSIENT_LOCAL, each writer keeping its last samples
+// (argus/verdict: KEEP_LAST 8) for a reader that (re)joins, and Argus's readers ask for that
+// durability, so this referee's verdict writer must offer it or the judge would not match it.
+// Its readers take what comes from the moment they match (VOLATILE asks for less than the
+// writers offer, which matches). argus/status keeps the last sample of each agent for late
+// joiners (TRANSIENT_LOCAL, KEEP_LAST 1), so that a world that starts after this referee still
+// sees it ready.
+typedef enum { kLiveReader, kRoundWriter, kStatusWriter } endpoint_kind;
+
+static dds_qos_t *protocol_qos(endpoint_kind kind) {
   dds_qos_t *qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
-  if (durable_status) {
-    dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
-  } else {
-    dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-    dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+  switch (kind) {
+    case kStatusWriter:
+      dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+      break;
+    case kRoundWriter:
+      dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 8);
+      break;
+    case kLiveReader:
+      dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
+      dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+      break;
   }
   dds_qset_data_representation(qos, 1, kXcdr1);
   return qos;
 }
 
-static dds_entity_t endpoint(const endpoints *e, bool writer, const dds_topic_descriptor_t *type, const char *name,
-                             bool durable_status) {
+static dds_entity_t endpoint(const endpoints *e, endpoint_kind kind, const dds_topic_descriptor_t *type, const char *name) {
+  const bool writer = kind != kLiveReader;
   const dds_entity_t topic = checked(dds_create_topic(e->participant, type, name, NULL, NULL), name);
-  dds_qos_t *qos = protocol_qos(durable_status);
+  dds_qos_t *qos = protocol_qos(kind);
   const dds_entity_t entity = writer ? dds_create_writer(e->publisher, topic, qos, NULL)
                                      : dds_create_reader(e->subscriber, topic, qos, NULL);
   dds_delete_qos(qos);
@@ -148,12 +162,12 @@ static endpoints create_endpoints(const options *o) {
   e.publisher = checked(dds_create_publisher(e.participant, qos, NULL), "the publisher");
   e.subscriber = checked(dds_create_subscriber(e.participant, qos, NULL), "the subscriber");
   dds_delete_qos(qos);
-  e.ticks = endpoint(&e, false, &argus_msg_Tick_desc, "argus/tick/plan", false);
-  e.forecasts = endpoint(&e, false, &argus_msg_Forecast_desc, "argus/forecast/plan", false);
-  e.proposals = endpoint(&e, false, &argus_msg_Proposal_desc, "argus/proposal", false);
-  e.decisions = endpoint(&e, false, &argus_msg_Decision_desc, "argus/decision", false);
-  e.verdicts = endpoint(&e, true, &argus_msg_Verdict_desc, "argus/verdict", false);
-  e.status = endpoint(&e, true, &argus_msg_AgentStatus_desc, "argus/status", true);
+  e.ticks = endpoint(&e, kLiveReader, &argus_msg_Tick_desc, "argus/tick/plan");
+  e.forecasts = endpoint(&e, kLiveReader, &argus_msg_Forecast_desc, "argus/forecast/plan");
+  e.proposals = endpoint(&e, kLiveReader, &argus_msg_Proposal_desc, "argus/proposal");
+  e.decisions = endpoint(&e, kLiveReader, &argus_msg_Decision_desc, "argus/decision");
+  e.verdicts = endpoint(&e, kRoundWriter, &argus_msg_Verdict_desc, "argus/verdict");
+  e.status = endpoint(&e, kStatusWriter, &argus_msg_AgentStatus_desc, "argus/status");
   return e;
 }
 

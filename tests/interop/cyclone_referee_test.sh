@@ -8,9 +8,10 @@
 #   2. the same with seed 002's judge (judge: iddfs), which acts on the verdict (it searches
 #      only after a violation): equal to argus-sim's again, and every planning decision after
 #      a violation was searched for (not "no-conflict").
-#   3. the negative control: case 2 with a referee that finds every round lawful
-#      (--always-satisfied). The judge then keeps the first-ranked proposals without a search,
-#      and the files must differ from argus-sim's: the equality of case 2 is the verdicts' doing.
+#   3. the control: case 2 with a lying referee that finds every round lawful
+#      (--always-satisfied) where the first ranks break at-most-k. Seed 002's judge would keep
+#      them without a search; Argus's judge checks a "satisfied" against the rules itself, logs
+#      each refusal, and searches: the files still equal argus-sim's.
 # Usage: cyclone_referee_test.sh ARGUS_LAUNCH ARGUS_SIM CYCLONE_REFEREE SOURCE_DIR DOMAIN
 set -euo pipefail
 launch=$1 sim=$2 referee=$3 src=$4 domain=$5
@@ -160,11 +161,15 @@ echo "seed 002's judge: $(decoded "$work/iddfs")"
 
 iddfs_copy naish2001-straight-iddfs-control
 run_case "$work/control" "$work/naish2001-straight-iddfs-control.yaml" --always-satisfied
-! same_as_sim "$work/control" || fail "$work/control" "a referee that lies changed nothing: the verdicts are not used"
-read -r lawful_kept lawful_searched _ _ <<< "$(judged "$work/control")"
-[ "${lawful_kept:-0}" -gt 0 ] && [ "${lawful_searched:-1}" -eq 0 ] ||
-  fail "$work/control" "seed 002's judge searched after a satisfied verdict"
-echo "negative control: a referee that finds every round lawful changes seed 002's judge's run ($lawful_kept rounds unsearched)"
+same_as_sim "$work/control" || fail "$work/control" "a lying referee changed the judge's decisions"
+read -r _ lied_searched _ _ <<< "$(judged "$work/control")"
+refused=$(grep -c 'refused a verdict "satisfied"' "$work/control/"*-judge.log || true)
+# Every planning round was searched although the verdict said "satisfied", and the judge said
+# why (its log shows the first refusals of a kind in full, then counts them).
+read -r _ _ _ _ verdicts_sent <<< "$(sed -n 's/.*decoded \([0-9]*\) decisions.*, \([0-9]*\) forecasts, \([0-9]*\) proposals; published \([0-9]*\) verdicts.*/\1 \2 \3 x \4/p' "$work/control/cyclone.log")"
+[ "${lied_searched:-0}" -gt 0 ] && [ "$lied_searched" -eq "${verdicts_sent:-0}" ] && [ "$refused" -ge 1 ] ||
+  fail "$work/control" "the judge did not refuse each false \"satisfied\" ($refused refusal lines, $lied_searched of ${verdicts_sent:-?} rounds searched)"
+echo "control: the judge refused a lying referee's \"satisfied\" in all $lied_searched planning rounds and kept the rules"
 
 elapsed_ms=$((($(date +%s%N) - began) / 1000000))
 echo "interop_cyclone_referee: the Cyclone DDS referee took part in 3 lockstep runs over UDP in $((elapsed_ms / 1000)).$((elapsed_ms % 1000 / 100)) s"

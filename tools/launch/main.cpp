@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <thread>
 #include <unistd.h>
 
 namespace {
@@ -47,7 +48,22 @@ struct LaunchFlags {
   bool print_commands = false;
   bool discovery_server = false;
   std::string discovery_server_exe = "fast-discovery-server";
+  std::optional<int> restarts;  // per agent; default: kDefaultRealTimeRestarts in real time, none in lockstep
+  std::string security;          // deploy/security/make-keys.sh's directory, or empty
 };
+
+// With DDS-Security, agents started together sometimes never finish authenticating one pair
+// of them (Fast DDS 2.9.1: the handshake stalls with nothing logged; docs/security.md, "Known
+// problem"); started a second apart they always did.
+constexpr auto kSecuredStartSpacing = std::chrono::seconds(1);
+
+// Restarts each agent gets by default in real time, where a run goes on while an agent is away.
+// In lockstep a round waits for every agent, so a restart is asked for explicitly.
+constexpr int kDefaultRealTimeRestarts = 3;
+
+int restarts_per_agent(const LaunchFlags& f) {
+  return f.restarts.value_or(f.clock == "realtime" ? kDefaultRealTimeRestarts : 0);
+}
 
 // The discovery server's command line for the one server `profile` names: the id its GUID
 // prefix stands for, the address and the port its clients reach it at. Throws ArgusError (bad
@@ -91,6 +107,10 @@ std::vector<std::string> agent_args(const std::string& exe, const LaunchFlags& f
     a.push_back("--policy");
     a.push_back(f.policy);
   }
+  if (!f.security.empty()) {
+    a.push_back("--security");
+    a.push_back(f.security);
+  }
   return a;
 }
 
@@ -129,10 +149,13 @@ std::vector<AgentCommand> cluster_of(const argus::Scenario& scenario, const Laun
 // server's, with where it listened, in discovery-server.json.
 void write_agent_report(const fs::path& dir, const std::vector<argus::launch::Child>& children,
                         const std::optional<ServerCommand>& server) {
+  fs::create_directories(dir);
   nlohmann::ordered_json agents = nlohmann::json::array();
   for (const auto& c : children) {
     if (c.service) continue;
-    agents.push_back({{"agent", c.name}, {"exit", c.exit_code}, {"max_rss_kb", c.max_rss_kb}});
+    nlohmann::ordered_json restarts = nlohmann::json::array();
+    for (const auto& r : c.restarts) restarts.push_back({{"at_s", r.at_s}, {"after", r.how}});
+    agents.push_back({{"agent", c.name}, {"exit", c.exit_code}, {"max_rss_kb", c.max_rss_kb}, {"restarts", restarts}});
   }
   std::ofstream(dir / "agents.json") << agents.dump(2) << "\n";
   for (const auto& c : children) {
@@ -179,6 +202,17 @@ int main(int argc, char** argv) {
                "and port from the profile, e.g. deploy/dds/discovery-server.xml: id 0 on 127.0.0.1:11811) before the "
                "agents, wait until it listens, and stop it after the run; with --print-commands, print its command "
                "first (role discovery-server)");
+  app.add_option("--restart", f.restarts,
+                 "How many times an agent that crashes is started again with the same command (the world, which is "
+                 "the run itself, never is); default " + std::to_string(kDefaultRealTimeRestarts) +
+                 " in real time, 0 in lockstep. Restarted agents rejoin over UDP (--profile deploy/dds/udp-only.xml); "
+                 "each restart is logged and recorded in OUT/<system>/agents.json")
+      ->check(CLI::Range(0, 100));
+  app.add_option("--security", f.security,
+                 "DDS-Security: the directory deploy/security/make-keys.sh made for the scenario; every agent "
+                 "authenticates with its own certificate there and may publish only what its permissions grant "
+                 "(docs/security.md). Agents then start a second apart")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--discovery-server-exe", f.discovery_server_exe,
                  "The discovery server executable, looked up on the PATH (Debian's fastdds-tools)");
   CLI11_PARSE(app, argc, argv);
@@ -229,21 +263,37 @@ int main(int argc, char** argv) {
             log->info("{}: discovery server {} listening on {}:{} (output in {})", system, server->server.guid_prefix,
                       server->server.address, server->server.port, output);
           }
-          for (const AgentCommand& c : commands) group.start(c.name, c.argv);
-          log->info("{}: {} agent processes on domain {}", system, group.children().size(), f.domain);
+          const int restarts = restarts_per_agent(f);
+          // The world is the run itself (its clock, its record): a new world would be a new run.
+          for (const AgentCommand& c : commands) {
+            if (!f.security.empty() && &c != &commands.front()) std::this_thread::sleep_for(kSecuredStartSpacing);
+            group.start(c.name, c.argv, c.role == "world" ? 0 : restarts);
+          }
+          log->info("{}: {} agent processes on domain {}{}", system, group.children().size(), f.domain,
+                    restarts > 0 ? fmt::format(", each but the world restarted up to {} times", restarts) : "");
           // In real time a sensor agent may die without stopping the run: the judge leaves it out.
           const bool realtime = f.clock == "realtime";
-          const auto outcome = group.wait([] { return g_stop.load(); },
-                                          [&](const std::string& name) { return realtime && name.rfind("argus-sensor", 0) == 0; });
+          const auto on_restart = [&](const argus::launch::Child& c, const std::string& how) {
+            log->warn("{}: {} {}; started again ({} restart(s) left){}", system, c.name, how, c.restarts_left,
+                      f.profile.empty() ? " -- over shared memory a restarted agent may hear nothing; use --profile "
+                                          "deploy/dds/udp-only.xml (docs/protocol.md, Late joining)" : "");
+          };
+          const auto outcome = group.wait(
+              [] { return g_stop.load(); },
+              [&](const std::string& name) { return realtime && name.rfind("argus-sensor", 0) == 0; }, on_restart);
+          // Whatever happened, the agents' record, and the world's results as far as it got (a
+          // world told to stop writes the instants it has served).
+          write_agent_report(fs::path(f.out) / system, group.children(), server);
           if (outcome.interrupted) {
-            log->error("{}: stopped by a signal; every agent was terminated", system);
+            log->error("{}: stopped by a signal; every agent was terminated (what the world had recorded is in {})", system,
+                       (fs::path(f.out) / system).string());
             return argus::kExitInterrupted;
           }
           if (!outcome.ok) {
-            log->error("{}: {}; the other agents were terminated", system, outcome.failure);
+            log->error("{}: {}; the other agents were terminated (what the world had recorded is in {})", system,
+                       outcome.failure, (fs::path(f.out) / system).string());
             return argus::kExitFailure;
           }
-          write_agent_report(fs::path(f.out) / system, group.children(), server);
           for (const std::string& lost : outcome.lost) {
             log->error("{}: {}; the run went on without it", system, lost);
             lost_any = true;

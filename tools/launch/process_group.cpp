@@ -1,28 +1,55 @@
 #include "process_group.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
 #include <iterator>
-#include <spawn.h>
 #include <stdexcept>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
-extern char** environ;
-
 namespace argus::launch {
+
+namespace {
+
+// In the child, between fork and exec (async-signal-safe calls only): die with the launcher,
+// take the output file, become the program. On failure the errno goes up `report` (closed on
+// exec, so the parent reads nothing when exec succeeded).
+[[noreturn]] void become(char* const* args, const char* output, bool search_path, pid_t launcher, int report) {
+  // SIGTERM, not SIGKILL: an agent that is told to stop leaves the run cleanly (the world
+  // writes what it has). Checked after setting it: the launcher may have died before.
+  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != launcher) _exit(127);
+  if (output) {
+    const int fd = open(output, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0 || dup2(fd, STDERR_FILENO) < 0) {
+      const int e = errno;
+      (void)!write(report, &e, sizeof e);
+      _exit(127);
+    }
+    close(fd);
+  }
+  search_path ? execvp(args[0], args) : execv(args[0], args);
+  const int e = errno;
+  (void)!write(report, &e, sizeof e);
+  _exit(127);
+}
+
+}  // namespace
 
 ProcessGroup::~ProcessGroup() { terminate_all(std::chrono::milliseconds(1000)); }
 
-void ProcessGroup::start(const std::string& name, const std::vector<std::string>& argv) {
+void ProcessGroup::start(const std::string& name, const std::vector<std::string>& argv, int restarts) {
   Child child;
   child.name = name;
-  spawn(std::move(child), argv, false);
+  child.argv = argv;
+  child.restarts_left = restarts;
+  spawn(std::move(child), false);
 }
 
 void ProcessGroup::start_service(const std::string& name, const std::vector<std::string>& argv, const std::string& output) {
@@ -30,26 +57,40 @@ void ProcessGroup::start_service(const std::string& name, const std::vector<std:
   child.name = name;
   child.service = true;
   child.output = output;
-  spawn(std::move(child), argv, true);
+  child.argv = argv;
+  spawn(std::move(child), true);
 }
 
-void ProcessGroup::spawn(Child child, const std::vector<std::string>& argv, bool search_path) {
+// fork and exec rather than posix_spawn, which cannot ask for a parent-death signal.
+void ProcessGroup::spawn(Child child, bool search_path) {
   std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  for (const std::string& a : child.argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (!child.output.empty()) {
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, child.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  }
-  pid_t pid = -1;
-  const int err = search_path ? posix_spawnp(&pid, argv[0].c_str(), &actions, nullptr, args.data(), environ)
-                              : posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) throw std::runtime_error("cannot start " + child.name + " (" + argv[0] + "): " + std::strerror(err));
+  int report[2];
+  if (pipe2(report, O_CLOEXEC) != 0) throw std::runtime_error("cannot start " + child.name + ": pipe: " + std::strerror(errno));
+  const pid_t launcher = getpid();
+  const pid_t pid = fork();
+  if (pid == 0) become(args.data(), child.output.empty() ? nullptr : child.output.c_str(), search_path, launcher, report[1]);
+  close(report[1]);
+  int err = pid < 0 ? errno : 0;
+  if (pid > 0 && read(report[0], &err, sizeof err) > 0) waitpid(pid, nullptr, 0);  // exec failed
+  close(report[0]);
+  if (err != 0) throw std::runtime_error("cannot start " + child.name + " (" + child.argv[0] + "): " + std::strerror(err));
   child.pid = pid;
-  children_.push_back(std::move(child));
+  child.exit_code = -1;
+  const auto same = [&](const Child& c) { return c.name == child.name; };
+  const auto existing = std::find_if(children_.begin(), children_.end(), same);
+  if (existing != children_.end()) *existing = std::move(child);
+  else children_.push_back(std::move(child));
+}
+
+bool ProcessGroup::restart(const std::string& name, const std::string& how) {
+  Child c = child(name);
+  if (c.service || c.restarts_left <= 0) return false;
+  --c.restarts_left;
+  c.restarts.push_back({std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(), how});
+  spawn(std::move(c), false);
+  return true;
 }
 
 const Child& ProcessGroup::child(const std::string& name) const {

@@ -1,24 +1,36 @@
 #pragma once
-// A group of child processes started together and supervised together: if one fails, or
-// the launcher is asked to stop, the rest are terminated (SIGTERM, then SIGKILL after a
-// grace period), so no orphan is left behind. A service (the DDS discovery server) runs for
-// the others: it is started first, must not exit while they run, and is stopped once they
+// A group of child processes started together and supervised together: a child that fails is
+// started again with the same command while it has restarts left; if one fails for good, or
+// the launcher is asked to stop, the rest are terminated (SIGTERM, then SIGKILL after a grace
+// period), so no orphan is left behind. Every child also gets SIGTERM from the kernel when the
+// launcher dies (PR_SET_PDEATHSIG), however it dies. A service (the DDS discovery server) runs
+// for the others: it is started first, must not exit while they run, and is stopped once they
 // have all exited.
 
 #include <chrono>
+#include <functional>
 #include <string>
 #include <sys/types.h>
 #include <vector>
 
 namespace argus::launch {
 
+// A time a child failed and was started again.
+struct Restart {
+  double at_s = 0.0;  // seconds since the group's first child started
+  std::string how;    // how the previous process ended ("was killed by signal 9")
+};
+
 struct Child {
   std::string name;
   pid_t pid = -1;
   int exit_code = -1;  // set once reaped; 128 + signal when killed by one
-  long max_rss_kb = 0;  // peak resident set size, from the kernel when reaped
+  long max_rss_kb = 0;  // peak resident set size, from the kernel when reaped (its last process)
   bool service = false;  // runs until the others are done (then it is stopped)
   std::string output;  // file taking its stdout and stderr, or empty (inherited)
+  std::vector<std::string> argv;  // to start it again
+  int restarts_left = 0;
+  std::vector<Restart> restarts;
 };
 
 struct GroupOutcome {
@@ -35,8 +47,9 @@ class ProcessGroup {
   ProcessGroup(const ProcessGroup&) = delete;
   ProcessGroup& operator=(const ProcessGroup&) = delete;
 
-  // Starts `argv[0]` (a path) with `argv`; throws std::runtime_error if it cannot.
-  void start(const std::string& name, const std::vector<std::string>& argv);
+  // Starts `argv[0]` (a path) with `argv`; throws std::runtime_error if it cannot. When it
+  // fails (a non-zero status or a signal) it is started again, up to `restarts` times.
+  void start(const std::string& name, const std::vector<std::string>& argv, int restarts = 0);
   // Starts a service: `argv[0]` is looked up on the PATH, its stdout and stderr go to the file
   // `output`. Throws std::runtime_error if it cannot.
   void start_service(const std::string& name, const std::vector<std::string>& argv, const std::string& output);
@@ -44,11 +57,15 @@ class ProcessGroup {
   // std::runtime_error naming what it last wrote if the service exits or the time passes first.
   void wait_for_output(const std::string& name, const std::string& text, std::chrono::milliseconds timeout);
 
-  // Waits until every child has exited 0 (ok), one fails (the others are terminated), or
-  // `stop_requested()` turns true (all are terminated). A child `expendable(name)` says yes
-  // to may fail without ending the group: it is listed in `lost`.
+  // Called at each restart with the child (already restarted) and how its process ended.
+  using RestartObserver = std::function<void(const Child&, const std::string& how)>;
+
+  // Waits until every child has exited 0 (ok), one fails with no restart left (the others are
+  // terminated), or `stop_requested()` turns true (all are terminated). A child that fails
+  // with restarts left is started again. A child `expendable(name)` says yes to may fail for
+  // good without ending the group: it is listed in `lost`.
   template <typename StopRequested, typename Expendable>
-  GroupOutcome wait(StopRequested stop_requested, Expendable expendable) {
+  GroupOutcome wait(StopRequested stop_requested, Expendable expendable, const RestartObserver& restarted = {}) {
     GroupOutcome outcome;
     for (;;) {
       if (stop_requested()) {
@@ -56,6 +73,10 @@ class ProcessGroup {
         return {false, true, "stopped by a signal", outcome.lost};
       }
       for (const auto& [name, how] : reap()) {
+        if (restart(name, how)) {
+          if (restarted) restarted(child(name), how);
+          continue;
+        }
         if (expendable(name)) {
           outcome.lost.push_back(name + " " + how);
           continue;
@@ -82,10 +103,13 @@ class ProcessGroup {
   std::vector<std::pair<std::string, std::string>> reap();
   bool all_done() const;  // every child but the services has exited
   void stop_services();   // SIGTERM, then SIGKILL after a grace period; their exit is no failure
-  void spawn(Child child, const std::vector<std::string>& argv, bool search_path);
+  void spawn(Child child, bool search_path);
+  // Starts the failed child `name` again if it has restarts left; says whether it did.
+  bool restart(const std::string& name, const std::string& how);
   static void pause_briefly();
 
   std::vector<Child> children_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace argus::launch

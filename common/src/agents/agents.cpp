@@ -1,5 +1,6 @@
 #include "argus/agents/agents.hpp"
 
+#include "argus/dispatch/agent_dispatcher.hpp"
 #include "argus/dispatch/normalized_visibility.hpp"
 
 #include <algorithm>
@@ -15,6 +16,21 @@ constexpr double kSameInstant = 1e-9;
 
 }  // namespace
 
+namespace {
+
+// The most sensors one demand instant may fuse: seed 000's k under the heuristic, every sensor
+// without dispatching, the referee's at-most rule (or every sensor) under seed 002's agents.
+size_t fusion_limit(const SystemSpec& system, size_t k, size_t sensors) {
+  switch (system.dispatcher) {
+    case DispatcherKind::kHeuristic: return k;
+    case DispatcherKind::kNonDispatching: return sensors;
+    case DispatcherKind::kAgents: return std::min(sensors, make_referee(system.agents.rules, k).count_limits().at_most);
+  }
+  return sensors;
+}
+
+}  // namespace
+
 WorldAgent::WorldAgent(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed)
     : scenario_(scenario),
       cell_(make_cell(scenario, system)),
@@ -24,6 +40,22 @@ WorldAgent::WorldAgent(const Scenario& scenario, const SystemSpec& system, std::
       demand_times_(demand_times(scenario)) {
   result_.system = system.name;
   now_ = std::min(observation_time(0), demand_times_.front());
+  fusion_limit_ = fusion_limit(system, scenario.dispatch.k, cell_.size());
+}
+
+std::optional<std::string> WorldAgent::refusal(const DecisionMessage& decision, std::uint32_t latest_round) const {
+  if (decision.round > latest_round)
+    return "answers round " + std::to_string(decision.round) + ", which has not been ticked (the latest is " +
+           std::to_string(latest_round) + ")";
+  const std::vector<size_t>& subset = decision.plan.fusion_subset;
+  for (size_t i = 0; i < subset.size(); ++i)
+    if (std::find(subset.begin() + static_cast<std::ptrdiff_t>(i) + 1, subset.end(), subset[i]) != subset.end())
+      return "names sensor " + cell_.sensors[subset[i]].id + " twice in its fusion subset";
+  if (subset.size() > fusion_limit_)
+    return "fuses " + std::to_string(subset.size()) + " sensors where the system allows " + std::to_string(fusion_limit_);
+  if (decision.plan.tasks.size() != cell_.size())
+    return "has " + std::to_string(decision.plan.tasks.size()) + " tasks for " + std::to_string(cell_.size()) + " sensors";
+  return std::nullopt;
 }
 
 double WorldAgent::observation_time(size_t i) const {
@@ -247,6 +279,7 @@ void WorldAgent::record_missed(size_t demand) {
   const Demand truth = cell_.demand_at(record.truth, now_);
   record.v_p = record.v_p_true = best_possible_visibility(cell_, scenario_.dispatch.k, truth, scenario_.dispatch.search);
   record.coordination = "missed";
+  record.missed = true;
   record.left_out = "no decision for this demand instant arrived in time";
   result_.demands.push_back(record);
   for (size_t i = 0; i < states_.size(); ++i) {

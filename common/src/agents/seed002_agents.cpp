@@ -50,6 +50,12 @@ std::vector<Violation> RefereeAgent::check(const TickMessage& tick, const Foreca
   return referee_.violations(first, {&cell_, &horizon.demands});
 }
 
+std::vector<Violation> JudgeAgent::violations(const TickMessage& tick, const ForecastMessage& forecast,
+                                              const ProposalSet& first) const {
+  const HorizonInput horizon = round_horizon(cell_, tick, forecast, agents_.horizon_weights);
+  return referee_.violations(first, {&cell_, &horizon.demands});
+}
+
 std::string infeasibility(const SensorCell& cell, size_t sensor, const RailState& state, const HorizonInput& horizon,
                           const ServicePlan& plan) {
   constexpr double kSlack = 1e-9;

@@ -15,90 +15,90 @@ namespace {
 constexpr unsigned kCoordinated = kHeuristic | kNonDispatching;
 
 const std::vector<TopicContract> kContract = {
-    {TopicId::kTick, "argus/tick", "argus::msg::Tick", Durability::kVolatile,
+    {TopicId::kTick, "argus/tick", "argus::msg::Tick", Durability::kRecentHistory, 8,
      {{AgentRole::kWorld}},
      {{AgentRole::kTracker}, {AgentRole::kCoordinator, kCoordinated}, {AgentRole::kJudge, kAgents}},
      "the lockstep clock: one per round, with the overhead frame (once) and the sensors' states; a lost tick "
      "would stall or desynchronise the run"},
-    {TopicId::kPlanTick, "argus/tick/plan", "argus::msg::Tick", Durability::kVolatile,
+    {TopicId::kPlanTick, "argus/tick/plan", "argus::msg::Tick", Durability::kRecentHistory, 8,
      {{AgentRole::kWorld}},
      {{AgentRole::kSensor, kAgents}, {AgentRole::kReferee, kAgents}},
      "the same ticks for PLAN and FINISH rounds only: the agents that act on planning rounds alone are not "
      "woken by the replanning rounds (one per overhead frame)"},
-    {TopicId::kForecast, "argus/forecast", "argus::msg::Forecast", Durability::kVolatile,
+    {TopicId::kForecast, "argus/forecast", "argus::msg::Forecast", Durability::kRecentHistory, 8,
      {{AgentRole::kTracker}},
      {{AgentRole::kCoordinator, kCoordinated}, {AgentRole::kJudge, kAgents}},
      "the rolling horizon's predicted demand points with covariances, for the round of the tick it answers"},
-    {TopicId::kPlanForecast, "argus/forecast/plan", "argus::msg::Forecast", Durability::kVolatile,
+    {TopicId::kPlanForecast, "argus/forecast/plan", "argus::msg::Forecast", Durability::kRecentHistory, 8,
      {{AgentRole::kTracker}},
      {{AgentRole::kSensor, kAgents}, {AgentRole::kReferee, kAgents}},
      "the forecasts of the planning rounds alone, for the same agents as `argus/tick/plan`"},
-    {TopicId::kDecision, "argus/decision", "argus::msg::Decision", Durability::kVolatile,
+    {TopicId::kDecision, "argus/decision", "argus::msg::Decision", Durability::kRecentHistory, 8,
      {{AgentRole::kCoordinator, kCoordinated}, {AgentRole::kJudge, kAgents}},
      {{AgentRole::kWorld}, {AgentRole::kSensor}},
      "the round's plan: tasks (role, slot, goal pose), fusion subset, planned demand points, coordination "
      "outcome, replanned slots, sensors left out and why; the world applies it, each sensor agent times its "
      "arrival (the decision-round benchmark)"},
-    {TopicId::kInForce, "argus/decision/in_force", "argus::msg::Decision", Durability::kTransientLocal,
+    {TopicId::kInForce, "argus/decision/in_force", "argus::msg::Decision", Durability::kTransientLocal, 1,
      {{AgentRole::kWorld, kAgents}},
      {{AgentRole::kJudge, kAgents}},
      "the decision the world applied last, republished as it applies it: a judge that joins mid-run takes up "
      "that plan and replans it (a dead judge's own history would have died with it, so the world, which "
      "outlives it, keeps the copy)"},
-    {TopicId::kAgentStatus, "argus/status", "argus::msg::AgentStatus", Durability::kTransientLocal,
+    {TopicId::kAgentStatus, "argus/status", "argus::msg::AgentStatus", Durability::kTransientLocal, 1,
      {{AgentRole::kTracker}, {AgentRole::kCoordinator, kCoordinated}, {AgentRole::kSensor}, {AgentRole::kReferee, kAgents},
       {AgentRole::kJudge, kAgents}, {AgentRole::kFusion}},
      {{AgentRole::kWorld}},
      "start-up and end, and the protocol each agent speaks: an agent says `ready` once its own endpoints "
      "have matched their peers, and `finished` (with the decision latencies it measured) when it ends; "
      "transient-local lets a world that starts last still see who is ready"},
-    {TopicId::kWorldStatus, "argus/status/world", "argus::msg::AgentStatus", Durability::kTransientLocal,
+    {TopicId::kWorldStatus, "argus/status/world", "argus::msg::AgentStatus", Durability::kTransientLocal, 1,
      {{AgentRole::kWorld}},
      {{AgentRole::kSensor}, {AgentRole::kFusion}},
      "the world's `starting`, `ending` and `finished`, and its protocol: the agents that take no ticks end on "
      "it, and one that joins late learns whether the run is over. Apart from `argus/status` so that n agents "
      "do not match n² status endpoints (4422 pairs at 64 sensors instead of 132)"},
-    {TopicId::kObservation, "argus/observation", "argus::msg::ObservedPosition", Durability::kDurableHistory,
+    {TopicId::kObservation, "argus/observation", "argus::msg::ObservedPosition", Durability::kDurableHistory, 0,
      {{AgentRole::kWorld}},
      {{AgentRole::kTracker}},
      "every overhead observation a tick has carried, kept for the run: a tracker that joins late rebuilds "
      "its track from them"},
-    {TopicId::kProposal, "argus/proposal", "argus::msg::Proposal", Durability::kVolatile,
+    {TopicId::kProposal, "argus/proposal", "argus::msg::Proposal", Durability::kRecentHistory, 64,
      {{AgentRole::kSensor, kAgents}},
      {{AgentRole::kReferee, kAgents}, {AgentRole::kJudge, kAgents}},
      "a sensor agent's r-th ranked service plan for a PLAN round: ranks 1 to `unasked_ranks` (scenario "
      "`agents:`, default 4) come unasked, at once, deeper ones on request; `exhausted` when it has no such rank"},
-    {TopicId::kRankRequest, "argus/rank_request", "argus::msg::RankRequest", Durability::kVolatile,
+    {TopicId::kRankRequest, "argus/rank_request", "argus::msg::RankRequest", Durability::kRecentHistory, 64,
      {{AgentRole::kJudge, kAgents}},
      {{AgentRole::kSensor, kAgents}},
      "the judge asks one sensor agent for one rank deeper than those sent unasked: as the IDDFS reaches it, "
      "or where our judge needs a deeper rank to cover an instant"},
-    {TopicId::kVerdict, "argus/verdict", "argus::msg::Verdict", Durability::kVolatile,
+    {TopicId::kVerdict, "argus/verdict", "argus::msg::Verdict", Durability::kRecentHistory, 8,
      {{AgentRole::kReferee, kAgents}},
      {{AgentRole::kJudge, kAgents}},
      "the referee's check of the first-ranked proposals: satisfied, or which rules break at which instants; "
      "a violation starts the IDDFS's search (our judge searches in every planning round)"},
-    {TopicId::kPoseRequest, "argus/pose_request", "argus::msg::PoseRequest", Durability::kVolatile,
+    {TopicId::kPoseRequest, "argus/pose_request", "argus::msg::PoseRequest", Durability::kRecentHistory, 64,
      {{AgentRole::kCoordinator, kHeuristic}},
      {{AgentRole::kSensor, kHeuristic}},
      "seed 000's positioning: one step of a round's questions, each to one sensor: its best-achievable pose "
      "for a demand point from a given state in a given time (or, learned, the goal its policy leads to)"},
-    {TopicId::kPoseOffer, "argus/pose_offer", "argus::msg::PoseOffer", Durability::kVolatile,
+    {TopicId::kPoseOffer, "argus/pose_offer", "argus::msg::PoseOffer", Durability::kRecentHistory, 64,
      {{AgentRole::kSensor, kHeuristic}},
      {{AgentRole::kCoordinator, kHeuristic}},
      "a sensor agent's answers to its questions of a step (pose and v_s), in the order asked"},
-    {TopicId::kReadings, "argus/readings", "argus::msg::ReadingSet", Durability::kVolatile,
+    {TopicId::kReadings, "argus/readings", "argus::msg::ReadingSet", Durability::kRecentHistory, 8,
      {{AgentRole::kWorld}},
      {{AgentRole::kSensor}, {AgentRole::kFusion}},
      "what each member of the fusion subset that sees the object reports in its own head frame at a serviced "
      "demand instant, with its encoders; each sensor agent takes its own, the fusion agent learns whose "
      "measurements to wait for"},
-    {TopicId::kMeasurement, "argus/measurement", "argus::msg::Measurement", Durability::kVolatile,
+    {TopicId::kMeasurement, "argus/measurement", "argus::msg::Measurement", Durability::kRecentHistory, 8,
      {{AgentRole::kSensor}},
      {{AgentRole::kFusion}},
      "a reading in world coordinates (rotation-centre offset applied) with the covariance and normal "
      "variance its sensor states for it"},
-    {TopicId::kFused, "argus/fused", "argus::msg::FusedEstimate", Durability::kVolatile,
+    {TopicId::kFused, "argus/fused", "argus::msg::FusedEstimate", Durability::kRecentHistory, 8,
      {{AgentRole::kFusion}},
      {{AgentRole::kWorld}},
      "the instant's estimates by both methods (inverse covariance, Optimal Region with its guarantee and the "
@@ -148,8 +148,11 @@ std::string describe(const std::vector<Party>& parties) {
 }
 
 std::string history_of(const TopicContract& c) {
-  if (c.durability != Durability::kTransientLocal) return "KEEP_ALL";
-  return c.topic == TopicId::kAgentStatus ? "KEEP_LAST 1 per agent" : "KEEP_LAST 1";
+  const bool keyed = c.topic == TopicId::kAgentStatus || c.topic == TopicId::kProposal ||
+                     c.topic == TopicId::kRankRequest || c.topic == TopicId::kPoseOffer || c.topic == TopicId::kMeasurement;
+  const std::string per = c.topic == TopicId::kAgentStatus ? " per agent" : " per sensor";
+  if (c.durability == Durability::kDurableHistory) return "KEEP_ALL";
+  return "KEEP_LAST " + std::to_string(c.depth) + (keyed ? per : "");
 }
 
 }  // namespace
@@ -189,6 +192,7 @@ std::string to_string(Durability durability) {
     case Durability::kVolatile: return "VOLATILE";
     case Durability::kTransientLocal: return "TRANSIENT_LOCAL";
     case Durability::kDurableHistory: return "TRANSIENT_LOCAL";
+    case Durability::kRecentHistory: return "TRANSIENT_LOCAL";
   }
   return "unknown";
 }

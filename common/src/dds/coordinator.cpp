@@ -93,7 +93,7 @@ void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog
   const std::vector<std::string> ids = sensor_ids(scenario);
   RoundFeed feed;
   Inbox<msg::PoseOffer> offers;
-  Node node(config.domain, "argus-coordinator", config.profile, run_partition(run));
+  Node node(config.domain, "argus-coordinator", config.profile, run_partition(run), config.security);
   DataWriter* decisions = node.writer<msg::DecisionPubSubType>(TopicId::kDecision);
   DataWriter* status = status_writer(node);
   feed.attach(node);

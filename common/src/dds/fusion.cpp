@@ -45,7 +45,7 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
   Inbox<msg::ReadingSet> readings;
   readings.ring_also(&readings_or_end);
   Inbox<msg::Measurement> measurements;
-  Node node(config.domain, "argus-fusion", config.profile, run_partition(run));
+  Node node(config.domain, "argus-fusion", config.profile, run_partition(run), config.security);
   DataWriter* fused = node.writer<msg::FusedEstimatePubSubType>(TopicId::kFused);
   DataWriter* status = status_writer(node);
   DataReader* world_reader = node.reader<msg::AgentStatusPubSubType>(TopicId::kWorldStatus, &statuses);

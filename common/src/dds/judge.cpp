@@ -34,6 +34,8 @@ void resume_from_in_force(JudgeAgent& judge, Latest<msg::Decision>& in_force, co
 struct JudgeLink {
   Inbox<msg::Proposal>& proposals;
   Inbox<msg::Verdict>& verdicts;
+  RefusalLog& refusals;
+  const Node& node;
   DataWriter* requests;
   const Scenario& scenario;
   const AgentConfig& config;
@@ -109,24 +111,17 @@ class RankFetcher {
   int requested_ = 0;
 };
 
-// The referee's verdict on the round; in real time none if it has not come by `deadline`.
-std::optional<msg::Verdict> verdict_of(JudgeLink& link, std::uint32_t round, std::optional<Clock::time_point> deadline) {
+// The referee's verdict on the round, with its writer; in real time none if it has not come
+// by `deadline` (in lockstep, after the timeout, the run fails naming what it waited for).
+std::optional<std::pair<msg::Verdict, eprosima::fastrtps::rtps::GUID_t>> verdict_of(JudgeLink& link, std::uint32_t round,
+                                                                                    std::optional<Clock::time_point> deadline) {
   const auto matches = [&](const msg::Verdict& m) { return m.round() == round; };
-  if (deadline) return link.verdicts.take(matches, *deadline, link.config.stop);
-  return take_or_throw<msg::Verdict>(link.verdicts, matches, link.config,
-                                     "the referee's verdict for round " + std::to_string(round));
-}
-
-// Proposals from sensors the scenario does not have: dropped, each sender named once.
-void drop_strangers(JudgeLink& link, std::uint32_t round, spdlog::logger& log) {
-  std::set<std::string> strangers;
-  link.proposals.discard([&](const msg::Proposal& m) {
-    const bool known = std::find(link.ids.begin(), link.ids.end(), m.sensor()) != link.ids.end();
-    if (!known) strangers.insert(m.sensor());
-    return !known;
-  });
-  for (const std::string& id : strangers)
-    log.warn("round {}: dropped proposals from '{}', which is not a sensor of the scenario", round, id);
+  auto verdict = link.verdicts.take_with_writer(matches, deadline.value_or(Clock::now() + link.config.timeout), link.config.stop);
+  if (!verdict && !deadline)
+    throw ArgusError((link.config.stop() ? "stopped while waiting for " : "timed out after " +
+                      std::to_string(link.config.timeout.count()) + " ms waiting for ") +
+                     std::string("the referee's verdict for round ") + std::to_string(round));
+  return verdict;
 }
 
 // A planning round at the judge: first-ranked proposals (screened for feasibility), the
@@ -140,14 +135,23 @@ DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const T
   auto first = first_proposals(link.proposals, scenario, tick.round, forecast.horizon.size(), link.config,
                                round_start + share_of_delta(scenario, 0.2));
   const auto first_in = Clock::now();
-  drop_strangers(link, tick.round, log);
+  // The rules on the proposals as sent, the referee's input, to check its verdict against.
+  const std::vector<Violation> broken = judge.violations(tick, forecast, pointers(first.plans));
   judge.screen(tick, forecast, first.plans, first.left_out);
   for (const auto& [j, why] : first.left_out) log.warn("round {}: {} left out: {}", tick.round, link.ids[j], why);
   const auto search_deadline = round_start + share_of_delta(scenario, 0.4);
   const std::optional<Clock::time_point> deadline = realtime ? std::optional(search_deadline) : std::nullopt;
   const auto verdict = verdict_of(link, tick.round, deadline);
   if (!verdict) log.warn("round {}: no verdict from the referee in time; the judge searches anyway", tick.round);
-  const bool conflict = !verdict || !verdict->satisfied();
+  // A "satisfied" the rules contradict is not the referee's (a forged verdict would have the
+  // judge publish rule-breaking first ranks): refused, and the judge searches. A false
+  // violation costs only a search, which keeps the rules anyway.
+  const bool lied = verdict && verdict->first.satisfied() && !broken.empty();
+  if (lied)
+    link.refusals.refuse(link.node.sender_of(verdict->second),
+                         "a verdict \"satisfied\" for round " + std::to_string(tick.round) + ": the first-ranked proposals break " +
+                             broken.front().rule + " (the judge's own check); the judge searches");
+  const bool conflict = !verdict || !verdict->first.satisfied() || lied;
   const auto verdict_in = Clock::now();
   RankFetcher fetcher(link, tick.round, forecast.horizon.size(), std::move(first.plans), deadline,
                       [&](size_t j, const ServicePlan& plan) { return judge.infeasibility_of(tick, forecast, j, plan); });
@@ -172,10 +176,19 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
   const ClusterShape shape = shape_of(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
   RoundFeed feed;
+  RefusalLog refusals(log);
+  const Node* senders = nullptr;  // set once the node is made, before any reader
   Inbox<msg::Proposal> proposals;
+  screen_proposals(proposals, feed, ids, refusals, senders, /*first_only=*/false);
   Inbox<msg::Verdict> verdicts;
+  verdicts.admit_only([&](const msg::Verdict& v, const eprosima::fastdds::dds::SampleInfo& info) {
+    if (feed.plausible(v.round())) return true;
+    refusals.refuse(senders->sender_of(info), "a verdict for round " + std::to_string(v.round()) + ", ahead of every tick");
+    return false;
+  });
   Latest<msg::Decision> in_force([](const msg::Decision&) { return true; });
-  Node node(config.domain, "argus-judge", config.profile, run_partition(run));
+  Node node(config.domain, "argus-judge", config.profile, run_partition(run), config.security);
+  senders = &node;
   DataWriter* decisions = node.writer<msg::DecisionPubSubType>(TopicId::kDecision);
   DataWriter* requests = node.writer<msg::RankRequestPubSubType>(TopicId::kRankRequest);
   DataWriter* status = status_writer(node);
@@ -190,7 +203,8 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
   wait_for_matches(needed, config, "the world, tracker, referee and every sensor agent to match the judge's topics");
   announce(status, "judge", msg::AGENT_READY);
 
-  JudgeLink link{proposals, verdicts, requests, scenario, config, ids, scenario.system(config.system).agents.unasked_ranks};
+  JudgeLink link{proposals, verdicts, refusals, node, requests, scenario, config, ids,
+                 scenario.system(config.system).agents.unasked_ranks};
   while (const auto round = next_round(feed, scenario, config, log)) {
     const auto& [tick, forecast] = *round;
     proposals.discard([&](const msg::Proposal& m) { return m.round() < tick.round; });

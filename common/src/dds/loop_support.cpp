@@ -2,6 +2,13 @@
 
 #include "loop_support.hpp"
 
+#include <time.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <thread>
 
 namespace argus::dds {
@@ -113,18 +120,69 @@ Match match_of(DataReader* reader, TopicId topic, const ClusterShape& shape) {
   return match_of(reader, writers_of(topic, shape));
 }
 
+// From the kernel's start time of this process in /proc/self/stat against CLOCK_BOOTTIME, the
+// clock it counts in (10 ms resolution). argus-launch starts the world first, so the world's
+// figure is the cluster's start-up time as far as 10 ms go; a world started by hand counts
+// from its own start.
+double seconds_since_process_start() {
+  std::ifstream stat("/proc/self/stat");
+  std::string line;
+  std::getline(stat, line);
+  // Field 22 (starttime); the command name (field 2) is in parentheses and may hold spaces.
+  std::istringstream rest(line.substr(line.rfind(')') + 2));
+  std::string field;
+  for (int i = 3; i < 22 && rest >> field; ++i) {
+  }
+  unsigned long long start_ticks = 0;
+  if (!(rest >> start_ticks)) return -1.0;
+  timespec now{};
+  clock_gettime(CLOCK_BOOTTIME, &now);
+  const double ticks_per_s = static_cast<double>(sysconf(_SC_CLK_TCK));
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec) - static_cast<double>(start_ticks) / ticks_per_s;
+}
+
+namespace {
+
+// A refusal's kind: its sender and its reason with the numbers taken out, so that a flood of
+// one kind counts together and a new kind of refusal is logged in full.
+std::string refusal_kind(const std::string& sender, const std::string& what) {
+  std::string kind = sender + ": ";
+  for (char c : what)
+    if (!std::isdigit(static_cast<unsigned char>(c))) kind += c;
+    else if (kind.back() != '#') kind += '#';
+  return kind;
+}
+
+}  // namespace
+
+void RefusalLog::refuse(const std::string& sender, const std::string& what) {
+  std::lock_guard lock(mutex_);
+  ++total_;
+  std::string key = refusal_kind(sender, what);
+  if (by_kind_.size() >= kKindsKept && !by_kind_.count(key)) key = "other kinds";
+  const size_t n = ++by_kind_[key];
+  if (n <= kVerbatim) log_.warn("refused {} from {}", what, sender);
+  else if (n % kEvery == 0) log_.warn("refused {} such messages from {} so far (the latest: {})", n, sender, what);
+}
+
+size_t RefusalLog::refused() const {
+  std::lock_guard lock(mutex_);
+  return total_;
+}
+
+std::string unmatched(const std::vector<Match>& matches) {
+  std::string list;
+  for (const Match& m : matches)
+    if (const int have = m.have(); have < m.want)
+      list += (list.empty() ? "" : "; ") + m.endpoint + ": " + std::to_string(have) + " of " + std::to_string(m.want) + " matched";
+  return list;
+}
+
 void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& config, const std::string& what) {
-  const auto short_ones = [&] {
-    std::string list;
-    for (const Match& m : matches)
-      if (const int have = m.have(); have < m.want)
-        list += (list.empty() ? "" : "; ") + m.endpoint + ": " + std::to_string(have) + " of " + std::to_string(m.want) + " matched";
-    return list;
-  };
   const auto deadline = Clock::now() + config.timeout;
   for (;;) {
     const std::uint64_t seen = match_bell().rings();
-    const std::string missing = short_ones();
+    const std::string missing = unmatched(matches);
     if (missing.empty()) return;
     if (config.stop()) throw ArgusError("stopped while waiting: " + what + " (" + missing + ")");
     if (Clock::now() >= deadline)
@@ -232,6 +290,24 @@ FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scen
     }
   }
   return first;
+}
+
+void screen_proposals(Inbox<msg::Proposal>& inbox, const RoundFeed& feed, const std::vector<std::string>& ids,
+                      RefusalLog& refusals, const Node* const& node, bool first_only) {
+  inbox.admit_only([&inbox, &feed, &ids, &refusals, &node, first_only](const msg::Proposal& p,
+                                                                       const eprosima::fastdds::dds::SampleInfo& info) {
+    (void)inbox;
+    std::string why;
+    if (std::find(ids.begin(), ids.end(), p.sensor()) == ids.end()) why = "sensor '" + p.sensor() + "' is not in the scenario";
+    else if (!feed.plausible(p.round()))
+      why = "round " + std::to_string(p.round()) + " is ahead of every tick (the newest: " +
+            std::to_string(feed.newest_tick.load()) + ")";
+    if (!why.empty()) {
+      refusals.refuse(node ? node->sender_of(info) : "an unknown participant", "a proposal: " + why);
+      return false;
+    }
+    return !first_only || p.rank() == 1;
+  });
 }
 
 ProposalSet pointers(const std::vector<std::optional<ServicePlan>>& plans) {

@@ -10,6 +10,7 @@
 
 #include <spdlog/logger.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -40,15 +41,50 @@ Match match_of(DataReader* reader, int want);
 Match match_of(DataWriter* writer, TopicId topic, const ClusterShape& shape);
 Match match_of(DataReader* reader, TopicId topic, const ClusterShape& shape);
 
-// The first queued sample `accept` takes, waiting up to the agent's timeout; throws naming
-// `what` it waited for (or that it was stopped).
+// Refused messages, logged at warning level with their sender and the reason: the first
+// kVerbatim of each kind (sender and reason, numbers aside) in full, then one in kEvery with
+// the count so far, so that a flood shows in the log without filling it. Thread-safe (DDS
+// listeners refuse as samples come).
+class RefusalLog {
+ public:
+  explicit RefusalLog(spdlog::logger& log) : log_(log) {}
+  void refuse(const std::string& sender, const std::string& what);
+  size_t refused() const;
+
+ private:
+  static constexpr size_t kVerbatim = 5;
+  static constexpr size_t kEvery = 1000;
+  static constexpr size_t kKindsKept = 64;  // beyond, counted together
+  spdlog::logger& log_;
+  mutable std::mutex mutex_;
+  std::map<std::string, size_t> by_kind_;
+  size_t total_ = 0;
+};
+
+// The matches that do not hold now ("argus/decision reader: 0 of 1 matched; ..."), or empty.
+std::string unmatched(const std::vector<Match>& matches);
+
+// Seconds since this process started (for the time a peer was lost).
+double seconds_since_process_start();
+
+// The first queued sample `accept` takes, waiting up to the agent's timeout (or until
+// `deadline`, one timeout from when a longer wait began); throws naming `what` it waited for
+// (or that it was stopped), when, and, given the agent's `peers`, which of them are not
+// matched any more: the peer that was lost, not only the sample.
 template <typename T>
 T take_or_throw(Inbox<T>& inbox, const std::function<bool(const T&)>& accept, const AgentConfig& config,
-                const std::string& what) {
-  auto sample = inbox.take(accept, Clock::now() + config.timeout, config.stop);
+                const std::string& what, const std::vector<Match>* peers = nullptr,
+                std::optional<Clock::time_point> deadline = std::nullopt) {
+  auto sample = inbox.take(accept, deadline.value_or(Clock::now() + config.timeout), config.stop);
   if (!sample) {
-    throw ArgusError((config.stop() ? "stopped while waiting for " : "timed out after " +
-                      std::to_string(config.timeout.count()) + " ms waiting for ") + what);
+    std::string why = (config.stop() ? "stopped while waiting for " : "timed out after " +
+                       std::to_string(config.timeout.count()) + " ms waiting for ") + what;
+    if (peers && !config.stop()) {
+      const std::string short_ones = unmatched(*peers);
+      why += short_ones.empty() ? " (every peer is matched: the sample was lost on the way)" : " (not matched now: " + short_ones + ")";
+    }
+    if (const std::string gone = peer_book().lost(); !gone.empty() && !config.stop()) why += "; participants lost: " + gone;
+    throw ArgusError(why + ", " + fmt::format("{:.1f}", seconds_since_process_start()) + " s into the run");
   }
   return *sample;
 }
@@ -62,10 +98,25 @@ struct RoundFeed {
   DataReader* tick_reader = nullptr;
   DataReader* forecast_reader = nullptr;
 
+  // The newest round a tick has announced: what a message may plausibly claim.
+  std::atomic<std::uint32_t> newest_tick{0};
+
   RoundFeed() {
     ticks.ring_also(&arrivals);
     forecasts.ring_also(&arrivals);
+    ticks.admit_only([this](const msg::Tick& t, const eprosima::fastdds::dds::SampleInfo&) {
+      std::uint32_t seen = newest_tick.load();
+      while (t.round() > seen && !newest_tick.compare_exchange_weak(seen, t.round())) {
+      }
+      return true;
+    });
   }
+  // Whether a message may claim `round`: not far past the newest tick heard. A sensor agent may
+  // hear a tick a moment before this agent, and an agent of the planning rounds alone hears
+  // the planning ticks, a frame's worth of rounds apart (12 in the shipped cells), so the
+  // margin is wide; what it stops is a flood of far-future rounds, which would sit queued.
+  bool plausible(std::uint32_t round) const { return round <= newest_tick.load() + kRoundsAhead; }
+  static constexpr std::uint32_t kRoundsAhead = 256;
 
   // Every round, or (plans_only) the PLAN and FINISH rounds alone.
   void attach(Node& node, bool plans_only = false) {
@@ -88,6 +139,13 @@ void publish_round(DataWriter* every, DataWriter* plans, const Message& wire, ms
   publish(every, wire);
   if (action != msg::ROUND_REPLAN) publish(plans, wire);
 }
+
+// Screens proposals as they come (set before the reader is made): one from a sensor the
+// scenario does not have, or for a round far ahead of every tick heard, is refused with its
+// sender (`node`, set once made) and never queued; so are deeper ranks when `first_only`
+// (the referee's), silently.
+void screen_proposals(Inbox<msg::Proposal>& inbox, const RoundFeed& feed, const std::vector<std::string>& ids,
+                      RefusalLog& refusals, const Node* const& node, bool first_only);
 
 // The first-ranked proposals of a round, as the referee and the judge collect them.
 struct FirstProposals {

@@ -10,6 +10,9 @@
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/common/Locator.h>
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <atomic>
 #include <sstream>
 
@@ -64,14 +67,70 @@ Doorbell& match_bell() {
   return bell;
 }
 
-// The participant's listener for match changes only: readers are created with their own
+// The participant's listener for match changes: readers are created with their own
 // listener's mask short of subscription_matched and writers without a listener, so Fast DDS
-// hands every match change of the participant's endpoints up to this listener.
+// hands every match change of the participant's endpoints up to this listener. It also keeps
+// which remote participants security authorized, and as whom (AuthenticatedSenders).
 class MatchListener final : public DomainParticipantListener {
  public:
   void on_publication_matched(DataWriter*, const PublicationMatchedStatus&) override { match_bell().ring(); }
   void on_subscription_matched(DataReader*, const SubscriptionMatchedStatus&) override { match_bell().ring(); }
+  void on_participant_discovery(DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    senders.on_discovery(info);
+    peer_book().on_discovery(info);
+  }
+  void onParticipantAuthentication(DomainParticipant*,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    senders.on_authentication(info);
+  }
+
+  AuthenticatedSenders senders;
 };
+
+PeerBook& peer_book() {
+  static PeerBook book;
+  return book;
+}
+
+void PeerBook::on_discovery(const eprosima::fastrtps::rtps::ParticipantDiscoveryInfo& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+  const std::string name = info.info.m_participantName.to_string();
+  std::lock_guard lock(mutex_);
+  switch (info.status) {
+    case Status::DISCOVERED_PARTICIPANT:
+      names_[info.info.m_guid.guidPrefix] = name;
+      if (lost_names_.erase(name)) spdlog::info("found {} again", name);
+      break;
+    case Status::DROPPED_PARTICIPANT:
+    case Status::REMOVED_PARTICIPANT: {
+      names_.erase(info.info.m_guid.guidPrefix);
+      const bool dropped = info.status == Status::DROPPED_PARTICIPANT;
+      lost_.push_back(name + (dropped ? " (its lease expired) " : " (it left) ") +
+                      fmt::format("{:.1f}", seconds_since_node_start()) + " s in");
+      if (lost_.size() > kLostKept) lost_.pop_front();
+      // Only a lease that expired is news: leaving at the end of a run is what agents do.
+      if (dropped) {
+        spdlog::warn("lost {}: its lease expired; what it missed is resent if it comes back", name);
+        if (lost_names_.size() < kLostKept) lost_names_.insert(name);
+      }
+      break;
+    }
+    default: break;
+  }
+}
+
+std::string PeerBook::name_of(const eprosima::fastrtps::rtps::GUID_t& writer) const {
+  std::lock_guard lock(mutex_);
+  const auto it = names_.find(writer.guidPrefix);
+  return it == names_.end() ? "an unknown participant" : it->second;
+}
+
+std::string PeerBook::lost() const {
+  std::lock_guard lock(mutex_);
+  std::string list;
+  for (const std::string& l : lost_) list += (list.empty() ? "" : "; ") + l;
+  return list;
+}
 
 namespace {
 
@@ -86,19 +145,42 @@ DomainParticipantQos profile_qos(const std::string& profile) {
   return qos;
 }
 
+// Switches on DDS-Security with agent `name`'s identity in `dir` (files checked first, so that
+// a missing one is named here rather than in Fast DDS's log).
+void add_security(DomainParticipantQos& qos, const std::string& dir, const std::string& name) {
+  for (const auto& [key, value] : security_properties(identity_files(dir, name)))
+    qos.properties().properties().emplace_back(key, value);
+}
+
+// Fast DDS 2.9 logs only "Cannot create participant due to initialization error" when it refuses
+// an identity (the plugins' reasons go to its info log, compiled out in Debian's build).
+std::string refused_identity(const std::string& dir, const std::string& name) {
+  const std::string own = dir + "/" + name;
+  return " with the identity in " + dir + ": security refused it (an expired or not yet valid certificate or "
+         "permissions, a file signed by another CA, the permissions of another agent, a domain they do not "
+         "cover); check with `openssl verify -CAfile " + dir + "/ca/identity_ca.pem " + own +
+         "/cert.pem` and `openssl smime -verify -text -CAfile " + dir + "/ca/permissions_ca.pem -in " + own +
+         "/permissions.p7s`";
+}
+
 }  // namespace
 
-Node::Node(int domain, const std::string& name, const std::string& profile, const std::string& partition)
-    : name_(name), match_listener_(std::make_unique<MatchListener>()) {
+Node::Node(int domain, const std::string& name, const std::string& profile, const std::string& partition,
+           const std::string& security)
+    : name_(name), secured_(!security.empty()), match_listener_(std::make_unique<MatchListener>()) {
+  seconds_since_node_start();  // the clock of lost_peers() starts with the first node
   if (domain < 0 || domain > 232) throw ArgusError("DDS: domain id must be in [0, 232] (got " + std::to_string(domain) + ")");
   auto* factory = DomainParticipantFactory::get_instance();
   DomainParticipantQos qos = profile.empty() ? PARTICIPANT_QOS_DEFAULT : profile_qos(profile);
   // The profile names every participant "argus"; discovery data and tools should show the agent.
   qos.name(name);
+  if (!security.empty()) add_security(qos, security, name);
   StatusMask matches = StatusMask::publication_matched();
   matches << StatusMask::subscription_matched();
   participant_ = factory->create_participant(static_cast<DomainId_t>(domain), qos, match_listener_.get(), matches);
-  if (!participant_) throw ArgusError("DDS: cannot create the participant of " + name + " on domain " + std::to_string(domain));
+  if (!participant_)
+    throw ArgusError("DDS: cannot create the participant of " + name + " on domain " + std::to_string(domain) +
+                     (security.empty() ? std::string() : refused_identity(security, name)));
   PublisherQos publisher_qos = PUBLISHER_QOS_DEFAULT;
   SubscriberQos subscriber_qos = SUBSCRIBER_QOS_DEFAULT;
   if (!partition.empty()) {
@@ -133,6 +215,11 @@ Topic* Node::make_topic(const std::string& name, TypeSupport type, const std::st
 
 namespace {
 
+// Samples a reader of a round topic holds at most (per instance, and in all) before Fast DDS
+// takes them up to the Inbox: the Inbox takes each as it comes, so this is only reached by a
+// flood, which then waits at the writer (reliable flow control) instead of growing this agent.
+constexpr int kReaderSamplesPerInstance = 64;
+
 template <typename Qos>
 void set_protocol_qos(Qos& qos, Durability durability) {
   qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
@@ -143,7 +230,16 @@ void set_protocol_qos(Qos& qos, Durability durability) {
   // Instances are keyed by agent or sensor name: Fast DDS's default of 10 instances per
   // reader would silently drop the status of the 11th agent.
   constexpr int kInstances = 1024;
-  if (durability == Durability::kTransientLocal) {
+  if (durability == Durability::kRecentHistory) {
+    // TRANSIENT_LOCAL on both ends: a writer sends its recent history to each reader that
+    // matches it, a new one or one it lost past the lease and found again (the writer's
+    // depth is set in Node::writer). KEEP_ALL within resource limits on the reader.
+    qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+    qos.history().kind = KEEP_ALL_HISTORY_QOS;
+    qos.resource_limits().max_instances = kInstances;
+    qos.resource_limits().max_samples_per_instance = kReaderSamplesPerInstance;
+    qos.resource_limits().max_samples = kInstances * kReaderSamplesPerInstance;
+  } else if (durability == Durability::kTransientLocal) {
     qos.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
     qos.history().kind = KEEP_LAST_HISTORY_QOS;
     qos.history().depth = 1;
@@ -165,9 +261,17 @@ void set_protocol_qos(Qos& qos, Durability durability) {
 
 }  // namespace
 
-DataWriter* Node::writer(Topic* topic, Durability durability) {
+DataWriter* Node::writer(Topic* topic, Durability durability, int depth) {
   DataWriterQos qos = publisher_->get_default_datawriter_qos();
   set_protocol_qos(qos, durability);
+  if (durability == Durability::kRecentHistory) {
+    // The last `depth` samples of each instance, acknowledged or not: what a reader that comes
+    // back after losing this writer gets again. Bounded, and a writer never blocks on it.
+    qos.history().kind = KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = depth;
+    qos.resource_limits().max_samples_per_instance = depth;
+    qos.resource_limits().max_samples = depth * 1024;
+  }
   // Heartbeat every 50 ms (Fast DDS: 3 s), so readers acknowledge and histories drain.
   qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50000000);
   DataWriter* w = publisher_->create_datawriter(topic, qos);
@@ -184,6 +288,23 @@ DataReader* Node::reader(Topic* topic, Durability durability, DataReaderListener
   DataReader* r = subscriber_->create_datareader(topic, qos, listener, mask);
   if (!r) throw ArgusError("DDS: " + name_ + " cannot create a reader on " + topic->get_name());
   return r;
+}
+
+const AuthenticatedSenders& Node::senders() const { return match_listener_->senders; }
+
+std::string Node::sender_of(const SampleInfo& info) const { return sender_of(info.sample_identity.writer_guid()); }
+
+std::string Node::sender_of(const eprosima::fastrtps::rtps::GUID_t& writer) const {
+  if (secured_) {
+    const auto agent = match_listener_->senders.agent_of(writer);
+    return agent ? *agent : "an unauthorized participant";
+  }
+  return peer_book().name_of(writer) + " (by the name it gives itself)";
+}
+
+double seconds_since_node_start() {
+  static const auto start = std::chrono::steady_clock::now();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 int matched(DataWriter* writer) {

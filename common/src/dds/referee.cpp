@@ -11,8 +11,13 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   const std::string run = run_id(scenario, config);
   const ClusterShape shape = shape_of(scenario, config);
   RoundFeed feed;
+  const std::vector<std::string> ids = sensor_ids(scenario);
+  RefusalLog refusals(log);
+  const Node* senders = nullptr;  // set once the node is made, before any reader
   Inbox<msg::Proposal> proposals;
-  Node node(config.domain, "argus-referee", config.profile, run_partition(run));
+  screen_proposals(proposals, feed, ids, refusals, senders, /*first_only=*/true);
+  Node node(config.domain, "argus-referee", config.profile, run_partition(run), config.security);
+  senders = &node;
   DataWriter* verdicts = node.writer<msg::VerdictPubSubType>(TopicId::kVerdict);
   DataWriter* status = status_writer(node);
   feed.attach(node, /*plans_only=*/true);  // it checks planning rounds only
@@ -24,8 +29,8 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
 
   while (const auto round = next_round(feed, scenario, config, log)) {
     const auto& [tick, forecast] = *round;
-    // Deeper ranks go to the judge; the referee watches first choices only.
-    proposals.discard([&](const msg::Proposal& m) { return m.round() < tick.round || m.rank() > 1; });
+    // Deeper ranks go to the judge (screen_proposals keeps them out); rounds gone by, out too.
+    proposals.discard([&](const msg::Proposal& m) { return m.round() < tick.round; });
     if (tick.action != RoundAction::kPlan) continue;
     const auto first = first_proposals(proposals, scenario, tick.round, forecast.horizon.size(), config,
                                        Clock::now() + share_of_delta(scenario, 0.2));

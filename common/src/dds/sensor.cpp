@@ -230,7 +230,7 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   pose_requests.ring_also(&request_or_end);
   statuses.ring_also(&request_or_end);
   DecisionArrivals arrivals;
-  Node node(config.domain, "argus-sensor-" + sensor_id, config.profile, run_partition(run));
+  Node node(config.domain, "argus-sensor-" + sensor_id, config.profile, run_partition(run), config.security);
   DataWriter* measurements = node.writer<msg::MeasurementPubSubType>(TopicId::kMeasurement);
   DataWriter* status = status_writer(node);
   DataReader* world_reader = node.reader<msg::AgentStatusPubSubType>(TopicId::kWorldStatus, &statuses);

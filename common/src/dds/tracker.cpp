@@ -11,7 +11,7 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   const ClusterShape shape = shape_of(scenario, config);
   Inbox<msg::Tick> ticks;
   Inbox<msg::ObservedPosition> history;
-  Node node(config.domain, "argus-tracker", config.profile, run_partition(run));
+  Node node(config.domain, "argus-tracker", config.profile, run_partition(run), config.security);
   DataWriter* forecasts = node.writer<msg::ForecastPubSubType>(TopicId::kForecast);
   DataWriter* plan_forecasts = node.writer<msg::ForecastPubSubType>(TopicId::kPlanForecast);
   DataWriter* status = status_writer(node);

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -24,26 +25,6 @@ namespace argus::dds {
 
 namespace {
 
-// Seconds since this process started (the kernel's start time in /proc/self/stat against
-// CLOCK_BOOTTIME, the clock it counts in; 10 ms resolution). argus-launch starts the world
-// first, so this is the cluster's start-up time as far as 10 ms go; a world started by hand
-// counts from its own start.
-double seconds_since_process_start() {
-  std::ifstream stat("/proc/self/stat");
-  std::string line;
-  std::getline(stat, line);
-  // Field 22 (starttime); the command name (field 2) is in parentheses and may hold spaces.
-  std::istringstream rest(line.substr(line.rfind(')') + 2));
-  std::string field;
-  for (int i = 3; i < 22 && rest >> field; ++i) {
-  }
-  unsigned long long start_ticks = 0;
-  if (!(rest >> start_ticks)) return -1.0;
-  timespec now{};
-  clock_gettime(CLOCK_BOOTTIME, &now);
-  const double ticks_per_s = static_cast<double>(sysconf(_SC_CLK_TCK));
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec) - static_cast<double>(start_ticks) / ticks_per_s;
-}
 
 // When the cluster was ready: every agent had announced `ready` and the world's own endpoints
 // had matched theirs (the first tick follows at once), in seconds since the world started.
@@ -122,8 +103,10 @@ struct TickWriters {
   DataWriter* every = nullptr;
   DataWriter* plans = nullptr;
   DataWriter* observations = nullptr;
+  std::atomic<std::uint32_t>* latest_round = nullptr;  // what decisions may answer, from now on
 
   void publish_tick(const msg::Tick& wire) const {
+    latest_round->store(wire.round());
     if (wire.has_observation()) publish(observations, observation_of(wire));
     publish_round(every, plans, wire, wire.action());
   }
@@ -191,6 +174,42 @@ struct FusionLink {
   }
 };
 
+// Why the world refuses a decision from the network, or nothing: malformed (an unknown sensor,
+// a sensor with two tasks or none, ...) or refused by WorldAgent::refusal against the latest
+// round ticked. Thread-safe: the reader's listener screens every decision with it.
+std::optional<std::string> decision_refusal(const msg::Decision& wire, const WorldAgent& world, std::uint32_t latest_round,
+                                            const std::vector<std::string>& ids, int dimension) {
+  try {
+    const auto why = world.refusal(from_wire(wire, ids, dimension), latest_round);
+    return why ? std::optional("it " + *why) : std::nullopt;
+  } catch (const ArgusError& e) {
+    return std::string(e.what());
+  }
+}
+
+// The decision, screened when it came (decision_refusal), as the world applies it.
+DecisionMessage admitted(const msg::Decision& wire, const std::vector<std::string>& ids, const Scenario& scenario) {
+  return from_wire(wire, ids, scenario.dimension);
+}
+
+// Lockstep: the decision for `round`, waiting until the agent's timeout from now. Decisions of
+// earlier rounds (a dispatcher's resend after a lost peer came back) are dropped; refused ones
+// are logged and dropped; neither moves the deadline.
+std::pair<msg::Decision, DecisionMessage> take_decision(Inbox<msg::Decision>& decisions, const WorldAgent& world,
+                                                        std::uint32_t round, const std::vector<std::string>& ids,
+                                                        const Scenario& scenario, const AgentConfig& config,
+                                                        const std::vector<Match>* peers, spdlog::logger& log) {
+  const std::string what = std::string(agent_based(scenario, config) ? "the judge's" : "the coordinator's") +
+                           " decision for round " + std::to_string(round);
+  const auto deadline = Clock::now() + config.timeout;
+  for (;;) {
+    const msg::Decision wire =
+        take_or_throw<msg::Decision>(decisions, [](const msg::Decision&) { return true; }, config, what, peers, deadline);
+    if (wire.round() < round) continue;  // a resend of an earlier round's
+    return {wire, admitted(wire, ids, scenario)};
+  }
+}
+
 // Real time: simulated time follows the wall clock from the first event; a tick goes out at
 // each event whatever the agents are doing, and decisions are applied when they arrive.
 std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks, Inbox<msg::Decision>& decisions,
@@ -201,7 +220,7 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks
   std::uint32_t rounds = 0, applied = 0, stale = 0;
   auto apply_arrived = [&] {
     while (auto d = decisions.take([](const msg::Decision&) { return true; }, Clock::now(), config.stop)) {
-      const bool taken = world.offer_decision(from_wire(*d, ids, scenario.dimension));
+      const bool taken = world.offer_decision(admitted(*d, ids, scenario));
       if (taken && in_force) publish(in_force, *d);
       (taken ? applied : stale) += 1;
     }
@@ -232,6 +251,20 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks
 
 }  // namespace
 
+// A run that cannot go on (a peer silent past --timeout, a stop request) keeps the demand
+// instants served so far, marked incomplete with the reason, and tells the agents that end on
+// the world's status that it is over.
+void keep_what_was_recorded(WorldAgent& world, DataWriter* status, const std::string& out_dir, const Scenario& scenario,
+                            const AgentConfig& config, const std::string& why, spdlog::logger& log) {
+  EpisodeResult partial = world.result();
+  partial.ended_early = why;
+  write_results(out_dir, scenario, {partial}, config.seed);
+  log.error("the run ended early ({}); the {} demand instant(s) recorded until then are in {}/{}", why,
+            partial.demands.size(), out_dir, config.system);
+  announce(status, "world", msg::AGENT_ENDING);
+  announce(status, "world", msg::AGENT_FINISHED);
+}
+
 // Waits until every agent of the run has said it is ready, refusing one that speaks another
 // protocol version.
 void wait_for_every_agent(Inbox<msg::AgentStatus>& statuses, const Scenario& scenario, const SystemSpec& system,
@@ -256,11 +289,23 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   const ClusterShape shape = shape_of(scenario, system);
   const std::vector<std::string> ids = sensor_ids(scenario);
   Doorbell arrivals;  // a decision or a fused estimate came
+  WorldAgent world(scenario, system, config.seed);
+  // Decisions are screened as they come, against the latest round ticked: a bad one is refused
+  // there with its sender named, and never queued (a flood of them cannot grow the world).
+  RefusalLog refusals(log);
+  std::atomic<std::uint32_t> latest_round{0};
+  const Node* senders = nullptr;  // set once the node is made, before any reader
   Inbox<msg::Decision> decisions;
   decisions.ring_also(&arrivals);
+  decisions.admit_only([&](const msg::Decision& wire, const eprosima::fastdds::dds::SampleInfo& info) {
+    const auto why = decision_refusal(wire, world, latest_round.load(), ids, scenario.dimension);
+    if (why) refusals.refuse(senders->sender_of(info), "a decision claiming round " + std::to_string(wire.round()) + ": " + *why);
+    return !why;
+  });
   Inbox<msg::AgentStatus> statuses;
   FusionLink fusion(arrivals);
-  Node node(config.domain, "argus-world", config.profile, run_partition(run));
+  Node node(config.domain, "argus-world", config.profile, run_partition(run), config.security);
+  senders = &node;
   DataWriter* ticks = node.writer<msg::TickPubSubType>(TopicId::kTick);
   DataWriter* plan_ticks = node.writer<msg::TickPubSubType>(TopicId::kPlanTick);
   // Every observation a tick carries, kept for the run: a tracker that joins late catches up.
@@ -284,29 +329,30 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   log.info("every agent ready {:.2f} s and matched {:.2f} s after the world started (last ready: {})", startup.all_ready_s,
            startup.matched_s, startup.last_ready);
 
-  const TickWriters tick_writers{ticks, plan_ticks, observations};
-  WorldAgent world(scenario, system, config.seed);
+  const TickWriters tick_writers{ticks, plan_ticks, observations, &latest_round};
   std::uint32_t rounds = 0;
   RoundLatencies latencies_us;  // tick published -> decision taken
   std::set<std::uint32_t> plan_rounds;
-  if (config.clock == ClockMode::kRealtime) {
-    rounds = run_world_in_real_time(world, tick_writers, decisions, in_force, fusion, ids, scenario, config, log);
-  }
-  while (config.clock == ClockMode::kLockstep) {
-    const auto tick = world.next_tick();
-    fusion.exchange(world, ids, config, log);
-    if (!tick) break;
-    const auto sent = Clock::now();
-    tick_writers.publish_tick(to_wire(*tick));
-    const msg::Decision d = take_or_throw<msg::Decision>(
-        decisions, [&](const msg::Decision& m) { return m.round() == tick->round; }, config,
-        std::string(agent_based(scenario, config) ? "the judge's" : "the coordinator's") + " decision for round " +
-            std::to_string(tick->round));
-    latencies_us[tick->round] = std::chrono::duration<double, std::micro>(Clock::now() - sent).count();
-    if (tick->action == RoundAction::kPlan) plan_rounds.insert(tick->round);
-    world.on_decision(from_wire(d, ids, scenario.dimension));
-    if (in_force) publish(in_force, d);
-    rounds = tick->round;
+  try {
+    if (config.clock == ClockMode::kRealtime) {
+      rounds = run_world_in_real_time(world, tick_writers, decisions, in_force, fusion, ids, scenario, config, log);
+    }
+    while (config.clock == ClockMode::kLockstep) {
+      const auto tick = world.next_tick();
+      fusion.exchange(world, ids, config, log);
+      if (!tick) break;
+      const auto sent = Clock::now();
+      tick_writers.publish_tick(to_wire(*tick));
+      const auto [wire, decision] = take_decision(decisions, world, tick->round, ids, scenario, config, &needed, log);
+      latencies_us[tick->round] = std::chrono::duration<double, std::micro>(Clock::now() - sent).count();
+      if (tick->action == RoundAction::kPlan) plan_rounds.insert(tick->round);
+      world.on_decision(decision);
+      if (in_force) publish(in_force, wire);
+      rounds = tick->round;
+    }
+  } catch (const ArgusError& e) {
+    keep_what_was_recorded(world, status, out_dir, scenario, config, e.what(), log);
+    throw;
   }
   TickMessage finish;
   finish.round = rounds + 1;

@@ -68,9 +68,40 @@ void finish_errors(ErrorSummary& s) {
 
 }  // namespace
 
+std::string to_string(DemandOutcome outcome) {
+  switch (outcome) {
+    case DemandOutcome::kServed: return "served";
+    case DemandOutcome::kServedShort: return "served-short";
+    case DemandOutcome::kNoSensor: return "no-sensor";
+    case DemandOutcome::kMissed: return "missed";
+  }
+  return "?";
+}
+
+DemandOutcome outcome_of(const DemandRecord& record) {
+  if (record.missed) return DemandOutcome::kMissed;
+  if (record.assigned.empty()) return DemandOutcome::kNoSensor;
+  if (!record.left_out.empty()) return DemandOutcome::kServedShort;
+  return DemandOutcome::kServed;
+}
+
+namespace {
+
+void count_outcome(OutcomeCounts& counts, DemandOutcome outcome) {
+  switch (outcome) {
+    case DemandOutcome::kServed: ++counts.served; break;
+    case DemandOutcome::kServedShort: ++counts.served_short; break;
+    case DemandOutcome::kNoSensor: ++counts.no_sensor; break;
+    case DemandOutcome::kMissed: ++counts.missed; break;
+  }
+}
+
+}  // namespace
+
 EpisodeSummary summarize(const std::vector<DemandRecord>& demands, const VisibilityWeights& weights) {
   EpisodeSummary s;
   for (const DemandRecord& d : demands) {
+    count_outcome(s.outcomes, outcome_of(d));
     add_error(s.information, d.error_information);
     add_error(s.optimal_region, d.error_optimal_region);
   }

@@ -52,7 +52,7 @@ std::string demands_csv(const EpisodeResult& result, const Scenario& scenario) {
   std::ostringstream out;
   out << "demand,t,true_x,true_y,true_z,pred_x,pred_y,pred_z,assigned,v_f,v_p,v_n,v_f_true,v_p_true,v_n_true,replans,coordination,left_out,"
          "measured,e_position_information,e_orientation_information,e_position_optimal_region,"
-         "e_orientation_optimal_region,or_guaranteed,inconsistent,rejected\n";
+         "e_orientation_optimal_region,or_guaranteed,inconsistent,rejected,outcome\n";
   for (const DemandRecord& d : result.demands) {
     out << d.demand << ',' << num(d.time) << ',' << num(d.truth.x()) << ',' << num(d.truth.y()) << ','
         << num(d.truth.z()) << ',' << num(d.planned.x()) << ',' << num(d.planned.y()) << ','
@@ -61,7 +61,7 @@ std::string demands_csv(const EpisodeResult& result, const Scenario& scenario) {
         << num(d.v_n_true) << ',' << d.replans << ',' << d.coordination << ',' << d.left_out << ',' << d.measured
         << ',' << error_cells(d.error_information) << ',' << error_cells(d.error_optimal_region) << ','
         << (d.error_optimal_region ? (d.guaranteed ? "yes" : "no") : "") << ',' << d.inconsistent << ','
-        << d.rejected << '\n';
+        << d.rejected << ',' << to_string(outcome_of(d)) << '\n';
   }
   return out.str();
 }
@@ -86,6 +86,8 @@ std::string summary_json(const EpisodeResult& result, const Scenario& scenario, 
   j["dispatcher"] = to_string(system.dispatcher);
   j["seed"] = seed;
   j["demands"] = result.demands.size();
+  j["complete"] = result.ended_early.empty();
+  if (!result.ended_early.empty()) j["ended_early"] = result.ended_early;
   j["k"] = scenario.dispatch.k;
   j["m"] = scenario.schedule.m;
   j["norm"] = to_string(scenario.norm);
@@ -98,6 +100,11 @@ std::string summary_json(const EpisodeResult& result, const Scenario& scenario, 
   j["mean_v_n_true"] = s.mean_v_n_true;
   j["min_v_n_true"] = s.min_v_n_true;
   j["replans"] = s.replans;
+  // Every instant in exactly one outcome: one decided with nobody assigned is not served.
+  j["served"] = s.outcomes.served;
+  j["served_short"] = s.outcomes.served_short;
+  j["no_sensor"] = s.outcomes.no_sensor;
+  j["missed"] = s.outcomes.missed;
   // Estimation errors (seed 002 eqs 20-21) of the method the scenario selects, then of both.
   const ErrorSummary& chosen = scenario.fusion.method == FusionMethod::kInformation ? s.information : s.optimal_region;
   j["fusion_method"] = to_string(scenario.fusion.method);

@@ -38,6 +38,19 @@ class WorldAgent {
   std::optional<TickMessage> tick_without_waiting();
   bool offer_decision(const DecisionMessage& decision);
 
+  // Why the world must not act on `decision`, or nothing. It answers a round not ticked yet
+  // (no genuine dispatcher can answer a tick it never got: acting on it would make every
+  // later decision look late), names a sensor twice in its fusion subset, or assigns more
+  // sensors than the system may fuse (the heuristic's k, the agents' at-most rule). A decision
+  // that is well-formed and within those limits but forged cannot be told apart here: that
+  // takes DDS-Security (docs/security.md).
+  std::optional<std::string> refusal(const DecisionMessage& decision) const { return refusal(decision, rounds_); }
+  // The same against `latest_round` in place of the world's own (thread-safe: reads no state
+  // that changes, for a DDS listener that screens decisions as they come).
+  std::optional<std::string> refusal(const DecisionMessage& decision, std::uint32_t latest_round) const;
+  // The round of the latest tick.
+  std::uint32_t round() const { return rounds_; }
+
   // Readings the world took at a demand instant it serviced since last asked (the fusion
   // subset's members that see the object). In lockstep the caller hands them to the sensor
   // agents and gives the fused estimates back through on_fused() before the next tick.
@@ -86,6 +99,7 @@ class WorldAgent {
   std::uint32_t rounds_ = 0;
   std::uint32_t last_plan_round_ = 0;   // round of the latest PLAN tick
   std::uint32_t applied_round_ = 0;     // round of the latest decision applied
+  size_t fusion_limit_ = 0;             // most sensors one instant may fuse under the system
   std::vector<std::pair<size_t, std::string>> left_out_;  // of the plan in force
   RoundAction last_action_ = RoundAction::kPlan;
   int replans_ = 0;

@@ -66,6 +66,11 @@ class JudgeAgent {
   // `left_out` with the reason: a judge does not take a sensor's word for its reach.
   void screen(const TickMessage& tick, const ForecastMessage& forecast, std::vector<std::optional<ServicePlan>>& first,
               std::vector<std::pair<size_t, std::string>>& left_out) const;
+  // The referee's rules that the first-ranked proposals `first` (as the sensors sent them, before
+  // screen()) break, by the judge's own copy of the rules: the genuine referee's verdict on the
+  // same proposals always agrees, so a "satisfied" that this contradicts is not to be acted on.
+  std::vector<Violation> violations(const TickMessage& tick, const ForecastMessage& forecast,
+                                    const ProposalSet& first) const;
   // Empty when `sensor` can carry out `plan` (any rank) from its state in the tick; else why not.
   std::string infeasibility_of(const TickMessage& tick, const ForecastMessage& forecast, size_t sensor,
                                const ServicePlan& plan) const;

@@ -28,6 +28,10 @@ struct AgentConfig {
   std::uint64_t seed = 1;
   int domain = 0;
   std::string profile;                   // Fast DDS XML profile file, or empty
+  // DDS-Security: the directory deploy/security/make-keys.sh wrote, from which the agent takes
+  // its identity and permissions (docs/security.md); empty: no security. Every agent of a run
+  // uses it or none does (a secured agent never matches an unsecured one).
+  std::string security;
   std::chrono::milliseconds timeout{60000};  // longest wait for a peer, at start or per round
   std::function<bool()> stop = [] { return false; };  // set by a signal handler
 };

@@ -18,10 +18,15 @@ namespace argus::dds {
 // The PROTOCOL_VERSION of idl/argus.idl this build speaks.
 std::uint32_t protocol_version();
 
-// kVolatile: KEEP_ALL, for live readers only. kTransientLocal: the last sample of each instance,
-// for late joiners too. kDurableHistory: every sample, late joiners get them all (a run's
-// overhead observations, from which a restarted tracker rebuilds its track).
-enum class Durability { kVolatile, kTransientLocal, kDurableHistory };
+// kVolatile: KEEP_ALL, for live readers only (benchmarks; no topic of the contract).
+// kTransientLocal: the last sample of each instance, for late joiners too. kDurableHistory:
+// every sample, late joiners get them all (a run's overhead observations, from which a
+// restarted tracker rebuilds its track). kRecentHistory: the round topics; each writer keeps
+// its last `depth` samples (per instance) and sends them to every reader that matches it,
+// also to one it lost for longer than the lease and has found again: what was in flight
+// when the peer was dropped is not lost with it (docs/protocol.md, "Lost peers"). Readers
+// drop the resent samples they already have (Inbox) and those of rounds gone by.
+enum class Durability { kVolatile, kTransientLocal, kDurableHistory, kRecentHistory };
 
 enum class TopicId {
   kTick, kPlanTick, kForecast, kPlanForecast, kDecision, kInForce, kAgentStatus, kWorldStatus, kObservation,
@@ -50,6 +55,7 @@ struct TopicContract {
   const char* name;  // portable
   const char* type;  // the IDL type, as DDS names it
   Durability durability;
+  int depth;  // the writer's history per instance (KEEP_LAST); 0: KEEP_ALL
   std::vector<Party> writers;
   std::vector<Party> readers;
   const char* why;

@@ -15,6 +15,9 @@
 
 #include "argus/core/types.hpp"
 #include "argus/dds/contract.hpp"
+#include "argus/dds/security.hpp"
+
+#include "argus.h"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -38,19 +41,49 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace argus::dds {
 
 class MatchListener;
 
+// The remote participants' names by GUID prefix, as discovery announces them, and the latest
+// ones lost (lease expired) or gone.
+class PeerBook {
+ public:
+  void on_discovery(const eprosima::fastrtps::rtps::ParticipantDiscoveryInfo& info);
+  std::string name_of(const eprosima::fastrtps::rtps::GUID_t& writer) const;
+  std::string lost() const;
+
+ private:
+  static constexpr size_t kLostKept = 16;
+  mutable std::mutex mutex_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> names_;
+  std::deque<std::string> lost_;
+  std::set<std::string> lost_names_;  // dropped and not found again yet
+};
+
+// The process's book of remote participants (every Node of the process writes in it): the
+// participants lost or gone, and when ("argus-sensor-S1 (its lease expired) 12.3 s in; ..."),
+// are what a wait that times out names.
+PeerBook& peer_book();
+
+// Seconds since the first call in this process (the first Node made calls it).
+double seconds_since_node_start();
+
 class Node {
  public:
   // `profile`: a Fast DDS XML file whose participant profile "argus" sets transports and
   // discovery; empty for Fast DDS defaults. The participant is named `name` either way (the
   // name other participants' discovery data and Fast DDS's tools show). Its endpoints are in
-  // `partition` (run_partition(run id); empty: the default partition).
-  Node(int domain, const std::string& name, const std::string& profile, const std::string& partition);
+  // `partition` (run_partition(run id); empty: the default partition). `security`: a directory
+  // that deploy/security/make-keys.sh wrote; the participant then authenticates as agent `name`
+  // with its certificate there and may use only what its permissions grant (docs/security.md).
+  // Empty: no DDS-Security. Throws ArgusError naming the agent and the file when one is missing,
+  // and when Fast DDS refuses the identity (an expired certificate, permissions of another agent).
+  Node(int domain, const std::string& name, const std::string& profile, const std::string& partition,
+       const std::string& security = "");
   ~Node();
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
@@ -62,16 +95,25 @@ class Node {
     return make_topic(name, eprosima::fastdds::dds::TypeSupport(new PubSub()), type_support.getName());
   }
 
-  eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* topic, Durability durability);
+  // `depth`: the writer's history per instance for Durability::kRecentHistory.
+  eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* topic, Durability durability, int depth = 0);
   eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* topic, Durability durability,
                                              eprosima::fastdds::dds::DataReaderListener* listener);
+
+  // Which agent's participant wrote a sample, for the participants security has authorized
+  // (never any without `security`; security.hpp says how far to trust it).
+  const AuthenticatedSenders& senders() const;
+  // Who wrote a sample, for logs: with security the agent its certificate names; without, the
+  // name the writer's participant gives itself, which anyone can choose.
+  std::string sender_of(const eprosima::fastdds::dds::SampleInfo& info) const;
+  std::string sender_of(const eprosima::fastrtps::rtps::GUID_t& writer) const;
 
   // A writer or reader of a topic of the wire contract: its name and durability from the
   // table, its type `PubSub`, which must be the one the table names.
   template <typename PubSub>
   eprosima::fastdds::dds::DataWriter* writer(TopicId topic) {
     const TopicContract& c = checked<PubSub>(topic);
-    return writer(this->topic<PubSub>(c.name), c.durability);
+    return writer(this->topic<PubSub>(c.name), c.durability, c.depth);
   }
   template <typename PubSub>
   eprosima::fastdds::dds::DataReader* reader(TopicId topic, eprosima::fastdds::dds::DataReaderListener* listener) {
@@ -92,6 +134,7 @@ class Node {
   }
 
   std::string name_;
+  bool secured_ = false;
   std::unique_ptr<MatchListener> match_listener_;  // outlives the participant
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
@@ -182,14 +225,32 @@ Doorbell& match_bell();
 template <typename T>
 class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
  public:
+  // Samples waiting at most: when more come the oldest goes (a reader that far behind has lost
+  // its round anyway), so a flood cannot grow an agent's memory (dropped() counts them).
+  static constexpr size_t kCapacity = 4096;
+  // Samples remembered to recognise one that comes again: a writer resends its recent history
+  // to a reader it lost for longer than the lease and found again (Durability::kRecentHistory),
+  // and what the reader already had must not count twice.
+  static constexpr size_t kRemembered = 256;
+
+  // `admit` sees each valid sample with its SampleInfo (the writer) before it is queued; one it
+  // says no to is dropped (`admit` logs why). Set it before the reader is created.
+  using Admission = std::function<bool(const T&, const eprosima::fastdds::dds::SampleInfo&)>;
+  void admit_only(Admission admit) { admit_ = std::move(admit); }
+
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
+      if (!info.valid_data || (admit_ && !admit_(sample, info))) continue;
       {
         std::lock_guard lock(mutex_);
-        queue_.push_back(std::move(sample));
+        if (!first_time(sample)) continue;
+        if (queue_.size() >= kCapacity) {
+          queue_.pop_front();
+          ++dropped_;
+        }
+        queue_.push_back({std::move(sample), info.sample_identity.writer_guid()});
         arrived_.notify_all();
       }
       for (Doorbell* bell : bells_) bell->ring();
@@ -199,16 +260,31 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
   // Also rings `bell` at every sample (each bell added); add them before the reader is created.
   void ring_also(Doorbell* bell) { bells_.push_back(bell); }
 
+  // Samples pushed out by newer ones when kCapacity were waiting.
+  size_t dropped() const {
+    std::lock_guard lock(mutex_);
+    return dropped_;
+  }
+
   // Removes and returns the first queued sample `accept` says yes to, waiting until
   // `deadline`, or until `stop` says so (looked at whenever a sample or the stop request
   // wakes the wait). Samples it says no to stay.
   std::optional<T> take(const std::function<bool(const T&)>& accept, std::chrono::steady_clock::time_point deadline,
                         const std::function<bool()>& stop) {
+    auto found = take_with_writer(accept, deadline, stop);
+    if (!found) return std::nullopt;
+    return std::move(found->first);
+  }
+
+  // take(), with the GUID of the writer that sent the sample (Node::sender_of names it).
+  std::optional<std::pair<T, eprosima::fastrtps::rtps::GUID_t>> take_with_writer(
+      const std::function<bool(const T&)>& accept, std::chrono::steady_clock::time_point deadline,
+      const std::function<bool()>& stop) {
     std::unique_lock lock(mutex_);
     for (;;) {
       for (auto it = queue_.begin(); it != queue_.end(); ++it) {
-        if (!accept(*it)) continue;
-        T found = std::move(*it);
+        if (!accept(it->sample)) continue;
+        std::pair<T, eprosima::fastrtps::rtps::GUID_t> found{std::move(it->sample), it->writer};
         queue_.erase(it);
         return found;
       }
@@ -219,21 +295,42 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
 
   bool has(const std::function<bool(const T&)>& accept) {
     std::lock_guard lock(mutex_);
-    return std::any_of(queue_.begin(), queue_.end(), accept);
+    return std::any_of(queue_.begin(), queue_.end(), [&](const Queued& q) { return accept(q.sample); });
   }
 
   // Drops queued samples `reject` says yes to (another run's, a stale round's).
   size_t discard(const std::function<bool(const T&)>& reject) {
     std::lock_guard lock(mutex_);
     const size_t before = queue_.size();
-    std::erase_if(queue_, reject);
+    std::erase_if(queue_, [&](const Queued& q) { return reject(q.sample); });
     return before - queue_.size();
   }
 
  private:
-  std::mutex mutex_;
+  struct Queued {
+    T sample;
+    eprosima::fastrtps::rtps::GUID_t writer;
+  };
+
+  // Whether `sample` is new, remembering it if so. An agent's status is a state, not an event:
+  // the same state again (a restarted agent ready again) is news, so statuses always pass.
+  bool first_time(const T& sample) {
+    if constexpr (std::is_same_v<T, msg::AgentStatus>) {
+      return true;
+    } else {
+      if (std::find(recent_.begin(), recent_.end(), sample) != recent_.end()) return false;
+      if (recent_.size() >= kRemembered) recent_.pop_front();
+      recent_.push_back(sample);
+      return true;
+    }
+  }
+
+  mutable std::mutex mutex_;
   std::condition_variable arrived_;
-  std::deque<T> queue_;
+  std::deque<Queued> queue_;
+  std::deque<T> recent_;
+  size_t dropped_ = 0;
+  Admission admit_;
   std::vector<Doorbell*> bells_;
   StopWaker waker_{mutex_, arrived_};
 };

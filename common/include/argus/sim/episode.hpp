@@ -14,6 +14,16 @@
 
 namespace argus {
 
+// How a demand instant went, for honest outage figures: an instant decided with an empty fusion
+// subset is not served, and neither is one whose decision never came.
+enum class DemandOutcome {
+  kServed,         // decided, every sensor the plan wanted took part
+  kServedShort,    // decided with some sensors left out (no proposal in time, infeasible, ...)
+  kNoSensor,       // decided, but with an empty fusion subset: nobody looked
+  kMissed,         // no decision for the instant arrived in time (real time)
+};
+std::string to_string(DemandOutcome outcome);
+
 struct DemandRecord {
   int demand = 0;
   double time = 0.0;
@@ -37,6 +47,17 @@ struct DemandRecord {
   bool guaranteed = false;   // Optimal Region found n - n_f intervals meeting on every axis
   std::string inconsistent;  // sensors whose intervals missed Optimal Region's region
   std::string rejected;      // measurements the fusion agent turned away, and why
+  bool missed = false;       // no decision came in time (then `assigned` is empty)
+};
+
+DemandOutcome outcome_of(const DemandRecord& record);
+
+// Instants by outcome; they add up to the episode's demand instants.
+struct OutcomeCounts {
+  size_t served = 0;
+  size_t served_short = 0;
+  size_t no_sensor = 0;
+  size_t missed = 0;
 };
 
 struct SensorRecord {
@@ -65,12 +86,16 @@ struct EpisodeSummary {
   double mean_v_n_true = 0.0;
   double min_v_n_true = 0.0;
   int replans = 0;
+  OutcomeCounts outcomes;
   ErrorSummary information;
   ErrorSummary optimal_region;
 };
 
 struct EpisodeResult {
   std::string system;
+  // Why the run stopped before its last demand instant (a lost peer, a stop request), or
+  // empty: the record then holds the instants served until then.
+  std::string ended_early;
   std::vector<DemandRecord> demands;
   std::vector<SensorRecord> sensors;
   EpisodeSummary summary;

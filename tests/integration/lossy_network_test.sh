@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Lockstep across three network namespaces survives a network that loses peers: the result
+# files equal the single-process run's after
+#   1. an 8 s outage of the sensors' host mid-run, longer than udp-only.xml's 5 s lease: the
+#      peers on both sides drop each other, find each other again, and the round topics'
+#      writers resend what was in flight (Durability::kRecentHistory); the logs must show a
+#      peer lost and found again;
+#   2. 50 % of the frames between hosts dropped for the whole run (nftables on the bridge),
+#      with deploy/dds/lossy-udp.xml (a 30 s lease announced twice a second: with udp-only.xml's
+#      5 s lease the peers are dropped faster than they match and the run never starts).
+# Skips (status 77) where namespaces or nftables are not available (needs root, iproute2, nft).
+# Usage: lossy_network_test.sh SOURCE_DIR AGENTS_DIR ARGUS_SIM ARGUS_LAUNCH DOMAIN
+set -euo pipefail
+src=$1 agents=$(cd "$2" && pwd) sim=$3 launch=$4 domain=$5
+if [ "$(id -u)" -ne 0 ] || ! command -v ip > /dev/null || ! command -v nft > /dev/null ||
+   ! ip netns add "argus-probe-$$" 2> /dev/null; then
+  echo "SKIP: network namespaces or nftables are not available here (needs root, iproute2 and nftables)"
+  exit 77
+fi
+ip netns del "argus-probe-$$"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+scenario=$src/deploy/scenarios/naish2001-straight.yaml
+system=slow-agents seed=4
+"$sim" --scenario "$scenario" --out "$work/single" --seed "$seed" --system "$system" --log-level warn > /dev/null
+
+# Runs the cluster across the namespaces with the environment given (netns-cluster.sh's
+# ARGUS_NETNS_* settings); its agents' logs in DIR/logs. Fails naming the agents' errors.
+run_case() {
+  local dir=$1
+  shift
+  env "$@" ARGUS_NETNS_LOGS="$dir/logs" ARGUS_NETNS_LOG_LEVEL=info ARGUS_LAUNCH="$launch" \
+    timeout 500 "$src/deploy/multihost/netns-cluster.sh" "$scenario" "$system" "$dir/multi" "$seed" "$domain" "$agents" \
+    > "$dir.out" 2>&1 || fail "$dir: $(tail -3 "$dir.out"; grep -h error "$dir"/logs/*.log | head -5)"
+  for file in demands.csv sensors.csv summary.json; do
+    cmp "$work/single/$system/$file" "$dir/multi/$system/$file" || fail "$dir: $system/$file differs from argus-sim's"
+  done
+}
+
+began=$(date +%s)
+run_case "$work/outage" ARGUS_NETNS_OUTAGE=8 ARGUS_NETNS_TIMEOUT=30
+grep -q "is cut off for 8 s" "$work/outage.out" || fail "the outage did not happen: $(cat "$work/outage.out")"
+grep -qh "lost argus-.*: its lease expired" "$work/outage/logs/"*.log || fail "no agent lost a peer during the 8 s outage"
+grep -qh "found argus-.* again" "$work/outage/logs/"*.log || fail "no agent found a lost peer again"
+outage_done=$(date +%s)
+run_case "$work/loss" ARGUS_NETNS_LOSS=50 ARGUS_NETNS_TIMEOUT=120 ARGUS_NETNS_PROFILE="$src/deploy/dds/lossy-udp.xml"
+echo "lockstep over three namespaces: an 8 s outage ($((outage_done - began)) s) and 50 % loss" \
+     "($(($(date +%s) - outage_done)) s) both end with argus-sim's files"

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# A lockstep run under DDS-Security equals the unsecured one, and an intruder without a
+# certificate cannot touch it: deploy/security/make-keys.sh makes the scenario's keys, then
+# argus-launch --security runs seed 002's agents (fast-agents) over UDP while
+# argus-test-intruder, unsecured on the same domain and partition, floods it with decisions that
+# fuse every sensor. The files must equal argus-sim's, and no agent may have heard the intruder
+# at all (nothing of it refused: it was never delivered). Waits on conditions.
+# Usage: secured_run_test.sh ARGUS_LAUNCH ARGUS_SIM ARGUS_CONTRACT INTRUDER SOURCE_DIR DOMAIN
+set -euo pipefail
+launch=$1 sim=$2 contract=$3 intruder=$4 src=$5 domain=$6
+system=fast-agents seed=5
+work=$(mktemp -d)
+cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+sed -e 's/^name: naish2001-straight$/name: naish2001-secured/' "$src/deploy/scenarios/naish2001-straight.yaml" > "$work/s.yaml"
+"$src/deploy/security/make-keys.sh" --contract "$contract" "$work/s.yaml" "$work/keys" > "$work/keys.log" 2>&1 ||
+  fail "make-keys.sh: $(tail -5 "$work/keys.log")"
+"$intruder" decision-over-k --domain "$domain" --partition "argus/naish2001-secured/$system/$seed" --sensors S1,S2,S3,S4 \
+  --profile "$src/deploy/dds/udp-only.xml" 2> "$work/intruder.log" &
+attacker=$!
+code=0
+timeout 240 "$launch" --scenario "$work/s.yaml" --out "$work/multi" --system "$system" --seed "$seed" --domain "$domain" \
+  --timeout 60 --profile "$src/deploy/dds/udp-only.xml" --security "$work/keys" > /dev/null 2> "$work/launch.err" || code=$?
+kill "$attacker" 2> /dev/null || true
+wait "$attacker" 2> /dev/null || true
+[ $code -eq 0 ] || fail "the secured run exited with $code: $(grep -E 'error' "$work/launch.err" | head -5)"
+grep -q "argus-test-intruder: decision-over-k" "$work/intruder.log" || fail "the intruder did not run: $(cat "$work/intruder.log")"
+! grep -q "refused" "$work/launch.err" || fail "a secured agent heard the intruder: $(grep -m3 refused "$work/launch.err")"
+"$sim" --scenario "$work/s.yaml" --out "$work/single" --system "$system" --seed "$seed" --log-level warn > /dev/null
+for file in demands.csv sensors.csv summary.json; do
+  cmp "$work/single/$system/$file" "$work/multi/$system/$file" || fail "$file differs from argus-sim's under security"
+done
+echo "secured lockstep run: equal to argus-sim's; the unsecured intruder was never heard"
