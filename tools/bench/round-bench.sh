@@ -5,14 +5,25 @@
 # kernel (OUT/<system>/agents.json). Cells: the 4-sensor seed-000 cell with m = 3, and a
 # 16-sensor cell with m = 6 made here. Then real-time runs, REALTIME_RUNS (5) of each case,
 # with the demand instants each missed. Prints markdown tables.
-# Usage: [REALTIME_RUNS=N] tools/bench/round-bench.sh [DOMAIN]
+# With SECURE=1 every run is under DDS-Security (keys made here for each scenario by
+# deploy/security/make-keys.sh; the ping-pong stays unsecured, the baseline); set PROFILE to a
+# UDP-only profile for both runs of a comparison (deploy/dds/udp-only.xml).
+# Usage: [REALTIME_RUNS=N] [PROFILE=FILE] [SECURE=1] tools/bench/round-bench.sh [DOMAIN]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 domain=${1:-95}
-build=$root/build
+build=${BUILD:-$root/build}  # BUILD: another build tree
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 profile=${PROFILE:-$root/deploy/dds/loopback.xml}
+
+# The launcher's security flags for SCENARIO: none, or (SECURE=1) its keys, made once.
+security_flags() {
+  [ "${SECURE:-0}" = 1 ] || return 0
+  local keys=$work/keys-$(basename "$1" .yaml)
+  [ -d "$keys" ] || "$root/deploy/security/make-keys.sh" --contract "$build/tools/argus-contract" "$1" "$keys" > /dev/null
+  echo "--security $keys"
+}
 
 # 16 sensors, four per edge, m = 6, from the seed-000 scenario.
 python3 - "$root/deploy/scenarios/naish2001-straight.yaml" "$work/cell16.yaml" <<'PY'
@@ -40,8 +51,9 @@ echo "|---|---|---|---|---|---|---|---|---|"
 for cell in "$root/deploy/scenarios/naish2001-straight.yaml:n = 4, m = 3" "$work/cell16.yaml:n = 16, m = 6"; do
   scenario=${cell%%:*} label=${cell#*:}
   for system in fast fast-agents; do
+    # shellcheck disable=SC2046  # the flags hold no spaces
     "$build/tools/argus-launch" --scenario "$scenario" --out "$work/out" --system "$system" --domain "$domain" \
-      --profile "$profile" --log-level warn > /dev/null
+      --profile "$profile" --log-level warn $(security_flags "$scenario") > /dev/null
     python3 - "$work/out/$system" "$label" "$system" "$ping_median" <<'PY'
 import json, sys
 d, label, system, ping = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
@@ -84,8 +96,9 @@ for run in "rt100:fast:Δ = 10 ms (100/s)" "rt100:fast-agents:Δ = 10 ms (100/s)
   cell=${run%%:*} rest=${run#*:}; system=${rest%%:*} label=${rest#*:}
   for i in $(seq 1 "$runs"); do
     status=0
+    # shellcheck disable=SC2046
     "$build/tools/argus-launch" --scenario "$work/$cell.yaml" --out "$work/$cell.$i" --system "$system" --clock realtime \
-      --domain "$domain" --profile "$profile" --log-level warn > /dev/null 2>&1 || status=$?
+      --domain "$domain" --profile "$profile" --log-level warn $(security_flags "$work/$cell.yaml") > /dev/null 2>&1 || status=$?
     echo "$status" > "$work/$cell.$i/status"
   done
   python3 - "$work/$cell" "$system" "$label" "$runs" <<'PY'

@@ -294,9 +294,8 @@ FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scen
 
 void screen_proposals(Inbox<msg::Proposal>& inbox, const RoundFeed& feed, const std::vector<std::string>& ids,
                       RefusalLog& refusals, const Node* const& node, bool first_only) {
-  inbox.admit_only([&inbox, &feed, &ids, &refusals, &node, first_only](const msg::Proposal& p,
-                                                                       const eprosima::fastdds::dds::SampleInfo& info) {
-    (void)inbox;
+  inbox.admit_only([&feed, &ids, &refusals, &node, first_only](const msg::Proposal& p,
+                                                              const eprosima::fastdds::dds::SampleInfo& info) {
     std::string why;
     if (std::find(ids.begin(), ids.end(), p.sensor()) == ids.end()) why = "sensor '" + p.sensor() + "' is not in the scenario";
     else if (!feed.plausible(p.round()))

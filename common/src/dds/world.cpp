@@ -193,12 +193,11 @@ DecisionMessage admitted(const msg::Decision& wire, const std::vector<std::strin
 }
 
 // Lockstep: the decision for `round`, waiting until the agent's timeout from now. Decisions of
-// earlier rounds (a dispatcher's resend after a lost peer came back) are dropped; refused ones
-// are logged and dropped; neither moves the deadline.
-std::pair<msg::Decision, DecisionMessage> take_decision(Inbox<msg::Decision>& decisions, const WorldAgent& world,
-                                                        std::uint32_t round, const std::vector<std::string>& ids,
-                                                        const Scenario& scenario, const AgentConfig& config,
-                                                        const std::vector<Match>* peers, spdlog::logger& log) {
+// earlier rounds (a dispatcher's resend after a lost peer came back) are dropped without
+// moving the deadline; refused ones never got into the inbox (decision_refusal).
+std::pair<msg::Decision, DecisionMessage> take_decision(Inbox<msg::Decision>& decisions, std::uint32_t round,
+                                                        const std::vector<std::string>& ids, const Scenario& scenario,
+                                                        const AgentConfig& config, const std::vector<Match>* peers) {
   const std::string what = std::string(agent_based(scenario, config) ? "the judge's" : "the coordinator's") +
                            " decision for round " + std::to_string(round);
   const auto deadline = Clock::now() + config.timeout;
@@ -343,7 +342,7 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
       if (!tick) break;
       const auto sent = Clock::now();
       tick_writers.publish_tick(to_wire(*tick));
-      const auto [wire, decision] = take_decision(decisions, world, tick->round, ids, scenario, config, &needed, log);
+      const auto [wire, decision] = take_decision(decisions, tick->round, ids, scenario, config, &needed);
       latencies_us[tick->round] = std::chrono::duration<double, std::micro>(Clock::now() - sent).count();
       if (tick->action == RoundAction::kPlan) plan_rounds.insert(tick->round);
       world.on_decision(decision);
