@@ -220,6 +220,8 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   const std::string name = "sensor:" + sensor_id;
   RoundFeed feed;
   Inbox<msg::RankRequest> requests;
+  // Every sensor agent hears every request; only its own are queued (or wake it).
+  requests.admit_only([&](const msg::RankRequest& r, const eprosima::fastdds::dds::SampleInfo&) { return r.sensor() == sensor_id; });
   Doorbell request_or_tick;  // between rounds a sensor agent waits for either
   requests.ring_also(&request_or_tick);
   feed.ticks.ring_also(&request_or_tick);
