@@ -20,9 +20,18 @@ sed -e 's/^name: naish2001-straight$/name: naish2001-secured/' "$src/deploy/scen
 "$intruder" decision-over-k --domain "$domain" --partition "argus/naish2001-secured/$system/$seed" --sensors S1,S2,S3,S4 \
   --profile "$src/deploy/dds/udp-only.xml" 2> "$work/intruder.log" &
 attacker=$!
-code=0
-timeout 240 "$launch" --scenario "$work/s.yaml" --out "$work/multi" --system "$system" --seed "$seed" --domain "$domain" \
-  --timeout 60 --profile "$src/deploy/dds/udp-only.xml" --security "$work/keys" > /dev/null 2> "$work/launch.err" || code=$?
+# Fast DDS 2.9.1 sometimes never completes one pair's handshake at start-up even with the
+# agents a second apart (docs/security.md, "Known problem"): the run then fails at its start-up
+# wait, before any round, naming the endpoints still short. Only that failure is tried again,
+# up to three times in all; any other fails the test at once.
+for attempt in 1 2 3; do
+  code=0
+  timeout 240 "$launch" --scenario "$work/s.yaml" --out "$work/multi" --system "$system" --seed "$seed" --domain "$domain" \
+    --timeout 30 --profile "$src/deploy/dds/udp-only.xml" --security "$work/keys" > /dev/null 2> "$work/launch.err" || code=$?
+  [ $code -ne 0 ] && ! grep -q "every agent ready" "$work/launch.err" && grep -q "waiting: .* to match" "$work/launch.err" || break
+  echo "attempt $attempt: the secured agents did not all match at start-up (Fast DDS 2.9.1's stalled handshake); again"
+  pkill -f -- "--domain $domain .*--security" 2> /dev/null || true
+done
 kill "$attacker" 2> /dev/null || true
 wait "$attacker" 2> /dev/null || true
 [ $code -eq 0 ] || fail "the secured run exited with $code: $(grep -E 'error' "$work/launch.err" | head -5)"
