@@ -19,6 +19,21 @@ namespace argus::dds {
 
 using Clock = std::chrono::steady_clock;
 
+// Starts `args[0]` with `args`, its stdout and stderr in the file `log`; the child's pid, or -1.
+inline pid_t spawn_logged(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
 class AgentProcess {
  public:
   // `exe` with --scenario, --system, seed 1, --domain, a 20 s timeout and info logs, plus `extra`.
@@ -28,15 +43,7 @@ class AgentProcess {
     std::vector<std::string> args{exe, "--scenario", scenario, "--system", system, "--seed", "1", "--domain",
                                   std::to_string(domain), "--timeout", "20", "--log-level", "info"};
     args.insert(args.end(), extra.begin(), extra.end());
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    if (posix_spawn(&pid_, exe.c_str(), &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
+    pid_ = spawn_logged(args, log);
   }
   ~AgentProcess() {
     if (pid_ > 0 && !exited_) {

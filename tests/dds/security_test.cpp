@@ -9,6 +9,7 @@
 // own, as agents are. DDS domains 150-156; partitions carry this process's id, so that parallel
 // runs never meet.
 
+#include "agent_process.hpp"
 #include "argus/dds/contract.hpp"
 #include "argus/dds/node.hpp"
 #include "argus/dds/security.hpp"
@@ -31,7 +32,6 @@
 #include <thread>
 #include <unistd.h>
 
-extern char** environ;
 
 namespace argus::dds {
 namespace {
@@ -304,15 +304,7 @@ class Peer {
     const std::string self = fs::read_symlink("/proc/self/exe").string();
     std::vector<std::string> all{self, "--peer-write"};
     all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    if (posix_spawn(&pid_, self.c_str(), &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
+    pid_ = spawn_logged(all, log);
   }
   ~Peer() {
     if (pid_ <= 0) return;

@@ -7,7 +7,9 @@
 #      peer lost and found again;
 #   2. 50 % of the frames between hosts dropped for the whole run (nftables on the bridge),
 #      with deploy/dds/lossy-udp.xml (a 30 s lease announced twice a second: with udp-only.xml's
-#      5 s lease the peers are dropped faster than they match and the run never starts).
+#      5 s lease the peers are dropped faster than they match and the run never starts). Start-up
+#      at 50 % loss took 53 s alone and once more than 120 s with the whole suite beside it: the
+#      agents wait up to 300 s for a peer here.
 # Skips (status 77) where namespaces or nftables are not available (needs root, iproute2, nft).
 # Usage: lossy_network_test.sh SOURCE_DIR AGENTS_DIR ARGUS_SIM ARGUS_LAUNCH DOMAIN
 set -euo pipefail
@@ -44,6 +46,6 @@ grep -q "is cut off for 8 s" "$work/outage.out" || fail "the outage did not happ
 grep -qh "lost argus-.*: its lease expired" "$work/outage/logs/"*.log || fail "no agent lost a peer during the 8 s outage"
 grep -qh "found argus-.* again" "$work/outage/logs/"*.log || fail "no agent found a lost peer again"
 outage_done=$(date +%s)
-run_case "$work/loss" ARGUS_NETNS_LOSS=50 ARGUS_NETNS_TIMEOUT=120 ARGUS_NETNS_PROFILE="$src/deploy/dds/lossy-udp.xml"
+run_case "$work/loss" ARGUS_NETNS_LOSS=50 ARGUS_NETNS_TIMEOUT=300 ARGUS_NETNS_PROFILE="$src/deploy/dds/lossy-udp.xml"
 echo "lockstep over three namespaces: an 8 s outage ($((outage_done - began)) s) and 50 % loss" \
      "($(($(date +%s) - outage_done)) s) both end with argus-sim's files"

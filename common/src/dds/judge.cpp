@@ -118,9 +118,7 @@ std::optional<std::pair<msg::Verdict, eprosima::fastrtps::rtps::GUID_t>> verdict
   const auto matches = [&](const msg::Verdict& m) { return m.round() == round; };
   auto verdict = link.verdicts.take_with_writer(matches, deadline.value_or(Clock::now() + link.config.timeout), link.config.stop);
   if (!verdict && !deadline)
-    throw ArgusError((link.config.stop() ? "stopped while waiting for " : "timed out after " +
-                      std::to_string(link.config.timeout.count()) + " ms waiting for ") +
-                     std::string("the referee's verdict for round ") + std::to_string(round));
+    throw ArgusError(wait_failure(link.config, "the referee's verdict for round " + std::to_string(round)));
   return verdict;
 }
 

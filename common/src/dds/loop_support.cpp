@@ -2,12 +2,7 @@
 
 #include "loop_support.hpp"
 
-#include <time.h>
-#include <unistd.h>
-
 #include <cctype>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <thread>
 
@@ -48,9 +43,7 @@ std::optional<msg::Forecast> forecast_unless_overtaken(RoundFeed& feed, const ms
     if (feed.ticks.has(newer_tick)) return std::nullopt;
     feed.arrivals.wait(seen, deadline);  // until a forecast, a tick or the stop request
   }
-  throw ArgusError((config.stop() ? "stopped while waiting for " : "timed out after " +
-                    std::to_string(config.timeout.count()) + " ms waiting for ") +
-                   std::string("the tracker's forecast for round ") + std::to_string(round));
+  throw ArgusError(wait_failure(config, "the tracker's forecast for round " + std::to_string(round)));
 }
 
 }  // namespace
@@ -120,26 +113,6 @@ Match match_of(DataReader* reader, TopicId topic, const ClusterShape& shape) {
   return match_of(reader, writers_of(topic, shape));
 }
 
-// From the kernel's start time of this process in /proc/self/stat against CLOCK_BOOTTIME, the
-// clock it counts in (10 ms resolution). argus-launch starts the world first, so the world's
-// figure is the cluster's start-up time as far as 10 ms go; a world started by hand counts
-// from its own start.
-double seconds_since_process_start() {
-  std::ifstream stat("/proc/self/stat");
-  std::string line;
-  std::getline(stat, line);
-  // Field 22 (starttime); the command name (field 2) is in parentheses and may hold spaces.
-  std::istringstream rest(line.substr(line.rfind(')') + 2));
-  std::string field;
-  for (int i = 3; i < 22 && rest >> field; ++i) {
-  }
-  unsigned long long start_ticks = 0;
-  if (!(rest >> start_ticks)) return -1.0;
-  timespec now{};
-  clock_gettime(CLOCK_BOOTTIME, &now);
-  const double ticks_per_s = static_cast<double>(sysconf(_SC_CLK_TCK));
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec) - static_cast<double>(start_ticks) / ticks_per_s;
-}
 
 namespace {
 
@@ -157,7 +130,6 @@ std::string refusal_kind(const std::string& sender, const std::string& what) {
 
 void RefusalLog::refuse(const std::string& sender, const std::string& what) {
   std::lock_guard lock(mutex_);
-  ++total_;
   std::string key = refusal_kind(sender, what);
   if (by_kind_.size() >= kKindsKept && !by_kind_.count(key)) key = "other kinds";
   const size_t n = ++by_kind_[key];
@@ -165,9 +137,9 @@ void RefusalLog::refuse(const std::string& sender, const std::string& what) {
   else if (n % kEvery == 0) log_.warn("refused {} such messages from {} so far (the latest: {})", n, sender, what);
 }
 
-size_t RefusalLog::refused() const {
-  std::lock_guard lock(mutex_);
-  return total_;
+std::string wait_failure(const AgentConfig& config, const std::string& what) {
+  return (config.stop() ? "stopped while waiting for " : "timed out after " + std::to_string(config.timeout.count()) +
+                                                             " ms waiting for ") + what;
 }
 
 std::string unmatched(const std::vector<Match>& matches) {

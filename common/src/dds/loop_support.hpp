@@ -49,7 +49,6 @@ class RefusalLog {
  public:
   explicit RefusalLog(spdlog::logger& log) : log_(log) {}
   void refuse(const std::string& sender, const std::string& what);
-  size_t refused() const;
 
  private:
   static constexpr size_t kVerbatim = 5;
@@ -58,14 +57,14 @@ class RefusalLog {
   spdlog::logger& log_;
   mutable std::mutex mutex_;
   std::map<std::string, size_t> by_kind_;
-  size_t total_ = 0;
 };
+
+// Why a wait for `what` ended without it: "timed out after N ms waiting for ..." or "stopped
+// while waiting for ...".
+std::string wait_failure(const AgentConfig& config, const std::string& what);
 
 // The matches that do not hold now ("argus/decision reader: 0 of 1 matched; ..."), or empty.
 std::string unmatched(const std::vector<Match>& matches);
-
-// Seconds since this process started (for the time a peer was lost).
-double seconds_since_process_start();
 
 // The first queued sample `accept` takes, waiting up to the agent's timeout (or until
 // `deadline`, one timeout from when a longer wait began); throws naming `what` it waited for
@@ -77,8 +76,7 @@ T take_or_throw(Inbox<T>& inbox, const std::function<bool(const T&)>& accept, co
                 std::optional<Clock::time_point> deadline = std::nullopt) {
   auto sample = inbox.take(accept, deadline.value_or(Clock::now() + config.timeout), config.stop);
   if (!sample) {
-    std::string why = (config.stop() ? "stopped while waiting for " : "timed out after " +
-                       std::to_string(config.timeout.count()) + " ms waiting for ") + what;
+    std::string why = wait_failure(config, what);
     if (peers && !config.stop()) {
       const std::string short_ones = unmatched(*peers);
       why += short_ones.empty() ? " (every peer is matched: the sample was lost on the way)" : " (not matched now: " + short_ones + ")";

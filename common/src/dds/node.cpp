@@ -13,7 +13,11 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <time.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <fstream>
 #include <sstream>
 
 namespace argus::dds {
@@ -106,7 +110,7 @@ void PeerBook::on_discovery(const eprosima::fastrtps::rtps::ParticipantDiscovery
       names_.erase(info.info.m_guid.guidPrefix);
       const bool dropped = info.status == Status::DROPPED_PARTICIPANT;
       lost_.push_back(name + (dropped ? " (its lease expired) " : " (it left) ") +
-                      fmt::format("{:.1f}", seconds_since_node_start()) + " s in");
+                      fmt::format("{:.1f}", seconds_since_process_start()) + " s into the run");
       if (lost_.size() > kLostKept) lost_.pop_front();
       // Only a lease that expired is news: leaving at the end of a run is what agents do.
       if (dropped) {
@@ -168,7 +172,6 @@ std::string refused_identity(const std::string& dir, const std::string& name) {
 Node::Node(int domain, const std::string& name, const std::string& profile, const std::string& partition,
            const std::string& security)
     : name_(name), secured_(!security.empty()), match_listener_(std::make_unique<MatchListener>()) {
-  seconds_since_node_start();  // the clock of lost_peers() starts with the first node
   if (domain < 0 || domain > 232) throw ArgusError("DDS: domain id must be in [0, 232] (got " + std::to_string(domain) + ")");
   auto* factory = DomainParticipantFactory::get_instance();
   DomainParticipantQos qos = profile.empty() ? PARTICIPANT_QOS_DEFAULT : profile_qos(profile);
@@ -302,9 +305,25 @@ std::string Node::sender_of(const eprosima::fastrtps::rtps::GUID_t& writer) cons
   return peer_book().name_of(writer) + " (by the name it gives itself)";
 }
 
-double seconds_since_node_start() {
-  static const auto start = std::chrono::steady_clock::now();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+// From the kernel's start time of this process in /proc/self/stat against CLOCK_BOOTTIME, the
+// clock it counts in (10 ms resolution). argus-launch starts the world first, so the world's
+// figure is the cluster's start-up time as far as 10 ms go; a world started by hand counts
+// from its own start.
+double seconds_since_process_start() {
+  std::ifstream stat("/proc/self/stat");
+  std::string line;
+  std::getline(stat, line);
+  // Field 22 (starttime); the command name (field 2) is in parentheses and may hold spaces.
+  std::istringstream rest(line.substr(line.rfind(')') + 2));
+  std::string field;
+  for (int i = 3; i < 22 && rest >> field; ++i) {
+  }
+  unsigned long long start_ticks = 0;
+  if (!(rest >> start_ticks)) return -1.0;
+  timespec now{};
+  clock_gettime(CLOCK_BOOTTIME, &now);
+  const double ticks_per_s = static_cast<double>(sysconf(_SC_CLK_TCK));
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec) - static_cast<double>(start_ticks) / ticks_per_s;
 }
 
 int matched(DataWriter* writer) {

@@ -7,9 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <time.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -17,7 +14,6 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -187,11 +183,6 @@ std::optional<std::string> decision_refusal(const msg::Decision& wire, const Wor
   }
 }
 
-// The decision, screened when it came (decision_refusal), as the world applies it.
-DecisionMessage admitted(const msg::Decision& wire, const std::vector<std::string>& ids, const Scenario& scenario) {
-  return from_wire(wire, ids, scenario.dimension);
-}
-
 // Lockstep: the decision for `round`, waiting until the agent's timeout from now. Decisions of
 // earlier rounds (a dispatcher's resend after a lost peer came back) are dropped without
 // moving the deadline; refused ones never got into the inbox (decision_refusal).
@@ -205,7 +196,7 @@ std::pair<msg::Decision, DecisionMessage> take_decision(Inbox<msg::Decision>& de
     const msg::Decision wire =
         take_or_throw<msg::Decision>(decisions, [](const msg::Decision&) { return true; }, config, what, peers, deadline);
     if (wire.round() < round) continue;  // a resend of an earlier round's
-    return {wire, admitted(wire, ids, scenario)};
+    return {wire, from_wire(wire, ids, scenario.dimension)};  // screened as it came
   }
 }
 
@@ -219,7 +210,7 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks
   std::uint32_t rounds = 0, applied = 0, stale = 0;
   auto apply_arrived = [&] {
     while (auto d = decisions.take([](const msg::Decision&) { return true; }, Clock::now(), config.stop)) {
-      const bool taken = world.offer_decision(admitted(*d, ids, scenario));
+      const bool taken = world.offer_decision(from_wire(*d, ids, scenario.dimension));  // screened as it came
       if (taken && in_force) publish(in_force, *d);
       (taken ? applied : stale) += 1;
     }

@@ -29,6 +29,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -65,12 +67,13 @@ class PeerBook {
 };
 
 // The process's book of remote participants (every Node of the process writes in it): the
-// participants lost or gone, and when ("argus-sensor-S1 (its lease expired) 12.3 s in; ..."),
-// are what a wait that times out names.
+// participants lost or gone, and when ("argus-sensor-S1 (its lease expired) 12.3 s into the
+// run; ..."), are what a wait that times out names.
 PeerBook& peer_book();
 
-// Seconds since the first call in this process (the first Node made calls it).
-double seconds_since_node_start();
+// Seconds since this process started, from the kernel (10 ms resolution): argus-launch starts
+// the world first, so the world's figure is the cluster's time.
+double seconds_since_process_start();
 
 class Node {
  public:
@@ -226,7 +229,8 @@ template <typename T>
 class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
  public:
   // Samples waiting at most: when more come the oldest goes (a reader that far behind has lost
-  // its round anyway), so a flood cannot grow an agent's memory (dropped() counts them).
+  // its round anyway), so a flood cannot grow an agent's memory; the first drop and every
+  // thousandth are logged.
   static constexpr size_t kCapacity = 4096;
   // Samples remembered to recognise one that comes again: a writer resends its recent history
   // to a reader it lost for longer than the lease and found again (Durability::kRecentHistory),
@@ -248,7 +252,8 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
         if (!first_time(sample)) continue;
         if (queue_.size() >= kCapacity) {
           queue_.pop_front();
-          ++dropped_;
+          if (dropped_++ % 1000 == 0)
+            spdlog::warn("an inbox of {} samples is full: {} oldest dropped so far", kCapacity, dropped_);
         }
         queue_.push_back({std::move(sample), info.sample_identity.writer_guid()});
         arrived_.notify_all();
@@ -259,12 +264,6 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
 
   // Also rings `bell` at every sample (each bell added); add them before the reader is created.
   void ring_also(Doorbell* bell) { bells_.push_back(bell); }
-
-  // Samples pushed out by newer ones when kCapacity were waiting.
-  size_t dropped() const {
-    std::lock_guard lock(mutex_);
-    return dropped_;
-  }
 
   // Removes and returns the first queued sample `accept` says yes to, waiting until
   // `deadline`, or until `stop` says so (looked at whenever a sample or the stop request
