@@ -15,6 +15,7 @@
 #   ARGUS_NETNS_LOSS=N drops N % of the frames crossing the bridge, both ways (nftables);
 #   ARGUS_NETNS_OUTAGE=S takes the sensors' host off the bridge for S seconds once the run is
 #   under way (the world has seen every agent ready), then puts it back;
+#   ARGUS_NETNS_CLOCK=realtime runs on the wall clock (default lockstep);
 #   ARGUS_NETNS_PROFILE (default deploy/dds/udp-only.xml), ARGUS_NETNS_LOG_LEVEL (default warn),
 #   ARGUS_NETNS_LOGS=DIR: each agent's stderr in DIR/<role>[-<n>].log instead of this script's.
 set -euo pipefail
@@ -100,7 +101,7 @@ while read -r role command; do
   # shellcheck disable=SC2086  # the launcher's arguments contain no spaces
   ip netns exec "argus-$host-$tag" $command 2>> "$log" & pids+=($!)
 done < <("$launch" --print-commands --scenario "$scenario" --system "$system" --out "$out" --seed "$seed" \
-           --domain "$domain" --profile "$profile" --timeout "${ARGUS_NETNS_TIMEOUT:-30}" \
+           --domain "$domain" --profile "$profile" --timeout "${ARGUS_NETNS_TIMEOUT:-30}" --clock "${ARGUS_NETNS_CLOCK:-lockstep}" \
            --log-level "${ARGUS_NETNS_LOG_LEVEL:-warn}" --bin-dir "$bin")
 [ ${#pids[@]} -gt 0 ] || { echo "netns-cluster: the launcher named no agents" >&2; exit 1; }
 cutter=

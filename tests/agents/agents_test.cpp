@@ -61,6 +61,26 @@ TEST(Agents, WorldRefusesDecisionsNoDispatcherCouldSend) {
   }
 }
 
+// max_rounds bounds what a tick from the network may claim: no genuine run may go past it, and
+// it must not be loose by orders of magnitude (a flood of rounds just under it would sit queued).
+TEST(Agents, NoRunTicksMoreRoundsThanMaxRounds) {
+  for (const std::string name : {"naish2001-straight", "naish2001-parabolic", "bakhtari2008-sim"}) {
+    const Scenario s = shipped(name);
+    const SystemSpec& system = s.systems.front();
+    WorldAgent world(s, system, 1);
+    TrackerAgent tracker(s);
+    CoordinatorAgent coordinator(s, system);
+    FusionAgent fusion(s);
+    while (const auto tick = world.next_tick()) {
+      fuse_pending_readings(world, fusion);
+      world.on_decision(coordinator.on_round(*tick, tracker.on_tick(*tick)));
+    }
+    const std::uint32_t finish = world.round() + 1;
+    EXPECT_LE(finish, max_rounds(s)) << name;
+    EXPECT_GE(finish * 3, max_rounds(s)) << name << ": the bound is loose";
+  }
+}
+
 TEST(Agents, TrackerNeedsAnObservationFirst) {
   const Scenario s = shipped("naish2001-straight");
   TrackerAgent tracker(s);

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 namespace argus::dds {
 namespace {
 
@@ -78,6 +81,15 @@ TEST(Convert, BadTicksForecastsAndProposalsAreRefused) {
   tick.states = {RailState{}, RailState{}};
   EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 3); }).find("tick of round 3: carries 2 sensor states for 3 sensors"),
             std::string::npos);
+  tick.states.push_back(RailState{std::nan(""), 0.0, 0.0});
+  EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 3); }).find("tick of round 3: a sensor state holds a non-finite number"),
+            std::string::npos);
+  tick.states.pop_back();
+  tick.time = std::numeric_limits<double>::infinity();
+  EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 2); }).find("its time is not a finite number"), std::string::npos);
+  tick.time = 1.0;
+  tick.observation = Vec3(0.1, std::nan(""), 0.0);
+  EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 2); }).find("its observation holds a non-finite number"), std::string::npos);
   msg::Forecast empty;
   empty.round(4);
   EXPECT_NE(error_of([&] { from_wire(empty, 2); }).find("forecast of round 4: has an empty horizon"), std::string::npos);

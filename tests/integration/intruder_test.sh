@@ -3,66 +3,97 @@
 # publishing what no genuine agent would while a lockstep run goes on. Every attack must be
 # refused and logged with the intruder named, the run must end with status 0 and files equal to
 # argus-sim's, and a flood must not grow the agents it floods:
-#   decision-unknown-sensor, decision-future-round, decision-over-k   (the world refuses them)
+#   forged decisions: an unknown sensor, a far-future round, more sensors fused than allowed
+#                       (the world refuses them)
 #   verdict-satisfied   (seed 002's judge, `judge: iddfs`, which acts on "satisfied", checks it)
-#   proposal-flood      (proposals of an unknown sensor for far-future rounds, as fast as the
-#                        intruder can write: the judge and the referee refuse them as they come)
+#   floods of every agent, as fast as the intruder can write: proposals, ticks, forecasts,
+#                       measurements, readings, fused estimates, rank requests (seed 002's
+#                       system), pose requests and offers (seed 000's heuristic); each agent
+#                       refuses them as they come, before they are queued
 # What is not refused here, a well-formed decision for the round in progress, takes
 # DDS-Security (docs/security.md; tests/dds/security_test.cpp). Waits on conditions.
 # Usage: intruder_test.sh ARGUS_LAUNCH ARGUS_SIM INTRUDER SOURCE_DIR DOMAIN
 set -euo pipefail
 launch=$1 sim=$2 intruder=$3 src=$4 domain=$5
-seed=5 system=fast-agents
+seed=5
 max_rss_mb=60  # every agent stays under this however long the flood (about 20-25 MB without one)
 work=$(mktemp -d)
 cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 
-# $work/NAME.yaml: the straight-line scenario named NAME, seed 002's judge if JUDGE is iddfs.
+# $work/NAME.yaml: the straight-line scenario named NAME, seed 002's judge if JUDGE is iddfs, with
+# DEMANDS demand instants (the floods: a run that lasts while they pile up).
 scenario_copy() {
-  local name=$1 judge=$2 out=$work/$1.yaml
-  sed -e "s/^name: naish2001-straight$/name: $name/" "$src/deploy/scenarios/naish2001-straight.yaml" > "$out"
+  local name=$1 judge=$2 demands=$3 out=$work/$1.yaml
+  long_scenario "$name" "$src" "$out" "$demands"
   if [ "$judge" = iddfs ]; then
     sed -i 's/agents: {rules: \[at-least-one-per-instant, at-most-k-per-instant\]}/agents: {rules: [at-least-one-per-instant, at-most-k-per-instant], judge: iddfs}/' "$out"
     grep -q "judge: iddfs" "$out" || fail "could not make $out"
   fi
 }
 
-# One attack: the intruder starts first and runs until the run is over.
+# One run under attack: the intruder starts first with every attack KINDS names (a space-separated
+# list: argus-test-intruder runs them in turns) and keeps on until the run is over; then each
+# PATTERN must be in a refusal naming the intruder.
 attack() {
-  local kind=$1 judge=$2 expect=$3 dir=$work/$1
+  local name=$1 system=$2 judge=$3 kinds=$4 dir=$work/$1 demands=9
+  shift 4
   mkdir -p "$dir"
-  scenario_copy "intruded-$kind" "$judge"
-  local scenario=$work/intruded-$kind.yaml
-  "$intruder" "$kind" --domain "$domain" --partition "argus/intruded-$kind/$system/$seed" --sensors S1,S2,S3,S4 \
+  case $kinds in *-flood*) demands=60 ;; esac
+  scenario_copy "intruded-$name" "$judge" "$demands"
+  local scenario=$work/intruded-$name.yaml
+  # shellcheck disable=SC2086  # KINDS is a list of words
+  "$intruder" $kinds --domain "$domain" --partition "argus/intruded-$name/$system/$seed" --sensors S1,S2,S3,S4 \
     2> "$dir/intruder.log" &
   local attacker=$!
   local code=0
-  timeout 120 "$launch" --scenario "$scenario" --out "$dir/multi" --system "$system" --seed "$seed" --domain "$domain" \
-    --timeout 30 > /dev/null 2> "$dir/launch.err" || code=$?
+  timeout 240 "$launch" --scenario "$scenario" --out "$dir/multi" --system "$system" --seed "$seed" --domain "$domain" \
+    --timeout 60 > /dev/null 2> "$dir/launch.err" || code=$?
   kill "$attacker" 2> /dev/null || true
   wait "$attacker" 2> /dev/null || true
-  [ $code -eq 0 ] || fail "$kind: argus-launch exited with $code: $(grep -E 'error' "$dir/launch.err" | head -5)"
-  grep -q "argus-test-intruder: $kind" "$dir/intruder.log" || fail "$kind: the intruder did not run: $(cat "$dir/intruder.log")"
-  grep -q "refused $expect.*from argus-intruder" "$dir/launch.err" ||
-    fail "$kind: no refusal of $expect naming argus-intruder: $(grep -m3 refused "$dir/launch.err")"
+  [ $code -eq 0 ] || fail "$name: argus-launch exited with $code: $(grep -E 'error' "$dir/launch.err" | head -5)"
+  local kind expect
+  for kind in $kinds; do
+    grep -q "argus-test-intruder: $kind" "$dir/intruder.log" || fail "$name: the intruder did not run $kind: $(cat "$dir/intruder.log")"
+  done
+  for expect in "$@"; do
+    grep -q "refused $expect.*from argus-intruder" "$dir/launch.err" ||
+      fail "$name: no refusal of $expect naming argus-intruder: $(grep -m3 refused "$dir/launch.err")"
+  done
   "$sim" --scenario "$scenario" --out "$dir/single" --system "$system" --seed "$seed" --log-level warn > /dev/null
   for file in demands.csv sensors.csv summary.json; do
-    cmp -s "$dir/single/$system/$file" "$dir/multi/$system/$file" || fail "$kind: $file differs from argus-sim's"
+    cmp -s "$dir/single/$system/$file" "$dir/multi/$system/$file" || fail "$name: $file differs from argus-sim's"
   done
-  /usr/bin/python3 - "$dir/multi/$system/agents.json" "$max_rss_mb" <<'EOF' || fail "$kind: an agent grew: $(cat "$dir/multi/$system/agents.json")"
+  /usr/bin/python3 - "$dir/multi/$system/agents.json" "$max_rss_mb" <<'EOF' || fail "$name: an agent grew: $(cat "$dir/multi/$system/agents.json")"
 import json, sys
 limit = float(sys.argv[2]) * 1024
 assert all(a["max_rss_kb"] < limit for a in json.load(open(sys.argv[1])))
 EOF
-  echo "$kind: refused ($(grep -c "refused" "$dir/launch.err") refusal lines), the run equals argus-sim's"
+  echo "$name ($kinds): $(grep -o 'wrote .*' "$dir/intruder.log"), refused ($(grep -c "refused" "$dir/launch.err") refusal" \
+       "lines), the run equals argus-sim's; the largest agent $(/usr/bin/python3 -c 'import json,sys; print(max(a["max_rss_kb"] for a in json.load(open(sys.argv[1]))) // 1024)' "$dir/multi/$system/agents.json") MB"
 }
 
-attack decision-unknown-sensor ours "a decision claiming round .*unknown sensor"
-attack decision-future-round ours "a decision claiming round 4294967295: it answers round 4294967295, which has not been ticked"
-attack decision-over-k ours "a decision claiming round .*: it fuses 4 sensors where the system allows 3"
-attack verdict-satisfied iddfs 'a verdict "satisfied" for round [0-9]*: the first-ranked proposals break'
-
-attack proposal-flood ours "a proposal: sensor 'S99' is not in the scenario"
+attack forged-decisions fast-agents ours "decision-unknown-sensor decision-future-round decision-over-k" \
+  "a decision: round [0-9]*: .*unknown sensor" \
+  "a decision: round 4294967295: it answers round 4294967295, which has not been ticked" \
+  "a decision: round [0-9]*: it fuses 4 sensors where the system allows 3"
+attack verdict-satisfied fast-agents iddfs verdict-satisfied \
+  'a verdict "satisfied" for round [0-9]*: the first-ranked proposals break'
+# Every agent of seed 002's system flooded at once: the world (fused estimates), the tracker
+# (ticks), the judge and the referee (ticks, forecasts, proposals), the sensor agents (ticks,
+# forecasts, readings, rank requests), the data-fusion agent (readings, measurements).
+attack agents-flooded fast-agents ours \
+  "proposal-flood tick-flood forecast-flood measurement-flood readings-flood fused-flood rank-request-flood" \
+  "a proposal: sensor 'S99' is not in the scenario" \
+  "a tick: round [0-9]* is outside the run's rounds" "a tick: tick of round [0-9]*: its time is not a finite number" \
+  "a tick: tick of round [0-9]*: carries 5 sensor states for 4 sensors" \
+  "a forecast: round [0-9]* is ahead of every tick" "a forecast: forecast of round" \
+  "a measurement: .*unknown sensor 'S99'" "a measurement: demand instant [0-9]* is not one of" "readings: " "a fused estimate: " "a rank request: round [0-9]* is ahead of every tick"
+# Seed 000's heuristic flooded: the coordinator (ticks, forecasts, pose offers), the sensor
+# agents (pose requests).
+attack heuristic-flooded slow ours "pose-request-flood pose-offer-flood tick-flood forecast-flood" \
+  "a pose request: round [0-9]* is past the run's last" "a pose offer: sensor 'S99' is not in the scenario" \
+  "a pose offer: round [0-9]* is ahead of every tick" "a tick: " "a forecast: "
 echo "every attack was refused, named its sender, and left the run as argus-sim runs it"

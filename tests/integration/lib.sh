@@ -14,11 +14,11 @@ wait_for_line() {
   fail "no line matching '$pattern' in $log after $seconds s: $(tail -5 "$log" 2> /dev/null)"
 }
 
-# Writes OUT: the straight-line scenario renamed NAME, with 20 demand instants
-# (12 s of wall-clock time in real time).
-long_scenario() {  # NAME SOURCE_DIR OUT
-  local name=$1 src=$2 out=$3
-  sed -e "s/^name: naish2001-straight/name: $name/" -e 's/^  first_demand: 0.6 /  first_demand: 0.6\n  demands: 20\n /' \
+# Writes OUT: the straight-line scenario renamed NAME, with DEMANDS demand instants (default
+# 20: 12 s of wall-clock time in real time; they are 0.6 s apart).
+long_scenario() {  # NAME SOURCE_DIR OUT [DEMANDS]
+  local name=$1 src=$2 out=$3 demands=${4:-20}
+  sed -e "s/^name: naish2001-straight/name: $name/" -e "s/^  first_demand: 0.6 /  first_demand: 0.6\n  demands: $demands\n /" \
     "$src/deploy/scenarios/naish2001-straight.yaml" > "$out"
-  grep -q "demands: 20" "$out" || fail "could not make $out"
+  grep -q "demands: $demands" "$out" || fail "could not make $out"
 }

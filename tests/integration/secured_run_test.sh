@@ -3,8 +3,10 @@
 # certificate cannot touch it: deploy/security/make-keys.sh makes the scenario's keys, then
 # argus-launch --security runs seed 002's agents (fast-agents) over UDP while
 # argus-test-intruder, unsecured on the same domain and partition, floods it with decisions that
-# fuse every sensor. The files must equal argus-sim's, and no agent may have heard the intruder
-# at all (nothing of it refused: it was never delivered). Waits on conditions.
+# fuse every sensor, and a second intruder with sensor S2's own certificate (a stolen key, or a
+# compromised agent) publishes proposals for S1. The files must equal argus-sim's, the first
+# intruder must never have been heard at all (nothing of it refused: it was never delivered),
+# and every proposal of the second must be refused as one S2 wrote for S1. Waits on conditions.
 # Usage: secured_run_test.sh ARGUS_LAUNCH ARGUS_SIM ARGUS_CONTRACT INTRUDER SOURCE_DIR DOMAIN
 set -euo pipefail
 launch=$1 sim=$2 contract=$3 intruder=$4 src=$5 domain=$6
@@ -20,6 +22,10 @@ sed -e 's/^name: naish2001-straight$/name: naish2001-secured/' "$src/deploy/scen
 "$intruder" decision-over-k --domain "$domain" --partition "argus/naish2001-secured/$system/$seed" --sensors S1,S2,S3,S4 \
   --profile "$src/deploy/dds/udp-only.xml" 2> "$work/intruder.log" &
 attacker=$!
+"$intruder" proposal-impersonation --as argus-sensor-S2 --security "$work/keys" --domain "$domain" \
+  --partition "argus/naish2001-secured/$system/$seed" --sensors S1,S2,S3,S4 --profile "$src/deploy/dds/udp-only.xml" \
+  2> "$work/impostor.log" &
+impostor=$!
 # Fast DDS 2.9.1 sometimes never completes one pair's handshake at start-up even with the
 # agents a second apart (docs/security.md, "Known problem"): the run then fails at its start-up
 # wait, before any round, naming the endpoints still short. Only that failure is tried again,
@@ -32,13 +38,17 @@ for attempt in 1 2 3; do
   echo "attempt $attempt: the secured agents did not all match at start-up (Fast DDS 2.9.1's stalled handshake); again"
   pkill -f -- "--domain $domain .*--security" 2> /dev/null || true
 done
-kill "$attacker" 2> /dev/null || true
-wait "$attacker" 2> /dev/null || true
+kill "$attacker" "$impostor" 2> /dev/null || true
+wait "$attacker" "$impostor" 2> /dev/null || true
 [ $code -eq 0 ] || fail "the secured run exited with $code: $(grep -E 'error' "$work/launch.err" | head -5)"
 grep -q "argus-test-intruder: decision-over-k" "$work/intruder.log" || fail "the intruder did not run: $(cat "$work/intruder.log")"
-! grep -q "refused" "$work/launch.err" || fail "a secured agent heard the intruder: $(grep -m3 refused "$work/launch.err")"
+grep -q "argus-test-intruder: proposal-impersonation" "$work/impostor.log" || fail "the impostor did not run: $(cat "$work/impostor.log")"
+impersonation="refused a proposal: it speaks for argus-sensor-S1, but argus-sensor-S2 wrote it from argus-sensor-S2"
+grep -q "$impersonation" "$work/launch.err" || fail "S2's proposals for S1 were not refused: $(grep -m3 refused "$work/launch.err")"
+! grep "refused" "$work/launch.err" | grep -v "a proposal: it speaks for argus-sensor-S1, but argus-sensor-S2 wrote it" ||
+  fail "a secured agent heard the unsecured intruder, or refused something else"
 "$sim" --scenario "$work/s.yaml" --out "$work/single" --system "$system" --seed "$seed" --log-level warn > /dev/null
 for file in demands.csv sensors.csv summary.json; do
   cmp "$work/single/$system/$file" "$work/multi/$system/$file" || fail "$file differs from argus-sim's under security"
 done
-echo "secured lockstep run: equal to argus-sim's; the unsecured intruder was never heard"
+echo "secured lockstep run: equal to argus-sim's; the unsecured intruder was never heard; S2's proposals for S1 were refused"

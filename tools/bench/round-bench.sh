@@ -25,6 +25,22 @@ security_flags() {
   echo "--security $keys"
 }
 
+# argus-launch with ARGS, its log in LOG. Under SECURE=1 a run whose start-up stalled (Fast DDS
+# 2.9.1's handshake that never completes, docs/security.md "Known problem": the agents time out
+# matching before the world saw every agent ready) is tried again, up to three times in all.
+launch() {  # LOG ARGS...
+  local log=$1 attempt status
+  shift
+  for attempt in 1 2 3; do
+    status=0
+    "$build/tools/argus-launch" "$@" > /dev/null 2> "$log" || status=$?
+    [ "$status" -ne 0 ] && [ "${SECURE:-0}" = 1 ] && ! grep -q "every agent ready" "$log" &&
+      grep -q "to match" "$log" || return "$status"
+    echo "attempt $attempt: the secured agents did not all match at start-up; again" >&2
+  done
+  return "$status"
+}
+
 # 16 sensors, four per edge, m = 6, from the seed-000 scenario.
 python3 - "$root/deploy/scenarios/naish2001-straight.yaml" "$work/cell16.yaml" <<'PY'
 import re, sys
@@ -52,8 +68,9 @@ for cell in "$root/deploy/scenarios/naish2001-straight.yaml:n = 4, m = 3" "$work
   scenario=${cell%%:*} label=${cell#*:}
   for system in fast fast-agents; do
     # shellcheck disable=SC2046  # the flags hold no spaces
-    "$build/tools/argus-launch" --scenario "$scenario" --out "$work/out" --system "$system" --domain "$domain" \
-      --profile "$profile" --log-level warn $(security_flags "$scenario") > /dev/null
+    launch "$work/launch.log" --scenario "$scenario" --out "$work/out" --system "$system" --domain "$domain" \
+      --profile "$profile" --log-level warn $(security_flags "$scenario") ||
+      { echo "round-bench: $system on $label failed: $(grep -m3 error "$work/launch.log")" >&2; exit 1; }
     python3 - "$work/out/$system" "$label" "$system" "$ping_median" <<'PY'
 import json, sys
 d, label, system, ping = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
@@ -97,8 +114,8 @@ for run in "rt100:fast:Δ = 10 ms (100/s)" "rt100:fast-agents:Δ = 10 ms (100/s)
   for i in $(seq 1 "$runs"); do
     status=0
     # shellcheck disable=SC2046
-    "$build/tools/argus-launch" --scenario "$work/$cell.yaml" --out "$work/$cell.$i" --system "$system" --clock realtime \
-      --domain "$domain" --profile "$profile" --log-level warn $(security_flags "$work/$cell.yaml") > /dev/null 2>&1 || status=$?
+    launch "$work/launch.log" --scenario "$work/$cell.yaml" --out "$work/$cell.$i" --system "$system" --clock realtime \
+      --domain "$domain" --profile "$profile" --log-level warn $(security_flags "$work/$cell.yaml") || status=$?
     echo "$status" > "$work/$cell.$i/status"
   done
   python3 - "$work/$cell" "$system" "$label" "$runs" <<'PY'

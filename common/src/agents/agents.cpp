@@ -31,6 +31,14 @@ size_t fusion_limit(const SystemSpec& system, size_t k, size_t sensors) {
 
 }  // namespace
 
+std::uint32_t max_rounds(const Scenario& scenario) {
+  const std::vector<double> demands = demand_times(scenario);
+  const double observed_for = demands.back() + scenario.overhead.lead_time;
+  const double observations = std::floor(std::max(0.0, observed_for) * scenario.overhead.rate) + 1.0;
+  const double bound = observations + 2.0 * static_cast<double>(demands.size()) + 2.0;
+  return bound >= 4e9 ? 4000000000u : static_cast<std::uint32_t>(bound);
+}
+
 WorldAgent::WorldAgent(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed)
     : scenario_(scenario),
       cell_(make_cell(scenario, system)),

@@ -125,11 +125,17 @@ TickMessage from_wire(const msg::Tick& w, size_t sensors) {
     case msg::ROUND_FINISH: t.action = RoundAction::kFinish; break;
     default: bad("tick", t.round, "an unknown round action");
   }
+  if (!std::isfinite(t.time)) bad("tick", t.round, "its time is not a finite number");
   if (w.has_observation()) t.observation = local(w.observation());
+  if (t.observation && !t.observation->allFinite()) bad("tick", t.round, "its observation holds a non-finite number");
   t.window_start = w.window_start();
   if (t.action != RoundAction::kFinish && w.states().size() != sensors)
     bad("tick", t.round, "carries " + std::to_string(w.states().size()) + " sensor states for " + std::to_string(sensors) + " sensors");
-  for (const msg::RailState& r : w.states()) t.states.push_back(local(r));
+  for (const msg::RailState& r : w.states()) {
+    t.states.push_back(local(r));
+    if (!std::isfinite(r.u()) || !std::isfinite(r.u_dot()) || !std::isfinite(r.alpha()))
+      bad("tick", t.round, "a sensor state holds a non-finite number");
+  }
   return t;
 }
 

@@ -91,9 +91,18 @@ void run_coordinator(const Scenario& scenario, const AgentConfig& config, spdlog
   const std::string run = run_id(scenario, config);
   const ClusterShape shape = shape_of(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
-  RoundFeed feed;
+  Gate gate(log);
+  RoundFeed feed(gate, scenario);
   Inbox<msg::PoseOffer> offers;
+  gate.guard<msg::PoseOffer>(
+      offers, "a pose offer",
+      [&](const msg::PoseOffer& o, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+        if (std::find(ids.begin(), ids.end(), o.sensor()) == ids.end()) return "sensor '" + o.sensor() + "' is not in the scenario";
+        if (!feed.plausible(o.round())) return "round " + std::to_string(o.round()) + " is ahead of every tick";
+        return gate.not_spoken_by(info, participant_of_sensor(o.sensor()));
+      });
   Node node(config.domain, "argus-coordinator", config.profile, run_partition(run), config.security);
+  gate.attach(node);
   DataWriter* decisions = node.writer<msg::DecisionPubSubType>(TopicId::kDecision);
   DataWriter* status = status_writer(node);
   feed.attach(node);

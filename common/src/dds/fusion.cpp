@@ -3,10 +3,30 @@
 #include "loop_support.hpp"
 
 #include "argus/agents/fusion_agent.hpp"
+#include "argus/sim/episode.hpp"
 
 namespace argus::dds {
 
 namespace {
+
+// Measurements written by their sensor's agent, well-formed, for one of the run's demand instants.
+void guard_measurements(Gate& gate, Inbox<msg::Measurement>& measurements, const Scenario& scenario,
+                        const std::vector<std::string>& ids) {
+  const size_t demands = demand_times(scenario).size();
+  const int dimension = scenario.dimension;
+  gate.guard<msg::Measurement>(
+      measurements, "a measurement",
+      [&gate, &ids, demands, dimension](const msg::Measurement& m,
+                                        const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+        if (m.demand() >= demands) return "demand instant " + std::to_string(m.demand()) + " is not one of the run's " + std::to_string(demands);
+        try {
+          from_wire(m, ids, dimension);
+        } catch (const ArgusError& e) {
+          return std::string(e.what());
+        }
+        return gate.not_spoken_by(info, participant_of_sensor(m.sensor()));
+      });
+}
 
 // Takes the measurements of an opened demand instant into the agent until every sensor read
 // there has answered or `deadline` passes. Measurements of later instants wait in the inbox;
@@ -39,13 +59,18 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
   const ClusterShape shape = shape_of(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
   FusionAgent fusion(scenario);
+  Gate gate(log);
   Doorbell readings_or_end;  // between instants it waits for either
   Inbox<msg::AgentStatus> statuses;
   statuses.ring_also(&readings_or_end);
+  guard_statuses(gate, statuses);
   Inbox<msg::ReadingSet> readings;
   readings.ring_also(&readings_or_end);
+  guard_readings(gate, readings, scenario, ids);
   Inbox<msg::Measurement> measurements;
+  guard_measurements(gate, measurements, scenario, ids);
   Node node(config.domain, "argus-fusion", config.profile, run_partition(run), config.security);
+  gate.attach(node);
   DataWriter* fused = node.writer<msg::FusedEstimatePubSubType>(TopicId::kFused);
   DataWriter* status = status_writer(node);
   DataReader* world_reader = node.reader<msg::AgentStatusPubSubType>(TopicId::kWorldStatus, &statuses);

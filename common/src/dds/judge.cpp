@@ -34,8 +34,7 @@ void resume_from_in_force(JudgeAgent& judge, Latest<msg::Decision>& in_force, co
 struct JudgeLink {
   Inbox<msg::Proposal>& proposals;
   Inbox<msg::Verdict>& verdicts;
-  RefusalLog& refusals;
-  const Node& node;
+  Gate& gate;
   DataWriter* requests;
   const Scenario& scenario;
   const AgentConfig& config;
@@ -146,8 +145,8 @@ DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const T
   // violation costs only a search, which keeps the rules anyway.
   const bool lied = verdict && verdict->first.satisfied() && !broken.empty();
   if (lied)
-    link.refusals.refuse(link.node.sender_of(verdict->second),
-                         "a verdict \"satisfied\" for round " + std::to_string(tick.round) + ": the first-ranked proposals break " +
+    link.gate.refuse(verdict->second,
+                     "a verdict \"satisfied\" for round " + std::to_string(tick.round) + ": the first-ranked proposals break " +
                              broken.front().rule + " (the judge's own check); the judge searches");
   const bool conflict = !verdict || !verdict->first.satisfied() || lied;
   const auto verdict_in = Clock::now();
@@ -173,20 +172,23 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
   const std::string run = run_id(scenario, config);
   const ClusterShape shape = shape_of(scenario, config);
   const std::vector<std::string> ids = sensor_ids(scenario);
-  RoundFeed feed;
-  RefusalLog refusals(log);
-  const Node* senders = nullptr;  // set once the node is made, before any reader
+  Gate gate(log);
+  RoundFeed feed(gate, scenario);
   Inbox<msg::Proposal> proposals;
-  screen_proposals(proposals, feed, ids, refusals, senders, /*first_only=*/false);
+  screen_proposals(proposals, feed, ids, gate, /*first_only=*/false);
   Inbox<msg::Verdict> verdicts;
-  verdicts.admit_only([&](const msg::Verdict& v, const eprosima::fastdds::dds::SampleInfo& info) {
-    if (feed.plausible(v.round())) return true;
-    refusals.refuse(senders->sender_of(info), "a verdict for round " + std::to_string(v.round()) + ", ahead of every tick");
-    return false;
-  });
-  Latest<msg::Decision> in_force([](const msg::Decision&) { return true; });
+  gate.guard<msg::Verdict>(verdicts, "a verdict",
+                           [&](const msg::Verdict& v, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+                             if (!feed.plausible(v.round())) return "round " + std::to_string(v.round()) + " is ahead of every tick";
+                             return gate.not_spoken_by(info, "argus-referee");
+                           });
+  // The decision in force is the world's copy (resume_from_in_force checks its form).
+  Latest<msg::Decision> in_force(gate.admission<msg::Decision>(
+      "a decision in force", [&](const msg::Decision&, const eprosima::fastdds::dds::SampleInfo& info) {
+        return gate.not_spoken_by(info, "argus-world");
+      }));
   Node node(config.domain, "argus-judge", config.profile, run_partition(run), config.security);
-  senders = &node;
+  gate.attach(node);
   DataWriter* decisions = node.writer<msg::DecisionPubSubType>(TopicId::kDecision);
   DataWriter* requests = node.writer<msg::RankRequestPubSubType>(TopicId::kRankRequest);
   DataWriter* status = status_writer(node);
@@ -201,7 +203,7 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
   wait_for_matches(needed, config, "the world, tracker, referee and every sensor agent to match the judge's topics");
   announce(status, "judge", msg::AGENT_READY);
 
-  JudgeLink link{proposals, verdicts, refusals, node, requests, scenario, config, ids,
+  JudgeLink link{proposals, verdicts, gate, requests, scenario, config, ids,
                  scenario.system(config.system).agents.unasked_ranks};
   while (const auto round = next_round(feed, scenario, config, log)) {
     const auto& [tick, forecast] = *round;

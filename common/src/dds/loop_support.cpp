@@ -2,6 +2,9 @@
 
 #include "loop_support.hpp"
 
+#include "argus/agents/agents.hpp"
+
+#include <algorithm>
 #include <cctype>
 #include <string>
 #include <thread>
@@ -264,21 +267,91 @@ FirstProposals first_proposals(Inbox<msg::Proposal>& inbox, const Scenario& scen
   return first;
 }
 
-void screen_proposals(Inbox<msg::Proposal>& inbox, const RoundFeed& feed, const std::vector<std::string>& ids,
-                      RefusalLog& refusals, const Node* const& node, bool first_only) {
-  inbox.admit_only([&feed, &ids, &refusals, &node, first_only](const msg::Proposal& p,
-                                                              const eprosima::fastdds::dds::SampleInfo& info) {
-    std::string why;
-    if (std::find(ids.begin(), ids.end(), p.sensor()) == ids.end()) why = "sensor '" + p.sensor() + "' is not in the scenario";
-    else if (!feed.plausible(p.round()))
-      why = "round " + std::to_string(p.round()) + " is ahead of every tick (the newest: " +
-            std::to_string(feed.newest_tick.load()) + ")";
-    if (!why.empty()) {
-      refusals.refuse(node ? node->sender_of(info) : "an unknown participant", "a proposal: " + why);
-      return false;
+std::string participant_of_sensor(const std::string& sensor_id) { return "argus-sensor-" + sensor_id; }
+
+std::string participant_of_agent(const std::string& status_agent) {
+  std::string name = "argus-" + status_agent;
+  std::replace(name.begin(), name.end(), ':', '-');
+  return name;
+}
+
+std::string dispatcher_participant(const Scenario& scenario, const AgentConfig& config) {
+  return agent_based(scenario, config) ? "argus-judge" : "argus-coordinator";
+}
+
+Gate::Screen<msg::Tick> tick_screen(const Gate& gate, const Scenario& scenario, std::atomic<std::uint32_t>& newest) {
+  const size_t sensors = scenario.sensors.size();
+  const std::uint32_t last = max_rounds(scenario);
+  return [&gate, &newest, sensors, last](const msg::Tick& t, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+    if (auto why = gate.not_spoken_by(info, "argus-world")) return why;
+    if (t.round() == 0 || t.round() > last)
+      return "round " + std::to_string(t.round()) + " is outside the run's rounds (1 to " + std::to_string(last) + ")";
+    try {
+      from_wire(t, sensors);
+    } catch (const ArgusError& e) {
+      return std::string(e.what());
     }
-    return !first_only || p.rank() == 1;
-  });
+    std::uint32_t seen = newest.load();
+    while (t.round() > seen && !newest.compare_exchange_weak(seen, t.round())) {
+    }
+    return std::nullopt;
+  };
+}
+
+void guard_statuses(Gate& gate, Inbox<msg::AgentStatus>& statuses) {
+  gate.guard<msg::AgentStatus>(statuses, "an agent status",
+                               [&gate](const msg::AgentStatus& m, const eprosima::fastdds::dds::SampleInfo& info) {
+                                 return gate.not_spoken_by(info, participant_of_agent(m.agent()));
+                               });
+}
+
+void guard_readings(Gate& gate, Inbox<msg::ReadingSet>& readings, const Scenario& scenario, const std::vector<std::string>& ids) {
+  const size_t demands = demand_times(scenario).size();
+  gate.guard<msg::ReadingSet>(
+      readings, "readings",
+      [&gate, &ids, demands](const msg::ReadingSet& r, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+        if (auto why = gate.not_spoken_by(info, "argus-world")) return why;
+        if (r.demand() >= demands) return "demand instant " + std::to_string(r.demand()) + " is not one of the run's " + std::to_string(demands);
+        try {
+          from_wire(r, ids);
+        } catch (const ArgusError& e) {
+          return std::string(e.what());
+        }
+        return std::nullopt;
+      });
+}
+
+RoundFeed::RoundFeed(Gate& gate, const Scenario& scenario) {
+  ticks.ring_also(&arrivals);
+  forecasts.ring_also(&arrivals);
+  gate.guard<msg::Tick>(ticks, "a tick", tick_screen(gate, scenario, newest_tick));
+  const int dimension = scenario.dimension;
+  gate.guard<msg::Forecast>(forecasts, "a forecast",
+                            [this, &gate, dimension](const msg::Forecast& f, const eprosima::fastdds::dds::SampleInfo& info)
+                                -> std::optional<std::string> {
+                              if (auto why = gate.not_spoken_by(info, "argus-tracker")) return why;
+                              if (!plausible(f.round())) return "round " + std::to_string(f.round()) + " is ahead of every tick";
+                              try {
+                                from_wire(f, dimension);
+                              } catch (const ArgusError& e) {
+                                return std::string(e.what());
+                              }
+                              return std::nullopt;
+                            });
+}
+
+void screen_proposals(Inbox<msg::Proposal>& inbox, const RoundFeed& feed, const std::vector<std::string>& ids, Gate& gate,
+                      bool first_only) {
+  gate.guard<msg::Proposal>(
+      inbox, "a proposal",
+      [&feed, &ids, &gate](const msg::Proposal& p, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+        if (std::find(ids.begin(), ids.end(), p.sensor()) == ids.end()) return "sensor '" + p.sensor() + "' is not in the scenario";
+        if (!feed.plausible(p.round()))
+          return "round " + std::to_string(p.round()) + " is ahead of every tick (the newest: " +
+                 std::to_string(feed.newest_tick.load()) + ")";
+        return gate.not_spoken_by(info, participant_of_sensor(p.sensor()));
+      },
+      [first_only](const msg::Proposal& p) { return !first_only || p.rank() == 1; });
 }
 
 ProposalSet pointers(const std::vector<std::optional<ServicePlan>>& plans) {

@@ -87,7 +87,73 @@ T take_or_throw(Inbox<T>& inbox, const std::function<bool(const T&)>& accept, co
   return *sample;
 }
 
-// The rounds as a dispatching agent hears them: the world's ticks and the tracker's forecasts.
+// An agent's screens: what its inboxes refuse as samples come, before anything is queued,
+// each refusal logged with its sender (RefusalLog), so that no bad message reaches the agent's
+// loop, grows its memory or ends it. Declare it before the inboxes it guards and attach() the
+// Node as soon as it is made: the readers, made after, are the first to deliver anything.
+class Gate {
+ public:
+  // Why a sample must not be acted on, or nothing.
+  template <typename T>
+  using Screen = std::function<std::optional<std::string>(const T&, const eprosima::fastdds::dds::SampleInfo&)>;
+
+  explicit Gate(spdlog::logger& log) : refusals_(log) {}
+  void attach(const Node& node) { node_ = &node; }
+
+  // What an Inbox or a Latest admits: what `screen` finds nothing wrong with. The rest is refused
+  // as "`noun`: reason". Then `wanted`, when given, drops silently what is sound but not this
+  // agent's (another sensor's rank request).
+  template <typename T>
+  std::function<bool(const T&, const eprosima::fastdds::dds::SampleInfo&)> admission(
+      std::string noun, Screen<T> screen, std::function<bool(const T&)> wanted = nullptr) {
+    return [this, noun = std::move(noun), screen = std::move(screen), wanted = std::move(wanted)](
+               const T& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+      if (const auto why = screen(sample, info)) {
+        refuse(info.sample_identity.writer_guid(), noun + ": " + *why);
+        return false;
+      }
+      return !wanted || wanted(sample);
+    };
+  }
+  template <typename T>
+  void guard(Inbox<T>& inbox, std::string noun, Screen<T> screen, std::function<bool(const T&)> wanted = nullptr) {
+    inbox.admit_only(admission<T>(std::move(noun), std::move(screen), std::move(wanted)));
+  }
+
+  // Why the writer of `info` may not speak as `participant` ("argus-sensor-S1"): under
+  // DDS-Security, another agent's (Node::not_spoken_by); without, never.
+  std::optional<std::string> not_spoken_by(const eprosima::fastdds::dds::SampleInfo& info, const std::string& participant) const {
+    return node_ ? node_->not_spoken_by(info, participant) : std::nullopt;
+  }
+  // Refuses what `writer` sent, logging `what`.
+  void refuse(const eprosima::fastrtps::rtps::GUID_t& writer, const std::string& what) {
+    refusals_.refuse(node_ ? node_->sender_of(writer) : "an unknown participant", what);
+  }
+
+ private:
+  RefusalLog refusals_;
+  const Node* node_ = nullptr;
+};
+
+// The participant names of the agents (what DDS-Security's certificates name, docs/security.md).
+std::string participant_of_sensor(const std::string& sensor_id);  // "argus-sensor-S1"
+// The participant of the agent an AgentStatus names ("sensor:S1" -> "argus-sensor-S1", "judge" -> "argus-judge").
+std::string participant_of_agent(const std::string& status_agent);
+// The dispatcher whose decisions the system takes: the judge (seed 002's agents) or the coordinator.
+std::string dispatcher_participant(const Scenario& scenario, const AgentConfig& config);
+
+// The screen of the world's ticks: written by the world, well-formed for the scenario, and of a
+// round the run can have (WorldAgent's max_rounds). `newest` keeps the newest round admitted.
+Gate::Screen<msg::Tick> tick_screen(const Gate& gate, const Scenario& scenario, std::atomic<std::uint32_t>& newest);
+
+// Statuses of the agents (`agent` field) written by those agents (Node::not_spoken_by).
+void guard_statuses(Gate& gate, Inbox<msg::AgentStatus>& statuses);
+// The world's readings: written by the world, well-formed for the cell, of one of its demand
+// instants.
+void guard_readings(Gate& gate, Inbox<msg::ReadingSet>& readings, const Scenario& scenario, const std::vector<std::string>& ids);
+
+// The rounds as a dispatching agent hears them: the world's ticks and the tracker's forecasts,
+// screened as they come (tick_screen; forecasts: the tracker's, well-formed, for a plausible round).
 // Declare it before the Node it attaches to: its inboxes must outlive the readers.
 struct RoundFeed {
   Inbox<msg::Tick> ticks;
@@ -99,16 +165,7 @@ struct RoundFeed {
   // The newest round a tick has announced: what a message may plausibly claim.
   std::atomic<std::uint32_t> newest_tick{0};
 
-  RoundFeed() {
-    ticks.ring_also(&arrivals);
-    forecasts.ring_also(&arrivals);
-    ticks.admit_only([this](const msg::Tick& t, const eprosima::fastdds::dds::SampleInfo&) {
-      std::uint32_t seen = newest_tick.load();
-      while (t.round() > seen && !newest_tick.compare_exchange_weak(seen, t.round())) {
-      }
-      return true;
-    });
-  }
+  RoundFeed(Gate& gate, const Scenario& scenario);
   // Whether a message may claim `round`: not far past the newest tick heard. A sensor agent may
   // hear a tick a moment before this agent, and an agent of the planning rounds alone hears
   // the planning ticks, a frame's worth of rounds apart (12 in the shipped cells), so the
@@ -139,11 +196,11 @@ void publish_round(DataWriter* every, DataWriter* plans, const Message& wire, ms
 }
 
 // Screens proposals as they come (set before the reader is made): one from a sensor the
-// scenario does not have, or for a round far ahead of every tick heard, is refused with its
-// sender (`node`, set once made) and never queued; so are deeper ranks when `first_only`
-// (the referee's), silently.
-void screen_proposals(Inbox<msg::Proposal>& inbox, const RoundFeed& feed, const std::vector<std::string>& ids,
-                      RefusalLog& refusals, const Node* const& node, bool first_only);
+// scenario does not have, for a round far ahead of every tick heard, or (under DDS-Security)
+// not written by its sensor's agent is refused with its sender and never queued; so are
+// deeper ranks when `first_only` (the referee's), silently.
+void screen_proposals(Inbox<msg::Proposal>& inbox, const RoundFeed& feed, const std::vector<std::string>& ids, Gate& gate,
+                      bool first_only);
 
 // The first-ranked proposals of a round, as the referee and the judge collect them.
 struct FirstProposals {

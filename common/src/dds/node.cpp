@@ -305,6 +305,14 @@ std::string Node::sender_of(const eprosima::fastrtps::rtps::GUID_t& writer) cons
   return peer_book().name_of(writer) + " (by the name it gives itself)";
 }
 
+std::optional<std::string> Node::not_spoken_by(const SampleInfo& info, const std::string& participant) const {
+  if (!secured_) return std::nullopt;
+  const auto agent = match_listener_->senders.agent_of(info);
+  if (!agent) return "its writer is not an authorized participant";
+  if (*agent != participant) return "it speaks for " + participant + ", but " + *agent + " wrote it";
+  return std::nullopt;
+}
+
 // From the kernel's start time of this process in /proc/self/stat against CLOCK_BOOTTIME, the
 // clock it counts in (10 ms resolution). argus-launch starts the world first, so the world's
 // figure is the cluster's start-up time as far as 10 ms go; a world started by hand counts

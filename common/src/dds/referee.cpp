@@ -10,14 +10,13 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   const RefereeAgent referee(scenario, scenario.system(config.system));
   const std::string run = run_id(scenario, config);
   const ClusterShape shape = shape_of(scenario, config);
-  RoundFeed feed;
+  Gate gate(log);
+  RoundFeed feed(gate, scenario);
   const std::vector<std::string> ids = sensor_ids(scenario);
-  RefusalLog refusals(log);
-  const Node* senders = nullptr;  // set once the node is made, before any reader
   Inbox<msg::Proposal> proposals;
-  screen_proposals(proposals, feed, ids, refusals, senders, /*first_only=*/true);
+  screen_proposals(proposals, feed, ids, gate, /*first_only=*/true);
   Node node(config.domain, "argus-referee", config.profile, run_partition(run), config.security);
-  senders = &node;
+  gate.attach(node);
   DataWriter* verdicts = node.writer<msg::VerdictPubSubType>(TopicId::kVerdict);
   DataWriter* status = status_writer(node);
   feed.attach(node, /*plans_only=*/true);  // it checks planning rounds only

@@ -21,16 +21,18 @@ namespace argus::dds {
 namespace {
 
 // Per round, the time from the tracker publishing the round's forecast to the round's decision
-// arriving at this agent, taken in the listener, not when the agent's loop gets to it.
+// arriving at this agent, taken in the listener, not when the agent's loop gets to it. Rounds
+// past `last_round` (max_rounds) are not the run's: kept out, so the record stays bounded.
 class DecisionArrivals final : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  DecisionArrivals() = default;
+  explicit DecisionArrivals(std::uint32_t last_round) : last_round_(last_round) {}
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     msg::Decision d;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&d, &info) == ReturnCode_t::RETCODE_OK) {
       const std::uint64_t now = monotonic_ns();
-      if (!info.valid_data || d.forecast_published_ns() == 0 || now < d.forecast_published_ns()) continue;
+      if (!info.valid_data || d.forecast_published_ns() == 0 || now < d.forecast_published_ns() || d.round() > last_round_)
+        continue;
       std::lock_guard lock(mutex_);
       latencies_us_.emplace(d.round(), static_cast<double>(now - d.forecast_published_ns()) / 1000.0);
     }
@@ -41,6 +43,7 @@ class DecisionArrivals final : public eprosima::fastdds::dds::DataReaderListener
   }
 
  private:
+  std::uint32_t last_round_;
   std::mutex mutex_;
   std::map<std::uint32_t, double> latencies_us_;
 };
@@ -218,21 +221,44 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
   if (by_agents) agent.emplace(scenario, system, me);
   const std::string run = run_id(scenario, config);
   const std::string name = "sensor:" + sensor_id;
-  RoundFeed feed;
+  const std::vector<std::string> ids = sensor_ids(scenario);
+  Gate gate(log);
+  RoundFeed feed(gate, scenario);
   Inbox<msg::RankRequest> requests;
   // Every sensor agent hears every request; only its own are queued (or wake it).
-  requests.admit_only([&](const msg::RankRequest& r, const eprosima::fastdds::dds::SampleInfo&) { return r.sensor() == sensor_id; });
+  gate.guard<msg::RankRequest>(
+      requests, "a rank request",
+      [&](const msg::RankRequest& r, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+        if (!feed.plausible(r.round())) return "round " + std::to_string(r.round()) + " is ahead of every tick";
+        return gate.not_spoken_by(info, "argus-judge");
+      },
+      [&](const msg::RankRequest& r) { return r.sensor() == sensor_id; });
   Doorbell request_or_tick;  // between rounds a sensor agent waits for either
   requests.ring_also(&request_or_tick);
   feed.ticks.ring_also(&request_or_tick);
+  const std::uint32_t last_round = max_rounds(scenario);
   Inbox<msg::PoseRequest> pose_requests;
+  gate.guard<msg::PoseRequest>(
+      pose_requests, "a pose request",
+      [&](const msg::PoseRequest& r, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+        if (r.round() > last_round) return "round " + std::to_string(r.round()) + " is past the run's last (" + std::to_string(last_round) + ")";
+        try {
+          from_wire(r, ids);
+        } catch (const ArgusError& e) {
+          return std::string(e.what());
+        }
+        return gate.not_spoken_by(info, "argus-coordinator");
+      });
   Inbox<msg::ReadingSet> readings;
+  guard_readings(gate, readings, scenario, ids);
   Inbox<msg::AgentStatus> statuses;
+  guard_statuses(gate, statuses);
   Doorbell request_or_end;  // seed 000's positioning waits for either
   pose_requests.ring_also(&request_or_end);
   statuses.ring_also(&request_or_end);
-  DecisionArrivals arrivals;
-  Node node(config.domain, "argus-sensor-" + sensor_id, config.profile, run_partition(run), config.security);
+  DecisionArrivals arrivals(last_round);
+  Node node(config.domain, participant_of_sensor(sensor_id), config.profile, run_partition(run), config.security);
+  gate.attach(node);
   DataWriter* measurements = node.writer<msg::MeasurementPubSubType>(TopicId::kMeasurement);
   DataWriter* status = status_writer(node);
   DataReader* world_reader = node.reader<msg::AgentStatusPubSubType>(TopicId::kWorldStatus, &statuses);

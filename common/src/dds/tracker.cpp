@@ -9,9 +9,24 @@ namespace argus::dds {
 void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::logger& log) {
   const std::string run = run_id(scenario, config);
   const ClusterShape shape = shape_of(scenario, config);
+  Gate gate(log);
+  std::atomic<std::uint32_t> newest_tick{0};
   Inbox<msg::Tick> ticks;
+  gate.guard<msg::Tick>(ticks, "a tick", tick_screen(gate, scenario, newest_tick));
   Inbox<msg::ObservedPosition> history;
+  gate.guard<msg::ObservedPosition>(
+      history, "an observation",
+      [&](const msg::ObservedPosition& o, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+        if (auto why = gate.not_spoken_by(info, "argus-world")) return why;
+        try {
+          from_wire(o);
+        } catch (const ArgusError& e) {
+          return std::string(e.what());
+        }
+        return std::nullopt;
+      });
   Node node(config.domain, "argus-tracker", config.profile, run_partition(run), config.security);
+  gate.attach(node);
   DataWriter* forecasts = node.writer<msg::ForecastPubSubType>(TopicId::kForecast);
   DataWriter* plan_forecasts = node.writer<msg::ForecastPubSubType>(TopicId::kPlanForecast);
   DataWriter* status = status_writer(node);

@@ -120,7 +120,21 @@ struct FusionLink {
   DataReader* fused_reader = nullptr;
   std::set<int> outstanding;  // demand instants published, estimate not yet in
 
-  explicit FusionLink(Doorbell& bell) : arrivals(bell) { fused.ring_also(&arrivals); }
+  // Estimates are screened as they come: the data-fusion agent's, well-formed for the cell.
+  FusionLink(Doorbell& bell, Gate& gate, const std::vector<std::string>& ids) : arrivals(bell) {
+    fused.ring_also(&arrivals);
+    gate.guard<msg::FusedEstimate>(
+        fused, "a fused estimate",
+        [&gate, &ids](const msg::FusedEstimate& f, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+          if (auto why = gate.not_spoken_by(info, "argus-fusion")) return why;
+          try {
+            from_wire(f, ids);
+          } catch (const ArgusError& e) {
+            return std::string(e.what());
+          }
+          return std::nullopt;
+        });
+  }
 
   void attach(Node& node) {
     readings = node.writer<msg::ReadingSetPubSubType>(TopicId::kReadings);
@@ -282,20 +296,23 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
   WorldAgent world(scenario, system, config.seed);
   // Decisions are screened as they come, against the latest round ticked: a bad one is refused
   // there with its sender named, and never queued (a flood of them cannot grow the world).
-  RefusalLog refusals(log);
+  Gate gate(log);
   std::atomic<std::uint32_t> latest_round{0};
-  const Node* senders = nullptr;  // set once the node is made, before any reader
+  const std::string dispatcher = dispatcher_participant(scenario, config);
   Inbox<msg::Decision> decisions;
   decisions.ring_also(&arrivals);
-  decisions.admit_only([&](const msg::Decision& wire, const eprosima::fastdds::dds::SampleInfo& info) {
-    const auto why = decision_refusal(wire, world, latest_round.load(), ids, scenario.dimension);
-    if (why) refusals.refuse(senders->sender_of(info), "a decision claiming round " + std::to_string(wire.round()) + ": " + *why);
-    return !why;
-  });
+  gate.guard<msg::Decision>(decisions, "a decision",
+                            [&](const msg::Decision& wire, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+                              if (auto why = gate.not_spoken_by(info, dispatcher)) return why;
+                              const auto why = decision_refusal(wire, world, latest_round.load(), ids, scenario.dimension);
+                              if (why) return "round " + std::to_string(wire.round()) + ": " + *why;
+                              return std::nullopt;
+                            });
   Inbox<msg::AgentStatus> statuses;
-  FusionLink fusion(arrivals);
+  guard_statuses(gate, statuses);
+  FusionLink fusion(arrivals, gate, ids);
   Node node(config.domain, "argus-world", config.profile, run_partition(run), config.security);
-  senders = &node;
+  gate.attach(node);
   DataWriter* ticks = node.writer<msg::TickPubSubType>(TopicId::kTick);
   DataWriter* plan_ticks = node.writer<msg::TickPubSubType>(TopicId::kPlanTick);
   // Every observation a tick carries, kept for the run: a tracker that joins late catches up.

@@ -20,6 +20,12 @@
 
 namespace argus {
 
+// No run of `scenario` ticks more rounds than this, its FINISH tick included: a round per
+// observation up to the last demand instant (replanning) and one per demand instant (planning),
+// plus the first plan and the end. A bound, not the count: what a tick or a message from the
+// network may claim, whichever round the run is in.
+std::uint32_t max_rounds(const Scenario& scenario);
+
 class WorldAgent {
  public:
   WorldAgent(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);

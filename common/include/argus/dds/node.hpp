@@ -110,6 +110,13 @@ class Node {
   // name the writer's participant gives itself, which anyone can choose.
   std::string sender_of(const eprosima::fastdds::dds::SampleInfo& info) const;
   std::string sender_of(const eprosima::fastrtps::rtps::GUID_t& writer) const;
+  // Why the writer of `info` may not speak as the agent whose participant is `participant`
+  // ("argus-sensor-S1"), or nothing when it may. With `security` the agent its certificate
+  // names must be `participant` (docs/security.md, "Who wrote a sample"). Without, anyone may
+  // speak as anyone: a name the writer gives itself would stop mistakes, not attackers, and
+  // another vendor's participant need not give one.
+  std::optional<std::string> not_spoken_by(const eprosima::fastdds::dds::SampleInfo& info,
+                                           const std::string& participant) const;
 
   // A writer or reader of a topic of the wire contract: its name and durability from the
   // table, its type `PubSub`, which must be the one the table names.
@@ -340,12 +347,15 @@ class Inbox final : public eprosima::fastdds::dds::DataReaderListener {
 template <typename T>
 class Latest final : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  explicit Latest(std::function<bool(const T&)> accept) : accept_(std::move(accept)) {}
+  // `accept` sees each valid sample with its SampleInfo (the writer); one it says no to is
+  // dropped (`accept` logs why).
+  using Admission = std::function<bool(const T&, const eprosima::fastdds::dds::SampleInfo&)>;
+  explicit Latest(Admission accept) : accept_(std::move(accept)) {}
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || !accept_(sample)) continue;
+      if (!info.valid_data || !accept_(sample, info)) continue;
       {
         std::lock_guard lock(mutex_);
         latest_ = sample;
@@ -361,7 +371,7 @@ class Latest final : public eprosima::fastdds::dds::DataReaderListener {
   }
 
  private:
-  std::function<bool(const T&)> accept_;
+  Admission accept_;
   std::mutex mutex_;
   std::condition_variable arrived_;
   std::optional<T> latest_;
