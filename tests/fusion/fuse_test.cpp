@@ -59,6 +59,20 @@ TEST(OptimalRegionFusion, OneFaultyOfFourStaysWithinTheSoundSensors) {
   EXPECT_GT(estimation_error(plain, Target(Vec3::Zero()), 2).position, 0.1);
 }
 
+// Per axis, two of three intervals meet on x and on y, but with different sensors: no point is
+// in two of the boxes, so more than n_f = 1 sensor is faulty and nothing is guaranteed.
+TEST(OptimalRegionFusion, AxesMeetingWithDifferentSensorsGuaranteeNothing) {
+  const std::vector<Measurement> ms{at(0, {1, 1, 0}, 1.0 / 3), at(1, {2, 11, 0}, 1.0 / 3), at(2, {11, 2, 0}, 1.0 / 3)};
+  const Estimate e = optimal_region_fusion(ms, 2, 3.0);
+  EXPECT_FALSE(e.guaranteed);
+  EXPECT_EQ(e.inconsistent, (std::vector<size_t>{1, 2}));
+  // Two whole boxes meeting, the third far off: guaranteed, with the third flagged.
+  const std::vector<Measurement> sound{at(0, {1, 1, 0}, 1.0 / 3), at(1, {1.5, 1.5, 0}, 1.0 / 3), at(2, {11, 2, 0}, 1.0 / 3)};
+  const Estimate g = optimal_region_fusion(sound, 2, 3.0);
+  EXPECT_TRUE(g.guaranteed);
+  EXPECT_EQ(g.inconsistent, std::vector<size_t>{2});
+}
+
 TEST(OptimalRegionFusion, TwoFaultyOfFourSaysTheBoundIsGone) {
   const Estimate robust = optimal_region_fusion(four_with_faulty(2), 2, 3.0);
   EXPECT_FALSE(robust.guaranteed);

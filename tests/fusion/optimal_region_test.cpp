@@ -109,6 +109,52 @@ TEST(OptimalRegion, TwoFaultyOfFourIsNotGuaranteed) {
   EXPECT_FALSE(r.guaranteed);
 }
 
+// Eq 18 needs n_f < n/2: with as many faulty intervals as sound ones, the faulty can agree.
+TEST(OptimalRegion, HalfOrMoreToleratedIsNeverGuaranteed) {
+  const std::vector<Interval> two{{0.0, 1.0}, {2.0, 3.0}};
+  const OptimalRegion r = optimal_region(two, 1);
+  EXPECT_FALSE(r.guaranteed);
+  EXPECT_DOUBLE_EQ(r.region.lo, 0.0);  // still the region where n - n_f meet, for what it is worth
+  EXPECT_DOUBLE_EQ(r.region.hi, 3.0);
+  const std::vector<Interval> four{{0.0, 1.0}, {0.5, 1.5}, {0.6, 1.0}, {0.7, 0.9}};
+  EXPECT_TRUE(optimal_region(four, 1).guaranteed);
+  EXPECT_FALSE(optimal_region(four, 2).guaranteed);
+}
+
+// Brute force over subsets: the largest set of boxes whose intersection is not empty.
+size_t brute_force_deepest(const std::vector<Box>& boxes) {
+  size_t most = 0;
+  for (unsigned mask = 1; mask < (1u << boxes.size()); ++mask) {
+    bool meet = true;
+    for (size_t a = 0; a < boxes.front().size() && meet; ++a) {
+      double lo = -1e300, hi = 1e300;
+      for (size_t i = 0; i < boxes.size(); ++i)
+        if (mask & (1u << i)) lo = std::max(lo, boxes[i][a].lo), hi = std::min(hi, boxes[i][a].hi);
+      meet = lo <= hi;
+    }
+    if (meet) most = std::max(most, static_cast<size_t>(__builtin_popcount(mask)));
+  }
+  return most;
+}
+
+TEST(OptimalRegion, MostBoxesSharingAPointAgreesWithBruteForce) {
+  // The case: three 2-D boxes that meet pairwise on each axis, no two of them whole.
+  const std::vector<Box> three{{{0, 2}, {0, 2}}, {{1, 3}, {10, 12}}, {{10, 12}, {1, 3}}};
+  EXPECT_EQ(most_boxes_sharing_a_point(three), 1u);
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> count(1, 7), axes(1, 3), grid(0, 10);
+  for (int c = 0; c < 3000; ++c) {
+    std::vector<Box> boxes(static_cast<size_t>(count(rng)));
+    const int d = axes(rng);
+    for (Box& b : boxes)
+      for (int a = 0; a < d; ++a) {
+        const int x = grid(rng), y = grid(rng);
+        b.push_back({0.5 * std::min(x, y), 0.5 * std::max(x, y)});
+      }
+    ASSERT_EQ(most_boxes_sharing_a_point(boxes), brute_force_deepest(boxes)) << "case " << c;
+  }
+}
+
 TEST(OptimalRegion, BadInputIsRefused) {
   const std::vector<Interval> none;
   EXPECT_THROW(optimal_region(none, 0), ArgusError);
@@ -141,7 +187,7 @@ TEST(OptimalRegion, AgreesWithBruteForceOnRandomCases) {
     const size_t nf = faults(rng);
     const OptimalRegion r = optimal_region(v, nf);
     const Covered truth = brute_force_region(v, v.size() - nf);
-    ASSERT_EQ(r.guaranteed, truth.any) << "case " << c;
+    ASSERT_EQ(r.guaranteed, truth.any && 2 * nf < v.size()) << "case " << c;
     size_t most = 0;
     for (const Interval& i : v) most = std::max({most, coverage(v, i.lo), coverage(v, i.hi)});
     const Covered expected = truth.any ? truth : brute_force_region(v, most);

@@ -8,7 +8,7 @@
 # With SECURE=1 every run is under DDS-Security (keys made here for each scenario by
 # deploy/security/make-keys.sh; the ping-pong stays unsecured, the baseline); set PROFILE to a
 # UDP-only profile for both runs of a comparison (deploy/dds/udp-only.xml).
-# Usage: [REALTIME_RUNS=N] [PROFILE=FILE] [SECURE=1] tools/bench/round-bench.sh [DOMAIN]
+# Usage: [REALTIME_RUNS=N] [PROFILE=FILE] [SECURE=1] [CELL16=0] tools/bench/round-bench.sh [DOMAIN]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 domain=${1:-95}
@@ -64,13 +64,17 @@ echo "ping-pong (same run): $pingpong" >&2
 
 echo "| cell | system | rounds (planning) | median round | p99 round | median / ping-pong | forecast → every sensor agent: median, ratio | planning rounds: median, ratio | largest agent RSS |"
 echo "|---|---|---|---|---|---|---|---|---|"
-for cell in "$root/deploy/scenarios/naish2001-straight.yaml:n = 4, m = 3" "$work/cell16.yaml:n = 16, m = 6"; do
+cells=("$root/deploy/scenarios/naish2001-straight.yaml:n = 4, m = 3" "$work/cell16.yaml:n = 16, m = 6")
+[ "${CELL16:-1}" = 1 ] || cells=("${cells[0]}")  # CELL16=0: the 4-sensor cell alone
+for cell in "${cells[@]}"; do
   scenario=${cell%%:*} label=${cell#*:}
   for system in fast fast-agents; do
     # shellcheck disable=SC2046  # the flags hold no spaces
     launch "$work/launch.log" --scenario "$scenario" --out "$work/out" --system "$system" --domain "$domain" \
-      --profile "$profile" --log-level warn $(security_flags "$scenario") ||
-      { echo "round-bench: $system on $label failed: $(grep -m3 error "$work/launch.log")" >&2; exit 1; }
+      --profile "$profile" --log-level warn $(security_flags "$scenario") || {
+      echo "| $label | $system | did not start (three attempts): $(grep -m1 error "$work/launch.log" | sed 's/.*\] //') |"
+      continue
+    }
     python3 - "$work/out/$system" "$label" "$system" "$ping_median" <<'PY'
 import json, sys
 d, label, system, ping = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])

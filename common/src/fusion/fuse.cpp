@@ -50,27 +50,34 @@ Estimate optimal_region_fusion(std::span<const Measurement> measurements, int di
   Estimate e;
   e.method = FusionMethod::kOptimalRegion;
   std::set<size_t> inconsistent;
-  // One axis: each sensor's interval value +- interval_sigmas standard deviations.
-  const auto fuse_axis = [&](auto value, auto variance) {
+  // Each sensor's box, one interval per axis fused: value +- interval_sigmas standard deviations.
+  std::vector<Box> position_boxes(measurements.size()), normal_boxes(measurements.size());
+  const auto fuse_axis = [&](std::vector<Box>& boxes, auto value, auto variance) {
     std::vector<Interval> intervals;
-    for (const Measurement& m : measurements) {
-      const double delta = interval_sigmas * std::sqrt(variance(m));
-      intervals.push_back({value(m) - delta, value(m) + delta});
+    for (size_t i = 0; i < measurements.size(); ++i) {
+      const double delta = interval_sigmas * std::sqrt(variance(measurements[i]));
+      intervals.push_back({value(measurements[i]) - delta, value(measurements[i]) + delta});
+      boxes[i].push_back(intervals.back());
     }
     const OptimalRegion r = optimal_region(intervals, tolerated);
     e.guaranteed = e.guaranteed && r.guaranteed;
     for (size_t i : r.inconsistent) inconsistent.insert(measurements[i].sensor);
     return r.estimate;
   };
+  // The axes' guarantees hold together only if n - n_f sensors' whole boxes meet: otherwise
+  // more than n_f sensors miss the true point on some axis.
+  const size_t needed = measurements.size() - tolerated;
   for (int a = 0; a < dimension; ++a)
-    e.position(a) = fuse_axis([a](const Measurement& m) { return m.position(a); },
+    e.position(a) = fuse_axis(position_boxes, [a](const Measurement& m) { return m.position(a); },
                               [a](const Measurement& m) { return m.covariance(a, a); });
+  e.guaranteed = e.guaranteed && most_boxes_sharing_a_point(position_boxes) >= needed;
   if (all_have_normals(measurements)) {
     Vec3 n;
     for (int a = 0; a < 3; ++a)
-      n(a) = fuse_axis([a](const Measurement& m) { return (*m.normal)(a); },
+      n(a) = fuse_axis(normal_boxes, [a](const Measurement& m) { return (*m.normal)(a); },
                        [](const Measurement& m) { return m.normal_variance; });
     if (n.norm() > 0.0) e.normal = n.normalized();
+    e.guaranteed = e.guaranteed && most_boxes_sharing_a_point(normal_boxes) >= needed;
   }
   e.inconsistent.assign(inconsistent.begin(), inconsistent.end());
   return e;

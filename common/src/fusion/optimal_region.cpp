@@ -84,9 +84,10 @@ OptimalRegion optimal_region(std::span<const Interval> intervals, size_t tolerat
   const size_t needed = intervals.size() - tolerated;
   size_t most = 0;
   for (const Piece& p : pieces) most = std::max(most, p.count);
-  out.guaranteed = most >= needed;
+  const bool enough_meet = most >= needed;
+  out.guaranteed = enough_meet && 2 * tolerated < intervals.size();
   // Too many faults: fall back on where the most intervals meet, and say so.
-  out.probable = regions_with_at_least(pieces, out.guaranteed ? needed : most);
+  out.probable = regions_with_at_least(pieces, enough_meet ? needed : most);
   out.region = {out.probable.front().span.lo, out.probable.back().span.hi};
   double weighted = 0.0, weights = 0.0;
   for (const ProbableRegion& r : out.probable) {
@@ -98,6 +99,28 @@ OptimalRegion optimal_region(std::span<const Interval> intervals, size_t tolerat
   for (size_t i = 0; i < intervals.size(); ++i)
     if (intervals[i].hi < out.region.lo || intervals[i].lo > out.region.hi) out.inconsistent.push_back(i);
   return out;
+}
+
+size_t most_boxes_sharing_a_point(std::span<const Box> boxes) {
+  if (boxes.empty()) return 0;
+  const size_t axes = boxes.front().size();
+  // A deepest point can be moved down, axis by axis, to the largest lower end of the boxes
+  // holding it without leaving any of them: so the candidates are the points whose every
+  // coordinate is some box's lower end (n^axes of them; n and axes are small here).
+  std::vector<size_t> pick(axes, 0);
+  size_t most = 0;
+  for (;;) {
+    size_t holding = 0;
+    for (const Box& b : boxes) {
+      bool in = true;
+      for (size_t a = 0; a < axes && in; ++a) in = b[a].contains(boxes[pick[a]][a].lo);
+      holding += in;
+    }
+    most = std::max(most, holding);
+    size_t a = 0;
+    while (a < axes && ++pick[a] == boxes.size()) pick[a++] = 0;
+    if (a == axes) return most;
+  }
 }
 
 }  // namespace argus
