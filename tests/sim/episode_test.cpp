@@ -80,6 +80,22 @@ TEST(Episode, FasterSystemsSeeBetterAndTheFastestIsNearTheBest) {
   }
 }
 
+// v_p bounds what every system reaches, at the planned point and at the true one. Two sweeps
+// of coordinate ascent from the best-possible poses stopped short in 1638 of 24 500 rows of
+// seeds 1-200 (straight) and 1-50 (parabola), by up to 1.8 % (parabola seed 28, medium); the
+// ascent to convergence leaves one (docs/models.md).
+TEST(Episode, NoSystemBeatsTheBestPossible) {
+  for (const char* name : {"naish2001-straight", "naish2001-parabolic"}) {
+    const Scenario& s = scenario(name);
+    for (std::uint64_t seed = 1; seed <= 30; ++seed)
+      for (const EpisodeResult& r : run_systems(s, {}, seed))
+        for (const DemandRecord& d : r.demands) {
+          ASSERT_LE(d.v_n, 1.0 + 1e-9) << name << " seed " << seed << " " << r.system << " demand " << d.demand;
+          ASSERT_LE(d.v_n_true, 1.0 + 1e-9) << name << " seed " << seed << " " << r.system << " demand " << d.demand;
+        }
+  }
+}
+
 TEST(Output, SummaryJsonReadsBackAsWritten) {
   const Scenario& s = scenario("naish2001-straight");
   const std::vector<EpisodeResult> results = run_systems(s, {"slow"}, 4);

@@ -19,6 +19,27 @@ double subset_visibility(const SensorCell& cell, const std::vector<size_t>& memb
 
 namespace {
 
+constexpr int kMostSweeps = 200;      // a bound on the work, never reached on the shipped cells
+constexpr double kConverged = 1e-13;  // relative gain of a sweep below which the ascent has converged
+
+// Coordinate ascent of `members` from `states` (updated) until a sweep gains nothing: not the
+// dispatchers' fixed number of sweeps, since v_p must bound what they reach (two sweeps from
+// the best-possible poses stopped up to 1.8 % short of a dispatcher's poses).
+double ascend_to_convergence(const SensorCell& cell, const std::vector<size_t>& members,
+                             const std::vector<FeasibleRegion>& regions, const Demand& demand,
+                             const PoseSearchOptions& options, std::vector<RailState>& states) {
+  PoseSearchOptions one_sweep = options;
+  one_sweep.joint_sweeps = 1;
+  double value = position_jointly(cell, members, regions, demand, one_sweep, states);
+  for (int sweep = 1; sweep < kMostSweeps; ++sweep) {
+    const double next = position_jointly(cell, members, regions, demand, one_sweep, states);
+    const bool converged = next <= value * (1.0 + kConverged);
+    value = std::max(value, next);
+    if (converged) break;
+  }
+  return value;
+}
+
 // `members` (index order) positioned jointly over the whole rails and stages, each from
 // starts[member]: the value v_p takes the maximum of.
 double jointly_best(const SensorCell& cell, const std::vector<size_t>& members, const std::vector<RailState>& starts,
@@ -29,7 +50,7 @@ double jointly_best(const SensorCell& cell, const std::vector<size_t>& members, 
     regions.push_back(whole_range(cell, i));
     states.push_back(starts[i]);
   }
-  return position_jointly(cell, members, regions, demand, options, states);
+  return ascend_to_convergence(cell, members, regions, demand, options, states);
 }
 
 // Sensors v_p cannot tell apart. Whole-range searches read of a sensor its rail, pan limits,
