@@ -29,6 +29,17 @@ for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-s
       --out "$work/$scenario/seed-$seed" --seed "$seed" --log-level warn > /dev/null
   done
 done
+# The proximity cells' information fusion without the tracker's prior (seed 000 eq 6a alone), to
+# set beside the default (`fusion: {prior: none}` appended to a copy: fusion is not a key there).
+mkdir -p "$work/no-prior"
+for scenario in naish2001-straight naish2001-parabolic; do
+  cp "$root/deploy/scenarios/$scenario.yaml" "$work/no-prior/$scenario.yaml"
+  printf 'fusion: {prior: none}\n' >> "$work/no-prior/$scenario.yaml"
+  for seed in $(seq 1 "$seeds"); do
+    "$root/build/tools/argus-sim" --scenario "$work/no-prior/$scenario.yaml" \
+      --out "$work/no-prior/$scenario/seed-$seed" --seed "$seed" --log-level warn > /dev/null
+  done
+done
 "$root/build/tools/argus-oracle-gap" exhaustive --instances 200 --seed 1 --log-level warn > "$work/gap.txt"
 # The judge at size: under a 20 ms budget against the exact optimum, m = 3 and m = 8.
 "$root/build/tools/argus-oracle-gap" at-size --sizes 8,16,32,64 --instances 20 --budget-ms 20 --log-level warn \

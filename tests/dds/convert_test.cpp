@@ -107,6 +107,27 @@ TEST(Convert, BadTicksForecastsAndProposalsAreRefused) {
   EXPECT_FALSE(from_wire(to_wire(nullptr, "S1", 5, 9), 0, 2).has_value());  // exhausted
 }
 
+TEST(Convert, ReadingsCarryThePriorTheDecisionPlannedFor) {
+  const std::vector<std::string> ids{"S1", "S2"};
+  ReadingsMessage r;
+  r.demand = 4;
+  r.time = 2.4;
+  r.readings.push_back({1, 4, 2.4, RailState{0.3, 0.0, 1.0}, Vec3(0.2, 0.01, 0.0), std::nullopt});
+  EXPECT_FALSE(from_wire(to_wire(r, ids), ids, 2).prior.has_value());
+  PointPrediction p;
+  p.mean = VecN::Constant(2, 0.4);
+  p.covariance = Covariance::Identity(2, 2) * 4e-4;
+  p.time = 2.4;
+  r.prior = p;
+  const ReadingsMessage back = from_wire(to_wire(r, ids), ids, 2);
+  ASSERT_TRUE(back.prior.has_value());
+  EXPECT_EQ(back.prior->mean, p.mean);
+  EXPECT_EQ(back.prior->covariance, p.covariance);
+  msg::ReadingSet w = to_wire(r, ids);
+  w.prior().mean().x(std::nan(""));
+  EXPECT_NE(error_of([&] { from_wire(w, ids, 2); }).find("non-finite"), std::string::npos);
+}
+
 TEST(Convert, EveryCoordinationOutcomeOfTheLibraryIsInTheContract) {
   for (const std::string c : {"heuristic", "heuristic+rl", "all-sensors", "no-conflict", "resolved", "best-found",
                               "repaired", "fallback-timeout", "fallback-no-solution"})

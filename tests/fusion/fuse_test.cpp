@@ -129,6 +129,71 @@ TEST(FusionAgent, RejectsBadMeasurementsWithAReason) {
   EXPECT_THROW(agent.expect(readings_of(0, {0})), ArgusError);
 }
 
+// A measurement whose covariance has standard deviations `along` the line of sight at angle
+// `sight` and `across` it, read `range_error` off the true point along the line of sight.
+Measurement along_sight(size_t sensor, const Vec3& truth, double sight, double along, double across, double range_error) {
+  const Vec3 los(std::cos(sight), std::sin(sight), 0.0), side(-std::sin(sight), std::cos(sight), 0.0);
+  Measurement m;
+  m.sensor = sensor;
+  m.position = truth + range_error * los;
+  m.covariance = along * along * los.head(2) * los.head(2).transpose() + across * across * side.head(2) * side.head(2).transpose();
+  return m;
+}
+
+// Two proximity sensors looking at the object along nearly the same line (1 degree apart), each
+// 2 sigma off in range, in opposite senses: their range circles cross far from the object, and
+// inverse-covariance fusion follows them there. The tracker's prediction (2 cm) as a prior
+// keeps the estimate where the object is known to be; the workspace bounds it in any case.
+TEST(InformationFusion, ThePriorKeepsNearlyParallelSightsFromWanderingOff) {
+  const Vec3 truth(0.5, 0.5, 0.0);
+  const double pi = std::acos(-1.0), along = 0.003, across = 1.0;
+  const std::vector<Measurement> ms{along_sight(0, truth, pi / 2 - 0.0087, along, across, 2 * along),
+                                    along_sight(1, truth, pi / 2 + 0.0087, along, across, -2 * along)};
+  const Estimate alone = information_fusion(ms, 2);
+  const double wandered = (alone.position - truth).head(2).norm();
+  EXPECT_GT(wandered, 0.3);  // a third of the workspace off, from two 3 mm-accurate sensors
+  PointPrediction prior;
+  prior.mean = (truth + Vec3(0.01, -0.01, 0.0)).head(2);
+  prior.covariance = Covariance::Identity(2, 2) * 0.02 * 0.02;
+  const Estimate with_prior = information_fusion(ms, 2, prior);
+  EXPECT_LT((with_prior.position - truth).head(2).norm(), 0.03);
+  // Without a prior, the workspace still bounds it.
+  Estimate far = alone;
+  far.position = Vec3(59.0, -3.0, 0.0);
+  keep_in_workspace(far, Vec3::Zero(), Vec3::Ones(), 2);
+  EXPECT_EQ(far.position, Vec3(1.0, 0.0, 0.0));
+  PointPrediction singular = prior;
+  singular.covariance(0, 0) = 0.0;
+  EXPECT_THROW(information_fusion(ms, 2, singular), ArgusError);
+}
+
+TEST(FusionAgent, TakesTheReadingsPriorUnlessTheScenarioSaysNone) {
+  PointPrediction prior;
+  prior.mean = VecN::Constant(2, 0.5);
+  prior.covariance = Covariance::Identity(2, 2) * 1e-4;
+  const Scenario with = straight();
+  Scenario without = straight();
+  without.fusion.tracker_prior = false;
+  std::vector<double> x;
+  for (const Scenario* s : std::initializer_list<const Scenario*>{&with, &without}) {
+    FusionAgent agent(*s);
+    ReadingsMessage r = readings_of(0, {0});
+    r.prior = prior;
+    agent.expect(r);
+    Measurement m = of(0, 0);
+    m.position.x() = 0.6;  // sigma 0.01, as the prior: the prior pulls the estimate half-way
+    EXPECT_FALSE(agent.offer(m).has_value());
+    x.push_back(agent.fuse(0).estimates.front().position.x());
+  }
+  EXPECT_NEAR(x[0], 0.55, 1e-9);
+  EXPECT_NEAR(x[1], 0.6, 1e-9);
+  FusionAgent agent(with);
+  ReadingsMessage bad = readings_of(1, {0});
+  bad.prior = prior;
+  bad.prior->covariance(1, 1) = -1.0;
+  EXPECT_THROW(agent.expect(bad), ArgusError);
+}
+
 TEST(FusionAgent, FusesWhatArrivedAndNamesTheMissing) {
   FusionAgent agent(straight());
   agent.expect(readings_of(3, {0, 1, 2}));

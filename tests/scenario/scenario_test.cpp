@@ -245,6 +245,10 @@ TEST(Scenario, FusionAndFaultsAreReadAndValidated) {
   EXPECT_NE(error_of(shipped_text() + "fusion: {method: median}\n").find("fusion.method: unknown fusion method 'median'"),
             std::string::npos);
   EXPECT_NE(error_of(shipped_text() + "fusion: {interval_sigmas: 0}\n").find("fusion.interval_sigmas"), std::string::npos);
+  EXPECT_TRUE(parse_scenario(shipped_text(), "default.yaml").fusion.tracker_prior);
+  EXPECT_FALSE(parse_scenario(shipped_text() + "fusion: {prior: none}\n", "none.yaml").fusion.tracker_prior);
+  EXPECT_NE(error_of(shipped_text() + "fusion: {prior: oracle}\n").find("fusion.prior: unknown fusion prior 'oracle'"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -86,6 +86,7 @@ def main():
             text, means[name] = row(name, speeds, paper if scenario.endswith("straight") else None, table[name])
             out.append(text)
         out += ["", "The papers' orderings on these numbers (mean v_n):", ""] + checks(means) + [""]
+    out += prior_section(runs, seeds)
     out += agents_against_heuristic(runs)
     out += cells_section(runs, seeds)
     out += bakhtari(runs, seeds)
@@ -95,6 +96,36 @@ def main():
     out += initial_configuration(runs)
     out += [DISCUSSION]
     print("\n".join(out))
+
+
+def information_errors(runs: Path, scenario: str, system: str):
+    """Mean and max information-fusion position error (m) over every fused instant of every seed."""
+    errors = []
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        with open(seed_dir / system / "demands.csv") as f:
+            errors += [float(r["e_position_information"]) for r in csv.DictReader(f) if r["e_position_information"]]
+    return (mean(errors), max(errors)) if errors else (float("nan"), float("nan"))
+
+
+def prior_section(runs: Path, seeds: int):
+    out = ["## Information fusion with the tracker's prior (issue 16)", "",
+           f"Position errors of the information-fusion estimate in mm, mean / max over every fused instant of seeds 1..{seeds}: "
+           "seed 000's eq 6a alone (`fusion: {prior: none}`) and with the tracker's prediction as a prior (our default, "
+           "docs/models.md \"Fusion\"); Optimal Region's beside them (it takes no prior). The overhead camera alone "
+           "has σ = 20 mm per axis.", "",
+           "| scenario | system | eq 6a alone | with the prior | Optimal Region |", "|---|---|---|---|---|"]
+    for scenario, title in SCENARIOS:
+        for name in ["fast", "medium", "slow", "rotate-only", "static", "fast-agents", "slow-agents"]:
+            alone = information_errors(runs / "no-prior", scenario, name)
+            prior = information_errors(runs, scenario, name)
+            region = []
+            for seed_dir in sorted((runs / scenario).glob("seed-*")):
+                with open(seed_dir / name / "demands.csv") as f:
+                    region += [float(r["e_position_optimal_region"]) for r in csv.DictReader(f) if r["e_position_optimal_region"]]
+            region_text = f"{1000 * mean(region):.1f} / {1000 * max(region):.1f}" if region else "–"
+            out.append(f"| {title.split(' (')[0]} | {name} | {1000 * alone[0]:.1f} / {1000 * alone[1]:.1f} | "
+                       f"{1000 * prior[0]:.1f} / {1000 * prior[1]:.1f} | {region_text} |")
+    return out + [""]
 
 
 def agents_against_heuristic(runs: Path):

@@ -210,7 +210,7 @@ void WorldAgent::service(size_t demand) {
   for (const auto& [sensor, why] : left_out_)
     record.left_out += (record.left_out.empty() ? "" : "; ") + cell_.sensors[sensor].id + ": " + why;
   std::replace(record.left_out.begin(), record.left_out.end(), ',', ' ');  // one CSV cell
-  take_readings_at(record);
+  take_readings_at(record, slot.planned);
   result_.demands.push_back(std::move(record));
 
   for (size_t i = 0; i < states_.size(); ++i) {
@@ -226,11 +226,12 @@ void WorldAgent::service(size_t demand) {
   }
 }
 
-void WorldAgent::take_readings_at(DemandRecord& record) {
+void WorldAgent::take_readings_at(DemandRecord& record, const PointPrediction& planned) {
   const Demand truth = cell_.demand_at(record.truth, now_);
   ReadingsMessage message;
   message.demand = record.demand;
   message.time = now_;
+  message.prior = planned;
   for (size_t i : record.assigned) {
     // A sensor that cannot see the object (occluded, out of view) has nothing to report.
     if (sensor_visibility(cell_, i, states_[i], truth) <= 0.0) continue;

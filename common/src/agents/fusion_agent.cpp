@@ -11,8 +11,14 @@ FusionAgent::FusionAgent(const Scenario& scenario) : scenario_(scenario) {}
 void FusionAgent::expect(const ReadingsMessage& readings) {
   if (readings.demand <= fused_up_to_ || open_.count(readings.demand))
     throw ArgusError("fusion: readings of demand instant " + std::to_string(readings.demand) + " arrived twice");
+  if (const auto& p = readings.prior;
+      p && (p->mean.size() != scenario_.dimension || p->covariance.rows() != scenario_.dimension ||
+            p->covariance.cols() != scenario_.dimension || p->covariance.llt().info() != Eigen::Success))
+    throw ArgusError("fusion: readings of demand instant " + std::to_string(readings.demand) +
+                     ": the prior is not a " + std::to_string(scenario_.dimension) + "-dimensional positive-definite distribution");
   Open& open = open_[readings.demand];
   for (const Reading& r : readings.readings) open.expected.insert(r.sensor);
+  if (scenario_.fusion.tracker_prior) open.prior = readings.prior;
 }
 
 namespace {
@@ -69,8 +75,10 @@ FusedMessage FusionAgent::fuse(int demand, const std::string& missing_reason) {
   std::vector<Measurement> measurements;
   for (const auto& [sensor, m] : it->second.arrived) measurements.push_back(m);
   if (!measurements.empty()) {
-    out.estimates.push_back(information_fusion(measurements, scenario_.dimension));
+    out.estimates.push_back(information_fusion(measurements, scenario_.dimension, it->second.prior));
     out.estimates.push_back(optimal_region_fusion(measurements, scenario_.dimension, scenario_.fusion.interval_sigmas));
+    for (Estimate& e : out.estimates)
+      keep_in_workspace(e, scenario_.workspace_min, scenario_.workspace_max, scenario_.dimension);
   }
   open_.erase(it);
   fused_up_to_ = std::max(fused_up_to_, demand);

@@ -309,6 +309,8 @@ msg::ReadingSet to_wire(const ReadingsMessage& readings, const std::vector<std::
   msg::ReadingSet w;
   w.demand(static_cast<std::uint32_t>(readings.demand));
   w.time(readings.time);
+  w.has_prior(readings.prior.has_value());
+  if (readings.prior) w.prior(wire(*readings.prior, readings.demand));
   std::vector<msg::SensorReading> out;
   for (const Reading& r : readings.readings) {
     msg::SensorReading x;
@@ -323,12 +325,13 @@ msg::ReadingSet to_wire(const ReadingsMessage& readings, const std::vector<std::
   return w;
 }
 
-ReadingsMessage from_wire(const msg::ReadingSet& w, const std::vector<std::string>& ids) {
+ReadingsMessage from_wire(const msg::ReadingSet& w, const std::vector<std::string>& ids, int dimension) {
   const std::string what = instant("readings", w.demand());
   ReadingsMessage m;
   m.demand = static_cast<int>(w.demand());
   m.time = w.time();
   if (!std::isfinite(m.time)) throw ArgusError(what + ": time is not a finite number");
+  if (w.has_prior()) m.prior = local(w.prior(), dimension, what, w.demand());
   for (const msg::SensorReading& x : w.readings()) {
     Reading r;
     r.sensor = sensor_of(ids, x.sensor(), what);

@@ -98,7 +98,7 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
     heard_from_world = Clock::now();
     ReadingsMessage expected;
     try {
-      expected = from_wire(*wire, ids);
+      expected = from_wire(*wire, ids, scenario.dimension);
       fusion.expect(expected);
     } catch (const ArgusError& e) {
       log.warn("readings turned away: {}", e.what());

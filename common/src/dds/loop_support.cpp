@@ -307,13 +307,15 @@ void guard_statuses(Gate& gate, Inbox<msg::AgentStatus>& statuses) {
 
 void guard_readings(Gate& gate, Inbox<msg::ReadingSet>& readings, const Scenario& scenario, const std::vector<std::string>& ids) {
   const size_t demands = demand_times(scenario).size();
+  const int dimension = scenario.dimension;
   gate.guard<msg::ReadingSet>(
       readings, "readings",
-      [&gate, &ids, demands](const msg::ReadingSet& r, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
+      [&gate, &ids, demands, dimension](const msg::ReadingSet& r,
+                                        const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
         if (auto why = gate.not_spoken_by(info, "argus-world")) return why;
         if (r.demand() >= demands) return "demand instant " + std::to_string(r.demand()) + " is not one of the run's " + std::to_string(demands);
         try {
-          from_wire(r, ids);
+          from_wire(r, ids, dimension);
         } catch (const ArgusError& e) {
           return std::string(e.what());
         }

@@ -85,7 +85,7 @@ class MeasurementRelay {
   }
   void relay(const msg::ReadingSet& wire) {
     try {
-      for (const Reading& reading : from_wire(wire, ids_).readings)
+      for (const Reading& reading : from_wire(wire, ids_, dimension_).readings)
         if (reading.sensor == me_) publish(out_, to_wire(to_world(sensor_, dimension_, reading), ids_));
     } catch (const ArgusError& e) {
       log_.error("readings of demand instant {} left unanswered: {}", wire.demand(), e.what());

@@ -1,5 +1,6 @@
 #include "argus/fusion/fuse.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -24,10 +25,20 @@ bool all_have_normals(std::span<const Measurement> measurements) {
 
 }  // namespace
 
-Estimate information_fusion(std::span<const Measurement> measurements, int dimension) {
+Estimate information_fusion(std::span<const Measurement> measurements, int dimension,
+                            const std::optional<PointPrediction>& prior) {
   require_some(measurements, "information");
   Covariance information = Covariance::Zero(dimension, dimension);
   VecN weighted = VecN::Zero(dimension);
+  if (prior) {
+    if (prior->covariance.rows() != dimension || prior->mean.size() != dimension)
+      throw ArgusError("information fusion: the prior is not " + std::to_string(dimension) + "-dimensional");
+    const Eigen::LLT<Covariance> llt(prior->covariance);
+    if (llt.info() != Eigen::Success) throw ArgusError("information fusion: the prior's covariance is not positive definite");
+    const Covariance prior_information = llt.solve(Covariance::Identity(dimension, dimension));
+    information += prior_information;
+    weighted += prior_information * prior->mean;
+  }
   Vec3 normal_sum = Vec3::Zero();
   for (const Measurement& m : measurements) {
     const Covariance r_inv = m.covariance.inverse();
@@ -81,6 +92,10 @@ Estimate optimal_region_fusion(std::span<const Measurement> measurements, int di
   }
   e.inconsistent.assign(inconsistent.begin(), inconsistent.end());
   return e;
+}
+
+void keep_in_workspace(Estimate& estimate, const Vec3& lo, const Vec3& hi, int dimension) {
+  for (int a = 0; a < dimension; ++a) estimate.position(a) = std::clamp(estimate.position(a), lo(a), hi(a));
 }
 
 EstimationError estimation_error(const Estimate& estimate, const Target& truth, int dimension) {

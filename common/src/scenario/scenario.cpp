@@ -340,7 +340,7 @@ SensorSpec read_sensor(const YamlField& f, const Scenario& s, const std::map<std
 void read_fusion(const YamlField& root, Scenario& s) {
   const auto f = root.optional("fusion");
   if (!f) return;
-  f->only_keys({"method", "interval_sigmas"});
+  f->only_keys({"method", "interval_sigmas", "prior"});
   if (auto m = f->optional("method")) {
     const std::string method = m->text();
     if (method == "information") s.fusion.method = FusionMethod::kInformation;
@@ -348,6 +348,12 @@ void read_fusion(const YamlField& root, Scenario& s) {
     else m->fail("unknown fusion method '" + method + "' (expected optimal-region or information)");
   }
   if (auto k = f->optional("interval_sigmas")) s.fusion.interval_sigmas = k->number_above(0.0);
+  if (auto p = f->optional("prior")) {
+    const std::string prior = p->text();
+    if (prior == "tracker") s.fusion.tracker_prior = true;
+    else if (prior == "none") s.fusion.tracker_prior = false;
+    else p->fail("unknown fusion prior '" + prior + "' (expected tracker or none)");
+  }
 }
 
 size_t sensor_named(const YamlField& f, const Scenario& s) {

@@ -85,7 +85,7 @@ class WorldAgent {
   void apply(const DecisionMessage& decision, bool plans_interval);
   void service(size_t demand);
   void record_missed(size_t demand);
-  void take_readings_at(DemandRecord& record);
+  void take_readings_at(DemandRecord& record, const PointPrediction& planned);
 
   const Scenario& scenario_;
   SensorCell cell_;

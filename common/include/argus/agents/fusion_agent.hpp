@@ -18,7 +18,8 @@ class FusionAgent {
   explicit FusionAgent(const Scenario& scenario);
 
   // The world read these sensors at this demand instant: wait for their measurements.
-  // Throws ArgusError for an instant already fused or opened.
+  // Throws ArgusError for an instant already fused or opened, or a prior that is not a
+  // positive-definite distribution of the scenario's dimension.
   void expect(const ReadingsMessage& readings);
   // Takes a measurement in, or says why not: a value that is not finite, a covariance that is
   // not positive definite, an instant that is already fused (stale) or not opened, a sensor
@@ -29,7 +30,8 @@ class FusionAgent {
   // Sensors of an open instant whose measurement has not arrived.
   std::vector<size_t> missing(int demand) const;
   // Fuses what arrived for an open instant and closes it; the sensors still missing are
-  // reported as rejected with `missing_reason`.
+  // reported as rejected with `missing_reason`. Information fusion takes the readings' prior
+  // when the scenario's fusion says so; every estimate is kept in the workspace.
   FusedMessage fuse(int demand, const std::string& missing_reason = "no measurement arrived");
 
  private:
@@ -37,6 +39,7 @@ class FusionAgent {
     std::set<size_t> expected;
     std::map<size_t, Measurement> arrived;
     std::vector<std::pair<size_t, std::string>> rejected;
+    std::optional<PointPrediction> prior;
   };
 
   const Scenario& scenario_;

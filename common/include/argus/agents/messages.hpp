@@ -49,6 +49,9 @@ struct ReadingsMessage {
   int demand = 0;
   double time = 0.0;
   std::vector<Reading> readings;
+  // The tracker's prediction of the instant that the decision in force planned for: what the
+  // data-fusion agent knew of the object before any sensor measured it (FusionOptions).
+  std::optional<PointPrediction> prior;
 };
 
 // The data-fusion agent's estimates of a demand instant, one per method (information first),

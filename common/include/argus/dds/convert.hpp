@@ -48,7 +48,7 @@ std::vector<PoseChoice> from_wire(const msg::PoseOffer& offer, size_t expected);
 // Data fusion. Sensors are named by id on the wire; an unknown id or a non-finite number is
 // refused with an ArgusError naming the message and the field.
 msg::ReadingSet to_wire(const ReadingsMessage& readings, const std::vector<std::string>& ids);
-ReadingsMessage from_wire(const msg::ReadingSet& readings, const std::vector<std::string>& ids);
+ReadingsMessage from_wire(const msg::ReadingSet& readings, const std::vector<std::string>& ids, int dimension);
 msg::Measurement to_wire(const Measurement& measurement, const std::vector<std::string>& ids);
 // Leaves the checks of content (finite, positive definite) to FusionAgent::offer, which says why.
 Measurement from_wire(const msg::Measurement& measurement, const std::vector<std::string>& ids, int dimension);

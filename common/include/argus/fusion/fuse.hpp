@@ -6,6 +6,7 @@
 
 #include "argus/fusion/measurement.hpp"
 #include "argus/fusion/optimal_region.hpp"
+#include "argus/tracker/kalman.hpp"
 
 #include <optional>
 #include <span>
@@ -21,6 +22,9 @@ struct FusionOptions {
   FusionMethod method = FusionMethod::kOptimalRegion;  // the estimate a system reports first
   // delta of eq 16 as a multiple of the standard deviation the sensor states for the axis.
   double interval_sigmas = 3.0;
+  // Information fusion adds the tracker's prediction of the instant as a prior (`prior:
+  // tracker`, ours) or fuses the measurements alone (`prior: none`, seed 000 eq 6a).
+  bool tracker_prior = true;
 };
 
 struct Estimate {
@@ -32,8 +36,17 @@ struct Estimate {
 };
 
 // x = (sum R_i^-1)^-1 sum R_i^-1 z_i; the normal as the inverse-variance weighted mean
-// direction. Throws ArgusError for no measurement.
-Estimate information_fusion(std::span<const Measurement> measurements, int dimension);
+// direction. With a `prior` (the tracker's predicted distribution of the point), its
+// information P0^-1 and P0^-1 x0 are added to both sums: two proximity sensors whose lines of
+// sight are nearly parallel leave the sum nearly singular across them, and the prior is what
+// the fusion already knew there. Throws ArgusError for no measurement, and for a prior of
+// another dimension or whose covariance is not positive definite.
+Estimate information_fusion(std::span<const Measurement> measurements, int dimension,
+                            const std::optional<PointPrediction>& prior = std::nullopt);
+
+// The point of the box [lo, hi] (the scenario's workspace) nearest `estimate`'s position, in
+// the first `dimension` coordinates: an object is never outside the workspace.
+void keep_in_workspace(Estimate& estimate, const Vec3& lo, const Vec3& hi, int dimension);
 
 // Per axis (x, y[, z], and each normal component), intervals z_i +- interval_sigmas sigma_i,
 // fused with the largest n_f < n/2. Throws ArgusError for no measurement.
