@@ -286,11 +286,7 @@ Gate::Screen<msg::Tick> tick_screen(const Gate& gate, const Scenario& scenario, 
     if (auto why = gate.not_spoken_by(info, "argus-world")) return why;
     if (t.round() == 0 || t.round() > last)
       return "round " + std::to_string(t.round()) + " is outside the run's rounds (1 to " + std::to_string(last) + ")";
-    try {
-      from_wire(t, sensors);
-    } catch (const ArgusError& e) {
-      return std::string(e.what());
-    }
+    if (auto why = malformed([&] { from_wire(t, sensors); })) return why;
     std::uint32_t seen = newest.load();
     while (t.round() > seen && !newest.compare_exchange_weak(seen, t.round())) {
     }
@@ -314,12 +310,7 @@ void guard_readings(Gate& gate, Inbox<msg::ReadingSet>& readings, const Scenario
                                         const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
         if (auto why = gate.not_spoken_by(info, "argus-world")) return why;
         if (r.demand() >= demands) return "demand instant " + std::to_string(r.demand()) + " is not one of the run's " + std::to_string(demands);
-        try {
-          from_wire(r, ids, dimension);
-        } catch (const ArgusError& e) {
-          return std::string(e.what());
-        }
-        return std::nullopt;
+        return malformed([&] { from_wire(r, ids, dimension); });
       });
 }
 
@@ -333,12 +324,7 @@ RoundFeed::RoundFeed(Gate& gate, const Scenario& scenario) {
                                 -> std::optional<std::string> {
                               if (auto why = gate.not_spoken_by(info, "argus-tracker")) return why;
                               if (!plausible(f.round())) return "round " + std::to_string(f.round()) + " is ahead of every tick";
-                              try {
-                                from_wire(f, dimension);
-                              } catch (const ArgusError& e) {
-                                return std::string(e.what());
-                              }
-                              return std::nullopt;
+                              return malformed([&] { from_wire(f, dimension); });
                             });
 }
 

@@ -87,6 +87,18 @@ T take_or_throw(Inbox<T>& inbox, const std::function<bool(const T&)>& accept, co
   return *sample;
 }
 
+// What `convert` (a from_wire call that checks a sample's form) throws, or nothing when the
+// sample converts: the form check of a screen.
+template <typename Convert>
+std::optional<std::string> malformed(Convert&& convert) {
+  try {
+    convert();
+  } catch (const ArgusError& e) {
+    return std::string(e.what());
+  }
+  return std::nullopt;
+}
+
 // An agent's screens: what its inboxes refuse as samples come, before anything is queued,
 // each refusal logged with its sender (RefusalLog), so that no bad message reaches the agent's
 // loop, grows its memory or ends it. Declare it before the inboxes it guards and attach() the

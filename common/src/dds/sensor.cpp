@@ -242,11 +242,7 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
       pose_requests, "a pose request",
       [&](const msg::PoseRequest& r, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
         if (r.round() > last_round) return "round " + std::to_string(r.round()) + " is past the run's last (" + std::to_string(last_round) + ")";
-        try {
-          from_wire(r, ids);
-        } catch (const ArgusError& e) {
-          return std::string(e.what());
-        }
+        if (auto why = malformed([&] { from_wire(r, ids); })) return why;
         return gate.not_spoken_by(info, "argus-coordinator");
       });
   Inbox<msg::ReadingSet> readings;

@@ -18,12 +18,7 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
       history, "an observation",
       [&](const msg::ObservedPosition& o, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
         if (auto why = gate.not_spoken_by(info, "argus-world")) return why;
-        try {
-          from_wire(o);
-        } catch (const ArgusError& e) {
-          return std::string(e.what());
-        }
-        return std::nullopt;
+        return malformed([&] { from_wire(o); });
       });
   Node node(config.domain, "argus-tracker", config.profile, run_partition(run), config.security);
   gate.attach(node);

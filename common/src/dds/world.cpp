@@ -127,12 +127,7 @@ struct FusionLink {
         fused, "a fused estimate",
         [&gate, &ids](const msg::FusedEstimate& f, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
           if (auto why = gate.not_spoken_by(info, "argus-fusion")) return why;
-          try {
-            from_wire(f, ids);
-          } catch (const ArgusError& e) {
-            return std::string(e.what());
-          }
-          return std::nullopt;
+          return malformed([&] { from_wire(f, ids); });
         });
   }
 
