@@ -48,8 +48,10 @@ def row(name, speeds, paper, runs):
     min_vn = mean(r["min_v_n"] for r in runs)
     v_c = mean(r["v_c"] for r in runs)
     true_vn = mean(r["mean_v_n_true"] for r in runs)
+    replans = mean(r["replans"] for r in runs)
     paper_text = f"{paper[0]:.5f} / {paper[1]:.5f}" if paper else "–"
-    return f"| {name} | {speeds} | {mean_vn:.4f} ± {sd:.4f} | {min_vn:.4f} | {v_c:.4f} | {true_vn:.4f} | {paper_text} |", mean_vn
+    return (f"| {name} | {speeds} | {mean_vn:.4f} ± {sd:.4f} | {min_vn:.4f} | {v_c:.4f} | {true_vn:.4f} | {replans:.2f} | "
+            f"{paper_text} |"), mean_vn
 
 
 def checks(means):
@@ -79,8 +81,8 @@ def main():
     for scenario, title in SCENARIOS:
         table = load(runs, scenario)
         out += [f"## {title} (`deploy/scenarios/{scenario}.yaml`)", "",
-                "| system | ẋ [m/s], α̇ [rad/s] | mean v_n | min v_n | v_c (eq 10) | mean v_n(true) | seed 001 Table 1 v_c / v_n |",
-                "|---|---|---|---|---|---|---|"]
+                "| system | ẋ [m/s], α̇ [rad/s] | mean v_n | min v_n | v_c (eq 10) | mean v_n(true) | replans per run | seed 001 Table 1 v_c / v_n |",
+                "|---|---|---|---|---|---|---|---|"]
         means = {}
         for name, speeds, paper in SYSTEMS:
             text, means[name] = row(name, speeds, paper if scenario.endswith("straight") else None, table[name])
