@@ -29,15 +29,19 @@ for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-s
       --out "$work/$scenario/seed-$seed" --seed "$seed" --log-level warn > /dev/null
   done
 done
-# The proximity cells' information fusion without the tracker's prior (seed 000 eq 6a alone), to
-# set beside the default (`fusion: {prior: none}` appended to a copy: fusion is not a key there).
-mkdir -p "$work/no-prior"
-for scenario in naish2001-straight naish2001-parabolic; do
-  cp "$root/deploy/scenarios/$scenario.yaml" "$work/no-prior/$scenario.yaml"
-  printf 'fusion: {prior: none}\n' >> "$work/no-prior/$scenario.yaml"
-  for seed in $(seq 1 "$seeds"); do
-    "$root/build/tools/argus-sim" --scenario "$work/no-prior/$scenario.yaml" \
-      --out "$work/no-prior/$scenario/seed-$seed" --seed "$seed" --log-level warn > /dev/null
+# The proximity cells' information fusion as seed 000 has it (Cartesian points, no prior) and
+# with the tracker's prior alone, to set beside the default (range and bearing with the prior):
+# `fusion: {...}` appended to a copy (fusion is not a key there).
+declare -A fusion_variants=([eq6a]="{prior: none, measurements: cartesian}" [cartesian-prior]="{measurements: cartesian}")
+for variant in "${!fusion_variants[@]}"; do
+  mkdir -p "$work/$variant"
+  for scenario in naish2001-straight naish2001-parabolic; do
+    cp "$root/deploy/scenarios/$scenario.yaml" "$work/$variant/$scenario.yaml"
+    printf 'fusion: %s\n' "${fusion_variants[$variant]}" >> "$work/$variant/$scenario.yaml"
+    for seed in $(seq 1 "$seeds"); do
+      "$root/build/tools/argus-sim" --scenario "$work/$variant/$scenario.yaml" \
+        --out "$work/$variant/$scenario/seed-$seed" --seed "$seed" --log-level warn > /dev/null
+    done
   done
 done
 "$root/build/tools/argus-oracle-gap" exhaustive --instances 200 --seed 1 --log-level warn > "$work/gap.txt"

@@ -128,6 +128,23 @@ TEST(Convert, ReadingsCarryThePriorTheDecisionPlannedFor) {
   EXPECT_NE(error_of([&] { from_wire(w, ids, 2); }).find("non-finite"), std::string::npos);
 }
 
+TEST(Convert, AMeasurementCarriesItsSighting) {
+  const std::vector<std::string> ids{"S1", "S2"};
+  Measurement m;
+  m.sensor = 1;
+  m.demand = 2;
+  m.position = Vec3(0.4, 0.5, 0.0);
+  m.covariance = Covariance::Identity(2, 2) * 1e-4;
+  EXPECT_FALSE(from_wire(to_wire(m, ids), ids, 2).sighting.has_value());
+  m.sighting = Sighting{Vec3(0.3, 0.0, 0.0), 1.2, 0.51, -0.07};
+  const Measurement back = from_wire(to_wire(m, ids), ids, 2);
+  ASSERT_TRUE(back.sighting.has_value());
+  EXPECT_EQ(back.sighting->origin, m.sighting->origin);
+  EXPECT_EQ(back.sighting->axis, 1.2);
+  EXPECT_EQ(back.sighting->range, 0.51);
+  EXPECT_EQ(back.sighting->bearing, -0.07);
+}
+
 TEST(Convert, EveryCoordinationOutcomeOfTheLibraryIsInTheContract) {
   for (const std::string c : {"heuristic", "heuristic+rl", "all-sensors", "no-conflict", "resolved", "best-found",
                               "repaired", "fallback-timeout", "fallback-no-solution"})

@@ -1,6 +1,7 @@
 #include "argus/fusion/fuse.hpp"
 
 #include "argus/agents/fusion_agent.hpp"
+#include "argus/dispatch/pose_search.hpp"
 #include "argus/models/camera.hpp"
 #include "argus/models/proximity_sensor.hpp"
 #include "argus/scenario/scenario.hpp"
@@ -165,6 +166,41 @@ TEST(InformationFusion, ThePriorKeepsNearlyParallelSightsFromWanderingOff) {
   PointPrediction singular = prior;
   singular.covariance(0, 0) = 0.0;
   EXPECT_THROW(information_fusion(ms, 2, singular), ArgusError);
+}
+
+// Seed 000's cell, two sensors (one per rail) aimed at a prediction 2 cm from the object, as a
+// dispatcher aims them: the object is off their axes, where d = 50 makes the bearing noise
+// tenths of a radian. Read by their Cartesian points and covariances, the measurements put the
+// estimate centimetres off; read by range and bearing with the prediction as the prior, it is
+// within the prediction's error, and better than the prediction alone.
+TEST(RangeBearingFusion, BeatsTheCartesianReadingOffTheAxis) {
+  const Scenario s = straight();
+  const SensorCell cell = make_cell(s, s.system("fast"));
+  const Vec3 truth(0.52, 0.45, 0.0), predicted(0.50, 0.44, 0.0);
+  const Demand aim = cell.demand_at(predicted, 1.0);
+  const std::vector<size_t> sensors{0, 2};
+  std::vector<RailState> states;
+  for (size_t j : sensors) states.push_back(aimed_state(cell.sensors[j], 0.5, whole_range(cell, j).angles, aim));
+  PointPrediction prior;
+  prior.mean = predicted.head(2);
+  prior.covariance = Covariance::Identity(2, 2) * 0.02 * 0.02;
+  std::vector<const ProximityModel*> models;
+  for (size_t j : sensors) models.push_back(dynamic_cast<const ProximityModel*>(cell.sensors[j].model.get()));
+  ReadingSimulator sim(cell, {}, 7);
+  double cartesian = 0.0, polar = 0.0;
+  constexpr int kDraws = 400;
+  for (int k = 0; k < kDraws; ++k) {
+    std::vector<Measurement> ms;
+    for (size_t i = 0; i < sensors.size(); ++i)
+      ms.push_back(to_world(cell.sensors[sensors[i]], 2, sim.read(sensors[i], states[i], Target(truth), k, 1.0)));
+    ASSERT_TRUE(ms[0].sighting.has_value());
+    cartesian += (information_fusion(ms, 2, prior).position - truth).norm() / kDraws;
+    polar += (range_bearing_fusion(ms, models, prior).position - truth).norm() / kDraws;
+  }
+  const double prediction = (predicted - truth).norm();  // 22 mm
+  EXPECT_GT(cartesian, prediction);
+  EXPECT_LT(polar, 0.5 * prediction) << "Cartesian " << cartesian;
+  EXPECT_THROW(range_bearing_fusion({}, models, prior), ArgusError);
 }
 
 TEST(FusionAgent, TakesTheReadingsPriorUnlessTheScenarioSaysNone) {

@@ -249,6 +249,10 @@ TEST(Scenario, FusionAndFaultsAreReadAndValidated) {
   EXPECT_FALSE(parse_scenario(shipped_text() + "fusion: {prior: none}\n", "none.yaml").fusion.tracker_prior);
   EXPECT_NE(error_of(shipped_text() + "fusion: {prior: oracle}\n").find("fusion.prior: unknown fusion prior 'oracle'"),
             std::string::npos);
+  EXPECT_TRUE(parse_scenario(shipped_text(), "default.yaml").fusion.range_bearing);
+  EXPECT_FALSE(parse_scenario(shipped_text() + "fusion: {measurements: cartesian}\n", "c.yaml").fusion.range_bearing);
+  EXPECT_NE(error_of(shipped_text() + "fusion: {measurements: polar}\n").find("fusion.measurements: unknown way"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -110,15 +110,18 @@ def information_errors(runs: Path, scenario: str, system: str):
 
 
 def prior_section(runs: Path, seeds: int):
-    out = ["## Information fusion with the tracker's prior (issue 16)", "",
+    out = ["## Information fusion: the sensors' own range and bearing, and the tracker's prior (issue 16)", "",
            f"Position errors of the information-fusion estimate in mm, mean / max over every fused instant of seeds 1..{seeds}: "
-           "seed 000's eq 6a alone (`fusion: {prior: none}`) and with the tracker's prediction as a prior (our default, "
-           "docs/models.md \"Fusion\"); Optimal Region's beside them (it takes no prior). The overhead camera alone "
-           "has σ = 20 mm per axis.", "",
-           "| scenario | system | eq 6a alone | with the prior | Optimal Region |", "|---|---|---|---|---|"]
+           "seed 000's eq 6a (Cartesian points and covariances, `fusion: {prior: none, measurements: cartesian}`), the same "
+           "with the tracker's prediction as a prior (`{measurements: cartesian}`), and ours, each reading taken by its "
+           "range and bearing with the prior (the default; docs/models.md \"Fusion\"); Optimal Region's beside them. "
+           "The overhead camera alone has σ = 20 mm per axis.", "",
+           "| scenario | system | eq 6a | eq 6a with the prior | range and bearing with the prior (ours) | Optimal Region |",
+           "|---|---|---|---|---|---|"]
     for scenario, title in SCENARIOS:
         for name in ["fast", "medium", "slow", "rotate-only", "static", "fast-agents", "slow-agents"]:
-            alone = information_errors(runs / "no-prior", scenario, name)
+            alone = information_errors(runs / "eq6a", scenario, name)
+            with_prior = information_errors(runs / "cartesian-prior", scenario, name)
             prior = information_errors(runs, scenario, name)
             region = []
             for seed_dir in sorted((runs / scenario).glob("seed-*")):
@@ -126,6 +129,7 @@ def prior_section(runs: Path, seeds: int):
                     region += [float(r["e_position_optimal_region"]) for r in csv.DictReader(f) if r["e_position_optimal_region"]]
             region_text = f"{1000 * mean(region):.1f} / {1000 * max(region):.1f}" if region else "–"
             out.append(f"| {title.split(' (')[0]} | {name} | {1000 * alone[0]:.1f} / {1000 * alone[1]:.1f} | "
+                       f"{1000 * with_prior[0]:.1f} / {1000 * with_prior[1]:.1f} | "
                        f"{1000 * prior[0]:.1f} / {1000 * prior[1]:.1f} | {region_text} |")
     return out + [""]
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 
 namespace argus {
@@ -31,6 +32,9 @@ std::optional<std::string> unusable(const Measurement& m, int dimension) {
     return "covariance is not " + std::to_string(dimension) + " x " + std::to_string(dimension);
   if (m.covariance.llt().info() != Eigen::Success) return "covariance is not positive definite";
   if (m.normal && !(m.normal_variance > 0.0)) return "normal variance is not > 0";
+  if (const auto& s = m.sighting;
+      s && (!s->origin.allFinite() || !std::isfinite(s->axis) || !std::isfinite(s->range) || !std::isfinite(s->bearing)))
+    return "a value of its sighting is not a finite number";
   return std::nullopt;
 }
 
@@ -65,6 +69,17 @@ std::vector<size_t> FusionAgent::missing(int demand) const {
 
 bool FusionAgent::complete(int demand) const { return open_.count(demand) && missing(demand).empty(); }
 
+Estimate FusionAgent::information_estimate(const std::vector<Measurement>& measurements,
+                                           const std::optional<PointPrediction>& prior) const {
+  const bool sighted = std::any_of(measurements.begin(), measurements.end(), [](const Measurement& m) { return m.sighting.has_value(); });
+  if (scenario_.dimension != 2 || !scenario_.fusion.range_bearing || !sighted)
+    return information_fusion(measurements, scenario_.dimension, prior);
+  std::vector<const ProximityModel*> models;
+  for (const Measurement& m : measurements)
+    models.push_back(dynamic_cast<const ProximityModel*>(scenario_.sensors[m.sensor].sensor.model.get()));
+  return range_bearing_fusion(measurements, models, prior);
+}
+
 FusedMessage FusionAgent::fuse(int demand, const std::string& missing_reason) {
   const auto it = open_.find(demand);
   if (it == open_.end()) throw ArgusError("fusion: demand instant " + std::to_string(demand) + " is not open");
@@ -75,7 +90,7 @@ FusedMessage FusionAgent::fuse(int demand, const std::string& missing_reason) {
   std::vector<Measurement> measurements;
   for (const auto& [sensor, m] : it->second.arrived) measurements.push_back(m);
   if (!measurements.empty()) {
-    out.estimates.push_back(information_fusion(measurements, scenario_.dimension, it->second.prior));
+    out.estimates.push_back(information_estimate(measurements, it->second.prior));
     out.estimates.push_back(optimal_region_fusion(measurements, scenario_.dimension, scenario_.fusion.interval_sigmas));
     for (Estimate& e : out.estimates)
       keep_in_workspace(e, scenario_.workspace_min, scenario_.workspace_max, scenario_.dimension);

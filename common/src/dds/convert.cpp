@@ -358,6 +358,13 @@ msg::Measurement to_wire(const Measurement& m, const std::vector<std::string>& i
   w.has_normal(m.normal.has_value());
   w.normal(wire(m.normal.value_or(Vec3::Zero())));
   w.normal_variance(m.normal_variance);
+  w.has_sighting(m.sighting.has_value());
+  if (m.sighting) {
+    w.origin(wire(m.sighting->origin));
+    w.axis(m.sighting->axis);
+    w.range(m.sighting->range);
+    w.bearing(m.sighting->bearing);
+  }
   return w;
 }
 
@@ -372,6 +379,7 @@ Measurement from_wire(const msg::Measurement& w, const std::vector<std::string>&
     for (int k = 0; k < dimension; ++k) m.covariance(r, k) = w.covariance()[static_cast<size_t>(3 * r + k)];
   if (w.has_normal()) m.normal = local(w.normal());
   m.normal_variance = w.normal_variance();
+  if (w.has_sighting()) m.sighting = Sighting{local(w.origin()), w.axis(), w.range(), w.bearing()};
   return m;
 }
 

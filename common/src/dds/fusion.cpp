@@ -18,7 +18,7 @@ void guard_measurements(Gate& gate, Inbox<msg::Measurement>& measurements, const
       measurements, "a measurement",
       [&gate, &ids, demands, dimension](const msg::Measurement& m,
                                         const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
-        if (m.demand() >= demands) return "demand instant " + std::to_string(m.demand()) + " is not one of the run's " + std::to_string(demands);
+        if (auto why = outside_the_run(m.demand(), demands)) return why;
         if (auto why = malformed([&] { from_wire(m, ids, dimension); })) return why;
         return gate.not_spoken_by(info, participant_of_sensor(m.sensor()));
       });

@@ -301,6 +301,11 @@ void guard_statuses(Gate& gate, Inbox<msg::AgentStatus>& statuses) {
                                });
 }
 
+std::optional<std::string> outside_the_run(std::uint32_t demand, size_t demands) {
+  if (demand < demands) return std::nullopt;
+  return "demand instant " + std::to_string(demand) + " is not one of the run's " + std::to_string(demands);
+}
+
 void guard_readings(Gate& gate, Inbox<msg::ReadingSet>& readings, const Scenario& scenario, const std::vector<std::string>& ids) {
   const size_t demands = demand_times(scenario).size();
   const int dimension = scenario.dimension;
@@ -309,7 +314,7 @@ void guard_readings(Gate& gate, Inbox<msg::ReadingSet>& readings, const Scenario
       [&gate, &ids, demands, dimension](const msg::ReadingSet& r,
                                         const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
         if (auto why = gate.not_spoken_by(info, "argus-world")) return why;
-        if (r.demand() >= demands) return "demand instant " + std::to_string(r.demand()) + " is not one of the run's " + std::to_string(demands);
+        if (auto why = outside_the_run(r.demand(), demands)) return why;
         return malformed([&] { from_wire(r, ids, dimension); });
       });
 }

@@ -158,6 +158,9 @@ std::string dispatcher_participant(const Scenario& scenario, const AgentConfig& 
 // round the run can have (WorldAgent's max_rounds). `newest` keeps the newest round admitted.
 Gate::Screen<msg::Tick> tick_screen(const Gate& gate, const Scenario& scenario, std::atomic<std::uint32_t>& newest);
 
+// Why `demand` is not one of a run's `demands` instants (0 .. demands - 1), or nothing.
+std::optional<std::string> outside_the_run(std::uint32_t demand, size_t demands);
+
 // Statuses of the agents (`agent` field) written by those agents (Node::not_spoken_by).
 void guard_statuses(Gate& gate, Inbox<msg::AgentStatus>& statuses);
 // The world's readings: written by the world, well-formed for the cell, of one of its demand

@@ -4,7 +4,10 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <set>
 
 namespace argus {
@@ -91,6 +94,98 @@ Estimate optimal_region_fusion(std::span<const Measurement> measurements, int di
     e.guaranteed = e.guaranteed && most_boxes_sharing_a_point(normal_boxes) >= needed;
   }
   e.inconsistent.assign(inconsistent.begin(), inconsistent.end());
+  return e;
+}
+
+namespace {
+
+// -log of the posterior density of the object at `x` (constants dropped), +inf where a sensor
+// could not have seen it.
+double negative_log_posterior(const Vec3& x, std::span<const Measurement> measurements,
+                              std::span<const ProximityModel* const> models, const std::optional<PointPrediction>& prior) {
+  double cost = 0.0;
+  if (prior) {
+    const Eigen::Vector2d d = x.head(2) - prior->mean.head(2);
+    cost += 0.5 * d.dot(prior->covariance.llt().solve(d));
+  }
+  for (size_t i = 0; i < measurements.size(); ++i) {
+    const Measurement& m = measurements[i];
+    if (!m.sighting || !models[i]) {
+      const Eigen::Vector2d d = x.head(2) - m.position.head(2);
+      cost += 0.5 * d.dot(m.covariance.topLeftCorner(2, 2).llt().solve(d));
+      continue;
+    }
+    const Sighting& s = *m.sighting;
+    const Eigen::Vector2d d = x.head(2) - s.origin.head(2);
+    const double range = d.norm();
+    const double bearing = wrap_angle(std::atan2(d.y(), d.x()) - s.axis);
+    const double range_variance = models[i]->range_variance(range);
+    const double bearing_variance = models[i]->bearing_variance(bearing);
+    if (!std::isfinite(bearing_variance)) return std::numeric_limits<double>::infinity();
+    const double range_error = s.range - range, bearing_error = wrap_angle(s.bearing - bearing);
+    cost += 0.5 * (range_error * range_error / range_variance + std::log(range_variance));
+    cost += 0.5 * (bearing_error * bearing_error / bearing_variance + std::log(bearing_variance));
+  }
+  return cost;
+}
+
+// Nelder-Mead in the plane from `start`, the first simplex `step` wide: the posterior is smooth
+// where finite, cheap, and has one or two minima, so a derivative-free search is the simple
+// and robust choice here.
+Vec3 minimise_in_plane(const std::function<double(const Vec3&)>& cost, const Vec3& start, double step) {
+  constexpr int kMostIterations = 500;
+  constexpr double kTolerance = 1e-9;  // m: the simplex's size at which it stops
+  std::array<Vec3, 3> p{start, start + Vec3(step, 0, 0), start + Vec3(0, step, 0)};
+  std::array<double, 3> f{cost(p[0]), cost(p[1]), cost(p[2])};
+  for (int it = 0; it < kMostIterations; ++it) {
+    std::array<int, 3> order{0, 1, 2};
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return f[a] < f[b]; });
+    const int best = order[0], mid = order[1], worst = order[2];
+    if ((p[worst] - p[best]).norm() < kTolerance && (p[mid] - p[best]).norm() < kTolerance) break;
+    const Vec3 centre = 0.5 * (p[best] + p[mid]);
+    const Vec3 reflected = centre + (centre - p[worst]);
+    const double fr = cost(reflected);
+    if (fr < f[best]) {
+      const Vec3 expanded = centre + 2.0 * (centre - p[worst]);
+      const double fe = cost(expanded);
+      if (fe < fr) p[worst] = expanded, f[worst] = fe;
+      else p[worst] = reflected, f[worst] = fr;
+    } else if (fr < f[mid]) {
+      p[worst] = reflected, f[worst] = fr;
+    } else {
+      const Vec3 contracted = centre + 0.5 * (p[worst] - centre);
+      const double fc = cost(contracted);
+      if (fc < f[worst]) {
+        p[worst] = contracted, f[worst] = fc;
+      } else {  // shrink towards the best
+        for (int j : {mid, worst}) p[j] = p[best] + 0.5 * (p[j] - p[best]), f[j] = cost(p[j]);
+      }
+    }
+  }
+  return p[static_cast<size_t>(std::min_element(f.begin(), f.end()) - f.begin())];
+}
+
+}  // namespace
+
+Estimate range_bearing_fusion(std::span<const Measurement> measurements, std::span<const ProximityModel* const> models,
+                              const std::optional<PointPrediction>& prior) {
+  require_some(measurements, "range-bearing");
+  if (models.size() != measurements.size())
+    throw ArgusError("range-bearing fusion: " + std::to_string(models.size()) + " models for " +
+                     std::to_string(measurements.size()) + " measurements");
+  Estimate e = information_fusion(measurements, 2, prior);  // the method, the normal, and a start without a prior
+  Vec3 start = e.position;
+  double step = 0.01;
+  if (prior) {
+    start.head(2) = prior->mean.head(2);
+    step = std::max(1e-4, std::sqrt(prior->covariance.trace() / 2.0));
+  }
+  const auto cost = [&](const Vec3& x) { return negative_log_posterior(x, measurements, models, prior); };
+  // Where a sensor could not have seen the start, the Cartesian estimate is tried instead.
+  if (!std::isfinite(cost(start))) start = e.position;
+  if (!std::isfinite(cost(start))) return e;  // no point both sees: keep the Cartesian estimate
+  e.position = minimise_in_plane(cost, start, step);
+  e.position.z() = 0.0;
   return e;
 }
 

@@ -108,6 +108,7 @@ Measurement to_world(const RailSensor& sensor, int dimension, const Reading& rea
   const Eigen::Matrix3d frame = head_frame(pose.alpha, pose.beta);
   if (const ProximityModel* p = as_proximity(sensor)) {
     m.position = p->to_cartesian(pose, reading.values(0), reading.values(1), reading.values(2));
+    if (dimension == 2) m.sighting = Sighting{pose.position, pose.alpha, reading.values(0), reading.values(1)};
   } else if (const CameraModel* c = as_camera(sensor)) {
     if (!reading.normal) throw ArgusError("reading of camera " + sensor.id + ": no surface normal");
     m.position = pose.position + frame * reading.values;

@@ -340,7 +340,7 @@ SensorSpec read_sensor(const YamlField& f, const Scenario& s, const std::map<std
 void read_fusion(const YamlField& root, Scenario& s) {
   const auto f = root.optional("fusion");
   if (!f) return;
-  f->only_keys({"method", "interval_sigmas", "prior"});
+  f->only_keys({"method", "interval_sigmas", "prior", "measurements"});
   if (auto m = f->optional("method")) {
     const std::string method = m->text();
     if (method == "information") s.fusion.method = FusionMethod::kInformation;
@@ -353,6 +353,12 @@ void read_fusion(const YamlField& root, Scenario& s) {
     if (prior == "tracker") s.fusion.tracker_prior = true;
     else if (prior == "none") s.fusion.tracker_prior = false;
     else p->fail("unknown fusion prior '" + prior + "' (expected tracker or none)");
+  }
+  if (auto m = f->optional("measurements")) {
+    const std::string read_as = m->text();
+    if (read_as == "range-bearing") s.fusion.range_bearing = true;
+    else if (read_as == "cartesian") s.fusion.range_bearing = false;
+    else m->fail("unknown way to read measurements '" + read_as + "' (expected range-bearing or cartesian)");
   }
 }
 

@@ -42,6 +42,10 @@ class FusionAgent {
     std::optional<PointPrediction> prior;
   };
 
+  // The information method's estimate: by range and bearing where the scenario says so.
+  Estimate information_estimate(const std::vector<Measurement>& measurements,
+                                const std::optional<PointPrediction>& prior) const;
+
   const Scenario& scenario_;
   std::map<int, Open> open_;
   int fused_up_to_ = -1;  // highest instant closed

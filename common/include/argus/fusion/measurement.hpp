@@ -40,6 +40,17 @@ struct Reading {
   std::optional<Vec3> normal;  // camera: the marker's unit normal in the head frame
 };
 
+// A proximity sensor's reading as it took it: from where, with its axis where, the range and
+// the bearing off the axis (planar cells). What information fusion reads it as
+// (fusion.measurements: range-bearing): the Cartesian covariance, linearised at the measured
+// point, misstates a reading whose bearing error is large (docs/models.md, "Fusion").
+struct Sighting {
+  Vec3 origin = Vec3::Zero();  // the sensing head's position, world frame
+  double axis = 0.0;           // the axis' pan angle alpha, world frame
+  double range = 0.0;
+  double bearing = 0.0;        // off the axis
+};
+
 // A reading in world coordinates with the accuracy the sensor claims for it.
 struct Measurement {
   size_t sensor = 0;
@@ -49,6 +60,7 @@ struct Measurement {
   Covariance covariance;             // dimension x dimension
   std::optional<Vec3> normal;        // unit, world frame
   double normal_variance = 0.0;      // rad^2 per direction across the normal
+  std::optional<Sighting> sighting;  // a planar proximity sensor's reading as taken
 };
 
 // Simulates the readings at the demand instants: draws the noise of every reading in the same
