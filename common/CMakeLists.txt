@@ -11,6 +11,7 @@ add_library(argus_core
   src/world/trajectory.cpp
   src/tracker/chi_square.cpp
   src/tracker/kalman.cpp
+  src/tracker/interacting.cpp
   src/dispatch/sensor_cell.cpp
   src/dispatch/pose_search.cpp
   src/dispatch/joint_positioning.cpp
@@ -31,6 +32,7 @@ add_library(argus_core
   src/agents/fusion_agent.cpp
   src/study/optimality_gap.cpp
   src/study/judge_at_size.cpp
+  src/study/tracker_consistency.cpp
   src/optimize/flexible_tolerance.cpp
   src/optimize/initial_configuration.cpp
   src/fusion/optimal_region.cpp

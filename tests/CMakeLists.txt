@@ -15,7 +15,7 @@ argus_test(visibility_test visibility/fusion_test.cpp)
 argus_test(occlusion_test occlusion/obstacle_test.cpp)
 argus_test(kinematics_test kinematics/rail_test.cpp)
 argus_test(world_test world/trajectory_test.cpp)
-argus_test(tracker_test tracker/kalman_test.cpp tracker/chi_square_test.cpp)
+argus_test(tracker_test tracker/kalman_test.cpp tracker/chi_square_test.cpp tracker/interacting_test.cpp)
 argus_test(dispatch_test dispatch/pose_search_test.cpp dispatch/normalized_visibility_test.cpp
            dispatch/dispatcher_test.cpp dispatch/agents_test.cpp dispatch/test_cell.cpp)
 argus_test(scenario_test scenario/scenario_test.cpp)

@@ -39,3 +39,7 @@ target_link_libraries(argus-optimize PRIVATE Argus::core CLI11::CLI11 spdlog::sp
 add_executable(argus-train train/main.cpp)
 argus_target_options(argus-train)
 target_link_libraries(argus-train PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)
+
+add_executable(argus-tracker-check tracker/main.cpp)
+argus_target_options(argus-tracker-check)
+target_link_libraries(argus-tracker-check PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)

@@ -26,7 +26,7 @@ overhead:
 
 tracker:
   model: constant-velocity
-  process_noise: 1.0e-6
+  process_noise: 1.0e-14  # m^2/s^3: straight at 5 mm/s for minutes; consistent (argus-tracker-check, docs/models.md)
   initial_velocity_sigma: 0.02
   replan_confidence: 0.95
 

@@ -24,7 +24,9 @@ overhead:
 
 tracker:
   model: constant-velocity
-  process_noise: 0.02
+  process_noise: 1.0e-5   # the straight sides (m^2/s^3)
+  manoeuvre_noise: 0.03   # the corners: an IMM of two modes (docs/models.md, "Tracker")
+  mode_sojourn: 1.0       # s
   initial_velocity_sigma: 0.5
   replan_confidence: 0.95
 

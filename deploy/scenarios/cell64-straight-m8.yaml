@@ -25,7 +25,7 @@ overhead:
 
 tracker:
   model: constant-velocity
-  process_noise: 0.02
+  process_noise: 1.0e-8   # m^2/s^3: straight at constant speed; consistent (argus-tracker-check, docs/models.md)
   initial_velocity_sigma: 0.5
   replan_confidence: 0.95
 

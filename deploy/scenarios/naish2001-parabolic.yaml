@@ -23,8 +23,8 @@ overhead:
   lead_time: 0.0          # the object is first seen as it enters
 
 tracker:
-  model: constant-velocity
-  process_noise: 0.02     # m^2/s^3
+  model: constant-acceleration   # a curved path: its acceleration changes slowly
+  process_noise: 0.003    # m^2/s^5 (white jerk); consistent (argus-tracker-check, docs/models.md)
   initial_velocity_sigma: 0.5
   replan_confidence: 0.95
 

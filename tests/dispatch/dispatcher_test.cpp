@@ -105,6 +105,26 @@ TEST_P(DispatcherContract, ReplanningOnlyWhenThePredictionLeavesItsRegion) {
   EXPECT_EQ(plan.fusion_subset, before.fusion_subset) << "replanning never changes the fusion subset";
 }
 
+// A plan made from a vague prediction (the first frame's: velocity unknown, sigma 30 cm) is
+// replaced once a sharp one rules its point out, unless the scenario asks for seed 000's rule
+// as written, under which a point inside the vague region never leaves it.
+TEST_P(DispatcherContract, AVaguePlanIsReplannedOnceASharpPredictionRulesItOut) {
+  const Scenario& s = straight_scenario();
+  const SystemSpec& system = s.system(GetParam());
+  for (const ReplanRule rule : {ReplanRule::kEitherOutside, ReplanRule::kNewOutsidePlanned}) {
+    DispatchOptions options = s.dispatch;
+    options.replan_rule = rule;
+    DispatchFixture in = make_fixture(GetParam());
+    in.horizon[0] = prediction(0.0, 0.75, 0.6, 0.3);
+    const auto dispatcher = make_dispatcher(system, in.cell, options);
+    DispatchPlan plan = dispatcher->plan(in.request());
+    in.horizon[0] = prediction(0.12, 0.68, 0.6, 0.01);  // 14 cm away: inside the vague region, 14 sigma of the sharp one
+    const int replanned = dispatcher->replan(plan, in.request());
+    EXPECT_EQ(replanned, rule == ReplanRule::kEitherOutside ? 1 : 0);
+    EXPECT_EQ(plan.slots[0].planned.mean(0), rule == ReplanRule::kEitherOutside ? 0.12 : 0.0);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(ShippedSystems, DispatcherContract,
                          ::testing::Values("fast", "medium", "slow", "rotate-only", "static", "non-dispatching",
                                            "fast-agents", "slow-agents"),

@@ -215,6 +215,21 @@ TEST(Scenario, SeedTwoKeysAreValidated) {
             std::string::npos);
 }
 
+TEST(Scenario, TrackerModesAndReplanRuleAreReadAndValidated) {
+  const std::string tracker = "  replan_confidence: 0.95\n";
+  const Scenario s = parse_scenario(
+      with(tracker, tracker + "  manoeuvre_noise: 0.03\n  mode_sojourn: 1.5\n  replan_rule: new-outside-planned\n"), "imm.yaml");
+  EXPECT_DOUBLE_EQ(s.tracker.manoeuvre_noise, 0.03);
+  EXPECT_DOUBLE_EQ(s.tracker.mode_sojourn, 1.5);
+  EXPECT_EQ(s.dispatch.replan_rule, ReplanRule::kNewOutsidePlanned);
+  EXPECT_EQ(parse_scenario(shipped_text(), "default.yaml").dispatch.replan_rule, ReplanRule::kEitherOutside);
+  EXPECT_NE(error_of(with(tracker, tracker + "  manoeuvre_noise: 1.0e-9\n")).find("tracker.manoeuvre_noise: must exceed process_noise"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(tracker, tracker + "  mode_sojourn: 0\n")).find("tracker.mode_sojourn"), std::string::npos);
+  EXPECT_NE(error_of(with(tracker, tracker + "  replan_rule: sometimes\n")).find("tracker.replan_rule: unknown replan rule 'sometimes'"),
+            std::string::npos);
+}
+
 TEST(Scenario, FusionAndFaultsAreReadAndValidated) {
   const std::string faults =
       "fusion: {method: information, interval_sigmas: 2.5}\n"

@@ -1,7 +1,6 @@
 #include "argus/agents/seed002_agents.hpp"
 
 #include "argus/agents/agents.hpp"
-#include "argus/tracker/chi_square.hpp"
 
 namespace argus {
 
@@ -97,7 +96,7 @@ std::string JudgeAgent::infeasibility_of(const TickMessage& tick, const Forecast
 JudgeAgent::JudgeAgent(const Scenario& scenario, const SystemSpec& system)
     : cell_(make_cell(scenario, system)), agents_(options_of(system)),
       referee_(make_referee(agents_.rules, scenario.dispatch.k)), search_(scenario.dispatch.search),
-      threshold_(chi_square_quantile(scenario.dispatch.replan_confidence, cell_.dimension)) {}
+      replan_test_(replan_test_for(cell_, scenario.dispatch)) {}
 
 DecisionMessage JudgeAgent::decide(const TickMessage& tick, const ForecastMessage& forecast, const RankProvider& ranks,
                                    bool conflict, const std::vector<std::pair<size_t, std::string>>& left_out) {
@@ -125,7 +124,7 @@ DecisionMessage JudgeAgent::decide(const TickMessage& tick, const ForecastMessag
 
 DecisionMessage JudgeAgent::replan(const TickMessage& tick, const ForecastMessage& forecast) {
   if (!plan_) throw ArgusError("judge: round " + std::to_string(tick.round) + " asks to replan before any plan");
-  const int replanned = replan_agents(cell_, agents_, search_, threshold_, *plan_, request_of(tick, forecast));
+  const int replanned = replan_agents(cell_, agents_, search_, replan_test_, *plan_, request_of(tick, forecast));
   return {tick.round, *plan_, replanned};
 }
 

@@ -1,6 +1,5 @@
 #include "argus/dispatch/agent_dispatcher.hpp"
 
-#include "argus/tracker/chi_square.hpp"
 
 #include <algorithm>
 
@@ -32,7 +31,7 @@ HorizonInput horizon_of(const SensorCell& cell, const DispatchPlan& plan, double
 
 AgentDispatcher::AgentDispatcher(const SensorCell& cell, const DispatchOptions& dispatch, const AgentOptions& agents)
     : cell_(cell), dispatch_(dispatch), agents_(agents), referee_(make_referee(agents.rules, dispatch.k)),
-      threshold_(chi_square_quantile(dispatch.replan_confidence, cell.dimension)) {
+      replan_test_(replan_test_for(cell, dispatch)) {
   agents_.search = search_options(agents_, referee_);
 }
 
@@ -110,12 +109,12 @@ DispatchPlan AgentDispatcher::plan(const DispatchRequest& request) const {
 }
 
 int AgentDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request) const {
-  return replan_agents(cell_, agents_, dispatch_.search, threshold_, plan, request);
+  return replan_agents(cell_, agents_, dispatch_.search, replan_test_, plan, request);
 }
 
-int replan_agents(const SensorCell& cell, const AgentOptions& agents, const PoseSearchOptions& search, double threshold,
+int replan_agents(const SensorCell& cell, const AgentOptions& agents, const PoseSearchOptions& search, const ReplanTest& test,
                   DispatchPlan& plan, const DispatchRequest& request) {
-  const std::vector<size_t> changed = refresh_planned_points(plan, request, threshold);
+  const std::vector<size_t> changed = refresh_planned_points(plan, request, test);
   for (size_t s : changed) {
     reposition_slot(cell, search, plan, s, *request.states, request.now);
     if (s == 0 && agents.joint_positioning) position_fusion_subset(cell, search, plan, *request.states, request.now);

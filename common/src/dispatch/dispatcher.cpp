@@ -27,13 +27,25 @@ Demand planned_demand(const SensorCell& cell, const HorizonSlot& slot) {
   return cell.demand_at(to_point(slot.planned.mean), slot.planned.time);
 }
 
-std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchRequest& request,
-                                           double chi_square_threshold) {
+ReplanTest replan_test_for(const SensorCell& cell, const DispatchOptions& options) {
+  return {chi_square_quantile(options.replan_confidence, cell.dimension), options.replan_rule};
+}
+
+namespace {
+
+bool rules_out(const PointPrediction& latest, const PointPrediction& planned, const ReplanTest& test) {
+  if (nees(latest.mean, planned.mean, planned.covariance) > test.threshold) return true;
+  return test.rule == ReplanRule::kEitherOutside && nees(planned.mean, latest.mean, latest.covariance) > test.threshold;
+}
+
+}  // namespace
+
+std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchRequest& request, const ReplanTest& test) {
   std::vector<size_t> changed;
   const auto& horizon = *request.horizon;
   for (size_t s = 0; s < plan.slots.size() && s < horizon.size(); ++s) {
     HorizonSlot& slot = plan.slots[s];
-    if (nees(horizon[s].mean, slot.planned.mean, slot.planned.covariance) > chi_square_threshold) {
+    if (rules_out(horizon[s], slot.planned, test)) {
       slot.planned = horizon[s];
       changed.push_back(s);
     }
@@ -42,10 +54,6 @@ std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchReq
 }
 
 namespace {
-
-double threshold_for(const SensorCell& cell, double confidence) {
-  return chi_square_quantile(confidence, cell.dimension);
-}
 
 // Sensor indices ordered by visibility, highest first; ties keep the lower index first so
 // that runs are reproducible.
@@ -117,7 +125,7 @@ HeuristicDispatcher::HeuristicDispatcher(const SensorCell& cell, const DispatchO
                                          PositioningService positioning)
     : cell_(cell),
       options_(options),
-      threshold_(threshold_for(cell, options.replan_confidence)),
+      replan_test_(replan_test_for(cell, options)),
       positioning_(positioning ? std::move(positioning) : local_positioning(cell, options.search)) {
   if (options.k == 0 || options.k > cell.size()) throw ArgusError("heuristic dispatcher: k must be in [1, n]");
 }
@@ -174,7 +182,7 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
 }
 
 int HeuristicDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request) const {
-  const std::vector<size_t> changed = refresh_planned_points(plan, request, threshold_);
+  const std::vector<size_t> changed = refresh_planned_points(plan, request, replan_test_);
   const auto& states = *request.states;
   for (size_t s : changed) {
     // Every sensor of the slot re-positions itself for the slot's new point, from where it is.
@@ -194,7 +202,7 @@ int HeuristicDispatcher::replan(DispatchPlan& plan, const DispatchRequest& reque
 }
 
 NonDispatcher::NonDispatcher(const SensorCell& cell, const DispatchOptions& options)
-    : cell_(cell), threshold_(threshold_for(cell, options.replan_confidence)) {}
+    : cell_(cell), replan_test_(replan_test_for(cell, options)) {}
 
 DispatchPlan NonDispatcher::plan(const DispatchRequest& request) const {
   DispatchPlan plan = start_plan(cell_, request);
@@ -209,7 +217,7 @@ DispatchPlan NonDispatcher::plan(const DispatchRequest& request) const {
 
 int NonDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request) const {
   // Nobody moves; the demand point the run is judged at still follows the predictions.
-  return static_cast<int>(refresh_planned_points(plan, request, threshold_).size());
+  return static_cast<int>(refresh_planned_points(plan, request, replan_test_).size());
 }
 
 }  // namespace argus

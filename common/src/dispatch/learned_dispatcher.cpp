@@ -1,6 +1,5 @@
 #include "argus/dispatch/learned_dispatcher.hpp"
 
-#include "argus/tracker/chi_square.hpp"
 
 #include <algorithm>
 
@@ -69,7 +68,7 @@ LearnedDispatcher::LearnedDispatcher(const SensorCell& cell, const DispatchOptio
     : cell_(cell),
       positioning_(positioning ? std::move(positioning) : local_learned_positioning(cell, options.search, std::move(chooser))),
       coordination_(cell, options, positioning_),
-      threshold_(chi_square_quantile(options.replan_confidence, cell.dimension)) {
+      replan_test_(replan_test_for(cell, options)) {
   if (!(cell.workspace_diagonal > 0.0)) throw ArgusError("learned dispatcher: the workspace diagonal must be > 0");
 }
 
@@ -111,7 +110,7 @@ DispatchPlan LearnedDispatcher::plan(const DispatchRequest& request) const {
 int LearnedDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request) const {
   // A demand point that left its confidence region: its sensors reassess their actions
   // (seed 003 §III-F); the fusion subset stays.
-  const std::vector<size_t> changed = refresh_planned_points(plan, request, threshold_);
+  const std::vector<size_t> changed = refresh_planned_points(plan, request, replan_test_);
   std::vector<size_t> reassess;
   for (size_t i = 0; i < cell_.size(); ++i)
     if (std::find(changed.begin(), changed.end(), reference_slot(plan, i)) != changed.end()) reassess.push_back(i);

@@ -151,7 +151,8 @@ void read_tracker(const YamlField& root, Scenario& s) {
   s.tracker.measurement_sigma = s.overhead.noise_sigma;
   const auto t = root.optional("tracker");
   if (!t) return;
-  t->only_keys({"model", "process_noise", "initial_velocity_sigma", "initial_accel_sigma", "replan_confidence"});
+  t->only_keys({"model", "process_noise", "initial_velocity_sigma", "initial_accel_sigma", "manoeuvre_noise",
+                "mode_sojourn", "replan_confidence", "replan_rule"});
   if (auto f = t->optional("model")) {
     const std::string model = f->text();
     if (model == "constant-velocity") s.tracker.model = MotionModel::kConstantVelocity;
@@ -161,6 +162,18 @@ void read_tracker(const YamlField& root, Scenario& s) {
   if (auto f = t->optional("process_noise")) s.tracker.process_noise = f->number_at_least(0.0);
   if (auto f = t->optional("initial_velocity_sigma")) s.tracker.initial_velocity_sigma = f->number_above(0.0);
   if (auto f = t->optional("initial_accel_sigma")) s.tracker.initial_accel_sigma = f->number_above(0.0);
+  if (auto f = t->optional("manoeuvre_noise")) {
+    s.tracker.manoeuvre_noise = f->number_at_least(0.0);
+    if (s.tracker.manoeuvre_noise > 0.0 && !(s.tracker.manoeuvre_noise > s.tracker.process_noise))
+      f->fail("must exceed process_noise (" + std::to_string(s.tracker.process_noise) + "): it is the manoeuvring mode's");
+  }
+  if (auto f = t->optional("mode_sojourn")) s.tracker.mode_sojourn = f->number_above(0.0);
+  if (auto f = t->optional("replan_rule")) {
+    const std::string rule = f->text();
+    if (rule == "either-outside") s.dispatch.replan_rule = ReplanRule::kEitherOutside;
+    else if (rule == "new-outside-planned") s.dispatch.replan_rule = ReplanRule::kNewOutsidePlanned;
+    else f->fail("unknown replan rule '" + rule + "' (expected either-outside or new-outside-planned)");
+  }
   if (auto f = t->optional("replan_confidence")) {
     const double p = f->number();
     if (!(p > 0.0 && p < 1.0)) f->fail("must be a probability in (0, 1) (got " + f->text() + ")");

@@ -18,6 +18,9 @@ std::string TrackerOptions::violation() const {
   else if (!positive(measurement_sigma)) out << "noise_sigma: must be a finite number > 0 (got " << measurement_sigma << ")";
   else if (!positive(initial_velocity_sigma)) out << "initial_velocity_sigma: must be a finite number > 0 (got " << initial_velocity_sigma << ")";
   else if (!positive(initial_accel_sigma)) out << "initial_accel_sigma: must be a finite number > 0 (got " << initial_accel_sigma << ")";
+  else if (!(std::isfinite(manoeuvre_noise) && manoeuvre_noise >= 0.0)) out << "manoeuvre_noise: must be a finite number >= 0 (got " << manoeuvre_noise << ")";
+  else if (manoeuvre_noise > 0.0 && !(manoeuvre_noise > process_noise)) out << "manoeuvre_noise: must exceed process_noise (" << process_noise << "), got " << manoeuvre_noise;
+  else if (!positive(mode_sojourn)) out << "mode_sojourn: must be a finite number > 0 (got " << mode_sojourn << ")";
   return out.str();
 }
 

@@ -14,6 +14,7 @@
 #include "argus/scenario/scenario.hpp"
 #include "argus/sim/episode.hpp"
 #include "argus/sim/random.hpp"
+#include "argus/tracker/interacting.hpp"
 
 #include <deque>
 #include <memory>
@@ -124,9 +125,9 @@ class TrackerAgent {
 
  private:
   const Scenario& scenario_;
-  KalmanTracker tracker_;
+  InteractingTracker tracker_;
   std::vector<double> demand_times_;
-  std::optional<TrackState> track_;
+  std::optional<MixtureTrack> track_;
   std::optional<double> last_observed_;
 };
 

@@ -86,7 +86,7 @@ class JudgeAgent {
   AgentOptions agents_;
   Referee referee_;
   PoseSearchOptions search_;
-  double threshold_;
+  ReplanTest replan_test_;
   std::optional<DispatchPlan> plan_;
 };
 

@@ -54,7 +54,7 @@ class AgentDispatcher final : public Dispatcher {
   DispatchOptions dispatch_;
   AgentOptions agents_;
   Referee referee_;
-  double threshold_;
+  ReplanTest replan_test_;
 };
 
 // The horizon as a sensor agent sees it: the slots' planned demands, instants and weights.
@@ -81,7 +81,7 @@ void apply_decision(const SensorCell& cell, const AgentOptions& agents, const Ra
                     const JudgeDecision& decision, const std::vector<RailState>& states, double now, DispatchPlan& plan);
 // replanning: each sensor re-positioned alone for its slot's new demand point, then, with
 // joint_positioning, the fusion subset jointly.
-int replan_agents(const SensorCell& cell, const AgentOptions& agents, const PoseSearchOptions& search, double threshold,
+int replan_agents(const SensorCell& cell, const AgentOptions& agents, const PoseSearchOptions& search, const ReplanTest& test,
                   DispatchPlan& plan, const DispatchRequest& request);
 // How a sensor agent searches under `referee`: dominance pruning only when every rule is
 // monotone in service, [0, ..., 0] offered when one is not, as many ranks as the judge weighs.

@@ -46,10 +46,22 @@ struct DispatchRequest {
   std::vector<int> demands;  // demand index of each horizon entry
 };
 
+// When a planned demand point is replaced by the newest prediction (seed 000, "Replanning").
+enum class ReplanRule {
+  // Seed 000 as written: the new prediction's mean lies outside the confidence region of the
+  // prediction the point was planned from. A plan from a vague prediction (the first frame's,
+  // velocity unknown) is never replaced, however sharp the predictions that follow.
+  kNewOutsidePlanned,
+  // That, or the planned mean lies outside the new prediction's region: the point is replaced
+  // once what is known now rules it out (the default; docs/models.md, "Replanning").
+  kEitherOutside,
+};
+
 struct DispatchOptions {
   size_t k = 3;                  // fusion subset size
   PoseSearchOptions search;
   double replan_confidence = 0.95;  // confidence region that, once left, triggers replanning
+  ReplanRule replan_rule = ReplanRule::kEitherOutside;
 };
 
 class Dispatcher {
@@ -61,10 +73,17 @@ class Dispatcher {
   virtual int replan(DispatchPlan& plan, const DispatchRequest& request) const = 0;
 };
 
-// Replaces each slot's planned demand point that the latest prediction has left the
-// confidence region of; returns which slots changed.
-std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchRequest& request,
-                                           double chi_square_threshold);
+// The replanning test of a cell: the chi-square quantile of the confidence region in the
+// cell's dimension, and the rule.
+struct ReplanTest {
+  double threshold = 0.0;
+  ReplanRule rule = ReplanRule::kEitherOutside;
+};
+ReplanTest replan_test_for(const SensorCell& cell, const DispatchOptions& options);
+
+// Replaces each slot's planned demand point that the latest prediction rules out under
+// `test`; returns which slots changed.
+std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchRequest& request, const ReplanTest& test);
 
 // A question to one sensor, seed 000's positioning: its best-achievable pose for the demand
 // point `point` at `time`, starting from `from` with `dt` to get there.
@@ -108,7 +127,7 @@ class HeuristicDispatcher final : public Dispatcher {
 
   const SensorCell& cell_;
   DispatchOptions options_;
-  double threshold_;
+  ReplanTest replan_test_;
   PositioningService positioning_;
 };
 
@@ -122,7 +141,7 @@ class NonDispatcher final : public Dispatcher {
 
  private:
   const SensorCell& cell_;
-  double threshold_;
+  ReplanTest replan_test_;
 };
 
 // A plan with one slot per horizon entry and every sensor idle, holding its current pose.

@@ -68,7 +68,7 @@ class LearnedDispatcher final : public Dispatcher {
   const SensorCell& cell_;
   PositioningService positioning_;
   HeuristicDispatcher coordination_;
-  double threshold_;
+  ReplanTest replan_test_;
 };
 
 }  // namespace argus

@@ -18,12 +18,17 @@ enum class MotionModel { kConstantVelocity, kConstantAcceleration };
 struct TrackerOptions {
   MotionModel model = MotionModel::kConstantVelocity;
   int dimension = 2;
-  // Spectral density q of the white acceleration (CV, m^2/s^3) or jerk (CA, m^2/s^5).
-  // Around (expected manoeuvre acceleration)^2 * (sampling period) is a usual start.
+  // Spectral density q of the white acceleration (CV, m^2/s^3) or jerk (CA, m^2/s^5). On
+  // a constant-speed path any q > 0 is cautious, and a path's turns and stops need a q that
+  // is far too cautious elsewhere: give those to the manoeuvring mode (docs/models.md).
   double process_noise = 0.05;
   double measurement_sigma = 0.02;        // overhead-camera noise per axis, m
   double initial_velocity_sigma = 0.5;    // prior on the unknown initial velocity, m/s
   double initial_accel_sigma = 0.5;       // prior on the initial acceleration (CA), m/s^2
+  // A second, manoeuvring mode with this process noise (same units as process_noise, larger)
+  // makes the tracker an IMM of two modes (interacting.hpp); 0: one mode.
+  double manoeuvre_noise = 0.0;
+  double mode_sojourn = 2.0;              // mean time the object stays in one mode, s
 
   std::string violation() const;
 };
