@@ -46,6 +46,10 @@ if(ARGUS_WITH_DDS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rank_requests_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} 105)
   set_tests_properties(launch_equivalence_rank_requests PROPERTIES TIMEOUT 300)
+  add_test(NAME launch_equivalence_expected_objective
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/expected_objective_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} 160)
+  set_tests_properties(launch_equivalence_expected_objective PROPERTIES TIMEOUT 600)
   add_test(NAME launch_faults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_faults_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE_DIR:argus-world> ${PROJECT_SOURCE_DIR} 110)

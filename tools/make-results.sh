@@ -23,11 +23,14 @@ for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-s
   - {name: slow-agents-iddfs, dispatcher: agents, dynamics: {max_speed: 0.1, max_rot_speed: pi/3}, agents: {rules: [at-least-one-per-instant, at-most-k-per-instant], judge: iddfs, joint_positioning: false}}
 YAML
 done
-for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight cell64-straight-m8 cell64-loop; do
+# Every system of SCENARIO_FILE over seeds 1..SEEDS into OUT/seed-N.
+run_seeds() {  # SCENARIO_FILE OUT
   for seed in $(seq 1 "$seeds"); do
-    "$root/build/tools/argus-sim" --scenario "$work/scenarios/$scenario.yaml" \
-      --out "$work/$scenario/seed-$seed" --seed "$seed" --log-level warn > /dev/null
+    "$root/build/tools/argus-sim" --scenario "$1" --out "$2/seed-$seed" --seed "$seed" --log-level warn > /dev/null
   done
+}
+for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight cell64-straight-m8 cell64-loop; do
+  run_seeds "$work/scenarios/$scenario.yaml" "$work/$scenario"
 done
 # The proximity cells' information fusion as seed 000 has it (Cartesian points, no prior) and
 # with the tracker's prior alone, to set beside the default (range and bearing with the prior):
@@ -38,10 +41,21 @@ for variant in "${!fusion_variants[@]}"; do
   for scenario in naish2001-straight naish2001-parabolic; do
     cp "$root/deploy/scenarios/$scenario.yaml" "$work/$variant/$scenario.yaml"
     printf 'fusion: %s\n' "${fusion_variants[$variant]}" >> "$work/$variant/$scenario.yaml"
-    for seed in $(seq 1 "$seeds"); do
-      "$root/build/tools/argus-sim" --scenario "$work/$variant/$scenario.yaml" \
-        --out "$work/$variant/$scenario/seed-$seed" --seed "$seed" --log-level warn > /dev/null
-    done
+    run_seeds "$work/$variant/$scenario.yaml" "$work/$variant/$scenario"
+  done
+done
+# Aiming at the object (issue 16): the same runs with the tracker and replanning rule of the
+# earlier scenarios (CV, q = 0.02, seed 000's replanning test), and with the expected-visibility
+# objective; sed edits of copies (both keys exist in the shipped files).
+declare -A aim_variants=(
+  [earlier-tracker]='s/^  model: .*/  model: constant-velocity/; s/^  process_noise: .*/  process_noise: 0.02/; s/^tracker:/tracker:\n  replan_rule: new-outside-planned/'
+  [expected-objective]='s/^dispatch:/dispatch:\n  objective: expected/'
+)
+for variant in "${!aim_variants[@]}"; do
+  mkdir -p "$work/$variant"
+  for scenario in naish2001-straight naish2001-parabolic; do
+    sed "${aim_variants[$variant]}" "$work/scenarios/$scenario.yaml" > "$work/$variant/$scenario.yaml"
+    run_seeds "$work/$variant/$scenario.yaml" "$work/$variant/$scenario"
   done
 done
 "$root/build/tools/argus-oracle-gap" exhaustive --instances 200 --seed 1 --log-level warn > "$work/gap.txt"
@@ -161,6 +175,29 @@ for system in fast medium slow rotate-only static; do
   "$root/build/tools/argus-sim" --scenario "$work/optimized/$system.yaml" --system "$system" \
     --out "$work/optimized/run-$system" --log-level warn > /dev/null
   chain+=(--start "$work/optimized/$system.yaml:$system")
+done
+# Table 1 like for like: the same chain on the expected (noise-free) trajectory, as seed 001's
+# simulations in the loop had it, each search also starting from the noisy chain's results.
+sed 's/^overhead:/overhead:\n  noise_free: true/' "$straight" > "$work/scenarios/noise-free-straight.yaml"
+for system in fast medium slow rotate-only static; do
+  "$root/build/tools/argus-optimize" --scenario "$work/scenarios/noise-free-straight.yaml" --system "$system" \
+    --out "$work/optimized/noise-free-$system.yaml" "${chain[@]}" --log-level warn 2> /dev/null \
+    | head -1 > "$work/optimized/noise-free-$system.txt"
+  chain+=(--start "$work/optimized/noise-free-$system.yaml:$system")
+done
+# Then each again from every noise-free result (a faster system can take a slower one's
+# configuration: slow from rotate-only's, which the chain's order gives it no start from).
+for system in fast medium slow rotate-only static; do
+  cp "$work/optimized/noise-free-$system.yaml" "$work/optimized/noise-free-first-$system.yaml"
+done
+for system in fast medium slow rotate-only static; do
+  firsts=()
+  for other in fast medium slow rotate-only static; do firsts+=(--start "$work/optimized/noise-free-first-$other.yaml:$other"); done
+  "$root/build/tools/argus-optimize" --scenario "$work/scenarios/noise-free-straight.yaml" --system "$system" \
+    --out "$work/optimized/noise-free-$system.yaml" "${firsts[@]}" --log-level warn 2> /dev/null \
+    | head -1 > "$work/optimized/noise-free-$system.txt"
+  "$root/build/tools/argus-sim" --scenario "$work/optimized/noise-free-$system.yaml" --system "$system" \
+    --out "$work/optimized/noise-free-run-$system" --log-level warn > /dev/null
 done
 "$root/build/tools/bench/argus-ftm-compare" > "$work/ftm.md"
 # Snapshots of the optimised configurations at the first demand instant (seed 000 Fig. 8 style).

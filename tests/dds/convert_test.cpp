@@ -154,6 +154,35 @@ TEST(Convert, EveryCoordinationOutcomeOfTheLibraryIsInTheContract) {
     EXPECT_NO_THROW(coordination_to_wire(to_string(s))) << to_string(s);
 }
 
+TEST(Convert, APoseQueryCarriesItsPointsSpreadAndABadSpreadIsRefused) {
+  PoseQuery q;
+  q.sensor = 1;
+  q.from = {0.2, 0.0, 0.5};
+  q.dt = 0.6;
+  q.point = Vec3(0.3, 0.4, 0.0);
+  q.time = 1.2;
+  q.spread = Covariance(2, 2);
+  q.spread << 4e-4, 1e-4, 1e-4, 9e-4;
+  const auto back = from_wire(to_wire({q}, 5, 0, kIds), kIds, 2);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].spread, q.spread);
+  q.spread = Covariance();
+  EXPECT_EQ(from_wire(to_wire({q}, 5, 0, kIds), kIds, 2)[0].spread.size(), 0) << "no spread: the point alone";
+
+  auto refused = [&](const Covariance& spread) {
+    PoseQuery bad = q;
+    bad.spread = spread;
+    return error_of([&] { from_wire(to_wire({bad}, 5, 0, kIds), kIds, 2); });
+  };
+  Covariance skew(2, 2), negative(2, 2), nan(2, 2);
+  skew << 4e-4, 1e-4, 2e-4, 9e-4;
+  negative << 4e-4, 0.0, 0.0, -1e-4;
+  nan << 4e-4, 0.0, 0.0, std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(refused(skew).find("pose request of round 5: a query's spread is not symmetric"), std::string::npos);
+  EXPECT_NE(refused(negative).find("not a covariance"), std::string::npos);
+  EXPECT_NE(refused(nan).find("non-finite"), std::string::npos);
+}
+
 TEST(Convert, AStatusCarriesThisBuildsProtocolVersion) {
   const msg::AgentStatus s = status_of("judge", msg::AGENT_READY, {{3, 120.5}});
   EXPECT_EQ(s.protocol(), protocol_version());

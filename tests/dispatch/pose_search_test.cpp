@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include <random>
 
 namespace argus {
@@ -18,6 +20,53 @@ Demand clear(double x, double y) { return {Target(Vec3(x, y, 0.0)), {}}; }
 
 // S1 runs along the bottom edge (y = 0) facing +y, S3 along the top edge.
 constexpr size_t kS1 = 0, kS3 = 2;
+
+// The unscented points of a demand's distribution keep its mean and covariance, in 2-D and 3-D.
+TEST(ExpectedObjective, DemandSamplesMatchTheDistribution) {
+  for (int d : {2, 3}) {
+    SensorCell cell = cell_of("fast");
+    cell.dimension = d;
+    Covariance spread = Covariance::Identity(d, d) * 4e-4;
+    spread(0, 1) = spread(1, 0) = 1e-4;
+    const Vec3 point(0.3, 0.5, d == 3 ? 0.1 : 0.0);
+    const Demand demand = cell.demand_over(point, spread, 0.6);
+    ASSERT_EQ(demand.samples.size(), static_cast<size_t>(2 * d + 1));
+    Vec3 mean = Vec3::Zero();
+    double total = 0.0;
+    for (const DemandSample& s : demand.samples) {
+      mean += s.weight * s.target.position;
+      total += s.weight;
+    }
+    EXPECT_NEAR(total, 1.0, 1e-15);
+    EXPECT_LT((mean - point).norm(), 1e-15);
+    Covariance second = Covariance::Zero(d, d);
+    for (const DemandSample& s : demand.samples) {
+      const VecN e = (s.target.position - point).head(d);
+      second += s.weight * e * e.transpose();
+    }
+    EXPECT_LT((second - spread).cwiseAbs().maxCoeff(), 1e-15) << "d = " << d;
+  }
+}
+
+// With the expected objective a sensor's visibility is that of its covariance averaged over
+// the points: it tends to the point's as the spread vanishes, and it is what the joint
+// positioning and the pose searches maximise.
+TEST(ExpectedObjective, ExpectedVisibilityIsThatOfTheAveragedCovariance) {
+  const SensorCell cell = cell_of("fast");
+  const RailState state{0.4, 0.0, 1.2};
+  const Vec3 point(0.35, 0.45, 0.0);
+  const Demand at = cell.demand_at(point, 0.6);
+  const Demand tight = cell.demand_over(point, Covariance::Identity(2, 2) * 1e-14, 0.6);
+  EXPECT_NEAR(sensor_visibility(cell, 0, state, tight), sensor_visibility(cell, 0, state, at),
+              1e-5 * sensor_visibility(cell, 0, state, at));
+  const Demand wide = cell.demand_over(point, Covariance::Identity(2, 2) * 1e-4, 0.6);
+  Covariance average = Covariance::Zero(2, 2);
+  for (const DemandSample& s : wide.samples) average += s.weight * *sensor_covariance(cell, 0, state, at_sample(wide, s));
+  EXPECT_NEAR(sensor_visibility(cell, 0, state, wide), 1.0 / covariance_norm(average, cell.norm),
+              1e-9 * sensor_visibility(cell, 0, state, wide));
+  EXPECT_LT((*sensor_information(cell, 0, state, wide) - Covariance(average.inverse())).cwiseAbs().maxCoeff(),
+            1e-9 * average.inverse().cwiseAbs().maxCoeff());
+}
 
 TEST(PoseSearch, BestPossiblePoseFacesTheTargetFromTheClosestRailPoint) {
   const SensorCell cell = cell_of("fast");

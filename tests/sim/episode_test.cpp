@@ -29,6 +29,24 @@ TEST(Episode, SameSeedGivesIdenticalFilesAndAnotherSeedDoesNot) {
   EXPECT_NE(demands_csv(a, s), demands_csv(c, s));
 }
 
+// overhead.noise_free: seed 001's expected trajectory. The frames carry the true positions, so
+// the predictions do not depend on the seed (the sensors' own readings still do) and come to
+// the true points as the track lengthens: the tracker assumes the camera's 20 mm and weighs the
+// first frames with its prior, so the first demand is planned a few mm off.
+TEST(Episode, TheExpectedTrajectoryIsPlannedFromTruePositions) {
+  Scenario s = scenario("naish2001-straight");
+  s.overhead.noise_free = true;
+  const SystemSpec& fast = s.system("fast");
+  const EpisodeResult a = run_episode(s, fast, 1), b = run_episode(s, fast, 2);
+  ASSERT_EQ(a.demands.size(), b.demands.size());
+  for (size_t i = 0; i < a.demands.size(); ++i) {
+    const DemandRecord& d = a.demands[i];
+    EXPECT_EQ(d.planned, b.demands[i].planned) << "demand " << d.demand;
+    EXPECT_LT((d.planned - d.truth).norm(), i < 2 ? 5e-3 : 1e-3) << "demand " << d.demand;
+  }
+  EXPECT_GT(a.summary.mean_v_n_true, 0.8);
+}
+
 TEST(Episode, DemandInstantsFollowTheSchedule) {
   const Scenario& s = scenario("naish2001-straight");
   const std::vector<double> t = demand_times(s);

@@ -89,6 +89,7 @@ def main():
             out.append(text)
         out += ["", "The papers' orderings on these numbers (mean v_n):", ""] + checks(means) + [""]
     out += prior_section(runs, seeds)
+    out += aim_section(runs, seeds)
     out += agents_against_heuristic(runs)
     out += cells_section(runs, seeds)
     out += bakhtari(runs, seeds)
@@ -131,6 +132,29 @@ def prior_section(runs: Path, seeds: int):
             out.append(f"| {title.split(' (')[0]} | {name} | {1000 * alone[0]:.1f} / {1000 * alone[1]:.1f} | "
                        f"{1000 * with_prior[0]:.1f} / {1000 * with_prior[1]:.1f} | "
                        f"{1000 * prior[0]:.1f} / {1000 * prior[1]:.1f} | {region_text} |")
+    return out + [""]
+
+
+def aim_section(runs: Path, seeds: int):
+    out = ["## Aiming at the object: the tracker, replanning and the expected-visibility objective (issue 16)", "",
+           f"Mean v_n / mean v_n(true) over seeds 1..{seeds}. *Earlier*: the tracker and replanning of the earlier "
+           "scenarios (constant velocity, q = 0.02, seed 000's replanning test), in this run. *Ours*: the shipped "
+           "scenarios (a tracker consistent on its path, replanning when either prediction rules the other out; "
+           "docs/models.md \"Tracker\"). *Expected*: ours with `dispatch.objective: expected` (docs/models.md "
+           "\"Aiming at the object\"). The ratio is ours' v_n(true) over the earlier one's.", "",
+           "| scenario | system | earlier | ours | v_n(true) ratio | expected objective | replans per run (earlier / ours) |",
+           "|---|---|---|---|---|---|---|"]
+    for scenario, title in SCENARIOS:
+        earlier, ours, expected = load(runs / "earlier-tracker", scenario), load(runs, scenario), load(runs / "expected-objective", scenario)
+        for name in ["fast", "medium", "slow", "rotate-only", "fast-agents", "slow-agents"]:
+            cells = []
+            for table in (earlier, ours, expected):
+                cells.append((mean(r["mean_v_n"] for r in table[name]), mean(r["mean_v_n_true"] for r in table[name])))
+            replans = [mean(r["replans"] for r in table[name]) for table in (earlier, ours)]
+            ratio = cells[1][1] / cells[0][1] if cells[0][1] > 0 else float("nan")
+            out.append(f"| {title.split(' (')[0]} | {name} | {cells[0][0]:.3f} / {cells[0][1]:.3f} | "
+                       f"{cells[1][0]:.3f} / {cells[1][1]:.3f} | {ratio:.2f} | {cells[2][0]:.3f} / {cells[2][1]:.3f} | "
+                       f"{replans[0]:.2f} / {replans[1]:.2f} |")
     return out + [""]
 
 
@@ -422,14 +446,14 @@ def initial_configuration(runs: Path):
         positions = positions_of(opt / f"{name}.yaml", name)
         out.append(f"| {name} | {speeds} | {float(given):.4f} | {float(found):.4f} | {summary['min_v_n']:.4f} | "
                    f"{summary['mean_v_n']:.4f} | {paper[0]:.5f} | {paper[1]:.5f} | {positions} |")
+    out += table1_like_for_like(opt)
     out += ["", "Configurations found, at the first demand instant (drawn by `argus-report --at 0`):", ""]
     out += [f"![{n}](figures/initial-{n}.png)" for n in ("medium", "slow", "rotate-only", "static")]
     out += ["", "Rail positions are S1, S2 (bottom rail) and S3, S4 (top rail). Seed 001 sees slower sensors spread "
             "wider over the workspace; in ours the spread is not that clear-cut (each search runs FTM from the "
             "shipped configuration, its mirror image and the configurations found for the faster systems, and FTM "
             "finds local optima). Optimisation lifts every dynamic system well above "
-            "the shared hand-made configuration, and the ordering fast > medium > slow of Table 1 holds; our "
-            "rotate-only system lands above our slow one, where Table 1 has it below.", "",
+            "the shared hand-made configuration; Table 1's ordering of the rows is checked above.", "",
             "### The optimizer on standard problems", "",
             "`argus-ftm-compare`: the Flexible Tolerance Method beside a penalty Nelder-Mead (f + weight T², "
             "twice FTM's iterations) on problems with known optima from Himmelblau (1972). FTM ends feasible to "
@@ -466,8 +490,36 @@ def initial_configuration(runs: Path):
             "(`tools/make-results.sh`): FTM finds local optima, and a configuration found for one mix can beat "
             f"the one found for another on that other's objective. The gain from P2 = 0.1 on the parabola is "
             f"{mix[1] - straight_only[1]:+.4f} in v_c here, smaller than seed 001's \"markedly\". Differences from "
-            "Table 1: our simulations include the overhead camera's noise (seed 001 used the expected trajectory), "
-            "and our geometry is our own.", ""]
+            "Table 1: our simulations include the overhead camera's noise (seed 001 used the expected trajectory; "
+            "the noise-free rows above show what that accounts for), and our geometry, sensor placement limits and "
+            "visibility model details are our own (docs/models.md).", ""]
+    return out
+
+
+def table1_like_for_like(opt: Path):
+    """Table 1 on the expected (noise-free) trajectory beside the noisy one, and the paper's ordering."""
+    out = ["", "### Table 1 like for like: the expected trajectory", "",
+           "Seed 001 optimised and evaluated on the expected trajectory. The same chain of searches on a copy of the "
+           "straight line with `overhead.noise_free: true` (the frames carry the true positions; each search also "
+           "starts from the noisy chain's results, and each then runs again from every noise-free result), beside "
+           "the noisy runs above:", "",
+           "| system | v_c optimised, noisy | v_c optimised, noise-free | min v_n, noise-free | seed 001 v_c | ours / seed 001 (noise-free) |",
+           "|---|---|---|---|---|---|"]
+    noisy, clean = {}, {}
+    for name, _, paper in SYSTEMS[:5]:
+        noisy[name] = float(re.search(r"v_c ([0-9.]+)", (opt / f"{name}.txt").read_text()).group(1))
+        clean[name] = float(re.search(r"v_c ([0-9.]+)", (opt / f"noise-free-{name}.txt").read_text()).group(1))
+        summary = json.loads((opt / f"noise-free-run-{name}" / name / "summary.json").read_text())
+        out.append(f"| {name} | {noisy[name]:.4f} | {clean[name]:.4f} | {summary['min_v_n']:.4f} | {paper[0]:.5f} | "
+                   f"{clean[name] / paper[0]:.2f} |")
+    order = [name for name, _, _ in SYSTEMS[:5]]
+    paper_order = ["fast", "medium", "slow", "rotate-only", "static"]
+    for label, values in (("noisy", noisy), ("noise-free", clean)):
+        ranked = sorted(order, key=lambda n: -values[n])
+        ok = ranked == paper_order
+        out.append("")
+        out.append(f"- {'holds' if ok else 'DOES NOT HOLD'} ({label}): seed 001's ordering of the five rows, "
+                   f"fast > medium > slow > rotate-only > static (ours: {' > '.join(ranked)})")
     return out
 
 
@@ -526,9 +578,10 @@ What the papers state, and what we see:
   apparent". Our static dispatching system and the non-dispatching one are within a few per cent
   of each other, the baseline slightly ahead, as in the paper.
 - Seed 001 Table 1 reports v_c and v_n for optimized initial configurations and a noise-free,
-  known trajectory. Our numbers come from one hand-chosen configuration shared by all systems and
-  a noisy overhead camera, so they are lower for the slow systems and not comparable digit by
-  digit. Table 1's ratio v_c / v_n = 0.8889 in four rows is where our default weights come from
+  known trajectory. The first tables here come from one hand-chosen configuration shared by all
+  systems and a noisy overhead camera, so they are lower for the slow systems and not comparable
+  digit by digit; "Seed 001: optimised initial configurations" compares like for like (each
+  system optimised, on the noisy and on the expected trajectory). Table 1's ratio v_c / v_n = 0.8889 in four rows is where our default weights come from
   (w1 = 0.8, w2 = 0.0889; docs/models.md). Table 1's v_n column matches our *min* v_n reading
   (v_c = (w1 + w2) v_n when the first demand is the worst-seen one).
 - v_n(true) is far below v_n for every system: with d = 50 a bearing error of 0.02 rad multiplies the

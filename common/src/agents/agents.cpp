@@ -94,7 +94,8 @@ void WorldAgent::schedule_step() {
   if (observation_due) {
     const int d = scenario_.dimension;
     Vec3 z = scenario_.trajectory.position(t);
-    for (int i = 0; i < d; ++i) z(i) += scenario_.overhead.noise_sigma * noise_.next();
+    if (!scenario_.overhead.noise_free)
+      for (int i = 0; i < d; ++i) z(i) += scenario_.overhead.noise_sigma * noise_.next();
     unsent_observation_ = z;
     observed_ = true;
     ++next_observation_;

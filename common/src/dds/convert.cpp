@@ -2,6 +2,8 @@
 
 #include "argus/dds/contract.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 
@@ -449,13 +451,37 @@ msg::PoseRequest to_wire(const std::vector<PoseQuery>& queries, std::uint32_t ro
     x.assigned(q.assigned);
     x.has_next(q.next.has_value());
     x.next(wire(q.next.value_or(Vec3::Zero())));
+    x.has_spread(q.spread.size() > 0);
+    std::array<double, 9> c{};
+    for (int r = 0; r < q.spread.rows(); ++r)
+      for (int k = 0; k < q.spread.cols(); ++k) c[static_cast<size_t>(3 * r + k)] = q.spread(r, k);
+    x.spread(c);
     out.push_back(x);
   }
   w.queries(out);
   return w;
 }
 
-std::vector<PoseQuery> from_wire(const msg::PoseRequest& w, const std::vector<std::string>& ids) {
+namespace {
+
+// A query's spread: a covariance of the run's dimension, or a reason to refuse the request.
+Covariance spread_of(const msg::PoseQuery& x, int dimension, std::uint32_t round) {
+  Covariance c(dimension, dimension);
+  for (int r = 0; r < dimension; ++r)
+    for (int k = 0; k < dimension; ++k) c(r, k) = x.spread()[static_cast<size_t>(3 * r + k)];
+  if (!c.allFinite()) bad("pose request", round, "a query's spread holds a non-finite number");
+  const double size = c.cwiseAbs().maxCoeff();
+  if ((c - c.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(size, 1e-300))
+    bad("pose request", round, "a query's spread is not symmetric");
+  const Eigen::SelfAdjointEigenSolver<Covariance> eigen(c, Eigen::EigenvaluesOnly);
+  if (eigen.eigenvalues().minCoeff() < -1e-12 * std::max(size, 1e-300))
+    bad("pose request", round, "a query's spread is not a covariance (a negative eigenvalue)");
+  return c;
+}
+
+}  // namespace
+
+std::vector<PoseQuery> from_wire(const msg::PoseRequest& w, const std::vector<std::string>& ids, int dimension) {
   std::vector<PoseQuery> out;
   for (const msg::PoseQuery& x : w.queries()) {
     PoseQuery q;
@@ -467,6 +493,7 @@ std::vector<PoseQuery> from_wire(const msg::PoseRequest& w, const std::vector<st
     q.learned = x.learned();
     q.assigned = x.assigned();
     if (x.has_next()) q.next = local(x.next());
+    if (x.has_spread()) q.spread = spread_of(x, dimension, w.round());
     if (q.next && !q.next->allFinite()) bad("pose request", w.round(), "a query holds a non-finite number");
     if (!std::isfinite(q.from.u) || !std::isfinite(q.from.u_dot) || !std::isfinite(q.from.alpha) || !std::isfinite(q.dt) ||
         !q.point.allFinite() || !std::isfinite(q.time))

@@ -196,7 +196,7 @@ void position_until_finished(const SensorCell& cell, const PoseSearchOptions& se
     last_request = Clock::now();
     std::vector<PoseChoice> answers;
     try {
-      for (const PoseQuery& q : from_wire(*request, ids)) {
+      for (const PoseQuery& q : from_wire(*request, ids, cell.dimension)) {
         if (q.sensor != me) continue;
         if (q.learned && !policy) throw ArgusError("a learned query, and this system has no learned policy");
         answers.push_back(q.learned ? answer_learned_query(cell, *policy, q) : answer_pose_query(cell, search, q));
@@ -242,7 +242,7 @@ void run_sensor(const Scenario& scenario, const AgentConfig& config, const std::
       pose_requests, "a pose request",
       [&](const msg::PoseRequest& r, const eprosima::fastdds::dds::SampleInfo& info) -> std::optional<std::string> {
         if (r.round() > last_round) return "round " + std::to_string(r.round()) + " is past the run's last (" + std::to_string(last_round) + ")";
-        if (auto why = malformed([&] { from_wire(r, ids); })) return why;
+        if (auto why = malformed([&] { from_wire(r, ids, scenario.dimension); })) return why;
         return gate.not_spoken_by(info, "argus-coordinator");
       });
   Inbox<msg::ReadingSet> readings;

@@ -24,7 +24,7 @@ Vec3 to_point(const VecN& mean) {
 }
 
 Demand planned_demand(const SensorCell& cell, const HorizonSlot& slot) {
-  return cell.demand_at(to_point(slot.planned.mean), slot.planned.time);
+  return cell.demand_for(to_point(slot.planned.mean), slot.planned.covariance, slot.planned.time);
 }
 
 ReplanTest replan_test_for(const SensorCell& cell, const DispatchOptions& options) {
@@ -66,8 +66,15 @@ std::vector<size_t> rank_by_visibility(const std::vector<PoseChoice>& choices) {
   return order;
 }
 
-PoseQuery query_for(size_t sensor, const RailState& from, double since, const HorizonSlot& slot) {
-  return {sensor, from, slot.planned.time - since, to_point(slot.planned.mean), slot.planned.time};
+PoseQuery query_for(const SensorCell& cell, size_t sensor, const RailState& from, double since, const HorizonSlot& slot) {
+  PoseQuery q;
+  q.sensor = sensor;
+  q.from = from;
+  q.dt = slot.planned.time - since;
+  q.point = to_point(slot.planned.mean);
+  q.time = slot.planned.time;
+  if (cell.objective == DemandObjective::kExpected) q.spread = slot.planned.covariance;
+  return q;
 }
 
 }  // namespace
@@ -110,7 +117,9 @@ void position_fusion_subset(const SensorCell& cell, const PoseSearchOptions& sea
 
 PoseChoice answer_pose_query(const SensorCell& cell, const PoseSearchOptions& search, const PoseQuery& query) {
   if (query.sensor >= cell.size()) throw ArgusError("pose query for sensor " + std::to_string(query.sensor) + ": no such sensor");
-  return best_achievable_pose(cell, query.sensor, query.from, query.dt, cell.demand_at(query.point, query.time), search);
+  const Demand demand = query.spread.size() > 0 ? cell.demand_over(query.point, query.spread, query.time)
+                                                : cell.demand_at(query.point, query.time);
+  return best_achievable_pose(cell, query.sensor, query.from, query.dt, demand, search);
 }
 
 PositioningService local_positioning(const SensorCell& cell, const PoseSearchOptions& search) {
@@ -147,7 +156,7 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
 
   // Assignment & positioning: rank every sensor by its best-achievable v_s of D_j.
   std::vector<PoseQuery> queries;
-  for (size_t i = 0; i < n; ++i) queries.push_back(query_for(i, states[i], request.now, plan.slots[0]));
+  for (size_t i = 0; i < n; ++i) queries.push_back(query_for(cell_, i, states[i], request.now, plan.slots[0]));
   choices = ask(queries);
   const std::vector<size_t> ranked = rank_by_visibility(choices);
   for (size_t r = 0; r < options_.k; ++r) {
@@ -167,7 +176,7 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
       const bool has_task = task.role != Role::kIdle;
       const RailState from = has_task ? task.goal : states[i];
       const double since = has_task ? plan.slots[task.slot].planned.time : request.now;
-      queries.push_back(query_for(i, from, since, plan.slots[p]));
+      queries.push_back(query_for(cell_, i, from, since, plan.slots[p]));
     }
     choices = ask(queries);
     const std::vector<size_t> order = rank_by_visibility(choices);
@@ -191,7 +200,7 @@ int HeuristicDispatcher::replan(DispatchPlan& plan, const DispatchRequest& reque
     for (size_t i = 0; i < cell_.size(); ++i) {
       if (plan.tasks[i].slot != static_cast<int>(s)) continue;
       members.push_back(i);
-      queries.push_back(query_for(i, states[i], request.now, plan.slots[s]));
+      queries.push_back(query_for(cell_, i, states[i], request.now, plan.slots[s]));
     }
     if (queries.empty()) continue;
     const std::vector<PoseChoice> answers = ask(queries);

@@ -138,9 +138,12 @@ MovingObstacle read_obstacle(const YamlField& o, const Scenario& s) {
   return m;
 }
 
+bool read_boolean(const YamlField& f);
+
 void read_overhead(const YamlField& root, Scenario& s) {
   const YamlField o = root.required("overhead");
-  o.only_keys({"noise_sigma", "rate", "lead_time"});
+  o.only_keys({"noise_sigma", "rate", "lead_time", "noise_free"});
+  if (auto f = o.optional("noise_free")) s.overhead.noise_free = read_boolean(*f);
   s.overhead.noise_sigma = o.required("noise_sigma").number_above(0.0);
   if (auto f = o.optional("rate")) s.overhead.rate = f->number_above(0.0);
   if (auto f = o.optional("lead_time")) s.overhead.lead_time = f->number_at_least(0.0);
@@ -184,7 +187,7 @@ void read_tracker(const YamlField& root, Scenario& s) {
 void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
   const YamlField d = root.required("dispatch");
   d.only_keys({"k", "m", "delta", "first_demand", "demands", "positions", "refinements", "norm", "weights",
-               "horizon_weights"});
+               "horizon_weights", "objective"});
   const YamlField k = d.required("k");
   s.dispatch.k = static_cast<size_t>(k.integer_in(1, std::numeric_limits<int>::max()));
   if (static_cast<long>(s.dispatch.k) > sensor_count)
@@ -196,6 +199,12 @@ void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
   if (auto f = d.optional("demands")) s.schedule.count = static_cast<int>(f->integer_in(1, 100000));
   if (auto f = d.optional("positions")) s.dispatch.search.positions = static_cast<int>(f->integer_in(2, 100000));
   if (auto f = d.optional("refinements")) s.dispatch.search.refinements = static_cast<int>(f->integer_in(0, 200));
+  if (auto f = d.optional("objective")) {
+    const std::string objective = f->text();
+    if (objective == "expected") s.dispatch.objective = DemandObjective::kExpected;
+    else if (objective == "point") s.dispatch.objective = DemandObjective::kPoint;
+    else f->fail("unknown objective '" + objective + "' (expected expected or point)");
+  }
   if (auto f = d.optional("norm")) {
     try {
       s.norm = parse_matrix_norm(f->text());
@@ -602,6 +611,7 @@ SensorCell make_cell(const Scenario& scenario, const SystemSpec& system) {
   SensorCell cell;
   cell.dimension = scenario.dimension;
   cell.norm = scenario.norm;
+  cell.objective = scenario.dispatch.objective;
   cell.obstacles = scenario.obstacles;
   cell.target_normal = scenario.target_normal;
   cell.workspace_diagonal = (scenario.workspace_max - scenario.workspace_min).head(scenario.dimension).norm();

@@ -39,7 +39,7 @@ std::pair<double, Vec3> from_wire(const msg::ObservedPosition& observation);
 // Seed 000's positioning between the coordinator and the sensor agents.
 msg::PoseRequest to_wire(const std::vector<PoseQuery>& queries, std::uint32_t round,
                          std::uint32_t step, const std::vector<std::string>& ids);
-std::vector<PoseQuery> from_wire(const msg::PoseRequest& request, const std::vector<std::string>& ids);
+std::vector<PoseQuery> from_wire(const msg::PoseRequest& request, const std::vector<std::string>& ids, int dimension);
 msg::PoseOffer to_wire(const std::vector<PoseChoice>& answers, const std::string& sensor,
                        std::uint32_t round, std::uint32_t step);
 // Throws on an offer whose length is not `expected` or that holds a non-finite number.

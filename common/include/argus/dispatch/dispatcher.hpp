@@ -62,6 +62,7 @@ struct DispatchOptions {
   PoseSearchOptions search;
   double replan_confidence = 0.95;  // confidence region that, once left, triggers replanning
   ReplanRule replan_rule = ReplanRule::kEitherOutside;
+  DemandObjective objective = DemandObjective::kPoint;  // the cell's (make_cell copies it)
 };
 
 class Dispatcher {
@@ -100,6 +101,9 @@ struct PoseQuery {
   bool learned = false;
   bool assigned = false;
   std::optional<Vec3> next;
+  // The point's predicted covariance when the coordinator positions for the expected
+  // visibility (DemandObjective::kExpected); empty: for the point.
+  Covariance spread;
 };
 
 // What the sensor itself computes for a query.

@@ -32,9 +32,26 @@ struct RailSensor {
 
 // A demand point as the sensors will meet it: where the object is (and which way its marker
 // faces) and where the obstacles are at that demand instant.
-struct Demand {
+//
+// With the expected-visibility objective a demand also carries the predicted distribution of
+// the point, as weighted points: what the sensors' poses are chosen for is then the visibility
+// expected over where the object may be, not the visibility of the prediction's mean.
+struct DemandSample {
   Target target;
+  double weight = 0.0;
+};
+
+struct Demand {
+  Target target;                     // the planned point: the prediction's mean
   std::vector<Obstacle> obstacles;
+  std::vector<DemandSample> samples;  // the point's distribution; empty: the point alone
+};
+
+// What a dispatcher positions sensors for (`dispatch.objective`; docs/models.md, "Aiming at the
+// object").
+enum class DemandObjective {
+  kPoint,     // the papers: the visibility of the predicted demand point
+  kExpected,  // ours: its expectation over the prediction's distribution (unscented points)
 };
 
 struct SensorCell {
@@ -45,11 +62,21 @@ struct SensorCell {
   Vec3 target_normal = Vec3::UnitZ();  // the object's marker normal (a fixed direction)
   MatrixNorm norm = MatrixNorm::kSpectral;
   double workspace_diagonal = 1.0;  // normalizes ranges in seed 003's state encoding
+  DemandObjective objective = DemandObjective::kPoint;
 
   size_t size() const { return sensors.size(); }
   // The demand at `point` at `time`: obstacles moved to where they will be then.
   Demand demand_at(const Vec3& point, double time) const;
+  // The same with the point's distribution N(point, spread) as 2d + 1 unscented points
+  // (Julier & Uhlmann, kappa = 3 - d, so that they match its fourth moments too): the
+  // weights are 1/3 and 1/6 x 4 in 2-D; 0 and 1/6 x 6 in 3-D.
+  Demand demand_over(const Vec3& point, const Covariance& spread, double time) const;
+  // demand_over when the cell's objective is kExpected, else demand_at.
+  Demand demand_for(const Vec3& point, const Covariance& spread, double time) const;
 };
+
+// `demand` at one of its points: its target replaced, its samples dropped.
+Demand at_sample(const Demand& demand, const DemandSample& sample);
 
 // v_s of the demand from `state`, 0 when occluded or out of view (seed 000 eq 1).
 double sensor_visibility(const SensorCell& cell, size_t sensor, const RailState& state, const Demand& demand);

@@ -29,6 +29,9 @@ struct OverheadCamera {
   double noise_sigma = 0.02;  // per-axis Gaussian noise of observed positions, m
   double rate = 20.0;         // observations per second
   double lead_time = 0.0;     // seconds of observations before the object enters (t < 0)
+  // The expected trajectory itself, as seed 001's simulations in the loop used it: the frames
+  // carry the true positions (the tracker still assumes noise_sigma).
+  bool noise_free = false;
 };
 
 struct DemandSchedule {
