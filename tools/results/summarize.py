@@ -520,6 +520,16 @@ def table1_like_for_like(opt: Path):
         out.append("")
         out.append(f"- {'holds' if ok else 'DOES NOT HOLD'} ({label}): seed 001's ordering of the five rows, "
                    f"fast > medium > slow > rotate-only > static (ours: {' > '.join(ranked)})")
+    if clean["slow"] < clean["rotate-only"]:
+        out += ["",
+                "Why slow falls below rotate-only on the expected trajectory: the second pass starts the slow search "
+                "from rotate-only's configuration too, and the slow system scores less there than rotate-only does. "
+                "So the cause is the dispatching, not the search: seed 000's positioning sends each sensor to its "
+                "best-achievable pose for the next demand instant, so a slow sensor may leave an aim that would have "
+                "served the whole pass for a slightly better pose and be late for the instants after; a rotate-only "
+                "sensor cannot leave. With "
+                f"exact predictions aiming alone is worth most of the visibility, which is why rotate-only gains most "
+                f"from the expected trajectory ({noisy['rotate-only']:.2f} to {clean['rotate-only']:.2f} in v_c here)."]
     return out
 
 
