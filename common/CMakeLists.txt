@@ -73,3 +73,14 @@ if(ARGUS_WITH_DDS)
   argus_target_options(argus_dds)
   target_link_libraries(argus_dds PUBLIC argus_core Argus::msgs spdlog::spdlog PRIVATE nlohmann_json::nlohmann_json)
 endif()
+
+# argus_vision: seed 002's cameras measuring the marker from images (OpenCV), apart from
+# argus_core so that the library builds and tests without OpenCV.
+find_package(OpenCV QUIET COMPONENTS core imgproc calib3d)
+if(OpenCV_FOUND)
+  add_library(argus_vision src/vision/marker_image.cpp)
+  add_library(Argus::vision ALIAS argus_vision)
+  argus_target_options(argus_vision)
+  target_include_directories(argus_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(argus_vision PUBLIC argus_core ${OpenCV_LIBS})
+endif()

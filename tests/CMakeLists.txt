@@ -28,6 +28,10 @@ add_test(NAME argus_sim_cli
                  $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
 argus_test(study_test study/optimality_gap_test.cpp)
 argus_test(agents_test agents/agents_test.cpp)
+if(TARGET argus_vision)
+  argus_test(vision_test vision/marker_image_test.cpp)
+  target_link_libraries(vision_test PRIVATE Argus::vision)
+endif()
 
 # Multi-process tests on loopback. Each uses its own DDS domain so they can run in parallel.
 if(ARGUS_WITH_DDS)

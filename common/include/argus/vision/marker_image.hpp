@@ -1,0 +1,83 @@
+#pragma once
+// Seed 002's cameras measure the object from images (Appendix B): the circular marker appears
+// as an ellipse, and the ellipse of a calibrated camera gives the marker's 3-D centre and
+// surface normal. This is that pipeline on OpenCV: a pinhole camera with lens distortion,
+// a renderer of the marker's view (what a simulated camera sees), the detector (threshold,
+// contour, ellipse fit on undistorted contour points) and the analytic pose of a circle from
+// its image conic. Target Argus::vision, apart from Argus::core so the library stays testable
+// without OpenCV.
+//
+// Camera frame: z along the sensing axis (the head frame's x), x to the right (the head
+// frame's -y), y down (the head frame's -z); docs/models.md, "Cameras that see images".
+
+#include "argus/models/sensor_model.hpp"
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+namespace argus {
+
+struct PinholeCamera {
+  double fx = 600.0, fy = 600.0;  // focal lengths, px
+  double cx = 319.5, cy = 239.5;  // principal point, px
+  int width = 640, height = 480;
+  std::array<double, 5> distortion{};  // k1, k2, p1, p2, k3 (OpenCV's order)
+
+  cv::Matx33d matrix() const;
+  std::string violation() const;  // empty when usable
+};
+
+// The camera frame of a sensor pose (columns: the camera's x, y, z axes in world coordinates).
+Eigen::Matrix3d camera_axes(const SensorPose& pose);
+
+// The marker: a disc of `radius` m at `target` (centre and unit normal), dark on a light
+// background.
+struct Marker {
+  Target target;
+  double radius = 0.02;
+};
+
+struct RenderOptions {
+  double blur_sigma = 0.8;    // px, the lens and the sensor's point spread
+  double noise_sigma = 2.0;   // grey levels of Gaussian pixel noise
+  std::uint64_t seed = 1;     // of the pixel noise
+  int background = 200, foreground = 40;  // grey levels
+};
+
+// What the camera at `pose` sees of the marker: an 8-bit grey image, blank when the marker is
+// behind the camera or shows its back.
+cv::Mat render_marker(const PinholeCamera& camera, const SensorPose& pose, const Marker& marker,
+                      const RenderOptions& options = {});
+
+// An ellipse in ideal (undistorted) pixel coordinates as the conic x^T C x = 0, x = (u, v, 1).
+struct ImageEllipse {
+  cv::RotatedRect box;   // OpenCV's fit: centre, full axes, angle in degrees
+  Eigen::Matrix3d conic;
+  int contour_points = 0;
+};
+
+// The marker's ellipse in `image` (8-bit grey or BGR): the largest dark blob that does not
+// touch the border, fitted on its undistorted contour. Nothing when no whole marker is in view.
+// Throws ArgusError on an empty image or one of another pixel type.
+std::optional<ImageEllipse> detect_marker_ellipse(const PinholeCamera& camera, const cv::Mat& image);
+
+// The two circles of `radius` whose image is `ellipse` (a conic's circular sections, in the
+// camera frame): centres and normals facing the camera.
+struct CirclePose {
+  Vec3 centre = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+};
+std::array<CirclePose, 2> circle_poses_from_ellipse(const PinholeCamera& camera, const ImageEllipse& ellipse, double radius);
+
+// The marker in world coordinates seen by the camera at `pose`: of the two circle poses, the one
+// whose normal is nearer `expected_normal` (world). That is how the two-fold ambiguity of a
+// circle's image is resolved: the two circles' centres lie within millimetres of each other on
+// the same cone, but their normals are mirrored about the line of sight (2 x the tilt apart), and
+// the marker's normal is known to the cell (the scenario's trajectory.normal) far better than that.
+Target marker_in_world(const PinholeCamera& camera, const SensorPose& pose, const ImageEllipse& ellipse, double radius,
+                       const Vec3& expected_normal);
+
+}  // namespace argus
