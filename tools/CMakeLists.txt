@@ -43,3 +43,9 @@ target_link_libraries(argus-train PRIVATE Argus::core CLI11::CLI11 spdlog::spdlo
 add_executable(argus-tracker-check tracker/main.cpp)
 argus_target_options(argus-tracker-check)
 target_link_libraries(argus-tracker-check PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)
+
+if(TARGET argus_vision)
+  add_executable(argus-camera-check camera/main.cpp)
+  argus_target_options(argus-camera-check)
+  target_link_libraries(argus-camera-check PRIVATE Argus::vision CLI11::CLI11 spdlog::spdlog)
+endif()

@@ -88,6 +88,21 @@ TEST(MarkerImage, NoWholeMarkerInViewGivesNoMeasurement) {
   EXPECT_FALSE(detect_marker_ellipse(camera, cv::Mat(480, 640, CV_8UC1, cv::Scalar(200))));
 }
 
+// The pipeline's errors over noisy renders (what argus-camera-check sets beside the parametric
+// camera model): seed 002's 25 mm marker at 0.3 m seen 30 degrees from its normal is measured
+// every time, sub-millimetre across the line of sight, within 3 mm along it and 2 degrees in its
+// normal; farther, the depth error grows (about as d^2: the marker's size in pixels falls as 1/d).
+TEST(MarkerImage, PipelineErrorsOverNoisyViews) {
+  const PinholeCamera camera;
+  const PipelineErrors near = pipeline_errors(camera, 0.0125, 0.3, M_PI / 6, 0.0, 20, 1);
+  EXPECT_EQ(near.measured, 20);
+  EXPECT_LT(near.lateral, 1e-4);
+  EXPECT_LT(near.depth, 3e-3);
+  EXPECT_LT(near.normal, 2.0 * M_PI / 180.0);
+  const PipelineErrors far = pipeline_errors(camera, 0.0125, 0.8, M_PI / 6, 0.0, 20, 1);
+  EXPECT_GT(far.depth, 2.0 * near.depth);
+}
+
 TEST(MarkerImage, ABadImageIsAClearError) {
   const PinholeCamera camera;
   auto error_of = [&](const cv::Mat& image) {

@@ -1,6 +1,7 @@
 #include "argus/vision/marker_image.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -285,6 +286,37 @@ Target marker_in_world(const PinholeCamera& camera, const SensorPose& pose, cons
   const bool take_first = first.dot(expected_normal) >= second.dot(expected_normal);
   const CirclePose& chosen = take_first ? candidates[0] : candidates[1];
   return Target(pose.position + axes * chosen.centre, take_first ? first : second);
+}
+
+PipelineErrors pipeline_errors(const PinholeCamera& camera, double marker_radius, double distance, double bearing,
+                               double off_axis, int runs, std::uint64_t seed) {
+  const SensorPose origin{Vec3::Zero(), 0.0, 0.0};
+  const Vec3 sight(std::cos(off_axis), std::sin(off_axis), 0.0);  // camera -> marker
+  // The normal turned from the way back to the camera by `bearing`, away from the axis.
+  const Vec3 normal = Eigen::AngleAxisd(bearing, Vec3::UnitZ()) * Vec3(-sight);
+  const Marker marker{Target(distance * sight, normal), marker_radius};
+  PipelineErrors out;
+  double lateral2 = 0.0, depth2 = 0.0, normal2 = 0.0;
+  for (int run = 0; run < runs; ++run) {
+    RenderOptions options;
+    options.seed = seed + static_cast<std::uint64_t>(run);
+    const auto ellipse = detect_marker_ellipse(camera, render_marker(camera, origin, marker, options));
+    if (!ellipse) continue;
+    const Target seen = marker_in_world(camera, origin, *ellipse, marker_radius, normal);
+    const Vec3 e = seen.position - marker.target.position;
+    const double along = e.dot(sight);
+    depth2 += along * along;
+    lateral2 += (e - along * sight).squaredNorm() / 2.0;
+    const double angle = std::acos(std::clamp(seen.normal.dot(normal), -1.0, 1.0));
+    normal2 += angle * angle;
+    ++out.measured;
+  }
+  if (out.measured > 0) {
+    out.lateral = std::sqrt(lateral2 / out.measured);
+    out.depth = std::sqrt(depth2 / out.measured);
+    out.normal = std::sqrt(normal2 / out.measured);
+  }
+  return out;
 }
 
 }  // namespace argus

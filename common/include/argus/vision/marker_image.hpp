@@ -80,4 +80,17 @@ std::array<CirclePose, 2> circle_poses_from_ellipse(const PinholeCamera& camera,
 Target marker_in_world(const PinholeCamera& camera, const SensorPose& pose, const ImageEllipse& ellipse, double radius,
                        const Vec3& expected_normal);
 
+// How well the pipeline measures a marker in one view, over `runs` noisy renders: the camera at
+// the origin looking along +x, the marker `distance` m away `off_axis` rad off the optical
+// axis, its normal `bearing` rad from the direction back to the camera (the camera model's
+// d, phi and theta). Root-mean-square errors; `measured` counts the renders that gave a pose.
+struct PipelineErrors {
+  double lateral = 0.0;  // m, per axis across the line of sight
+  double depth = 0.0;    // m, along it
+  double normal = 0.0;   // rad
+  int measured = 0;
+};
+PipelineErrors pipeline_errors(const PinholeCamera& camera, double marker_radius, double distance, double bearing,
+                               double off_axis, int runs, std::uint64_t seed);
+
 }  // namespace argus
