@@ -61,7 +61,7 @@ TEST(ExpectedObjective, ExpectedVisibilityIsThatOfTheAveragedCovariance) {
               1e-5 * sensor_visibility(cell, 0, state, at));
   const Demand wide = cell.demand_over(point, Covariance::Identity(2, 2) * 1e-4, 0.6);
   Covariance average = Covariance::Zero(2, 2);
-  for (const DemandSample& s : wide.samples) average += s.weight * *sensor_covariance(cell, 0, state, at_sample(wide, s));
+  for (const DemandSample& s : wide.samples) average += s.weight * *sensor_covariance(cell, 0, state, cell.demand_at(s.target.position, 0.6));
   EXPECT_NEAR(sensor_visibility(cell, 0, state, wide), 1.0 / covariance_norm(average, cell.norm),
               1e-9 * sensor_visibility(cell, 0, state, wide));
   EXPECT_LT((*sensor_information(cell, 0, state, wide) - Covariance(average.inverse())).cwiseAbs().maxCoeff(),

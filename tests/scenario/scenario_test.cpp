@@ -226,12 +226,12 @@ TEST(Scenario, TrackerModesAndReplanRuleAreReadAndValidated) {
   EXPECT_NE(error_of(with(tracker, tracker + "  manoeuvre_noise: 1.0e-9\n")).find("tracker.manoeuvre_noise: must exceed process_noise"),
             std::string::npos);
   EXPECT_NE(error_of(with(tracker, tracker + "  mode_sojourn: 0\n")).find("tracker.mode_sojourn"), std::string::npos);
-  EXPECT_EQ(parse_scenario(shipped_text(), "default.yaml").dispatch.objective, DemandObjective::kPoint);
+  EXPECT_EQ(parse_scenario(shipped_text(), "default.yaml").objective, DemandObjective::kPoint);
   EXPECT_FALSE(parse_scenario(shipped_text(), "default.yaml").overhead.noise_free);
   EXPECT_TRUE(parse_scenario(with("overhead:\n", "overhead:\n  noise_free: true\n"), "clean.yaml").overhead.noise_free);
   EXPECT_NE(error_of(with("overhead:\n", "overhead:\n  noise_free: maybe\n")).find("overhead.noise_free: must be true or false"),
             std::string::npos);
-  EXPECT_EQ(parse_scenario(with("  k: 3 ", "  objective: expected\n  k: 3 "), "expected.yaml").dispatch.objective,
+  EXPECT_EQ(parse_scenario(with("  k: 3 ", "  objective: expected\n  k: 3 "), "expected.yaml").objective,
             DemandObjective::kExpected);
   EXPECT_NE(error_of(with("  k: 3 ", "  objective: best\n  k: 3 ")).find("dispatch.objective: unknown objective 'best'"),
             std::string::npos);

@@ -31,6 +31,22 @@ msg::RailState wire(const RailState& s) {
 
 RailState local(const msg::RailState& w) { return {w.u(), w.u_dot(), w.alpha()}; }
 
+// A dimension x dimension matrix as the contract's `double m[9]`: row-major, 3 x 3, the
+// entries beyond the dimension 0.
+std::array<double, 9> wire(const Covariance& m) {
+  std::array<double, 9> c{};
+  for (int r = 0; r < m.rows(); ++r)
+    for (int k = 0; k < m.cols(); ++k) c[static_cast<size_t>(3 * r + k)] = m(r, k);
+  return c;
+}
+
+Covariance local(const std::array<double, 9>& c, int dimension) {
+  Covariance m(dimension, dimension);
+  for (int r = 0; r < dimension; ++r)
+    for (int k = 0; k < dimension; ++k) m(r, k) = c[static_cast<size_t>(3 * r + k)];
+  return m;
+}
+
 [[noreturn]] void bad(const std::string& what, std::uint32_t round, const std::string& why) {
   throw ArgusError(what + " of round " + std::to_string(round) + ": " + why);
 }
@@ -40,10 +56,7 @@ msg::DemandPrediction wire(const PointPrediction& p, int demand) {
   w.demand(static_cast<std::uint32_t>(demand));
   w.time(p.time);
   w.mean(wire(to_point(p.mean)));
-  std::array<double, 9> c{};
-  for (int r = 0; r < p.covariance.rows(); ++r)
-    for (int k = 0; k < p.covariance.cols(); ++k) c[static_cast<size_t>(3 * r + k)] = p.covariance(r, k);
-  w.covariance(c);
+  w.covariance(wire(p.covariance));
   return w;
 }
 
@@ -51,9 +64,7 @@ PointPrediction local(const msg::DemandPrediction& w, int dimension, const std::
   PointPrediction p;
   p.time = w.time();
   p.mean = local(w.mean()).head(dimension);
-  p.covariance = Covariance(dimension, dimension);
-  for (int r = 0; r < dimension; ++r)
-    for (int k = 0; k < dimension; ++k) p.covariance(r, k) = w.covariance()[static_cast<size_t>(3 * r + k)];
+  p.covariance = local(w.covariance(), dimension);
   if (!p.mean.allFinite() || !p.covariance.allFinite() || !std::isfinite(p.time))
     bad(what, round, "a demand prediction holds a non-finite number");
   return p;
@@ -353,10 +364,7 @@ msg::Measurement to_wire(const Measurement& m, const std::vector<std::string>& i
   w.demand(static_cast<std::uint32_t>(m.demand));
   w.time(m.time);
   w.position(wire(m.position));
-  std::array<double, 9> c{};
-  for (int r = 0; r < m.covariance.rows(); ++r)
-    for (int k = 0; k < m.covariance.cols(); ++k) c[static_cast<size_t>(3 * r + k)] = m.covariance(r, k);
-  w.covariance(c);
+  w.covariance(wire(m.covariance));
   w.has_normal(m.normal.has_value());
   w.normal(wire(m.normal.value_or(Vec3::Zero())));
   w.normal_variance(m.normal_variance);
@@ -376,9 +384,7 @@ Measurement from_wire(const msg::Measurement& w, const std::vector<std::string>&
   m.demand = static_cast<int>(w.demand());
   m.time = w.time();
   m.position = local(w.position());
-  m.covariance = Covariance(dimension, dimension);
-  for (int r = 0; r < dimension; ++r)
-    for (int k = 0; k < dimension; ++k) m.covariance(r, k) = w.covariance()[static_cast<size_t>(3 * r + k)];
+  m.covariance = local(w.covariance(), dimension);
   if (w.has_normal()) m.normal = local(w.normal());
   m.normal_variance = w.normal_variance();
   if (w.has_sighting()) m.sighting = Sighting{local(w.origin()), w.axis(), w.range(), w.bearing()};
@@ -452,10 +458,7 @@ msg::PoseRequest to_wire(const std::vector<PoseQuery>& queries, std::uint32_t ro
     x.has_next(q.next.has_value());
     x.next(wire(q.next.value_or(Vec3::Zero())));
     x.has_spread(q.spread.size() > 0);
-    std::array<double, 9> c{};
-    for (int r = 0; r < q.spread.rows(); ++r)
-      for (int k = 0; k < q.spread.cols(); ++k) c[static_cast<size_t>(3 * r + k)] = q.spread(r, k);
-    x.spread(c);
+    x.spread(wire(q.spread));
     out.push_back(x);
   }
   w.queries(out);
@@ -466,9 +469,7 @@ namespace {
 
 // A query's spread: a covariance of the run's dimension, or a reason to refuse the request.
 Covariance spread_of(const msg::PoseQuery& x, int dimension, std::uint32_t round) {
-  Covariance c(dimension, dimension);
-  for (int r = 0; r < dimension; ++r)
-    for (int k = 0; k < dimension; ++k) c(r, k) = x.spread()[static_cast<size_t>(3 * r + k)];
+  const Covariance c = local(x.spread(), dimension);
   if (!c.allFinite()) bad("pose request", round, "a query's spread holds a non-finite number");
   const double size = c.cwiseAbs().maxCoeff();
   if ((c - c.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(size, 1e-300))

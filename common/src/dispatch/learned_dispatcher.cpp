@@ -37,7 +37,7 @@ RailState goal_for_action(const SensorCell& cell, size_t sensor, const RailState
   u = std::clamp(u, 0.0, s.rail.length());
   // The heuristic rotation: as close to the demand point as the stage turns in the interval.
   const Interval angles = reachable_angles(state.alpha, d, interval, s.pan);
-  return aimed_state(s, u, angles, Demand{Target(point), {}});  // aiming needs the point alone
+  return aimed_state(s, u, angles, Demand{Target(point), {}, {}});  // aiming needs the point alone
 }
 
 PoseChoice answer_learned_query(const SensorCell& cell, ActionChooser& chooser, const PoseQuery& q) {

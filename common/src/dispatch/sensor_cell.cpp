@@ -36,10 +36,6 @@ Demand SensorCell::demand_for(const Vec3& point, const Covariance& spread, doubl
   return objective == DemandObjective::kExpected ? demand_over(point, spread, time) : demand_at(point, time);
 }
 
-Demand at_sample(const Demand& demand, const DemandSample& sample) {
-  return {sample.target, demand.obstacles, {}};
-}
-
 namespace {
 
 bool blocked(const SensorCell& cell, const SensorPose& pose, const std::vector<Obstacle>& obstacles, const Vec3& point) {
@@ -50,30 +46,27 @@ bool blocked(const SensorCell& cell, const SensorPose& pose, const Demand& deman
   return blocked(cell, pose, demand.obstacles, demand.target.position);
 }
 
-// The reading a sensor can expect of a demand's distribution: its covariance averaged over
-// the samples it sees, and the probability that it sees the object at all (their weight).
-struct ExpectedReading {
-  Covariance covariance;
-  double seen = 0.0;
-};
-
+// The covariance a sensor can expect of a demand's distribution: E[R], averaged over the
+// samples it sees, divided by p, the probability that it sees the object at all (their
+// weight), so that its information is p E[R]^-1 and its visibility p / ||E[R]||.
+//
 // Why the covariance is averaged and not the visibility: 1/||R|| is so peaked about the
 // axis (a 1 mm miss at 0.3 m multiplies a proximity sensor's bearing variance by 8) that
 // the average of 2d + 1 samples of it is an average of misses, whereas the variances
 // grow smoothly (quadratically) with the miss, which the unscented points average exactly.
-std::optional<ExpectedReading> expected_reading(const SensorCell& cell, const RailSensor& s, const SensorPose& pose,
-                                                const Demand& demand) {
-  ExpectedReading out;
+std::optional<Covariance> expected_covariance(const SensorCell& cell, const RailSensor& s, const SensorPose& pose,
+                                              const Demand& demand) {
+  std::optional<Covariance> sum;
+  double seen = 0.0;
   for (const DemandSample& sample : demand.samples) {
     if (blocked(cell, pose, demand.obstacles, sample.target.position)) continue;
     const auto r = s.model->covariance(pose, sample.target);
     if (!r) continue;
-    out.covariance = out.seen > 0.0 ? Covariance(out.covariance + sample.weight * *r) : Covariance(sample.weight * *r);
-    out.seen += sample.weight;
+    sum = sum ? Covariance(*sum + sample.weight * *r) : Covariance(sample.weight * *r);
+    seen += sample.weight;
   }
-  if (!(out.seen > 0.0)) return std::nullopt;
-  out.covariance /= out.seen;
-  return out;
+  if (!sum) return std::nullopt;
+  return Covariance(*sum / (seen * seen));
 }
 
 }  // namespace
@@ -85,19 +78,15 @@ double sensor_visibility(const SensorCell& cell, size_t sensor, const RailState&
     if (blocked(cell, pose, demand)) return 0.0;
     return s.model->visibility(pose, demand.target, cell.norm);
   }
-  const auto expected = expected_reading(cell, s, pose, demand);
-  return expected ? expected->seen / covariance_norm(expected->covariance, cell.norm) : 0.0;
+  const auto expected = expected_covariance(cell, s, pose, demand);
+  return expected ? 1.0 / covariance_norm(*expected, cell.norm) : 0.0;
 }
 
 std::optional<Covariance> sensor_covariance(const SensorCell& cell, size_t sensor, const RailState& state,
                                             const Demand& demand) {
   const RailSensor& s = cell.sensors[sensor];
   const SensorPose pose = s.pose(state);
-  if (!demand.samples.empty()) {
-    const auto expected = expected_reading(cell, s, pose, demand);
-    if (!expected) return std::nullopt;
-    return Covariance(expected->covariance / expected->seen);
-  }
+  if (!demand.samples.empty()) return expected_covariance(cell, s, pose, demand);
   if (blocked(cell, pose, demand)) return std::nullopt;
   return s.model->covariance(pose, demand.target);
 }
@@ -107,9 +96,9 @@ std::optional<Covariance> sensor_information(const SensorCell& cell, size_t sens
   const RailSensor& s = cell.sensors[sensor];
   const SensorPose pose = s.pose(state);
   if (!demand.samples.empty()) {
-    const auto expected = expected_reading(cell, s, pose, demand);
+    const auto expected = expected_covariance(cell, s, pose, demand);
     if (!expected) return std::nullopt;
-    return Covariance(expected->seen * expected->covariance.inverse());
+    return Covariance(expected->inverse());
   }
   if (blocked(cell, pose, demand)) return std::nullopt;
   return s.model->information(pose, demand.target);

@@ -138,7 +138,11 @@ MovingObstacle read_obstacle(const YamlField& o, const Scenario& s) {
   return m;
 }
 
-bool read_boolean(const YamlField& f);
+bool read_boolean(const YamlField& f) {
+  const std::string v = f.text();
+  if (v != "true" && v != "false") f.fail("must be true or false");
+  return v == "true";
+}
 
 void read_overhead(const YamlField& root, Scenario& s) {
   const YamlField o = root.required("overhead");
@@ -201,8 +205,8 @@ void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
   if (auto f = d.optional("refinements")) s.dispatch.search.refinements = static_cast<int>(f->integer_in(0, 200));
   if (auto f = d.optional("objective")) {
     const std::string objective = f->text();
-    if (objective == "expected") s.dispatch.objective = DemandObjective::kExpected;
-    else if (objective == "point") s.dispatch.objective = DemandObjective::kPoint;
+    if (objective == "expected") s.objective = DemandObjective::kExpected;
+    else if (objective == "point") s.objective = DemandObjective::kPoint;
     else f->fail("unknown objective '" + objective + "' (expected expected or point)");
   }
   if (auto f = d.optional("norm")) {
@@ -443,12 +447,6 @@ std::vector<RuleSpec> read_rules(const YamlField& f) {
   return rules;
 }
 
-bool read_boolean(const YamlField& f) {
-  const std::string v = f.text();
-  if (v != "true" && v != "false") f.fail("must be true or false");
-  return v == "true";
-}
-
 JudgeKind read_judge_kind(const YamlField& f) {
   const std::string v = f.text();
   if (v == "branch-and-bound") return JudgeKind::kBranchAndBound;
@@ -611,7 +609,7 @@ SensorCell make_cell(const Scenario& scenario, const SystemSpec& system) {
   SensorCell cell;
   cell.dimension = scenario.dimension;
   cell.norm = scenario.norm;
-  cell.objective = scenario.dispatch.objective;
+  cell.objective = scenario.objective;
   cell.obstacles = scenario.obstacles;
   cell.target_normal = scenario.target_normal;
   cell.workspace_diagonal = (scenario.workspace_max - scenario.workspace_min).head(scenario.dimension).norm();

@@ -62,7 +62,6 @@ struct DispatchOptions {
   PoseSearchOptions search;
   double replan_confidence = 0.95;  // confidence region that, once left, triggers replanning
   ReplanRule replan_rule = ReplanRule::kEitherOutside;
-  DemandObjective objective = DemandObjective::kPoint;  // the cell's (make_cell copies it)
 };
 
 class Dispatcher {

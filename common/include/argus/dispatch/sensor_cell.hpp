@@ -75,8 +75,9 @@ struct SensorCell {
   Demand demand_for(const Vec3& point, const Covariance& spread, double time) const;
 };
 
-// `demand` at one of its points: its target replaced, its samples dropped.
-Demand at_sample(const Demand& demand, const DemandSample& sample);
+// A demand with samples is judged by the covariance the sensor can expect over them, E[R] / p
+// (E[R] over the samples it sees, p their weight): covariance, information and visibility
+// below are that matrix's (docs/models.md, "Aiming at the object").
 
 // v_s of the demand from `state`, 0 when occluded or out of view (seed 000 eq 1).
 double sensor_visibility(const SensorCell& cell, size_t sensor, const RailState& state, const Demand& demand);

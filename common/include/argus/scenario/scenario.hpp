@@ -78,6 +78,7 @@ struct Scenario {
   DemandSchedule schedule;
   DispatchOptions dispatch;
   MatrixNorm norm = MatrixNorm::kSpectral;
+  DemandObjective objective = DemandObjective::kPoint;  // dispatch.objective
   std::vector<double> horizon_weights;  // a_i of seed 002 eq 5; empty: linearly decreasing
   VisibilityWeights weights;
   std::vector<SensorSpec> sensors;
