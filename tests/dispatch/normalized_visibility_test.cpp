@@ -2,6 +2,7 @@
 // every k-subset: the same value, bit for bit, on random small cells of every kind.
 
 #include "argus/dispatch/normalized_visibility.hpp"
+#include "argus/dispatch/joint_positioning.hpp"
 #include "argus/models/camera.hpp"
 #include "argus/models/proximity_sensor.hpp"
 #include "argus/scenario/scenario.hpp"
@@ -116,6 +117,59 @@ void expect_search_equals_enumeration(Kind kind, std::uint64_t seed, int cells) 
     ASSERT_EQ(searched.value, all.value) << "trial " << trial << ", n = " << n << ", k = " << k;
     ASSERT_LE(searched.evaluated, all.evaluated) << "trial " << trial;
   }
+}
+
+// Poses a dispatcher could reach: a random subset at random rail positions and pan angles,
+// then ascended jointly within the whole ranges (a dispatcher's ascent stops at some local
+// maximum; a random start reaches local maxima the search's own starts may not).
+struct DispatcherPoses {
+  std::vector<size_t> members;
+  std::vector<RailState> states;
+};
+
+DispatcherPoses random_dispatcher_poses(const SensorCell& cell, size_t k, const Demand& demand,
+                                        const PoseSearchOptions& options, std::mt19937_64& engine) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  DispatcherPoses d;
+  d.states.resize(cell.size());
+  std::vector<FeasibleRegion> regions;
+  for (size_t i = 0; i < cell.size(); ++i) {
+    const FeasibleRegion whole = whole_range(cell, i);
+    d.states[i].u = whole.positions.lo + unit(engine) * (whole.positions.hi - whole.positions.lo);
+    d.states[i].alpha = whole.angles.lo + unit(engine) * (whole.angles.hi - whole.angles.lo);
+    if (d.members.size() < k && unit(engine) < 0.7) {
+      d.members.push_back(i);
+      regions.push_back(whole);
+    }
+  }
+  std::vector<RailState> member_states;
+  for (size_t i : d.members) member_states.push_back(d.states[i]);
+  position_jointly(cell, d.members, regions, demand, options, member_states);
+  for (size_t m = 0; m < d.members.size(); ++m) d.states[d.members[m]] = member_states[m];
+  return d;
+}
+
+// v_n <= 1 by construction: wherever a dispatcher's poses stand, v_p is at least their fused
+// visibility, also where they found a local maximum the search's own starts miss (which the
+// trials must meet, or the property would not have been tested).
+TEST(BestPossibleVisibility, NoDispatcherPosesBeatIt) {
+  std::mt19937_64 engine(11);
+  int beyond_the_search = 0;
+  for (Kind kind : {Kind::kProximity2d, Kind::kProximity3d, Kind::kCamera3d})
+    for (int trial = 0; trial < 200; ++trial) {
+      const size_t n = 2 + trial % 6;
+      const size_t k = 1 + std::uniform_int_distribution<size_t>(0, n - 1)(engine);
+      const RandomCell r = random_cell(kind, n, engine);
+      const PoseSearchOptions options = random_options(engine);
+      const DispatcherPoses d = random_dispatcher_poses(r.cell, k, r.demand, options, engine);
+      const double reached = subset_visibility(r.cell, d.members, d.states, r.demand);
+      const double searched = best_possible_visibility(r.cell, k, r.demand, options);
+      const double v_p = best_possible_visibility(r.cell, k, r.demand, options, {d.members, d.states});
+      ASSERT_GE(v_p, reached) << "trial " << trial << ", n = " << n << ", k = " << k;
+      ASSERT_GE(v_p, searched) << "trial " << trial;
+      beyond_the_search += reached > searched;
+    }
+  EXPECT_GT(beyond_the_search, 0);
 }
 
 TEST(BestPossibleVisibility, SearchEqualsEnumerationPlanarProximity) {

@@ -102,10 +102,12 @@ TEST(Episode, FasterSystemsSeeBetterAndTheFastestIsNearTheBest) {
 // of coordinate ascent from the best-possible poses stopped short in 1638 of 24 500 rows of
 // seeds 1-200 (straight) and 1-50 (parabola), by up to 1.8 % (parabola seed 28, medium); the
 // ascent to convergence leaves one (docs/models.md).
+// Seeds 1-50 of both: parabola seed 50, `medium`, demand 9 is where the dispatcher's poses
+// reach a local maximum above the one the search's own starts reach (docs/models.md).
 TEST(Episode, NoSystemBeatsTheBestPossible) {
   for (const char* name : {"naish2001-straight", "naish2001-parabolic"}) {
     const Scenario& s = scenario(name);
-    for (std::uint64_t seed = 1; seed <= 30; ++seed)
+    for (std::uint64_t seed = 1; seed <= 50; ++seed)
       for (const EpisodeResult& r : run_systems(s, {}, seed))
         for (const DemandRecord& d : r.demands) {
           ASSERT_LE(d.v_n, 1.0 + 1e-9) << name << " seed " << seed << " " << r.system << " demand " << d.demand;

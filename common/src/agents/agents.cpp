@@ -201,10 +201,11 @@ void WorldAgent::service(size_t demand) {
   const Demand planned = cell_.demand_at(record.planned, now_);
   const Demand truth = cell_.demand_at(record.truth, now_);
   record.v_f = subset_visibility(cell_, record.assigned, states_, planned);
-  record.v_p = best_possible_visibility(cell_, k, planned, search);
+  const AchievedPoses achieved{record.assigned, states_};
+  record.v_p = best_possible_visibility(cell_, k, planned, search, achieved);
   record.v_n = normalized_visibility(record.v_f, record.v_p);
   record.v_f_true = subset_visibility(cell_, record.assigned, states_, truth);
-  record.v_p_true = best_possible_visibility(cell_, k, truth, search);
+  record.v_p_true = best_possible_visibility(cell_, k, truth, search, achieved);
   record.v_n_true = normalized_visibility(record.v_f_true, record.v_p_true);
   record.replans = replans_;
   record.coordination = plan_->coordination;

@@ -263,6 +263,16 @@ double best_possible_visibility(const SensorCell& cell, size_t k, const Demand& 
   return best_possible_visibility_by_search(cell, k, demand, options).value;
 }
 
+double best_possible_visibility(const SensorCell& cell, size_t k, const Demand& demand,
+                                const PoseSearchOptions& options, const AchievedPoses& achieved) {
+  const double searched = best_possible_visibility(cell, k, demand, options);
+  if (achieved.members.empty()) return searched;
+  // The achieved value itself, not only its ascent: position_jointly evaluates the fused
+  // visibility along another path, and v_n must not exceed 1 by a rounding.
+  const double reached = subset_visibility(cell, achieved.members, achieved.states, demand);
+  return std::max({searched, reached, jointly_best(cell, achieved.members, achieved.states, demand, options)});
+}
+
 double normalized_visibility(double achieved, double best_possible) {
   return best_possible > 0.0 ? achieved / best_possible : 0.0;
 }

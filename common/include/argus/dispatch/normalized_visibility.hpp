@@ -36,6 +36,19 @@ BestPossible best_possible_visibility_by_search(const SensorCell& cell, size_t k
 double best_possible_visibility(const SensorCell& cell, size_t k, const Demand& demand,
                                 const PoseSearchOptions& options);
 
+// What a dispatcher reached: its fusion subset (indices into the cell) and every sensor's pose.
+struct AchievedPoses {
+  const std::vector<size_t>& members;
+  const std::vector<RailState>& states;
+};
+
+// v_p that no dispatcher beats, by construction: the search's value, or more when the
+// dispatcher's own subset, ascended over the whole rails from the poses it reached, finds a
+// higher local maximum than the search's starts do. The ascent never lowers its start, so the
+// result is at least subset_visibility(achieved) and v_n <= 1 on every row (docs/models.md).
+double best_possible_visibility(const SensorCell& cell, size_t k, const Demand& demand,
+                                const PoseSearchOptions& options, const AchievedPoses& achieved);
+
 // v_b / v_p, 0 when nothing can see the point at all.
 double normalized_visibility(double achieved, double best_possible);
 
