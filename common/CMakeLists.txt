@@ -44,12 +44,18 @@ add_library(argus_core
   src/learn/policy.cpp
   src/learn/training.cpp
   src/dispatch/learned_dispatcher.cpp
+  src/vision/pinhole.cpp
+  src/vision/marker_image.cpp
 )
 add_library(Argus::core ALIAS argus_core)
 argus_target_options(argus_core)
 target_include_directories(argus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# OpenCV: seed 002's cameras measuring the marker from images (common/vision), which the world
+# runs for `measurement: image`.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+target_include_directories(argus_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(argus_core
-  PUBLIC Eigen3::Eigen yaml-cpp
+  PUBLIC Eigen3::Eigen yaml-cpp ${OpenCV_LIBS}
   PRIVATE nlohmann_json::nlohmann_json)
 
 # argus_dds: the DDS seam. Converts between library messages and the IDL types, owns each
@@ -74,13 +80,3 @@ if(ARGUS_WITH_DDS)
   target_link_libraries(argus_dds PUBLIC argus_core Argus::msgs spdlog::spdlog PRIVATE nlohmann_json::nlohmann_json)
 endif()
 
-# argus_vision: seed 002's cameras measuring the marker from images (OpenCV), apart from
-# argus_core so that the library builds and tests without OpenCV.
-find_package(OpenCV QUIET COMPONENTS core imgproc calib3d)
-if(OpenCV_FOUND)
-  add_library(argus_vision src/vision/marker_image.cpp)
-  add_library(Argus::vision ALIAS argus_vision)
-  argus_target_options(argus_vision)
-  target_include_directories(argus_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-  target_link_libraries(argus_vision PUBLIC argus_core ${OpenCV_LIBS})
-endif()

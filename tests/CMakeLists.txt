@@ -28,10 +28,7 @@ add_test(NAME argus_sim_cli
                  $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
 argus_test(study_test study/optimality_gap_test.cpp)
 argus_test(agents_test agents/agents_test.cpp)
-if(TARGET argus_vision)
-  argus_test(vision_test vision/marker_image_test.cpp)
-  target_link_libraries(vision_test PRIVATE Argus::vision)
-endif()
+argus_test(vision_test vision/marker_image_test.cpp)
 
 # Multi-process tests on loopback. Each uses its own DDS domain so they can run in parallel.
 if(ARGUS_WITH_DDS)
@@ -54,6 +51,10 @@ if(ARGUS_WITH_DDS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/expected_objective_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} 160)
   set_tests_properties(launch_equivalence_expected_objective PROPERTIES TIMEOUT 600)
+  add_test(NAME launch_equivalence_image_measurement
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/image_measurement_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} 161)
+  set_tests_properties(launch_equivalence_image_measurement PROPERTIES TIMEOUT 600)
   add_test(NAME launch_faults
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_faults_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE_DIR:argus-world> ${PROJECT_SOURCE_DIR} 110)

@@ -192,7 +192,7 @@ TEST(RangeBearingFusion, BeatsTheCartesianReadingOffTheAxis) {
   for (int k = 0; k < kDraws; ++k) {
     std::vector<Measurement> ms;
     for (size_t i = 0; i < sensors.size(); ++i)
-      ms.push_back(to_world(cell.sensors[sensors[i]], 2, sim.read(sensors[i], states[i], Target(truth), k, 1.0)));
+      ms.push_back(to_world(cell.sensors[sensors[i]], 2, sim.read(sensors[i], states[i], Target(truth), k, 1.0).value()));
     ASSERT_TRUE(ms[0].sighting.has_value());
     cartesian += (information_fusion(ms, 2, prior).position - truth).norm() / kDraws;
     polar += (range_bearing_fusion(ms, models, prior).position - truth).norm() / kDraws;

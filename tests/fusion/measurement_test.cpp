@@ -25,7 +25,7 @@ Draws draw(const SensorCell& cell, size_t sensor, const RailState& state, const 
   ReadingSimulator sim(cell, std::move(faults), 42);
   Draws d;
   for (int k = 0; k < count; ++k) {
-    const Measurement m = to_world(as_seen_by, cell.dimension, sim.read(sensor, state, truth, k, 1.0));
+    const Measurement m = to_world(as_seen_by, cell.dimension, sim.read(sensor, state, truth, k, 1.0).value());
     const VecN e = (m.position - truth.position).head(cell.dimension);
     d.mean_error += m.position - truth.position;
     d.mean_nees += e.dot(m.covariance.inverse() * e);
@@ -70,10 +70,46 @@ TEST(Measurement, CameraNoiseMatchesItsStatedAccuracyAndNormalsAreUnit) {
   const Draws d = draw(cell, 0, state, truth, cam);
   EXPECT_NEAR(d.mean_nees, 3.0, 0.3);
   ReadingSimulator sim(cell, {}, 1);
-  const Measurement m = to_world(cam, 3, sim.read(0, state, truth, 0, 0.0));
+  const Measurement m = to_world(cam, 3, sim.read(0, state, truth, 0, 0.0).value());
   ASSERT_TRUE(m.normal.has_value());
   EXPECT_NEAR(m.normal->norm(), 1.0, 1e-12);
   EXPECT_LT(std::acos(m.normal->dot(truth.normal)), 0.3);
+}
+
+// measurement: image: the camera renders the marker through its pinhole and measures it from the
+// image; the reading, turned into the world frame as any camera's, lands within a few millimetres
+// of the truth (0.4 m away: the pipeline's depth error is about 1-2 mm there, docs/models.md),
+// the same frame whichever order the sensors read in; behind an obstacle there is no reading.
+TEST(Measurement, ACameraMeasuringFromImagesReadsTheMarkerOrNothing) {
+  const Scenario s = load("bakhtari2008-sim");
+  const SensorCell cell = make_cell(s, s.system("fast"));
+  const RailSensor& cam = cell.sensors[0];
+  const RailState state = initial_states(s, s.system("fast"))[0];
+  const SensorPose pose = cam.sensing_pose(state);
+  const Vec3 axis = head_frame(pose.alpha, pose.beta).col(0);
+  const Target truth(pose.position + 0.4 * axis, Vec3::UnitZ());
+  MeasurementOptions images;
+  images.source = MeasurementSource::kImage;
+  ReadingSimulator sim(cell, {}, 7, images);
+  const auto reading = sim.read(0, state, truth, 3, 1.0);
+  ASSERT_TRUE(reading);
+  const Measurement m = to_world(cam, 3, *reading);
+  EXPECT_LT((m.position - truth.position).norm(), 0.004);
+  ASSERT_TRUE(m.normal);
+  EXPECT_LT(std::acos(std::min(1.0, m.normal->dot(truth.normal))), 0.1);
+  ReadingSimulator again(cell, {}, 7, images);
+  (void)again.read(1, initial_states(s, s.system("fast"))[1], truth, 3, 1.0);  // another sensor reads first
+  EXPECT_EQ(again.read(0, state, truth, 3, 1.0)->values, reading->values) << "a frame depends on seed, demand and sensor";
+
+  Obstacle pole;
+  pole.shape = ObstacleShape::kVerticalCylinder;
+  pole.centre = pose.position + 0.2 * axis;
+  pole.centre.z() = 0.0;
+  pole.radius = 0.05;
+  pole.z_min = 0.0;
+  pole.z_max = 1.0;
+  const std::vector<Obstacle> obstacles{pole};
+  EXPECT_FALSE(sim.read(0, state, truth, 4, 2.0, obstacles));
 }
 
 // Seed 002 Appendix C: the sensing centre sits off the rotation axis. The agent that knows
@@ -111,9 +147,9 @@ TEST(Measurement, FaultsBiasStickAndJump) {
   stuck.kind = FaultKind::kStuck;
   stuck.from = 2.0;
   ReadingSimulator sim(cell, {stuck}, 3);
-  const Reading before = sim.read(0, state, truth, 0, 1.0);
-  const Reading after1 = sim.read(0, state, truth, 1, 2.0);
-  const Reading after2 = sim.read(0, {0.2, 0.0, kPi / 2}, Target(truth.position + Vec3(0.1, 0, 0)), 2, 3.0);
+  const Reading before = sim.read(0, state, truth, 0, 1.0).value();
+  const Reading after1 = sim.read(0, state, truth, 1, 2.0).value();
+  const Reading after2 = sim.read(0, {0.2, 0.0, kPi / 2}, Target(truth.position + Vec3(0.1, 0, 0)), 2, 3.0).value();
   EXPECT_EQ(after1.values, before.values);
   EXPECT_EQ(after2.values, before.values);
 
@@ -125,7 +161,7 @@ TEST(Measurement, FaultsBiasStickAndJump) {
   ReadingSimulator jumpy(cell, {outliers}, 5), sound(cell, {}, 5);
   int jumps = 0;
   for (int k = 0; k < 2000; ++k)
-    jumps += (jumpy.read(0, state, truth, k, 1.0).values - sound.read(0, state, truth, k, 1.0).values).norm() > 1e-12;
+    jumps += (jumpy.read(0, state, truth, k, 1.0).value().values - sound.read(0, state, truth, k, 1.0).value().values).norm() > 1e-12;
   EXPECT_NEAR(jumps / 2000.0, 0.25, 0.03);
 }
 

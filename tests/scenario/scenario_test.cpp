@@ -182,6 +182,50 @@ TEST(Scenario, SeedTwoScenarioLoadsWithCamerasObstaclesAndAgents) {
   EXPECT_TRUE(s.target_normal.isApprox(Vec3::UnitZ()));
 }
 
+// measurement: image and a camera's pinhole: read when given, the defaults otherwise, and bad
+// values named with their key.
+TEST(Scenario, ImageMeasurementAndPinholesAreRead) {
+  const std::string images = "measurement:\n  source: image\n  marker_radius: 0.01\n\nsystems:";
+  const std::string pinhole = "    tilt: -0.9\n    pinhole: {width: 800, height: 600, fx: 700, distortion: [-0.1, 0.01, 0, 0, 0]}\n"
+                              "    initial: {position: 0.4, alpha: 2.245537}";
+  std::string text = bakhtari_with("systems:", images);
+  const std::string c1_tail = "    tilt: -0.9\n    initial: {position: 0.4, alpha: 2.245537}";  // C1's last lines
+  text.replace(text.find(c1_tail), c1_tail.size(), pinhole);
+  const Scenario s = parse_scenario(text, "images.yaml");
+  EXPECT_EQ(s.measurement.source, MeasurementSource::kImage);
+  EXPECT_DOUBLE_EQ(s.measurement.marker_radius, 0.01);
+  const PinholeCamera& c1 = s.sensors[0].sensor.pinhole;
+  EXPECT_EQ(c1.width, 800);
+  EXPECT_DOUBLE_EQ(c1.fx, 700.0);
+  EXPECT_DOUBLE_EQ(c1.fy, 600.0);  // not given: the default
+  EXPECT_DOUBLE_EQ(c1.cx, 399.5);  // not given: the image's centre
+  EXPECT_DOUBLE_EQ(c1.distortion[0], -0.1);
+  EXPECT_EQ(s.sensors[1].sensor.pinhole, PinholeCamera{});
+  EXPECT_EQ(load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/bakhtari2008-sim.yaml").measurement.source,
+            MeasurementSource::kModel);
+
+  EXPECT_NE(error_of(bakhtari_with("systems:", "measurement: {source: photo}\nsystems:"))
+                .find("measurement.source: unknown measurement source 'photo' (expected model or image)"),
+            std::string::npos);
+  EXPECT_NE(error_of(bakhtari_with("systems:", "measurement: {marker_radius: 0}\nsystems:"))
+                .find("measurement.marker_radius: must be"),
+            std::string::npos);
+  EXPECT_NE(error_of(bakhtari_with("    tilt: -0.9\n    initial: {position: 0.4, alpha: 2.245537}",
+                                   "    tilt: -0.9\n    pinhole: {distortion: [0.1, 0.2]}\n    initial: {position: 0.4, alpha: 2.245537}"))
+                .find("sensors[0].pinhole.distortion: must list five coefficients"),
+            std::string::npos);
+  EXPECT_NE(error_of(bakhtari_with("    tilt: -0.9\n    initial: {position: 0.4, alpha: 2.245537}",
+                                   "    tilt: -0.9\n    pinhole: {fx: .nan}\n    initial: {position: 0.4, alpha: 2.245537}"))
+                .find("sensors[0].pinhole.fx"),
+            std::string::npos);
+  EXPECT_NE(error_of(shipped_text() + "measurement: {source: image}\n")
+                .find("image needs a 3-D workspace with at least one camera sensor"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("    model: proximity\n", "    model: proximity\n    pinhole: {fx: 500}\n"))
+                .find("pinhole: only a camera has a pinhole"),
+            std::string::npos);
+}
+
 TEST(Scenario, SeedTwoKeysAreValidated) {
   auto error = [](const std::string& yaml) { return error_of(yaml); };
   EXPECT_NE(error(bakhtari_with("horizon_weights: [0.5, 0.3, 0.2]", "horizon_weights: [0.5, 0.3, 0.3]"))

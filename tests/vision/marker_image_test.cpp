@@ -88,6 +88,35 @@ TEST(MarkerImage, NoWholeMarkerInViewGivesNoMeasurement) {
   EXPECT_FALSE(detect_marker_ellipse(camera, cv::Mat(480, 640, CV_8UC1, cv::Scalar(200))));
 }
 
+// A vertical cylinder between the camera and the marker: half hidden, the marker images as a cut
+// disc, which the detector refuses (an ellipse fitted to it would give a wrong pose); wholly
+// hidden, nothing is in view; beside the line of sight, it changes nothing.
+TEST(MarkerImage, AMarkerBehindAnObstacleGivesNoMeasurement) {
+  const PinholeCamera camera;
+  const Marker m = marker_at(Vec3(0.5, 0.0, 0.0), 30.0);
+  auto pole_at = [](double y, double radius) {
+    Obstacle pole;
+    pole.shape = ObstacleShape::kVerticalCylinder;
+    pole.centre = Vec3(0.25, y, 0.0);
+    pole.radius = radius;
+    pole.z_min = -1.0;
+    pole.z_max = 1.0;
+    return pole;
+  };
+  auto seen_behind = [&](const Obstacle& pole) {
+    RenderOptions options;
+    const std::vector<Obstacle> obstacles{pole};
+    options.obstacles = obstacles;
+    return detect_marker_ellipse(camera, render_marker(camera, kOrigin, m, options));
+  };
+  EXPECT_FALSE(seen_behind(pole_at(0.005, 0.005))) << "half hidden";
+  EXPECT_FALSE(seen_behind(pole_at(0.0, 0.03))) << "wholly hidden";
+  const auto beside = seen_behind(pole_at(0.05, 0.01));
+  ASSERT_TRUE(beside) << "an obstacle off the line of sight hides nothing";
+  const Target seen = marker_in_world(camera, kOrigin, *beside, m.radius, m.target.normal);
+  EXPECT_LT((seen.position - m.target.position).norm(), 0.0075 * 0.5);
+}
+
 // The pipeline's errors over noisy renders (what argus-camera-check sets beside the parametric
 // camera model): seed 002's 25 mm marker at 0.3 m seen 30 degrees from its normal is measured
 // every time, sub-millimetre across the line of sight, within 3 mm along it and 2 degrees in its

@@ -44,7 +44,7 @@ WorldAgent::WorldAgent(const Scenario& scenario, const SystemSpec& system, std::
       cell_(make_cell(scenario, system)),
       states_(initial_states(scenario, system)),
       noise_(seed),
-      readings_sim_(cell_, scenario.faults, seed),
+      readings_sim_(cell_, scenario.faults, seed, scenario.measurement),
       demand_times_(demand_times(scenario)) {
   result_.system = system.name;
   now_ = std::min(observation_time(0), demand_times_.front());
@@ -237,7 +237,8 @@ void WorldAgent::take_readings_at(DemandRecord& record, const PointPrediction& p
   for (size_t i : record.assigned) {
     // A sensor that cannot see the object (occluded, out of view) has nothing to report.
     if (sensor_visibility(cell_, i, states_[i], truth) <= 0.0) continue;
-    message.readings.push_back(readings_sim_.read(i, states_[i], truth.target, record.demand, now_));
+    if (auto reading = readings_sim_.read(i, states_[i], truth.target, record.demand, now_, truth.obstacles))
+      message.readings.push_back(std::move(*reading));
   }
   record.measured = message.readings.size();
   if (!message.readings.empty()) readings_.push_back(std::move(message));

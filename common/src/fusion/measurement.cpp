@@ -2,6 +2,7 @@
 
 #include "argus/models/camera.hpp"
 #include "argus/models/proximity_sensor.hpp"
+#include "argus/vision/marker_image.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -19,6 +20,8 @@ std::string to_string(FaultKind kind) {
   return "bias";
 }
 
+std::string to_string(MeasurementSource source) { return source == MeasurementSource::kImage ? "image" : "model"; }
+
 namespace {
 
 const ProximityModel* as_proximity(const RailSensor& s) { return dynamic_cast<const ProximityModel*>(s.model.get()); }
@@ -35,9 +38,49 @@ bool finite(const Vec3& v) { return v.allFinite(); }
 
 }  // namespace
 
-ReadingSimulator::ReadingSimulator(const SensorCell& cell, std::vector<SensorFault> faults, std::uint64_t seed)
+ReadingSimulator::ReadingSimulator(const SensorCell& cell, std::vector<SensorFault> faults, std::uint64_t seed,
+                                   MeasurementOptions measurement)
     // Its own stream: measurements never shift the overhead camera's noise (seeded by `seed`).
-    : cell_(cell), faults_(std::move(faults)), noise_(seed ^ 0x6d65617375726573ULL), last_sound_(cell.size()) {}
+    : cell_(cell),
+      faults_(std::move(faults)),
+      seed_(seed),
+      measurement_(measurement),
+      noise_(seed ^ 0x6d65617375726573ULL),
+      last_sound_(cell.size()) {}
+
+namespace {
+
+// The pixel noise's seed of one camera's frame at one demand instant: a function of the run's
+// seed, the demand and the sensor only, so a frame is the same whichever process renders it and
+// in whatever order (splitmix64's finaliser mixes the three).
+std::uint64_t frame_seed(std::uint64_t seed, int demand, size_t sensor) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (static_cast<std::uint64_t>(demand) * 1024 + sensor + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+std::optional<Vec3> ReadingSimulator::measured_in_image(size_t sensor, const SensorPose& pose, const Target& truth,
+                                                        int demand, std::span<const Obstacle> obstacles,
+                                                        std::optional<Vec3>& normal) const {
+  const RailSensor& s = cell_.sensors[sensor];
+  RenderOptions render;
+  render.blur_sigma = measurement_.blur_sigma;
+  render.noise_sigma = measurement_.noise_sigma;
+  render.seed = frame_seed(seed_, demand, sensor);
+  render.obstacles = obstacles;
+  const Marker marker{truth, measurement_.marker_radius};
+  const cv::Mat image = render_marker(s.pinhole, pose, marker, render);
+  // The marker's normal is known to the cell (trajectory.normal): it resolves the circle's
+  // two-fold ambiguity (marker_in_world).
+  const auto seen = measure_marker(s.pinhole, pose, image, measurement_.marker_radius, cell_.target_normal);
+  if (!seen) return std::nullopt;
+  const Eigen::Matrix3d frame = head_frame(pose.alpha, pose.beta);
+  normal = frame.transpose() * seen->normal;
+  return frame.transpose() * (seen->position - pose.position);
+}
 
 Vec3 ReadingSimulator::sensed_values(size_t sensor, const SensorPose& pose, const Target& truth,
                                      std::optional<Vec3>& normal) {
@@ -65,7 +108,8 @@ Vec3 ReadingSimulator::sensed_values(size_t sensor, const SensorPose& pose, cons
   return frame.transpose() * (seen - pose.position);
 }
 
-Reading ReadingSimulator::read(size_t sensor, const RailState& state, const Target& truth, int demand, double time) {
+std::optional<Reading> ReadingSimulator::read(size_t sensor, const RailState& state, const Target& truth, int demand,
+                                              double time, std::span<const Obstacle> obstacles) {
   if (sensor >= cell_.size()) throw ArgusError("reading of sensor " + std::to_string(sensor) + ": no such sensor");
   Target seen = truth;
   // Every reading draws the same numbers, faulty or not (common random numbers).
@@ -83,7 +127,13 @@ Reading ReadingSimulator::read(size_t sensor, const RailState& state, const Targ
   reading.demand = demand;
   reading.time = time;
   reading.state = state;
-  reading.values = sensed_values(sensor, cell_.sensors[sensor].sensing_pose(state), seen, reading.normal);
+  const SensorPose pose = cell_.sensors[sensor].sensing_pose(state);
+  reading.values = sensed_values(sensor, pose, seen, reading.normal);  // draws its numbers in every mode
+  if (measurement_.source == MeasurementSource::kImage && as_camera(cell_.sensors[sensor])) {
+    const auto measured = measured_in_image(sensor, pose, seen, demand, obstacles, reading.normal);
+    if (!measured) return std::nullopt;
+    reading.values = *measured;
+  }
   if (fault && fault->kind == FaultKind::kStuck) {
     // A stuck sensor repeats its last sound values, or, if it never had one, its first.
     if (!last_sound_[sensor]) last_sound_[sensor] = reading;

@@ -329,8 +329,30 @@ std::string checked_name(const YamlField& f, const char* what) {
   return name;
 }
 
+// Every key is optional; the defaults are PinholeCamera's (docs/models.md). Sizes up to
+// 16384 px a side, the principal point inside the image, focal lengths 1..1e6 px.
+PinholeCamera read_pinhole(const YamlField& f) {
+  f.only_keys({"width", "height", "fx", "fy", "cx", "cy", "distortion"});
+  PinholeCamera c;
+  if (auto w = f.optional("width")) c.width = static_cast<int>(w->integer_in(16, 16384));
+  if (auto h = f.optional("height")) c.height = static_cast<int>(h->integer_in(16, 16384));
+  // A principal point not given stays at the image's centre, whatever its size.
+  c.cx = 0.5 * (c.width - 1);
+  c.cy = 0.5 * (c.height - 1);
+  if (auto v = f.optional("fx")) c.fx = v->number_in(1.0, 1e6);
+  if (auto v = f.optional("fy")) c.fy = v->number_in(1.0, 1e6);
+  if (auto v = f.optional("cx")) c.cx = v->number_in(0.0, c.width - 1.0);
+  if (auto v = f.optional("cy")) c.cy = v->number_in(0.0, c.height - 1.0);
+  if (auto d = f.optional("distortion")) {
+    const std::vector<YamlField> k = d->items();
+    if (k.size() != 5) d->fail("must list five coefficients [k1, k2, p1, p2, k3] (OpenCV's order)");
+    for (size_t i = 0; i < 5; ++i) c.distortion[i] = k[i].number_in(-10.0, 10.0);
+  }
+  return c;
+}
+
 SensorSpec read_sensor(const YamlField& f, const Scenario& s, const std::map<std::string, SensorModelPtr>& models) {
-  f.only_keys({"id", "model", "rail", "pan", "tilt", "rotation_offset", "initial", "dynamics"});
+  f.only_keys({"id", "model", "rail", "pan", "tilt", "rotation_offset", "pinhole", "initial", "dynamics"});
   SensorSpec spec;
   RailSensor& sensor = spec.sensor;
   sensor.id = checked_name(f.required("id"), "sensor id");
@@ -358,6 +380,10 @@ SensorSpec read_sensor(const YamlField& f, const Scenario& s, const std::map<std
     if (s.dimension == 2 && sensor.tilt != 0.0) tilt->fail("must be 0 in a planar workspace");
   }
   if (auto offset = f.optional("rotation_offset")) sensor.rotation_offset = offset->point(s.dimension);
+  if (auto pinhole = f.optional("pinhole")) {
+    if (!dynamic_cast<const CameraModel*>(sensor.model.get())) pinhole->fail("only a camera has a pinhole");
+    sensor.pinhole = read_pinhole(*pinhole);
+  }
   spec.initial = read_initial(f.required("initial"), sensor);
   spec.dynamics = read_dynamics(f.required("dynamics"));
   return spec;
@@ -386,6 +412,31 @@ void read_fusion(const YamlField& root, Scenario& s) {
     else if (read_as == "cartesian") s.fusion.range_bearing = false;
     else m->fail("unknown way to read measurements '" + read_as + "' (expected range-bearing or cartesian)");
   }
+}
+
+bool has_camera(const Scenario& s) {
+  return std::any_of(s.sensors.begin(), s.sensors.end(), [](const SensorSpec& spec) {
+    return dynamic_cast<const CameraModel*>(spec.sensor.model.get()) != nullptr;
+  });
+}
+
+// After the sensors: images need cameras in a 3-D cell.
+void read_measurement(const YamlField& root, Scenario& s) {
+  const auto f = root.optional("measurement");
+  if (!f) return;
+  f->only_keys({"source", "marker_radius", "blur_sigma", "noise_sigma"});
+  MeasurementOptions& m = s.measurement;
+  if (auto source = f->optional("source")) {
+    const std::string v = source->text();
+    if (v == "image") m.source = MeasurementSource::kImage;
+    else if (v == "model") m.source = MeasurementSource::kModel;
+    else source->fail("unknown measurement source '" + v + "' (expected model or image)");
+    if (m.source == MeasurementSource::kImage && (s.dimension != 3 || !has_camera(s)))
+      source->fail("image needs a 3-D workspace with at least one camera sensor");
+  }
+  if (auto v = f->optional("marker_radius")) m.marker_radius = v->number_in(1e-4, 1.0);
+  if (auto v = f->optional("blur_sigma")) m.blur_sigma = v->number_in(0.0, 20.0);
+  if (auto v = f->optional("noise_sigma")) m.noise_sigma = v->number_in(0.0, 100.0);
 }
 
 size_t sensor_named(const YamlField& f, const Scenario& s) {
@@ -534,7 +585,7 @@ SystemSpec read_system(const YamlField& f, const Scenario& s) {
 Scenario read_scenario(const YAML::Node& document, const std::string& source) {
   const YamlField root(document, "", source);
   root.only_keys({"name", "description", "seed", "workspace", "trajectory", "overhead", "tracker", "dispatch",
-                  "sensor_models", "sensors", "obstacles", "fusion", "faults", "systems"});
+                  "sensor_models", "sensors", "obstacles", "fusion", "measurement", "faults", "systems"});
   Scenario s;
   s.source = source;
   s.name = checked_name(root.required("name"), "scenario name");
@@ -560,6 +611,7 @@ Scenario read_scenario(const YAML::Node& document, const std::string& source) {
     for (const YamlField& o : obstacles->items()) s.obstacles.push_back(read_obstacle(o, s));
   }
   read_fusion(root, s);
+  read_measurement(root, s);
   read_faults(root, s);
 
   const YamlField systems = root.required("systems");

@@ -13,19 +13,7 @@
 
 namespace argus {
 
-cv::Matx33d PinholeCamera::matrix() const { return {fx, 0.0, cx, 0.0, fy, cy, 0.0, 0.0, 1.0}; }
-
-std::string PinholeCamera::violation() const {
-  std::ostringstream out;
-  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(fx) || !positive(fy)) out << "focal lengths must be finite and > 0 (got " << fx << ", " << fy << ")";
-  else if (width < 16 || height < 16 || width > 16384 || height > 16384)
-    out << "resolution must be 16..16384 px a side (got " << width << " x " << height << ")";
-  else if (!std::isfinite(cx) || !std::isfinite(cy)) out << "the principal point must be finite";
-  else if (!std::all_of(distortion.begin(), distortion.end(), [](double v) { return std::isfinite(v); }))
-    out << "distortion coefficients must be finite";
-  return out.str();
-}
+cv::Matx33d camera_matrix(const PinholeCamera& c) { return {c.fx, 0.0, c.cx, 0.0, c.fy, c.cy, 0.0, 0.0, 1.0}; }
 
 Eigen::Matrix3d camera_axes(const SensorPose& pose) {
   const Eigen::Matrix3d head = head_frame(pose.alpha, pose.beta);
@@ -188,6 +176,69 @@ cv::Rect fill_exact(cv::Mat& image, const std::vector<cv::Point2d>& polygon, int
   return box;
 }
 
+// Where the pixel at (u, v) of the camera at `pose` sees the marker's plane (world frame), or
+// nothing when its ray runs parallel to the plane or away from it.
+std::optional<Vec3> on_marker_plane(const Vec3& ray_in_camera, const Eigen::Matrix3d& axes, const Vec3& eye,
+                                    const Marker& marker) {
+  const Vec3 ray = axes * ray_in_camera;
+  const Vec3 n = marker.target.normal.normalized();
+  const double facing = n.dot(ray);
+  if (std::abs(facing) < 1e-12) return std::nullopt;
+  const double t = n.dot(marker.target.position - eye) / facing;
+  if (!(t > 0.0)) return std::nullopt;
+  return eye + t * ray;
+}
+
+// Paints over, in the surround's grey, every pixel of `box` whose ray meets the marker behind
+// an obstacle: the obstacles' shadows on the marker as the camera sees them. Pixel centres are
+// tested (the shadow's edge is not anti-aliased: the detector refuses a cut disc anyway).
+void hide_behind_obstacles(cv::Mat& image, const cv::Rect& box, const PinholeCamera& camera, const SensorPose& pose,
+                           const Marker& marker, const RenderOptions& options) {
+  if (options.obstacles.empty() || box.empty()) return;
+  std::vector<cv::Point2d> pixels, ideal;
+  pixels.reserve(static_cast<size_t>(box.area()));
+  for (int y = box.y; y < box.y + box.height; ++y)
+    for (int x = box.x; x < box.x + box.width; ++x) pixels.emplace_back(x, y);
+  cv::undistortPoints(pixels, ideal, camera_matrix(camera), distortion_of(camera));  // normalised coordinates
+  const Eigen::Matrix3d axes = camera_axes(pose);
+  const double reach = 1.5 * marker.radius;  // the blurred rim included
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const auto seen = on_marker_plane(Vec3(ideal[i].x, ideal[i].y, 1.0), axes, pose.position, marker);
+    if (!seen || (*seen - marker.target.position).norm() > reach) continue;
+    if (any_occludes(options.obstacles, pose.position, *seen, 3))
+      image.at<std::uint8_t>(cvRound(pixels[i].y), cvRound(pixels[i].x)) = static_cast<std::uint8_t>(options.background);
+  }
+}
+
+// One table of standard normal numbers for every frame, drawn once (a fixed seed: the same on
+// every run). 2^20 entries: a 640-pixel row read at a random offset rarely overlaps another.
+const std::vector<float>& normal_table() {
+  static const std::vector<float> table = [] {
+    std::vector<float> t(size_t{1} << 20);
+    cv::RNG rng(0x6172677573ULL);
+    cv::Mat view(1, static_cast<int>(t.size()), CV_32F, t.data());
+    rng.fill(view, cv::RNG::NORMAL, 0.0, 1.0);
+    return t;
+  }();
+  return table;
+}
+
+// Adds N(0, sigma^2) grey levels to every pixel, row by row from the table at offsets `seed`
+// draws, saturating to 0..255.
+void add_pixel_noise(cv::Mat& image, double sigma, std::uint64_t seed) {
+  const std::vector<float>& table = normal_table();
+  const int width = image.cols;
+  if (static_cast<size_t>(width) >= table.size()) throw ArgusError("marker image: too wide for the pixel-noise table");
+  cv::RNG rng(seed);
+  const auto offsets = static_cast<unsigned>(table.size() - static_cast<size_t>(width));
+  const float s = static_cast<float>(sigma);
+  for (int y = 0; y < image.rows; ++y) {
+    const float* noise = table.data() + rng(offsets);  // uniform in [0, offsets)
+    std::uint8_t* row = image.ptr<std::uint8_t>(y);
+    for (int x = 0; x < width; ++x) row[x] = cv::saturate_cast<std::uint8_t>(row[x] + s * noise[x]);
+  }
+}
+
 }  // namespace
 
 cv::Mat render_marker(const PinholeCamera& camera, const SensorPose& pose, const Marker& marker,
@@ -202,8 +253,9 @@ cv::Mat render_marker(const PinholeCamera& camera, const SensorPose& pose, const
   if (in_front && facing) {
     const std::vector<cv::Point3d> rim = rim_in_camera(pose, marker, 256);
     std::vector<cv::Point2d> projected;
-    cv::projectPoints(rim, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera.matrix(), distortion_of(camera), projected);
+    cv::projectPoints(rim, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(camera), distortion_of(camera), projected);
     const cv::Rect drawn = fill_exact(image, projected, options.foreground, options.background);
+    hide_behind_obstacles(image, drawn, camera, pose, marker, options);
     // The background is uniform: blurring it changes nothing, so only the marker's box is blurred.
     if (options.blur_sigma > 0.0 && !drawn.empty()) {
       const int margin = cvCeil(4.0 * options.blur_sigma) + 1;
@@ -213,14 +265,29 @@ cv::Mat render_marker(const PinholeCamera& camera, const SensorPose& pose, const
       cv::GaussianBlur(patch, patch, cv::Size(0, 0), options.blur_sigma, 0.0, cv::BORDER_REPLICATE);
     }
   }
-  if (options.noise_sigma > 0.0) {
-    cv::Mat noise(image.size(), CV_16S);
-    cv::RNG rng(options.seed);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, options.noise_sigma);
-    cv::add(image, noise, image, cv::noArray(), CV_8U);  // saturates to 0..255
-  }
+  if (options.noise_sigma > 0.0) add_pixel_noise(image, options.noise_sigma, options.seed);
   return image;
 }
+
+namespace {
+
+// True when the edge points lie on the fitted ellipse: at most 5 % of them more than a pixel
+// from it (a whole marker's edge stays within a few tenths of a pixel at the default noise; a
+// disc cut by an obstacle's shadow has its straight cut pixels away). The distance of a point
+// from the conic is taken to first order, |x^T C x| / |grad|.
+bool lies_on_ellipse(const Eigen::Matrix3d& conic, const std::vector<cv::Point2d>& points) {
+  constexpr double kFarPx = 1.0, kMostFar = 0.05;
+  size_t far = 0;
+  for (const cv::Point2d& p : points) {
+    const Vec3 x(p.x, p.y, 1.0);
+    const Vec3 g = conic * x;
+    const double gradient = 2.0 * std::hypot(g.x(), g.y());
+    if (!(gradient > 0.0) || std::abs(x.dot(g)) / gradient > kFarPx) ++far;
+  }
+  return static_cast<double>(far) <= kMostFar * static_cast<double>(points.size());
+}
+
+}  // namespace
 
 std::optional<ImageEllipse> detect_marker_ellipse(const PinholeCamera& camera, const cv::Mat& image) {
   require_usable(camera);
@@ -236,19 +303,20 @@ std::optional<ImageEllipse> detect_marker_ellipse(const PinholeCamera& camera, c
   if (!blob) return std::nullopt;
   std::vector<cv::Point2d> raw = edge_points(grey, *blob), ideal;
   if (raw.size() < 20) return std::nullopt;
-  cv::undistortPoints(raw, ideal, camera.matrix(), distortion_of(camera), cv::noArray(), camera.matrix());
+  cv::undistortPoints(raw, ideal, camera_matrix(camera), distortion_of(camera), cv::noArray(), camera_matrix(camera));
   std::vector<cv::Point2f> points(ideal.begin(), ideal.end());
   ImageEllipse out;
   out.box = cv::fitEllipse(points);
   out.conic = conic_of(out.box);
   out.contour_points = static_cast<int>(points.size());
+  if (!lies_on_ellipse(out.conic, ideal)) return std::nullopt;
   return out;
 }
 
 std::array<CirclePose, 2> circle_poses_from_ellipse(const PinholeCamera& camera, const ImageEllipse& ellipse, double radius) {
   if (!(std::isfinite(radius) && radius > 0.0)) throw ArgusError("marker radius must be finite and > 0");
   Eigen::Matrix3d k;
-  const cv::Matx33d m = camera.matrix();
+  const cv::Matx33d m = camera_matrix(camera);
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) k(r, c) = m(r, c);
   // The cone of rays through the rim, in the camera frame: X^T Q X = 0 with Q = K^T C K.
@@ -286,6 +354,13 @@ Target marker_in_world(const PinholeCamera& camera, const SensorPose& pose, cons
   const bool take_first = first.dot(expected_normal) >= second.dot(expected_normal);
   const CirclePose& chosen = take_first ? candidates[0] : candidates[1];
   return Target(pose.position + axes * chosen.centre, take_first ? first : second);
+}
+
+std::optional<Target> measure_marker(const PinholeCamera& camera, const SensorPose& pose, const cv::Mat& image,
+                                     double radius, const Vec3& expected_normal) {
+  const auto ellipse = detect_marker_ellipse(camera, image);
+  if (!ellipse) return std::nullopt;
+  return marker_in_world(camera, pose, *ellipse, radius, expected_normal);
 }
 
 PipelineErrors pipeline_errors(const PinholeCamera& camera, double marker_radius, double distance, double bearing,

@@ -5,6 +5,7 @@
 #include "argus/kinematics/rail.hpp"
 #include "argus/models/sensor_model.hpp"
 #include "argus/occlusion/obstacle.hpp"
+#include "argus/vision/pinhole.hpp"
 
 #include <string>
 #include <vector>
@@ -21,6 +22,8 @@ struct RailSensor {
   // Appendix C: a camera's frame and its rotation axis need not coincide). Visibility is
   // planned at the axis; readings are taken from the sensing centre.
   Vec3 rotation_offset = Vec3::Zero();
+  // A camera's optics when it measures from images (scenario `measurement: image`).
+  PinholeCamera pinhole;
 
   SensorPose pose(const RailState& state) const { return {rail.point(state.u), state.alpha, tilt}; }
   SensorPose sensing_pose(const RailState& state) const {

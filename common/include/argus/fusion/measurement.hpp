@@ -12,6 +12,7 @@
 #include "argus/sim/random.hpp"
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -63,20 +64,41 @@ struct Measurement {
   std::optional<Sighting> sighting;  // a planar proximity sensor's reading as taken
 };
 
+// Where the cameras' readings come from (scenario `measurement`): drawn from the camera model's
+// covariance (model), or measured from a rendered image of the marker (image: each camera's
+// pinhole, the marker's disc of `marker_radius`, blur, pixel noise and the obstacles' shadows;
+// docs/models.md, "Cameras that see images"). Proximity sensors always read from their model.
+enum class MeasurementSource { kModel, kImage };
+std::string to_string(MeasurementSource source);
+
+struct MeasurementOptions {
+  MeasurementSource source = MeasurementSource::kModel;
+  double marker_radius = 0.0125;  // m (seed 002's 25 mm marker)
+  double blur_sigma = 0.8;        // px
+  double noise_sigma = 2.0;       // grey levels
+};
+
 // Simulates the readings at the demand instants: draws the noise of every reading in the same
 // order whatever the faults are, so a faulty run differs from a sound one by its faults only.
 class ReadingSimulator {
  public:
-  ReadingSimulator(const SensorCell& cell, std::vector<SensorFault> faults, std::uint64_t seed);
+  ReadingSimulator(const SensorCell& cell, std::vector<SensorFault> faults, std::uint64_t seed,
+                   MeasurementOptions measurement = {});
 
-  // Sensor `sensor` at `state` reads the object at `truth` (position and marker normal).
-  Reading read(size_t sensor, const RailState& state, const Target& truth, int demand, double time);
+  // Sensor `sensor` at `state` reads the object at `truth` (position and marker normal) among
+  // `obstacles`. Nothing when a camera measuring from images finds no whole marker in its view.
+  std::optional<Reading> read(size_t sensor, const RailState& state, const Target& truth, int demand, double time,
+                              std::span<const Obstacle> obstacles = {});
 
  private:
   Vec3 sensed_values(size_t sensor, const SensorPose& pose, const Target& truth, std::optional<Vec3>& normal);
+  std::optional<Vec3> measured_in_image(size_t sensor, const SensorPose& pose, const Target& truth, int demand,
+                                        std::span<const Obstacle> obstacles, std::optional<Vec3>& normal) const;
 
   const SensorCell& cell_;
   std::vector<SensorFault> faults_;
+  std::uint64_t seed_;
+  MeasurementOptions measurement_;
   GaussianNoise noise_;
   std::vector<std::optional<Reading>> last_sound_;  // per sensor: what a stuck sensor repeats
 };

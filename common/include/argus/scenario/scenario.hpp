@@ -85,6 +85,7 @@ struct Scenario {
   std::vector<MovingObstacle> obstacles;
   Vec3 target_normal = Vec3::UnitZ();  // unit normal of the object's marker
   FusionOptions fusion;
+  MeasurementOptions measurement;       // how the cameras' readings are made
   std::vector<SensorFault> faults;     // at most one per sensor
   std::vector<SystemSpec> systems;
 

@@ -4,32 +4,27 @@
 // surface normal. This is that pipeline on OpenCV: a pinhole camera with lens distortion,
 // a renderer of the marker's view (what a simulated camera sees), the detector (threshold,
 // contour, ellipse fit on undistorted contour points) and the analytic pose of a circle from
-// its image conic. Target Argus::vision, apart from Argus::core so the library stays testable
-// without OpenCV.
+// its image conic.
 //
 // Camera frame: z along the sensing axis (the head frame's x), x to the right (the head
 // frame's -y), y down (the head frame's -z); docs/models.md, "Cameras that see images".
 
 #include "argus/models/sensor_model.hpp"
+#include "argus/occlusion/obstacle.hpp"
+#include "argus/vision/pinhole.hpp"
 
 #include <opencv2/core.hpp>
 
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 
 namespace argus {
 
-struct PinholeCamera {
-  double fx = 600.0, fy = 600.0;  // focal lengths, px
-  double cx = 319.5, cy = 239.5;  // principal point, px
-  int width = 640, height = 480;
-  std::array<double, 5> distortion{};  // k1, k2, p1, p2, k3 (OpenCV's order)
-
-  cv::Matx33d matrix() const;
-  std::string violation() const;  // empty when usable
-};
+// The camera matrix K of `camera`.
+cv::Matx33d camera_matrix(const PinholeCamera& camera);
 
 // The camera frame of a sensor pose (columns: the camera's x, y, z axes in world coordinates).
 Eigen::Matrix3d camera_axes(const SensorPose& pose);
@@ -46,10 +41,15 @@ struct RenderOptions {
   double noise_sigma = 2.0;   // grey levels of Gaussian pixel noise
   std::uint64_t seed = 1;     // of the pixel noise
   int background = 200, foreground = 40;  // grey levels
+  // Obstacles between the camera and the marker (world frame): what they hide of the marker is
+  // drawn in the surround's grey, so a marker half behind an obstacle images as a cut disc.
+  std::span<const Obstacle> obstacles;
 };
 
 // What the camera at `pose` sees of the marker: an 8-bit grey image, blank when the marker is
-// behind the camera or shows its back.
+// behind the camera or shows its back. The pixel noise is N(0, noise_sigma^2) per pixel, read
+// row by row from one table of Gaussian numbers at offsets the seed draws (drawing 300 000
+// normal numbers per frame would be most of the pipeline's time; docs/models.md).
 cv::Mat render_marker(const PinholeCamera& camera, const SensorPose& pose, const Marker& marker,
                       const RenderOptions& options = {});
 
@@ -61,8 +61,11 @@ struct ImageEllipse {
 };
 
 // The marker's ellipse in `image` (8-bit grey or BGR): the largest dark blob that does not
-// touch the border, fitted on its undistorted contour. Nothing when no whole marker is in view.
-// Throws ArgusError on an empty image or one of another pixel type.
+// touch the border, fitted on its undistorted contour. Nothing when no whole marker is in view,
+// or when the blob's edge does not lie on an ellipse (a marker partly hidden by an obstacle:
+// more than 5 % of its edge points over 1 px from the fit), since a cut disc's ellipse would
+// give a wrong pose rather than none. Throws ArgusError on an empty image or one of another
+// pixel type.
 std::optional<ImageEllipse> detect_marker_ellipse(const PinholeCamera& camera, const cv::Mat& image);
 
 // The two circles of `radius` whose image is `ellipse` (a conic's circular sections, in the
@@ -80,6 +83,11 @@ std::array<CirclePose, 2> circle_poses_from_ellipse(const PinholeCamera& camera,
 // the marker's normal is known to the cell (the scenario's trajectory.normal) far better than that.
 Target marker_in_world(const PinholeCamera& camera, const SensorPose& pose, const ImageEllipse& ellipse, double radius,
                        const Vec3& expected_normal);
+
+// The whole measurement of one view: detect the marker's ellipse in `image`, then its pose in
+// world coordinates (marker_in_world). Nothing when no whole marker is in view.
+std::optional<Target> measure_marker(const PinholeCamera& camera, const SensorPose& pose, const cv::Mat& image,
+                                     double radius, const Vec3& expected_normal);
 
 // How well the pipeline measures a marker in one view, over `runs` noisy renders: the camera at
 // the origin looking along +x, the marker `distance` m away `off_axis` rad off the optical
