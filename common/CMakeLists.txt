@@ -46,6 +46,8 @@ add_library(argus_core
   src/dispatch/learned_dispatcher.cpp
   src/vision/pinhole.cpp
   src/vision/marker_image.cpp
+  src/vision/pixel_noise.cpp
+  src/vision/calibration.cpp
 )
 add_library(Argus::core ALIAS argus_core)
 argus_target_options(argus_core)

@@ -28,7 +28,7 @@ add_test(NAME argus_sim_cli
                  $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
 argus_test(study_test study/optimality_gap_test.cpp)
 argus_test(agents_test agents/agents_test.cpp)
-argus_test(vision_test vision/marker_image_test.cpp)
+argus_test(vision_test vision/marker_image_test.cpp vision/calibration_test.cpp)
 
 # Multi-process tests on loopback. Each uses its own DDS domain so they can run in parallel.
 if(ARGUS_WITH_DDS)

@@ -1,5 +1,7 @@
 #include "argus/vision/marker_image.hpp"
 
+#include "pixel_noise.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -207,35 +209,6 @@ void hide_behind_obstacles(cv::Mat& image, const cv::Rect& box, const PinholeCam
     if (!seen || (*seen - marker.target.position).norm() > reach) continue;
     if (any_occludes(options.obstacles, pose.position, *seen, 3))
       image.at<std::uint8_t>(cvRound(pixels[i].y), cvRound(pixels[i].x)) = static_cast<std::uint8_t>(options.background);
-  }
-}
-
-// One table of standard normal numbers for every frame, drawn once (a fixed seed: the same on
-// every run). 2^20 entries: a 640-pixel row read at a random offset rarely overlaps another.
-const std::vector<float>& normal_table() {
-  static const std::vector<float> table = [] {
-    std::vector<float> t(size_t{1} << 20);
-    cv::RNG rng(0x6172677573ULL);
-    cv::Mat view(1, static_cast<int>(t.size()), CV_32F, t.data());
-    rng.fill(view, cv::RNG::NORMAL, 0.0, 1.0);
-    return t;
-  }();
-  return table;
-}
-
-// Adds N(0, sigma^2) grey levels to every pixel, row by row from the table at offsets `seed`
-// draws, saturating to 0..255.
-void add_pixel_noise(cv::Mat& image, double sigma, std::uint64_t seed) {
-  const std::vector<float>& table = normal_table();
-  const int width = image.cols;
-  if (static_cast<size_t>(width) >= table.size()) throw ArgusError("marker image: too wide for the pixel-noise table");
-  cv::RNG rng(seed);
-  const auto offsets = static_cast<unsigned>(table.size() - static_cast<size_t>(width));
-  const float s = static_cast<float>(sigma);
-  for (int y = 0; y < image.rows; ++y) {
-    const float* noise = table.data() + rng(offsets);  // uniform in [0, offsets)
-    std::uint8_t* row = image.ptr<std::uint8_t>(y);
-    for (int x = 0; x < width; ++x) row[x] = cv::saturate_cast<std::uint8_t>(row[x] + s * noise[x]);
   }
 }
 
