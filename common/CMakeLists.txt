@@ -48,6 +48,7 @@ add_library(argus_core
   src/vision/marker_image.cpp
   src/vision/pixel_noise.cpp
   src/vision/calibration.cpp
+  src/vision/camera_view.cpp
 )
 add_library(Argus::core ALIAS argus_core)
 argus_target_options(argus_core)

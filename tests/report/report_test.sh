@@ -47,6 +47,18 @@ assert not missing, f"missing: {missing}"
 PY
 grep -q "<video" "$html" || fail "no animation in the report"
 
+# A camera cell measuring from images: each camera's frame at the chosen instant, with the
+# detected ellipse (the caption says so) or the reason there is none.
+sed 's/^systems:/measurement:\n  source: image\n\nsystems:/' "$src/deploy/scenarios/bakhtari2008-sim.yaml" > "$work/images.yaml"
+"$sim" --scenario "$work/images.yaml" --out "$work/cameras" --system fast --log-level warn > /dev/null
+"$report" "$work/cameras" --at 2 --no-animation --log-level warn > /dev/null
+for camera in C1 C2 C3 C4; do
+  [ -f "$work/cameras/1-bakhtari2008-sim-fast-demand2-$camera.png" ] || fail "no image of camera $camera"
+done
+grep -q "<h2>Camera images</h2>" "$work/cameras/report.html" || fail "no camera images section"
+[ "$(grep -o "fast, demand 2, C[1-4]: ellipse found" "$work/cameras/report.html" | wc -l)" -ge 2 ] \
+  || fail "fewer than two cameras show a detected ellipse"
+
 chromium=$(command -v chromium || command -v chromium-browser || true)
 if [ -z "$chromium" ]; then
   echo "SKIP (screenshot): chromium is not installed; tools/install-deps.sh installs it"

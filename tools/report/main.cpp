@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   std::string out, python = "/usr/bin/python3", log_level = "info";
   int snapshots = 3;
   std::vector<int> at;
-  bool no_animation = false;
+  bool no_animation = false, no_camera_images = false;
   app.add_option("DIR", dirs, "Run directories (each holds scenario.yaml and one sub-directory per system)")
       ->required()->check(CLI::ExistingDirectory);
   app.add_option("--out", out, "Where report.html and its figures go; default: the first DIR");
@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
   app.add_option("--at", at, "Snapshot these demand instants (indices as in demands.csv) instead of --snapshots spread ones")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-animation", no_animation, "Skip the animations");
+  app.add_flag("--no-camera-images", no_camera_images,
+               "Skip the camera images (each camera's frame at the snapshot instants, the detected ellipse drawn on it)");
   app.add_option("--python", python, "Python with matplotlib (Debian's python3-matplotlib)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
@@ -105,6 +107,10 @@ int main(int argc, char** argv) {
               const std::string file = tag_of(runs[r], r) + "-" + s.name + "-demand" + std::to_string(s.demands[j].demand) + ".png";
               argus::report::draw_snapshot(runs[r], s, j, target / file);
               figures.snapshots.emplace_back(runs[r].scenario.name + " / " + s.name + ", demand " + std::to_string(s.demands[j].demand), file);
+              if (!no_camera_images) {
+                const auto images = argus::report::draw_camera_images(runs[r], s, j, target, file.substr(0, file.size() - 4));
+                figures.camera_images.insert(figures.camera_images.end(), images.begin(), images.end());
+              }
             }
             if (no_animation) continue;
             const std::string video = tag_of(runs[r], r) + "-" + s.name + ".webm";

@@ -4,6 +4,7 @@
 #include "argus/models/proximity_sensor.hpp"
 #include "argus/occlusion/obstacle.hpp"
 #include "argus/sim/output.hpp"
+#include "argus/vision/camera_view.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -206,6 +207,64 @@ void draw_snapshot(const RunDirectory& run, const SystemRun& system, size_t dema
   if (!cv::imwrite(png.string(), render(run, system, demand))) throw ArgusError(png.string() + ": cannot write");
 }
 
+namespace {
+
+std::string fixed(double v, int digits = 4) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+// The sensing pose of `sensor` as sensors.csv recorded its pan axis at `demand`.
+SensorPose recorded_sensing_pose(const SystemRun& system, int demand, const RailSensor& sensor) {
+  for (const SensorRow& row : system.sensors)
+    if (row.demand == demand && row.sensor == sensor.id) {
+      SensorPose pose{row.position, row.alpha, sensor.tilt};
+      pose.position += head_frame(pose.alpha, pose.beta) * sensor.rotation_offset;
+      return pose;
+    }
+  throw ArgusError(system.name + "/sensors.csv: no row for sensor " + sensor.id + " at demand " + std::to_string(demand));
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> draw_camera_images(const RunDirectory& run, const SystemRun& system,
+                                                                    size_t index, const fs::path& dir,
+                                                                    const std::string& prefix) {
+  const Scenario& s = run.scenario;
+  const DemandRow& d = system.demands.at(index);
+  const SensorCell cell = make_cell(s, s.system(system.name));
+  const std::uint64_t seed = system.summary.value("seed", s.seed);
+  const std::vector<Obstacle> obstacles = obstacles_at(s.obstacles, d.time);
+  const Target truth(d.truth, s.target_normal);
+  const bool measured = s.measurement.source == MeasurementSource::kImage;
+  std::vector<std::pair<std::string, std::string>> out;
+  for (size_t i = 0; i < cell.size(); ++i) {
+    const RailSensor& sensor = cell.sensors[i];
+    if (!dynamic_cast<const CameraModel*>(sensor.model.get())) continue;
+    const SensorPose pose = recorded_sensing_pose(system, d.demand, sensor);
+    const cv::Mat frame = camera_frame(cell, i, pose, truth, obstacles, s.measurement, seed, d.demand);
+    cv::Mat picture;
+    cv::cvtColor(frame, picture, cv::COLOR_GRAY2BGR);
+    std::string caption = s.name + " / " + system.name + ", demand " + std::to_string(d.demand) + ", " + sensor.id + ": ";
+    if (const auto ellipse = detect_marker_ellipse(sensor.pinhole, frame)) {
+      std::vector<cv::Point> outline;
+      for (const cv::Point2d& p : ellipse_outline(sensor.pinhole, *ellipse))
+        outline.emplace_back(cvRound(p.x * 16), cvRound(p.y * 16));  // 4 fractional bits
+      cv::polylines(picture, outline, true, cv::Scalar(0, 200, 0), 1, cv::LINE_AA, 4);
+      const Target seen = marker_in_world(sensor.pinhole, pose, *ellipse, s.measurement.marker_radius, s.target_normal);
+      caption += "ellipse found, centre " + fixed(1e3 * (seen.position - d.truth).norm(), 1) + " mm from the truth";
+    } else {
+      caption += "no whole marker in view (no measurement)";
+    }
+    if (!measured) caption += "; this run read the camera model, not images";
+    const std::string file = prefix + "-" + sensor.id + ".png";
+    if (!cv::imwrite((dir / file).string(), picture)) throw ArgusError((dir / file).string() + ": cannot write");
+    out.emplace_back(caption, file);
+  }
+  return out;
+}
+
 bool write_animation(const RunDirectory& run, const SystemRun& system, const fs::path& webm) {
   const cv::Mat first = render(run, system, 0);
   cv::VideoWriter video;
@@ -233,11 +292,6 @@ std::string escape(const std::string& text) {
   return out;
 }
 
-std::string fixed(double v, int digits = 4) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-  return buffer;
-}
 
 }  // namespace
 
@@ -266,6 +320,12 @@ void write_html(const fs::path& html, const std::vector<RunDirectory>& runs, con
   out << "<h2>Workspace snapshots</h2>\n<p>Assigned sensors black, preassigned grey, idle pale; predicted demand points +, "
       << "true ones o; obstacles with their occlusion shadows (the demand point as light source).</p>\n";
   for (const auto& [caption, file] : figures.snapshots)
+    out << "<figure><img src=\"" << file << "\" alt=\"" << escape(caption) << "\"><figcaption>" << escape(caption)
+        << "</figcaption></figure>\n";
+  if (!figures.camera_images.empty())
+    out << "<h2>Camera images</h2>\n<p>Each camera's frame at the snapshot instants as the image pipeline sees it, "
+        << "the detected marker ellipse in green (docs/models.md, \"Cameras that see images\").</p>\n";
+  for (const auto& [caption, file] : figures.camera_images)
     out << "<figure><img src=\"" << file << "\" alt=\"" << escape(caption) << "\"><figcaption>" << escape(caption)
         << "</figcaption></figure>\n";
   if (!figures.animations.empty()) out << "<h2>Animations</h2>\n";

@@ -57,9 +57,18 @@ void draw_snapshot(const RunDirectory& run, const SystemRun& system, size_t dema
 // One frame per demand instant, as a WebM (VP8) video; false when OpenCV cannot encode it.
 bool write_animation(const RunDirectory& run, const SystemRun& system, const std::filesystem::path& webm);
 
+// Each camera's frame at one demand instant as the image pipeline sees it (the very pixels a run
+// with `measurement: image` measured: argus::camera_frame at the sensor's recorded pose), the
+// detected ellipse drawn on it in green, or no ellipse when no whole marker is in view. One PNG
+// per camera, named PREFIX-<camera>.png in `dir`; returns (caption, file name) per camera.
+std::vector<std::pair<std::string, std::string>> draw_camera_images(const RunDirectory& run, const SystemRun& system,
+                                                                    size_t demand, const std::filesystem::path& dir,
+                                                                    const std::string& prefix);
+
 struct Figures {
   std::vector<std::string> charts;                                // file names, per run
   std::vector<std::pair<std::string, std::string>> snapshots;     // caption, file name
+  std::vector<std::pair<std::string, std::string>> camera_images;  // caption, file name
   std::vector<std::pair<std::string, std::string>> animations;    // caption, file name
 };
 

@@ -2,7 +2,7 @@
 
 #include "argus/models/camera.hpp"
 #include "argus/models/proximity_sensor.hpp"
-#include "argus/vision/marker_image.hpp"
+#include "argus/vision/camera_view.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -48,31 +48,11 @@ ReadingSimulator::ReadingSimulator(const SensorCell& cell, std::vector<SensorFau
       noise_(seed ^ 0x6d65617375726573ULL),
       last_sound_(cell.size()) {}
 
-namespace {
-
-// The pixel noise's seed of one camera's frame at one demand instant: a function of the run's
-// seed, the demand and the sensor only, so a frame is the same whichever process renders it and
-// in whatever order (splitmix64's finaliser mixes the three).
-std::uint64_t frame_seed(std::uint64_t seed, int demand, size_t sensor) {
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (static_cast<std::uint64_t>(demand) * 1024 + sensor + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
-
 std::optional<Vec3> ReadingSimulator::measured_in_image(size_t sensor, const SensorPose& pose, const Target& truth,
                                                         int demand, std::span<const Obstacle> obstacles,
                                                         std::optional<Vec3>& normal) const {
   const RailSensor& s = cell_.sensors[sensor];
-  RenderOptions render;
-  render.blur_sigma = measurement_.blur_sigma;
-  render.noise_sigma = measurement_.noise_sigma;
-  render.seed = frame_seed(seed_, demand, sensor);
-  render.obstacles = obstacles;
-  const Marker marker{truth, measurement_.marker_radius};
-  const cv::Mat image = render_marker(s.pinhole, pose, marker, render);
+  const cv::Mat image = camera_frame(cell_, sensor, pose, truth, obstacles, measurement_, seed_, demand);
   // The marker's normal is known to the cell (trajectory.normal): it resolves the circle's
   // two-fold ambiguity (marker_in_world).
   const auto seen = measure_marker(s.pinhole, pose, image, measurement_.marker_radius, cell_.target_normal);

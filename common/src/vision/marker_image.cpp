@@ -286,6 +286,19 @@ std::optional<ImageEllipse> detect_marker_ellipse(const PinholeCamera& camera, c
   return out;
 }
 
+std::vector<cv::Point2d> ellipse_outline(const PinholeCamera& camera, const ImageEllipse& ellipse) {
+  std::vector<cv::Point2d> ideal;
+  cv::ellipse2Poly(cv::Point2d(ellipse.box.center), cv::Size2d(0.5 * ellipse.box.size.width, 0.5 * ellipse.box.size.height),
+                   static_cast<int>(std::lround(ellipse.box.angle)), 0, 360, 5, ideal);
+  // Ideal pixels -> normalised rays -> the lens's distortion, as the camera images them.
+  std::vector<cv::Point3d> rays;
+  for (const cv::Point2d& p : ideal) rays.emplace_back((p.x - camera.cx) / camera.fx, (p.y - camera.cy) / camera.fy, 1.0);
+  std::vector<cv::Point2d> outline;
+  if (!rays.empty())
+    cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(camera), distortion_of(camera), outline);
+  return outline;
+}
+
 std::array<CirclePose, 2> circle_poses_from_ellipse(const PinholeCamera& camera, const ImageEllipse& ellipse, double radius) {
   if (!(std::isfinite(radius) && radius > 0.0)) throw ArgusError("marker radius must be finite and > 0");
   Eigen::Matrix3d k;

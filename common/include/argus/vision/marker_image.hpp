@@ -20,6 +20,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace argus {
 
@@ -67,6 +68,9 @@ struct ImageEllipse {
 // give a wrong pose rather than none. Throws ArgusError on an empty image or one of another
 // pixel type.
 std::optional<ImageEllipse> detect_marker_ellipse(const PinholeCamera& camera, const cv::Mat& image);
+
+// `ellipse` drawn back into the camera's (distorted) image: points along it, for drawing.
+std::vector<cv::Point2d> ellipse_outline(const PinholeCamera& camera, const ImageEllipse& ellipse);
 
 // The two circles of `radius` whose image is `ellipse` (a conic's circular sections, in the
 // camera frame): centres and normals facing the camera.
