@@ -6,7 +6,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seeds=${1:-20}
-for tool in tools/argus-sim tools/argus-oracle-gap tools/argus-optimize tools/argus-report tools/bench/argus-ftm-compare; do
+for tool in tools/argus-sim tools/argus-oracle-gap tools/argus-optimize tools/argus-report tools/argus-calibrate tools/bench/argus-ftm-compare; do
   [ -x "$root/build/$tool" ] || { "$root/tools/build.sh"; break; }
 done
 work=$(mktemp -d)
@@ -112,6 +112,14 @@ for tag in "${!faults[@]}"; do
       --out "$work/faults/$tag/seed-$seed" --seed "$seed" --log-level warn > /dev/null
   done
 done
+
+# Cameras that see images (issue 17): the seed-002 example measured from rendered images
+# (measurement: image added to a copy), every system, seeds 1..SEEDS; and argus-calibrate's
+# calibration, pipeline survey and camera-model fit.
+mkdir -p "$work/images"
+sed 's/^systems:/measurement:\n  source: image\n\nsystems:/' "$bakhtari" > "$work/images/bakhtari2008-sim.yaml"
+run_seeds "$work/images/bakhtari2008-sim.yaml" "$work/images/bakhtari2008-sim"
+"$root/build/tools/argus-calibrate" --scenario "$bakhtari" --runs 100 --log-level warn > "$work/calibrate.md"
 
 # Seed 001: optimised initial configurations (argus-optimize), Table 1 and Figs. 4-5.
 straight=$root/deploy/scenarios/naish2001-straight.yaml

@@ -94,6 +94,7 @@ def main():
     out += cells_section(runs, seeds)
     out += bakhtari(runs, seeds)
     out += fusion_section(runs, seeds)
+    out += camera_section(runs, seeds)
     out += learning_section(runs, seeds)
     out += gap_section(runs)
     out += initial_configuration(runs)
@@ -361,6 +362,74 @@ def fusion_section(runs: Path, seeds: int):
             "no point lies in three intervals, so Optimal Region says the bound is no longer guaranteed (the "
             "\"OR guaranteed\" column) and falls back on where most intervals meet. A stuck camera is only "
             "wrong once the object has moved away from where it stuck.", ""]
+    return out
+
+
+def measured_per_instant(runs: Path, scenario: str, system: str):
+    """Mean cameras measured per demand instant, and the instants where none was, over every seed."""
+    counts = []
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        with open(seed_dir / system / "demands.csv") as f:
+            counts += [int(r["measured"]) for r in csv.DictReader(f)]
+    return mean(counts), sum(c == 0 for c in counts)
+
+
+def survey_ratios(calibrate: str):
+    """Per distance, the geometric mean over bearings and off-axis angles of pipeline sigma / model sigma
+    (lateral, depth, normal), from argus-calibrate's survey table."""
+    by_distance = {}
+    for line in calibrate.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) != 6 or not re.fullmatch(r"[0-9.]+", cells[0]) or cells[3] == "not measured":
+            continue
+        pipeline = [float(v) for v in cells[3].split("/")]
+        model = [float(v) for v in cells[4].split("/")]
+        logs = [math.log(p / m) for p, m in zip(pipeline, model) if p > 0 and m > 0]
+        if len(logs) == 3:
+            by_distance.setdefault(float(cells[0]), []).append(logs)
+    return {d: [math.exp(mean(col)) for col in zip(*rows)] for d, rows in sorted(by_distance.items())}
+
+
+def camera_section(runs: Path, seeds: int):
+    scenario = "bakhtari2008-sim"
+    systems = ["static", "slow", "fast"]
+    model = load_systems(runs, scenario, systems)
+    images = load_systems(runs / "images", scenario, systems)
+    out = ["## Cameras that see images (`measurement: image`)", "",
+           "The seed-002 example again, each camera's reading now measured from a rendered 640 x 480 image of the "
+           "25 mm marker (blur 0.8 px, pixel noise 2 grey levels, the obstacles' shadows) by the detector and the "
+           "circle's pose from its ellipse (docs/models.md, \"Cameras that see images\"), beside the same runs "
+           f"reading the parametric camera model; seeds 1..{seeds}. The fusion still weighs each reading by the "
+           "model's stated accuracy. Position errors in mm, normals in degrees.", "",
+           "| system | e_pos OR model / images | e_pos IC model / images | e_orient OR model / images | "
+           "cameras measured per instant model / images | instants with none (images) |",
+           "|---|---|---|---|---|---|"]
+    for s in systems:
+        m = [r["errors"] for r in model[s]]
+        i = [r["errors"] for r in images[s]]
+        per_model, _ = measured_per_instant(runs, scenario, s)
+        per_images, none = measured_per_instant(runs / "images", scenario, s)
+        def pos(e, method):
+            return mean(x[method]["mean_e_position"] for x in e) * 1000
+        out.append(f"| {s} | {pos(m, 'optimal-region'):.3f} / {pos(i, 'optimal-region'):.3f} | "
+                   f"{pos(m, 'information'):.3f} / {pos(i, 'information'):.3f} | "
+                   f"{math.degrees(mean(x['optimal-region']['mean_e_orientation'] for x in m)):.2f} / "
+                   f"{math.degrees(mean(x['optimal-region']['mean_e_orientation'] for x in i)):.2f} | "
+                   f"{per_model:.2f} / {per_images:.2f} | {none} |")
+    text = (runs / "calibrate.md").read_text()
+    ratios = survey_ratios(text)
+    out += ["", "Fewer cameras measure from images than from the model where the marker is cut by the image border "
+            "(the pinhole's 56 x 44 degree view is not the model's 60 degree cone) or shadowed in part (the detector "
+            "refuses a cut disc rather than fit it).", "",
+            "### Calibration and the camera model against the pipeline", "",
+            "`argus-calibrate --scenario deploy/scenarios/bakhtari2008-sim.yaml --runs 100` (below, verbatim): "
+            "the scenario's first camera calibrated from 20 rendered checkerboard views, then the pipeline's "
+            "root-mean-square errors over 100 noisy renders per view beside the scenario's camera model and the "
+            "model refitted to the pipeline.", "",
+            "Pipeline sigma over the scenario's model sigma, geometric mean over bearings and off-axis angles:", "",
+            "| d [m] | lateral | depth | normal |", "|---|---|---|---|"]
+    out += [f"| {d:.1f} | {r[0]:.3f} | {r[1]:.2f} | {r[2]:.2f} |" for d, r in ratios.items()]
+    out += ["", text.replace("## ", "#### "), ""]
     return out
 
 
