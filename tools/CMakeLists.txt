@@ -47,7 +47,3 @@ target_link_libraries(argus-tracker-check PRIVATE Argus::core CLI11::CLI11 spdlo
 add_executable(argus-calibrate calibrate/main.cpp)
 argus_target_options(argus-calibrate)
 target_link_libraries(argus-calibrate PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)
-
-add_executable(argus-camera-check camera/main.cpp)
-argus_target_options(argus-camera-check)
-target_link_libraries(argus-camera-check PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)

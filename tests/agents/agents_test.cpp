@@ -1,4 +1,5 @@
 #include "argus/agents/agents.hpp"
+#include "argus/vision/camera_view.hpp"
 
 #include <gtest/gtest.h>
 
@@ -70,9 +71,10 @@ TEST(Agents, NoRunTicksMoreRoundsThanMaxRounds) {
     WorldAgent world(s, system, 1);
     TrackerAgent tracker(s);
     CoordinatorAgent coordinator(s, system);
+    const SensorMeasuring sensors(world.cell(), s.measurement, 1);
     FusionAgent fusion(s);
     while (const auto tick = world.next_tick()) {
-      fuse_pending_readings(world, fusion);
+      fuse_pending_readings(world, sensors, fusion);
       world.on_decision(coordinator.on_round(*tick, tracker.on_tick(*tick)));
     }
     const std::uint32_t finish = world.round() + 1;
@@ -107,10 +109,11 @@ EpisodeResult run_separate_agents(const Scenario& s, const SystemSpec& system, s
   for (size_t j = 0; j < s.sensors.size(); ++j) sensors.emplace_back(s, system, j);
   const RefereeAgent referee(s, system);
   JudgeAgent judge(s, system);
+  const SensorMeasuring measuring(world.cell(), s.measurement, seed);
   FusionAgent fusion(s);
   for (;;) {
     const auto tick = world.next_tick();
-    fuse_pending_readings(world, fusion);
+    fuse_pending_readings(world, measuring, fusion);
     if (!tick) break;
     const ForecastMessage forecast = tracker.on_tick(*tick);
     if (tick->action == RoundAction::kReplan) {

@@ -145,6 +145,40 @@ TEST(Convert, AMeasurementCarriesItsSighting) {
   EXPECT_EQ(back.sighting->bearing, -0.07);
 }
 
+// measurement: image over the wire: a camera's reading carries the scene its agent renders (a
+// finite point with a unit normal, refused otherwise), and a camera that found no marker answers
+// with a measurement that says so.
+TEST(Convert, AReadingCarriesTheSceneAndAMeasurementThatNothingWasInView) {
+  const std::vector<std::string> ids{"C1", "C2"};
+  ReadingsMessage r;
+  r.demand = 3;
+  r.time = 15.0;
+  Reading scene;
+  scene.sensor = 1;
+  scene.scene = Target(Vec3(0.2, 0.3, 0.0), Vec3::UnitZ());
+  r.readings.push_back(scene);
+  const ReadingsMessage back = from_wire(to_wire(r, ids), ids, 3);
+  ASSERT_TRUE(back.readings.at(0).scene.has_value());
+  EXPECT_EQ(back.readings[0].scene->position, scene.scene->position);
+  EXPECT_EQ(back.readings[0].scene->normal, scene.scene->normal);
+  r.readings[0].scene.reset();
+  EXPECT_FALSE(from_wire(to_wire(r, ids), ids, 3).readings[0].scene.has_value());
+  msg::ReadingSet w = to_wire(r, ids);
+  w.readings()[0].has_scene(true);
+  w.readings()[0].scene_normal().z(2.0);
+  EXPECT_NE(error_of([&] { from_wire(w, ids, 3); }).find("the scene of C2 is not a finite point with a unit normal"),
+            std::string::npos);
+
+  Measurement nothing;
+  nothing.sensor = 0;
+  nothing.demand = 3;
+  nothing.nothing_in_view = true;
+  const Measurement answer = from_wire(to_wire(nothing, ids), ids, 3);
+  EXPECT_TRUE(answer.nothing_in_view);
+  EXPECT_EQ(answer.sensor, 0u);
+  EXPECT_EQ(answer.demand, 3);
+}
+
 TEST(Convert, EveryCoordinationOutcomeOfTheLibraryIsInTheContract) {
   for (const std::string c : {"heuristic", "heuristic+rl", "all-sensors", "no-conflict", "resolved", "best-found",
                               "repaired", "fallback-timeout", "fallback-no-solution"})

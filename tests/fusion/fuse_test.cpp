@@ -130,6 +130,25 @@ TEST(FusionAgent, RejectsBadMeasurementsWithAReason) {
   EXPECT_THROW(agent.expect(readings_of(0, {0})), ArgusError);
 }
 
+// A camera that found no whole marker in its image has answered: the instant is complete, the
+// others are fused, and the reason is recorded; it is not an unusable measurement.
+TEST(FusionAgent, ACameraThatSawNothingHasAnswered) {
+  FusionAgent agent(straight());
+  agent.expect(readings_of(0, {0, 1}));
+  Measurement nothing;
+  nothing.sensor = 1;
+  nothing.nothing_in_view = true;
+  EXPECT_FALSE(agent.offer(nothing).has_value());
+  EXPECT_FALSE(agent.complete(0));
+  EXPECT_FALSE(agent.offer(of(0, 0)).has_value());
+  EXPECT_TRUE(agent.complete(0));
+  const FusedMessage fused = agent.fuse(0);
+  EXPECT_EQ(fused.estimates.size(), 2u);
+  ASSERT_EQ(fused.rejected.size(), 1u);
+  EXPECT_EQ(fused.rejected[0].first, 1u);
+  EXPECT_EQ(fused.rejected[0].second, "no whole marker in its image");
+}
+
 // A measurement whose covariance has standard deviations `along` the line of sight at angle
 // `sight` and `across` it, read `range_error` off the true point along the line of sight.
 Measurement along_sight(size_t sensor, const Vec3& truth, double sight, double along, double across, double range_error) {
@@ -192,7 +211,7 @@ TEST(RangeBearingFusion, BeatsTheCartesianReadingOffTheAxis) {
   for (int k = 0; k < kDraws; ++k) {
     std::vector<Measurement> ms;
     for (size_t i = 0; i < sensors.size(); ++i)
-      ms.push_back(to_world(cell.sensors[sensors[i]], 2, sim.read(sensors[i], states[i], Target(truth), k, 1.0).value()));
+      ms.push_back(to_world(cell.sensors[sensors[i]], 2, sim.read(sensors[i], states[i], Target(truth), k, 1.0)));
     ASSERT_TRUE(ms[0].sighting.has_value());
     cartesian += (information_fusion(ms, 2, prior).position - truth).norm() / kDraws;
     polar += (range_bearing_fusion(ms, models, prior).position - truth).norm() / kDraws;

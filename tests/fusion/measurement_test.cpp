@@ -1,4 +1,5 @@
 #include "argus/fusion/measurement.hpp"
+#include "argus/vision/camera_view.hpp"
 
 #include "argus/models/proximity_sensor.hpp"
 #include "argus/scenario/scenario.hpp"
@@ -25,7 +26,7 @@ Draws draw(const SensorCell& cell, size_t sensor, const RailState& state, const 
   ReadingSimulator sim(cell, std::move(faults), 42);
   Draws d;
   for (int k = 0; k < count; ++k) {
-    const Measurement m = to_world(as_seen_by, cell.dimension, sim.read(sensor, state, truth, k, 1.0).value());
+    const Measurement m = to_world(as_seen_by, cell.dimension, sim.read(sensor, state, truth, k, 1.0));
     const VecN e = (m.position - truth.position).head(cell.dimension);
     d.mean_error += m.position - truth.position;
     d.mean_nees += e.dot(m.covariance.inverse() * e);
@@ -70,19 +71,20 @@ TEST(Measurement, CameraNoiseMatchesItsStatedAccuracyAndNormalsAreUnit) {
   const Draws d = draw(cell, 0, state, truth, cam);
   EXPECT_NEAR(d.mean_nees, 3.0, 0.3);
   ReadingSimulator sim(cell, {}, 1);
-  const Measurement m = to_world(cam, 3, sim.read(0, state, truth, 0, 0.0).value());
+  const Measurement m = to_world(cam, 3, sim.read(0, state, truth, 0, 0.0));
   ASSERT_TRUE(m.normal.has_value());
   EXPECT_NEAR(m.normal->norm(), 1.0, 1e-12);
   EXPECT_LT(std::acos(m.normal->dot(truth.normal)), 0.3);
 }
 
-// measurement: image: the camera renders the marker through its pinhole and measures it from the
-// image; the reading, turned into the world frame as any camera's, lands within a few millimetres
-// of the truth (0.4 m away: the pipeline's depth error is about 1-2 mm there, docs/models.md),
-// the same frame whichever order the sensors read in; behind an obstacle there is no reading.
+// measurement: image: the world's reading of a camera carries the scene, which the sensor agent's
+// measuring renders through the camera's pinhole and measures; turned into the world frame as any
+// camera's, it lands within a few millimetres of the truth (0.4 m away: the pipeline's depth error
+// is about 1-2 mm there, docs/models.md), the same frame however often it is measured; behind an
+// obstacle the camera answers that nothing was in view.
 TEST(Measurement, ACameraMeasuringFromImagesReadsTheMarkerOrNothing) {
-  const Scenario s = load("bakhtari2008-sim");
-  const SensorCell cell = make_cell(s, s.system("fast"));
+  Scenario s = load("bakhtari2008-sim");
+  SensorCell cell = make_cell(s, s.system("fast"));
   const RailSensor& cam = cell.sensors[0];
   const RailState state = initial_states(s, s.system("fast"))[0];
   const SensorPose pose = cam.sensing_pose(state);
@@ -91,25 +93,31 @@ TEST(Measurement, ACameraMeasuringFromImagesReadsTheMarkerOrNothing) {
   MeasurementOptions images;
   images.source = MeasurementSource::kImage;
   ReadingSimulator sim(cell, {}, 7, images);
-  const auto reading = sim.read(0, state, truth, 3, 1.0);
-  ASSERT_TRUE(reading);
-  const Measurement m = to_world(cam, 3, *reading);
+  const Reading reading = sim.read(0, state, truth, 3, 1.0);
+  ASSERT_TRUE(reading.scene);
+  EXPECT_TRUE(reading.scene->position.isApprox(truth.position));
+  EXPECT_THROW(to_world(cam, 3, reading), ArgusError) << "a scene is measured first";
+  const SensorMeasuring measuring(cell, images, 7);
+  const Measurement m = measuring.measure(reading);
+  ASSERT_FALSE(m.nothing_in_view);
   EXPECT_LT((m.position - truth.position).norm(), 0.004);
   ASSERT_TRUE(m.normal);
   EXPECT_LT(std::acos(std::min(1.0, m.normal->dot(truth.normal))), 0.1);
-  ReadingSimulator again(cell, {}, 7, images);
-  (void)again.read(1, initial_states(s, s.system("fast"))[1], truth, 3, 1.0);  // another sensor reads first
-  EXPECT_EQ(again.read(0, state, truth, 3, 1.0)->values, reading->values) << "a frame depends on seed, demand and sensor";
+  EXPECT_EQ(measuring.measure(reading).position, m.position) << "a frame depends on seed, demand and sensor only";
+  EXPECT_NE(SensorMeasuring(cell, images, 8).measure(reading).position, m.position) << "another run, other pixel noise";
 
-  Obstacle pole;
-  pole.shape = ObstacleShape::kVerticalCylinder;
-  pole.centre = pose.position + 0.2 * axis;
-  pole.centre.z() = 0.0;
-  pole.radius = 0.05;
-  pole.z_min = 0.0;
-  pole.z_max = 1.0;
-  const std::vector<Obstacle> obstacles{pole};
-  EXPECT_FALSE(sim.read(0, state, truth, 4, 2.0, obstacles));
+  MovingObstacle pole;
+  pole.shape.shape = ObstacleShape::kVerticalCylinder;
+  pole.shape.centre = pose.position + 0.2 * axis;
+  pole.shape.centre.z() = 0.0;
+  pole.shape.radius = 0.05;
+  pole.shape.z_min = 0.0;
+  pole.shape.z_max = 1.0;
+  cell.obstacles = {pole};
+  const Measurement hidden = SensorMeasuring(cell, images, 7).measure(reading);
+  EXPECT_TRUE(hidden.nothing_in_view);
+  EXPECT_EQ(hidden.sensor, 0u);
+  EXPECT_EQ(hidden.demand, 3);
 }
 
 // Seed 002 Appendix C: the sensing centre sits off the rotation axis. The agent that knows
@@ -147,9 +155,9 @@ TEST(Measurement, FaultsBiasStickAndJump) {
   stuck.kind = FaultKind::kStuck;
   stuck.from = 2.0;
   ReadingSimulator sim(cell, {stuck}, 3);
-  const Reading before = sim.read(0, state, truth, 0, 1.0).value();
-  const Reading after1 = sim.read(0, state, truth, 1, 2.0).value();
-  const Reading after2 = sim.read(0, {0.2, 0.0, kPi / 2}, Target(truth.position + Vec3(0.1, 0, 0)), 2, 3.0).value();
+  const Reading before = sim.read(0, state, truth, 0, 1.0);
+  const Reading after1 = sim.read(0, state, truth, 1, 2.0);
+  const Reading after2 = sim.read(0, {0.2, 0.0, kPi / 2}, Target(truth.position + Vec3(0.1, 0, 0)), 2, 3.0);
   EXPECT_EQ(after1.values, before.values);
   EXPECT_EQ(after2.values, before.values);
 
@@ -161,7 +169,7 @@ TEST(Measurement, FaultsBiasStickAndJump) {
   ReadingSimulator jumpy(cell, {outliers}, 5), sound(cell, {}, 5);
   int jumps = 0;
   for (int k = 0; k < 2000; ++k)
-    jumps += (jumpy.read(0, state, truth, k, 1.0).value().values - sound.read(0, state, truth, k, 1.0).value().values).norm() > 1e-12;
+    jumps += (jumpy.read(0, state, truth, k, 1.0).values - sound.read(0, state, truth, k, 1.0).values).norm() > 1e-12;
   EXPECT_NEAR(jumps / 2000.0, 0.25, 0.03);
 }
 

@@ -71,18 +71,19 @@ Sigmas stated(const argus::CameraParams& p, const argus::CameraGeometry& g) {
   return {lateral, std::sqrt(p.depth_ratio) * lateral, std::sqrt(p.normal_variance * f)};
 }
 
-void print_survey(const std::vector<argus::PipelineSample>& survey, const argus::CameraParams& model,
+void print_survey(const std::vector<argus::PipelineSample>& survey, int runs, const argus::CameraParams& model,
                   const argus::CameraModelFit& fit) {
   constexpr double kDeg = 180.0 / argus::kPi;
   std::printf("## The pipeline against the camera model (lateral / depth in mm, normal in deg)\n\n");
-  std::printf("| d [m] | theta [deg] | phi [deg] | pipeline | scenario's model | fitted model |\n|---|---|---|---|---|---|\n");
+  std::printf("| d [m] | theta [deg] | phi [deg] | pipeline | scenario's model | fitted model | measured |\n"
+              "|---|---|---|---|---|---|---|\n");
   for (const argus::PipelineSample& s : survey) {
     const Sigmas m = stated(model, s.geometry), f = stated(fit.params, s.geometry);
     std::printf("| %.1f | %.0f | %.0f | ", s.geometry.distance, s.geometry.bearing * kDeg, s.geometry.off_axis * kDeg);
     if (s.errors.measured == 0) std::printf("not measured");
     else std::printf("%.3f / %.3f / %.2f", 1e3 * s.errors.lateral, 1e3 * s.errors.depth, s.errors.normal * kDeg);
-    std::printf(" | %.3f / %.3f / %.2f | %.3f / %.3f / %.2f |\n", 1e3 * m.lateral, 1e3 * m.depth, m.normal * kDeg,
-                1e3 * f.lateral, 1e3 * f.depth, f.normal * kDeg);
+    std::printf(" | %.3f / %.3f / %.2f | %.3f / %.3f / %.2f | %d of %d |\n", 1e3 * m.lateral, 1e3 * m.depth, m.normal * kDeg,
+                1e3 * f.lateral, 1e3 * f.depth, f.normal * kDeg, s.errors.measured, runs);
   }
   const argus::CameraParams& p = fit.params;
   std::printf("\n## Fitted constants\n\nHow far the fitted shape is from the pipeline, RMS of ln(model sigma / pipeline sigma): "
@@ -125,7 +126,7 @@ int main(int argc, char** argv) {
     const auto survey = argus::survey_pipeline(camera.pinhole, scenario.measurement.marker_radius, {0.2, 0.3, 0.5, 0.8},
                                                {0.0, 15 * kDeg, 30 * kDeg, 45 * kDeg, 60 * kDeg}, {0.0, 15 * kDeg},
                                                flags.runs, flags.seed);
-    print_survey(survey, model->params(), argus::fit_camera_model(survey, model->params()));
+    print_survey(survey, flags.runs, model->params(), argus::fit_camera_model(survey, model->params()));
     return 0;
   });
 }

@@ -380,7 +380,7 @@ def survey_ratios(calibrate: str):
     by_distance = {}
     for line in calibrate.splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) != 6 or not re.fullmatch(r"[0-9.]+", cells[0]) or cells[3] == "not measured":
+        if len(cells) != 7 or not re.fullmatch(r"[0-9.]+", cells[0]) or cells[3] == "not measured":
             continue
         pipeline = [float(v) for v in cells[3].split("/")]
         model = [float(v) for v in cells[4].split("/")]

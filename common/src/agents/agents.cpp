@@ -1,5 +1,7 @@
 #include "argus/agents/agents.hpp"
 
+#include "argus/vision/camera_view.hpp"
+
 #include "argus/dispatch/agent_dispatcher.hpp"
 #include "argus/dispatch/normalized_visibility.hpp"
 
@@ -237,8 +239,7 @@ void WorldAgent::take_readings_at(DemandRecord& record, const PointPrediction& p
   for (size_t i : record.assigned) {
     // A sensor that cannot see the object (occluded, out of view) has nothing to report.
     if (sensor_visibility(cell_, i, states_[i], truth) <= 0.0) continue;
-    if (auto reading = readings_sim_.read(i, states_[i], truth.target, record.demand, now_, truth.obstacles))
-      message.readings.push_back(std::move(*reading));
+    message.readings.push_back(readings_sim_.read(i, states_[i], truth.target, record.demand, now_));
   }
   record.measured = message.readings.size();
   if (!message.readings.empty()) readings_.push_back(std::move(message));
@@ -365,25 +366,26 @@ DispatchRequest request_of(const TickMessage& tick, const ForecastMessage& forec
   return r;
 }
 
-FusedMessage measure_and_fuse(const SensorCell& cell, FusionAgent& fusion, const ReadingsMessage& readings) {
+FusedMessage measure_and_fuse(const SensorMeasuring& sensors, FusionAgent& fusion, const ReadingsMessage& readings) {
   fusion.expect(readings);
   // An unusable measurement is turned away with its reason, which the fused message carries.
-  for (const Reading& r : readings.readings) fusion.offer(to_world(cell.sensors[r.sensor], cell.dimension, r));
+  for (const Reading& r : readings.readings) fusion.offer(sensors.measure(r));
   return fusion.fuse(readings.demand);
 }
 
-void fuse_pending_readings(WorldAgent& world, FusionAgent& fusion) {
-  while (const auto readings = world.take_readings()) world.on_fused(measure_and_fuse(world.cell(), fusion, *readings));
+void fuse_pending_readings(WorldAgent& world, const SensorMeasuring& sensors, FusionAgent& fusion) {
+  while (const auto readings = world.take_readings()) world.on_fused(measure_and_fuse(sensors, fusion, *readings));
 }
 
 EpisodeResult run_in_process(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed) {
   WorldAgent world(scenario, system, seed);
   TrackerAgent tracker(scenario);
   CoordinatorAgent coordinator(scenario, system);
+  const SensorMeasuring sensors(world.cell(), scenario.measurement, seed);
   FusionAgent fusion(scenario);
   for (;;) {
     const auto tick = world.next_tick();
-    fuse_pending_readings(world, fusion);
+    fuse_pending_readings(world, sensors, fusion);
     if (!tick) break;
     world.on_decision(coordinator.on_round(*tick, tracker.on_tick(*tick)));
   }

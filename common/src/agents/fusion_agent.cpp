@@ -49,6 +49,12 @@ std::optional<std::string> FusionAgent::offer(const Measurement& m) {
   const std::string who = m.sensor < scenario_.sensors.size() ? scenario_.sensors[m.sensor].sensor.id : std::to_string(m.sensor);
   if (!open.expected.count(m.sensor)) return "sensor " + who + " did not read at demand instant " + std::to_string(m.demand);
   if (open.arrived.count(m.sensor)) return "second measurement of sensor " + who;
+  if (m.nothing_in_view) {
+    // An answer, not a fault: the camera measured its frame and found no whole marker.
+    open.rejected.emplace_back(m.sensor, "no whole marker in its image");
+    open.expected.erase(m.sensor);
+    return std::nullopt;
+  }
   if (auto why = unusable(m, scenario_.dimension)) {
     open.rejected.emplace_back(m.sensor, *why);
     open.expected.erase(m.sensor);  // it answered, unusably: do not wait for it

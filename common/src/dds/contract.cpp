@@ -91,13 +91,13 @@ const std::vector<TopicContract> kContract = {
      {{AgentRole::kWorld}},
      {{AgentRole::kSensor}, {AgentRole::kFusion}},
      "what each member of the fusion subset that sees the object reports in its own head frame at a serviced "
-     "demand instant, with its encoders; each sensor agent takes its own, the fusion agent learns whose "
-     "measurements to wait for"},
+     "demand instant, with its encoders (with measurement: image, a camera's scene to render instead); each "
+     "sensor agent takes its own, the fusion agent learns whose measurements to wait for"},
     {TopicId::kMeasurement, "argus/measurement", "argus::msg::Measurement", Durability::kRecentHistory, 8,
      {{AgentRole::kSensor}},
      {{AgentRole::kFusion}},
      "a reading in world coordinates (rotation-centre offset applied) with the covariance and normal "
-     "variance its sensor states for it"},
+     "variance its sensor states for it, or a camera's answer that no whole marker was in its image"},
     {TopicId::kFused, "argus/fused", "argus::msg::FusedEstimate", Durability::kRecentHistory, 8,
      {{AgentRole::kFusion}},
      {{AgentRole::kWorld}},

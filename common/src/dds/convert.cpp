@@ -332,11 +332,28 @@ msg::ReadingSet to_wire(const ReadingsMessage& readings, const std::vector<std::
     x.values(wire(r.values));
     x.has_normal(r.normal.has_value());
     x.normal(wire(r.normal.value_or(Vec3::Zero())));
+    x.has_scene(r.scene.has_value());
+    if (r.scene) {
+      x.scene_position(wire(r.scene->position));
+      x.scene_normal(wire(r.scene->normal));
+    }
     out.push_back(x);
   }
   w.readings(out);
   return w;
 }
+
+namespace {
+
+// A reading's scene: finite, with a unit normal (to 1e-9, what a double round trip keeps).
+Target scene_of(const msg::SensorReading& x, const std::string& what) {
+  const Vec3 position = local(x.scene_position()), normal = local(x.scene_normal());
+  if (!position.allFinite() || !normal.allFinite() || std::abs(normal.norm() - 1.0) > 1e-9)
+    throw ArgusError(what + ": the scene of " + x.sensor() + " is not a finite point with a unit normal");
+  return Target(position, normal);
+}
+
+}  // namespace
 
 ReadingsMessage from_wire(const msg::ReadingSet& w, const std::vector<std::string>& ids, int dimension) {
   const std::string what = instant("readings", w.demand());
@@ -353,6 +370,7 @@ ReadingsMessage from_wire(const msg::ReadingSet& w, const std::vector<std::strin
     r.state = local(x.state());
     r.values = local(x.values());
     if (x.has_normal()) r.normal = local(x.normal());
+    if (x.has_scene()) r.scene = scene_of(x, what);
     m.readings.push_back(r);
   }
   return m;
@@ -368,6 +386,7 @@ msg::Measurement to_wire(const Measurement& m, const std::vector<std::string>& i
   w.has_normal(m.normal.has_value());
   w.normal(wire(m.normal.value_or(Vec3::Zero())));
   w.normal_variance(m.normal_variance);
+  w.nothing_in_view(m.nothing_in_view);
   w.has_sighting(m.sighting.has_value());
   if (m.sighting) {
     w.origin(wire(m.sighting->origin));
@@ -383,6 +402,8 @@ Measurement from_wire(const msg::Measurement& w, const std::vector<std::string>&
   m.sensor = sensor_of(ids, w.sensor(), instant("measurement", w.demand()));
   m.demand = static_cast<int>(w.demand());
   m.time = w.time();
+  m.nothing_in_view = w.nothing_in_view();
+  if (m.nothing_in_view) return m;
   m.position = local(w.position());
   m.covariance = local(w.covariance(), dimension);
   if (w.has_normal()) m.normal = local(w.normal());

@@ -7,6 +7,7 @@
 #include "argus/agents/seed002_agents.hpp"
 #include "argus/dispatch/learned_dispatcher.hpp"
 #include "argus/fusion/measurement.hpp"
+#include "argus/vision/camera_view.hpp"
 #include "argus/learn/policy.hpp"
 #include "argus/scenario/yaml_field.hpp"
 
@@ -56,13 +57,15 @@ size_t sensor_index(const Scenario& scenario, const std::string& id) {
 
 // A sensor agent's measurement duty, on a thread of its own so that it answers whatever the
 // round loop is doing: each reading of this sensor, turned into the world frame from the
-// sensor's pose, goes to the data-fusion agent. Declare it after the Node: it publishes
+// sensor's pose (a camera's scene first rendered and measured from its image, SensorMeasuring),
+// goes to the data-fusion agent. Declare it after the Node: it publishes
 // through the node's writer until it is destroyed.
 class MeasurementRelay {
  public:
   MeasurementRelay(Inbox<msg::ReadingSet>& readings, DataWriter* out, const Scenario& scenario, const AgentConfig& config,
                    size_t me, spdlog::logger& log)
-      : readings_(readings), out_(out), sensor_(scenario.sensors[me].sensor), dimension_(scenario.dimension), me_(me),
+      : readings_(readings), out_(out), cell_(make_cell(scenario, scenario.system(config.system))),
+        measuring_(cell_, scenario.measurement, config.seed), dimension_(scenario.dimension), me_(me),
         ids_(sensor_ids(scenario)), config_(config), log_(log), thread_([this] { loop(); }) {}
   ~MeasurementRelay() {
     done_ = true;
@@ -86,7 +89,7 @@ class MeasurementRelay {
   void relay(const msg::ReadingSet& wire) {
     try {
       for (const Reading& reading : from_wire(wire, ids_, dimension_).readings)
-        if (reading.sensor == me_) publish(out_, to_wire(to_world(sensor_, dimension_, reading), ids_));
+        if (reading.sensor == me_) publish(out_, to_wire(measuring_.measure(reading), ids_));
     } catch (const ArgusError& e) {
       log_.error("readings of demand instant {} left unanswered: {}", wire.demand(), e.what());
     }
@@ -94,7 +97,8 @@ class MeasurementRelay {
 
   Inbox<msg::ReadingSet>& readings_;
   DataWriter* out_;
-  RailSensor sensor_;
+  SensorCell cell_;
+  SensorMeasuring measuring_;  // reads cell_: declared after it
   int dimension_;
   size_t me_;
   std::vector<std::string> ids_;

@@ -2,7 +2,6 @@
 
 #include "argus/models/camera.hpp"
 #include "argus/models/proximity_sensor.hpp"
-#include "argus/vision/camera_view.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -43,24 +42,9 @@ ReadingSimulator::ReadingSimulator(const SensorCell& cell, std::vector<SensorFau
     // Its own stream: measurements never shift the overhead camera's noise (seeded by `seed`).
     : cell_(cell),
       faults_(std::move(faults)),
-      seed_(seed),
       measurement_(measurement),
       noise_(seed ^ 0x6d65617375726573ULL),
       last_sound_(cell.size()) {}
-
-std::optional<Vec3> ReadingSimulator::measured_in_image(size_t sensor, const SensorPose& pose, const Target& truth,
-                                                        int demand, std::span<const Obstacle> obstacles,
-                                                        std::optional<Vec3>& normal) const {
-  const RailSensor& s = cell_.sensors[sensor];
-  const cv::Mat image = camera_frame(cell_, sensor, pose, truth, obstacles, measurement_, seed_, demand);
-  // The marker's normal is known to the cell (trajectory.normal): it resolves the circle's
-  // two-fold ambiguity (marker_in_world).
-  const auto seen = measure_marker(s.pinhole, pose, image, measurement_.marker_radius, cell_.target_normal);
-  if (!seen) return std::nullopt;
-  const Eigen::Matrix3d frame = head_frame(pose.alpha, pose.beta);
-  normal = frame.transpose() * seen->normal;
-  return frame.transpose() * (seen->position - pose.position);
-}
 
 Vec3 ReadingSimulator::sensed_values(size_t sensor, const SensorPose& pose, const Target& truth,
                                      std::optional<Vec3>& normal) {
@@ -88,8 +72,7 @@ Vec3 ReadingSimulator::sensed_values(size_t sensor, const SensorPose& pose, cons
   return frame.transpose() * (seen - pose.position);
 }
 
-std::optional<Reading> ReadingSimulator::read(size_t sensor, const RailState& state, const Target& truth, int demand,
-                                              double time, std::span<const Obstacle> obstacles) {
+Reading ReadingSimulator::read(size_t sensor, const RailState& state, const Target& truth, int demand, double time) {
   if (sensor >= cell_.size()) throw ArgusError("reading of sensor " + std::to_string(sensor) + ": no such sensor");
   Target seen = truth;
   // Every reading draws the same numbers, faulty or not (common random numbers).
@@ -107,18 +90,20 @@ std::optional<Reading> ReadingSimulator::read(size_t sensor, const RailState& st
   reading.demand = demand;
   reading.time = time;
   reading.state = state;
-  const SensorPose pose = cell_.sensors[sensor].sensing_pose(state);
-  reading.values = sensed_values(sensor, pose, seen, reading.normal);  // draws its numbers in every mode
+  reading.values = sensed_values(sensor, cell_.sensors[sensor].sensing_pose(state), seen, reading.normal);
   if (measurement_.source == MeasurementSource::kImage && as_camera(cell_.sensors[sensor])) {
-    const auto measured = measured_in_image(sensor, pose, seen, demand, obstacles, reading.normal);
-    if (!measured) return std::nullopt;
-    reading.values = *measured;
+    // The numbers above are drawn all the same (common random numbers); the camera's own frame
+    // is its pixel noise.
+    reading.values = Vec3::Zero();
+    reading.normal.reset();
+    reading.scene = seen;
   }
   if (fault && fault->kind == FaultKind::kStuck) {
     // A stuck sensor repeats its last sound values, or, if it never had one, its first.
     if (!last_sound_[sensor]) last_sound_[sensor] = reading;
     reading.values = last_sound_[sensor]->values;
     reading.normal = last_sound_[sensor]->normal;
+    reading.scene = last_sound_[sensor]->scene;
   } else if (!fault) {
     last_sound_[sensor] = reading;
   }
@@ -126,6 +111,9 @@ std::optional<Reading> ReadingSimulator::read(size_t sensor, const RailState& st
 }
 
 Measurement to_world(const RailSensor& sensor, int dimension, const Reading& reading) {
+  if (reading.scene)
+    throw ArgusError("reading of sensor " + sensor.id + " at demand " + std::to_string(reading.demand) +
+                     ": a scene to measure from an image, not values");
   if (!finite(reading.values) || (reading.normal && !finite(*reading.normal)) || !std::isfinite(reading.state.u) ||
       !std::isfinite(reading.state.alpha))
     throw ArgusError("reading of sensor " + sensor.id + " at demand " + std::to_string(reading.demand) +

@@ -1,5 +1,7 @@
 #include "argus/vision/camera_view.hpp"
 
+#include "argus/models/camera.hpp"
+
 namespace argus {
 
 namespace {
@@ -25,6 +27,37 @@ cv::Mat camera_frame(const SensorCell& cell, size_t sensor, const SensorPose& po
   render.seed = frame_seed(seed, demand, sensor);
   render.obstacles = obstacles;
   return render_marker(cell.sensors[sensor].pinhole, pose, Marker{truth, options.marker_radius}, render);
+}
+
+Measurement SensorMeasuring::measure(const Reading& reading) const {
+  if (reading.sensor >= cell_.size()) throw ArgusError("reading of sensor " + std::to_string(reading.sensor) + ": no such sensor");
+  const RailSensor& sensor = cell_.sensors[reading.sensor];
+  if (!reading.scene) return to_world(sensor, cell_.dimension, reading);
+  if (!dynamic_cast<const CameraModel*>(sensor.model.get()))
+    throw ArgusError("reading of sensor " + sensor.id + ": a scene to image, but it is not a camera");
+  if (!reading.scene->position.allFinite() || !reading.scene->normal.allFinite())
+    throw ArgusError("reading of sensor " + sensor.id + " at demand " + std::to_string(reading.demand) +
+                     ": the scene is not finite");
+  const SensorPose pose = sensor.sensing_pose(reading.state);
+  const cv::Mat frame = camera_frame(cell_, reading.sensor, pose, *reading.scene, obstacles_at(cell_.obstacles, reading.time),
+                                     options_, seed_, reading.demand);
+  // The marker's normal is known to the cell (trajectory.normal): it resolves the circle's
+  // two-fold ambiguity (marker_in_world).
+  const auto seen = measure_marker(sensor.pinhole, pose, frame, options_.marker_radius, cell_.target_normal);
+  if (!seen) {
+    Measurement nothing;
+    nothing.sensor = reading.sensor;
+    nothing.demand = reading.demand;
+    nothing.time = reading.time;
+    nothing.nothing_in_view = true;
+    return nothing;
+  }
+  Reading measured = reading;
+  measured.scene.reset();
+  const Eigen::Matrix3d head = head_frame(pose.alpha, pose.beta);
+  measured.values = head.transpose() * (seen->position - pose.position);
+  measured.normal = head.transpose() * seen->normal;
+  return to_world(sensor, cell_.dimension, measured);
 }
 
 }  // namespace argus

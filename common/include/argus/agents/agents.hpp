@@ -154,11 +154,13 @@ DecisionMessage decide_round(const Dispatcher& dispatcher, std::optional<Dispatc
 // into `tick` and `forecast`, which must outlive it.
 DispatchRequest request_of(const TickMessage& tick, const ForecastMessage& forecast);
 
+class SensorMeasuring;  // argus/vision/camera_view.hpp
+
 // The sensor agents' and the data-fusion agent's part of a demand instant, wired directly:
-// every reading to the world frame by its sensor, then fused.
-FusedMessage measure_and_fuse(const SensorCell& cell, FusionAgent& fusion, const ReadingsMessage& readings);
+// every reading measured by its sensor (SensorMeasuring), then fused.
+FusedMessage measure_and_fuse(const SensorMeasuring& sensors, FusionAgent& fusion, const ReadingsMessage& readings);
 // Hands every reading the world has taken to measure_and_fuse and the estimates back.
-void fuse_pending_readings(WorldAgent& world, FusionAgent& fusion);
+void fuse_pending_readings(WorldAgent& world, const SensorMeasuring& sensors, FusionAgent& fusion);
 
 // The agents wired directly, in one thread: argus-sim's path.
 EpisodeResult run_in_process(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);

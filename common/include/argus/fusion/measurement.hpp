@@ -12,7 +12,6 @@
 #include "argus/sim/random.hpp"
 
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -39,6 +38,9 @@ struct Reading {
   RailState state;             // the sensor's configuration when it read
   Vec3 values = Vec3::Zero();  // proximity: (range, bearing, elevation); camera: position
   std::optional<Vec3> normal;  // camera: the marker's unit normal in the head frame
+  // measurement: image: no values yet, but the marker as it stands before the camera (world
+  // frame), which the sensor agent renders through its pinhole and measures (camera_view.hpp).
+  std::optional<Target> scene;
 };
 
 // A proximity sensor's reading as it took it: from where, with its axis where, the range and
@@ -57,6 +59,9 @@ struct Measurement {
   size_t sensor = 0;
   int demand = 0;
   double time = 0.0;
+  // A camera measuring from images found no whole marker in its frame: it answers, with
+  // nothing to fuse (no other field is meaningful).
+  bool nothing_in_view = false;
   Vec3 position = Vec3::Zero();
   Covariance covariance;             // dimension x dimension
   std::optional<Vec3> normal;        // unit, world frame
@@ -85,19 +90,16 @@ class ReadingSimulator {
   ReadingSimulator(const SensorCell& cell, std::vector<SensorFault> faults, std::uint64_t seed,
                    MeasurementOptions measurement = {});
 
-  // Sensor `sensor` at `state` reads the object at `truth` (position and marker normal) among
-  // `obstacles`. Nothing when a camera measuring from images finds no whole marker in its view.
-  std::optional<Reading> read(size_t sensor, const RailState& state, const Target& truth, int demand, double time,
-                              std::span<const Obstacle> obstacles = {});
+  // Sensor `sensor` at `state` reads the object at `truth` (position and marker normal). With
+  // measurement: image a camera's reading carries the scene (the marker, faults applied) for its
+  // agent to measure, not values.
+  Reading read(size_t sensor, const RailState& state, const Target& truth, int demand, double time);
 
  private:
   Vec3 sensed_values(size_t sensor, const SensorPose& pose, const Target& truth, std::optional<Vec3>& normal);
-  std::optional<Vec3> measured_in_image(size_t sensor, const SensorPose& pose, const Target& truth, int demand,
-                                        std::span<const Obstacle> obstacles, std::optional<Vec3>& normal) const;
 
   const SensorCell& cell_;
   std::vector<SensorFault> faults_;
-  std::uint64_t seed_;
   MeasurementOptions measurement_;
   GaussianNoise noise_;
   std::vector<std::optional<Reading>> last_sound_;  // per sensor: what a stuck sensor repeats
@@ -105,7 +107,8 @@ class ReadingSimulator {
 
 // The sensor agent's part: the reading in world coordinates from the sensor's pose at the
 // reading (rotation-centre offset included), with the model's accuracy at the measured point.
-// Throws ArgusError for a reading of another sensor kind or a non-finite value.
+// Throws ArgusError for a reading of another sensor kind, a non-finite value, or a scene still to
+// be measured (SensorMeasuring measures it first).
 Measurement to_world(const RailSensor& sensor, int dimension, const Reading& reading);
 
 }  // namespace argus
