@@ -366,11 +366,12 @@ def fusion_section(runs: Path, seeds: int):
 
 
 def measured_per_instant(runs: Path, scenario: str, system: str):
-    """Mean cameras measured per demand instant, and the instants where none was, over every seed."""
+    """Mean sensors measured per demand instant (read, less the cameras whose image held no whole
+    marker), and the instants where none was, over every seed."""
     counts = []
     for seed_dir in sorted((runs / scenario).glob("seed-*")):
         with open(seed_dir / system / "demands.csv") as f:
-            counts += [int(r["measured"]) for r in csv.DictReader(f)]
+            counts += [int(r["measured"]) - r["rejected"].count("no whole marker in its image") for r in csv.DictReader(f)]
     return mean(counts), sum(c == 0 for c in counts)
 
 
