@@ -7,11 +7,5 @@ set -euo pipefail
 launch=$1 sim=$2 source=$3 domain=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/scenarios"
-ln -s "$source/deploy/policies" "$work/policies"  # the scenario's relative policy paths
-sed 's/^dispatch:/dispatch:\n  objective: expected/' "$source/deploy/scenarios/naish2001-straight.yaml" \
-  > "$work/scenarios/expected.yaml"
-grep -q "objective: expected" "$work/scenarios/expected.yaml" || { echo "FAIL: the objective was not set"; exit 1; }
-for system in medium slow-agents; do
-  bash "$(dirname "$0")/launch_equivalence_test.sh" "$launch" "$sim" "$work/scenarios/expected.yaml" "$domain" "$system"
-done
+bash "$(dirname "$0")/edited_equivalence_test.sh" "$launch" "$sim" "$source" "$domain" naish2001-straight \
+  's/^dispatch:/dispatch:\n  objective: expected/' "objective: expected" "$work/scenarios" medium slow-agents
