@@ -266,7 +266,8 @@ double best_possible_visibility(const SensorCell& cell, size_t k, const Demand& 
 double best_possible_visibility(const SensorCell& cell, size_t k, const Demand& demand,
                                 const PoseSearchOptions& options, const AchievedPoses& achieved) {
   const double searched = best_possible_visibility(cell, k, demand, options);
-  if (achieved.members.empty()) return searched;
+  // A subset of more than k sensors is not among v_p's (the non-dispatching baseline fuses all).
+  if (achieved.members.empty() || achieved.members.size() > std::min(k, cell.size())) return searched;
   // The achieved value itself, not only its ascent: position_jointly evaluates the fused
   // visibility along another path, and v_n must not exceed 1 by a rounding.
   const double reached = subset_visibility(cell, achieved.members, achieved.states, demand);

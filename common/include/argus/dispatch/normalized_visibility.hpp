@@ -46,6 +46,7 @@ struct AchievedPoses {
 // dispatcher's own subset, ascended over the whole rails from the poses it reached, finds a
 // higher local maximum than the search's starts do. The ascent never lowers its start, so the
 // result is at least subset_visibility(achieved) and v_n <= 1 on every row (docs/models.md).
+// A subset of more than k members is not one of v_p's subsets: the search's value alone.
 double best_possible_visibility(const SensorCell& cell, size_t k, const Demand& demand,
                                 const PoseSearchOptions& options, const AchievedPoses& achieved);
 
