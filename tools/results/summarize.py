@@ -430,7 +430,21 @@ def camera_section(runs: Path, seeds: int):
             "Pipeline sigma over the scenario's model sigma, geometric mean over bearings and off-axis angles:", "",
             "| d [m] | lateral | depth | normal |", "|---|---|---|---|"]
     out += [f"| {d:.1f} | {r[0]:.3f} | {r[1]:.2f} | {r[2]:.2f} |" for d, r in ratios.items()]
-    out += ["", text.replace("## ", "#### "), ""]
+    depth = [r[1] for r in ratios.values()]
+    lateral = [r[0] for r in ratios.values()]
+    normal = [r[2] for r in ratios.values()]
+    grows = all(a < b for a, b in zip(depth, depth[1:]))
+    out += ["", "Where the parametric model holds and where it does not (read in docs/models.md, \"Cameras that see "
+            "images\"): along the line of sight the pipeline's error is "
+            f"{min(depth):.1f}-{max(depth):.1f} times the model's"
+            + (", and the factor grows with distance: the depth error rises faster than the model's (d/d0)^p"
+               if grows else "") + "; across it the pipeline is "
+            f"{1 / max(lateral):.0f}-{1 / min(lateral):.0f} times better than the model states, and in the surface "
+            f"normal {1 / max(normal):.0f}-{1 / min(normal):.0f} times better on the whole (worst facing the camera, "
+            "theta = 0, where the ellipse is nearly a circle). The fitted constants below follow the pipeline "
+            "within the RMS log misfits they print: one variance shape f(d, theta, phi) for all three kinds is "
+            "where the model falls short.", ""]
+    out += [text.replace("## ", "#### "), ""]
     return out
 
 
