@@ -2,7 +2,7 @@
 // What every agent executable shares: its flags, its logger, the signal watcher that only asks
 // the loop to stop, and guarded_main's mapping of failures to exit statuses.
 
-#include "argus/app/exit_status.hpp"
+#include "argus/app/cli.hpp"
 #include "argus/dds/cluster.hpp"
 #include "argus/dds/node.hpp"
 #include "argus/scenario/yaml_field.hpp"

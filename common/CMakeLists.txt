@@ -1,6 +1,7 @@
 # argus_core: every algorithm of Argus, testable without any middleware.
 add_library(argus_core
   src/core/types.cpp
+  src/core/version.cpp
   src/models/sensor_model.cpp
   src/models/proximity_sensor.cpp
   src/models/camera.cpp
@@ -52,6 +53,17 @@ add_library(argus_core
 )
 add_library(Argus::core ALIAS argus_core)
 argus_target_options(argus_core)
+# The build's git commit, for --version and the files Argus writes: refreshed at every build.
+set(ARGUS_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(argus_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${ARGUS_GENERATED_DIR}/argus_commit.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/argus_commit.cmake
+  BYPRODUCTS ${ARGUS_GENERATED_DIR}/argus_commit.hpp
+  COMMENT "Argus commit")
+add_dependencies(argus_core argus_commit)
+set_source_files_properties(src/core/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS "ARGUS_VERSION=\"${PROJECT_VERSION}\""
+  INCLUDE_DIRECTORIES ${ARGUS_GENERATED_DIR})
 target_include_directories(argus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # OpenCV: seed 002's cameras measuring the marker from images (common/vision), which the world
 # runs for `measurement: image`.

@@ -26,6 +26,23 @@ argus_test(fusion_test fusion/optimal_region_test.cpp fusion/fuse_test.cpp fusio
 add_test(NAME argus_sim_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_sim_cli_test.sh
                  $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
+# Every executable's command line: --version, --help, exit status 2 on a bad one.
+set(ARGUS_EXECUTABLES argus-sim argus-optimize argus-train argus-tracker-check argus-calibrate argus-oracle-gap
+    argus-ftm-compare)
+if(TARGET argus-report)
+  list(APPEND ARGUS_EXECUTABLES argus-report)
+endif()
+if(ARGUS_WITH_DDS)
+  list(APPEND ARGUS_EXECUTABLES argus-launch argus-contract argus-bench-pingpong argus-world argus-tracker
+       argus-coordinator argus-sensor argus-referee argus-judge argus-fusion)
+endif()
+set(ARGUS_EXECUTABLE_FILES)
+foreach(exe IN LISTS ARGUS_EXECUTABLES)
+  list(APPEND ARGUS_EXECUTABLE_FILES $<TARGET_FILE:${exe}>)
+endforeach()
+add_test(NAME cli_contract
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_contract_test.sh
+                 $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} ${ARGUS_EXECUTABLE_FILES})
 argus_test(study_test study/optimality_gap_test.cpp)
 argus_test(agents_test agents/agents_test.cpp)
 argus_test(vision_test vision/marker_image_test.cpp vision/calibration_test.cpp)

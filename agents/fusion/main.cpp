@@ -7,9 +7,10 @@
 int main(int argc, char** argv) {
   CLI::App app{"argus-fusion: fuses each demand instant's measurements into estimates of the object's position and "
                "marker normal (inverse-covariance and Optimal-Region fusion, seed 002)."};
+  argus::standard_cli(app);
   argus::agents::AgentFlags flags;
   argus::agents::add_agent_flags(app, flags);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   return argus::agents::run_agent("argus-fusion", flags, [](const auto& scenario, const auto& config, auto& log) {
     argus::dds::run_fusion(scenario, config, log);
   });

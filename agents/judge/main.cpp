@@ -5,9 +5,10 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"argus-judge: decides each round for a system dispatched by agents (seed 002's judge)."};
+  argus::standard_cli(app);
   argus::agents::AgentFlags flags;
   argus::agents::add_agent_flags(app, flags);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   return argus::agents::run_agent("argus-judge", flags, [](const auto& scenario, const auto& config, auto& log) {
     argus::dds::run_judge(scenario, config, log);
   });

@@ -8,11 +8,12 @@
 int main(int argc, char** argv) {
   CLI::App app{"argus-sensor: the agent of one sensor; run one per sensor. It reports the sensor's measurements in world "
                "coordinates and, in a system dispatched by agents (seed 002), proposes the sensor's service plans."};
+  argus::standard_cli(app);
   argus::agents::AgentFlags flags;
   std::string id;
   argus::agents::add_agent_flags(app, flags);
   app.add_option("--id", id, "Sensor id, as in the scenario's sensors list")->required();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   return argus::agents::run_agent("argus-sensor-" + id, flags, [&](const auto& scenario, const auto& config, auto& log) {
     argus::dds::run_sensor(scenario, config, id, log);
   });

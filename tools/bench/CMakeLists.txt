@@ -20,7 +20,7 @@ endif()
 
 add_executable(argus-ftm-compare ftm_compare.cpp)
 argus_target_options(argus-ftm-compare)
-target_link_libraries(argus-ftm-compare PRIVATE Argus::core)
+target_link_libraries(argus-ftm-compare PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)
 
 add_executable(argus-bench-learn learn_bench.cpp)
 argus_target_options(argus-bench-learn)

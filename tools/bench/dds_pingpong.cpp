@@ -2,6 +2,7 @@
 // decision-round figures are divided by. The ping carries a Tick of four sensor states (the
 // size of a real tick); the pong process (this executable with --pong) echoes it back.
 
+#include "argus/app/cli.hpp"
 #include "argus/dds/node.hpp"
 
 #include "argusPubSubTypes.h"
@@ -48,6 +49,7 @@ int pong(int domain, const std::string& profile) {
 
 int main(int argc, char** argv) {
   CLI::App app{"argus-bench-pingpong: median and p99 round trip of a tick-sized sample between two DDS processes."};
+  argus::standard_cli(app);
   int domain = 90, samples = 2000;
   bool is_pong = false;
   std::string profile;
@@ -55,7 +57,7 @@ int main(int argc, char** argv) {
   app.add_option("--samples", samples, "Round trips to time")->check(CLI::PositiveNumber);
   app.add_option("--profile", profile, "Fast DDS XML profile file");
   app.add_flag("--pong", is_pong, "Run as the echoing side");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   if (is_pong) return pong(domain, profile);
 
   std::vector<std::string> args{std::filesystem::canonical("/proc/self/exe").string(), "--pong", "--domain", std::to_string(domain)};

@@ -2,7 +2,11 @@
 // standard constrained problems with known optima (Himmelblau 1972). Prints a markdown table
 // for docs/results.md (tools/make-results.sh runs it).
 
+#include "argus/app/cli.hpp"
 #include "argus/optimize/flexible_tolerance.hpp"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <cstdio>
@@ -37,9 +41,8 @@ std::vector<Case> cases() {
           {"Bracken-McCormick (2 variables, 1 equality, 1 inequality)", bracken, (VectorXd(2) << 2, 2).finished(), 1.393465}};
 }
 
-}  // namespace
-
-int main() {
+// Each problem by FTM and by the penalty method at two weights, with twice FTM's evaluations.
+void compare() {
   argus::FtmOptions o;
   o.initial_size = 0.5;
   o.tolerance = 1e-7;
@@ -56,5 +59,18 @@ int main() {
                   nm.value, c.optimum, nm.infeasibility, nm.evaluations);
     }
   }
-  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"argus-ftm-compare: the Flexible Tolerance Method beside a penalty Nelder-Mead on Himmelblau's\n"
+               "constrained test problems, as a markdown table on stdout. It takes no options."};
+  argus::standard_cli(app);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
+  auto log = spdlog::stderr_color_mt("argus-ftm-compare");
+  return argus::guarded_main(*log, [] {
+    compare();
+    return 0;
+  });
 }

@@ -4,6 +4,7 @@
 // errors over distance, bearing and off-axis angle, and prints the survey beside the scenario's
 // model and the fitted one, with the fitted constants as a sensor_models block.
 
+#include "argus/app/cli.hpp"
 #include "argus/models/camera.hpp"
 #include "argus/scenario/scenario.hpp"
 #include "argus/vision/calibration.hpp"
@@ -101,9 +102,10 @@ void print_survey(const std::vector<argus::PipelineSample>& survey, int runs, co
 int main(int argc, char** argv) {
   CLI::App app{"argus-calibrate: calibrate a camera from checkerboard views and fit the camera model to the image pipeline.\n"
                "Example: argus-calibrate --scenario deploy/scenarios/bakhtari2008-sim.yaml"};
+  argus::standard_cli(app);
   CalibrateFlags flags;
   add_flags(app, flags);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   auto log = spdlog::stderr_color_mt("argus-calibrate");
   log->set_level(spdlog::level::from_str(flags.log_level));
   return argus::guarded_main(*log, [&] {

@@ -4,6 +4,7 @@
 // contract markers; prints a scenario's agents, the governance document and an agent's
 // permissions document (argus/dds/security.hpp), which deploy/security/make-keys.sh signs.
 
+#include "argus/app/cli.hpp"
 #include "argus/dds/contract.hpp"
 #include "argus/dds/security.hpp"
 
@@ -98,6 +99,7 @@ int main(int argc, char** argv) {
                "              --not-before 2025-01-01T00:00:00 --not-after 2026-01-01T00:00:00\n"
                "Exit status: 0 printed or equal; 1 the document's table differs; 2 bad arguments, no markers, a bad "
                "scenario or an agent it does not run."};
+  argus::standard_cli(app);
   Flags f;
   auto* check = app.add_option("--check", f.check,
                                "A markdown file whose table between the contract markers must equal the contract's")
@@ -122,7 +124,7 @@ int main(int argc, char** argv) {
   not_before->needs(permissions);
   not_after->needs(permissions);
   permissions->needs(not_before)->needs(not_after);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   if (!f.check.empty()) return check_table(f.check, argus::dds::contract_markdown());
   if (!f.governance && !f.agents && f.permissions.empty()) {
     std::cout << kBegin << "\n" << argus::dds::contract_markdown() << kEnd << "\n";

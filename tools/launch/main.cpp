@@ -4,6 +4,7 @@
 // per sensor, and argus-fusion; with --discovery-server, first the Fast DDS discovery server
 // the profile's participants are clients of. Writes the same result files as argus-sim.
 
+#include "argus/app/cli.hpp"
 #include "process_group.hpp"
 
 #include "argus/dds/node.hpp"
@@ -178,6 +179,7 @@ void print_table(const fs::path& out, const std::vector<std::string>& systems) {
 int main(int argc, char** argv) {
   CLI::App app{"argus-launch: run the systems of a scenario as a local cluster of DDS agents (one process each).\n"
                "Example: argus-launch --scenario deploy/scenarios/naish2001-straight.yaml --out runs/cluster --domain 7"};
+  argus::standard_cli(app);
   LaunchFlags f;
   app.add_option("--scenario", f.scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
   app.add_option("--out", f.out, "Output directory; one sub-directory per system")->required();
@@ -215,7 +217,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   app.add_option("--discovery-server-exe", f.discovery_server_exe,
                  "The discovery server executable, looked up on the PATH (Debian's fastdds-tools)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
 
   auto log = spdlog::stderr_color_mt("argus-launch");
   log->set_level(spdlog::level::from_str(f.log_level));

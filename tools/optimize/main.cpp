@@ -2,6 +2,7 @@
 // position and pan angle with the Flexible Tolerance Method, a dispatching simulation of the
 // system in the loop, and writes the scenario with the configuration found.
 
+#include "argus/app/cli.hpp"
 #include "argus/app/exit_status.hpp"
 #include "argus/optimize/initial_configuration.hpp"
 #include "argus/scenario/yaml_field.hpp"
@@ -14,14 +15,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 int main(int argc, char** argv) {
   CLI::App app{"argus-optimize: the initial configuration of a system (seed 001), by the Flexible Tolerance Method\n"
                "over dispatching simulations. Example:\n"
                "  argus-optimize --scenario deploy/scenarios/naish2001-straight.yaml --system slow --out runs/slow.yaml"};
+  argus::standard_cli(app);
   std::string scenario_file, system, out, log_level = "info";
   std::vector<std::string> trajectories, start_files;
-  std::uint64_t seed = 1;
+  std::optional<std::uint64_t> seed;  // default: the scenario's, as every other executable
   argus::FtmOptions options;
   options.initial_size = 0.1;
   options.tolerance = 1e-4;
@@ -36,20 +39,21 @@ int main(int argc, char** argv) {
                  "in scenario FILE (a configuration found before, say for another trajectory or a faster system); "
                  "besides the given configuration and its mirror image");
   app.add_option("--out", out, "Scenario file to write, with the optimised initial poses")->required();
-  app.add_option("--seed", seed, "Seed of the simulations' observation noise (the search is deterministic for it)");
+  app.add_option("--seed", seed,
+                 "Seed of the simulations' observation noise (the search is deterministic for it); default: the scenario's");
   app.add_option("--max-evaluations", options.max_evaluations, "Simulations at most")->check(CLI::PositiveNumber);
   app.add_option("--initial-size", options.initial_size, "Edge of the initial polyhedron (m and rad)")->check(CLI::PositiveNumber);
   app.add_option("--tolerance", options.tolerance, "Stop when the flexible tolerance falls below this")->check(CLI::PositiveNumber);
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   auto log = spdlog::stderr_color_mt("argus-optimize");
   log->set_level(spdlog::level::from_str(log_level));
   return argus::guarded_main(
       *log,
       [&] {
         const argus::Scenario scenario = argus::load_scenario(scenario_file);
-        argus::InitialConfigurationProblem problem{&scenario, system, {}, seed};
+        argus::InitialConfigurationProblem problem{&scenario, system, {}, seed.value_or(scenario.seed)};
         for (const std::string& t : trajectories) problem.trajectories.push_back(argus::weighted_trajectory(t));
         if (const std::string why = problem.violation(); !why.empty()) throw argus::ScenarioError(why);
         const double start_value = argus::configuration_visibility(problem, argus::initial_vector(scenario, scenario.system(system)));
@@ -62,14 +66,15 @@ int main(int argc, char** argv) {
           last_report = r.evaluations;
           const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
           const double left = elapsed / r.evaluations * (options.max_evaluations - r.evaluations);
-          std::fprintf(stderr, "\riteration %5d  best v_c %.5f  evaluations %5d  tolerance %.2e  at most %.0f s left   ",
-                       r.iterations, -r.value, r.evaluations, r.tolerance, left);
+          std::fprintf(stderr, "%siteration %5d  best v_c %.5f  evaluations %5d  tolerance %.2e  at most %.0f s left   %s",
+                       argus::progress_start(), r.iterations, -r.value, r.evaluations, r.tolerance, left,
+                       argus::progress_end());
           return true;
         };
         std::vector<Eigen::VectorXd> extra;
         for (const std::string& f : start_files) extra.push_back(start_from(f, scenario, system));
         const argus::FtmResult r = argus::optimize_initial_configuration(problem, options, progress, 2, extra);
-        std::fprintf(stderr, "\n");
+        if (argus::progress_on_terminal()) std::fprintf(stderr, "\n");
         const std::filesystem::path target(out);
         if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
         const std::filesystem::path partial = target.string() + ".partial";

@@ -6,6 +6,7 @@
 //               over the same proposals (the same search run to its end), n = 8..64, with
 //               seed 002's IDDFS under the same budget beside it.
 
+#include "argus/app/cli.hpp"
 #include "argus/study/judge_at_size.hpp"
 
 #include <CLI/CLI.hpp>
@@ -130,6 +131,7 @@ int main(int argc, char** argv) {
   CLI::App app{"argus-oracle-gap: how close the judge comes to the optimum.\n"
                "Examples: argus-oracle-gap at-size --sizes 8,16,32,64 --instances 20 --budget-ms 20\n"
                "          argus-oracle-gap exhaustive --instances 200"};
+  argus::standard_cli(app);
   app.require_subcommand(1);
   app.fallthrough();  // --log-level after the subcommand too
   std::string log_level = "info";
@@ -160,10 +162,12 @@ int main(int argc, char** argv) {
   at_size->add_option("--exact-limit-s", at.exact_limit_s, "Time the exact search may take before it is called unproven, s")
       ->check(CLI::PositiveNumber)->capture_default_str();
 
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   auto log = spdlog::stderr_color_mt("argus-oracle-gap");
   log->set_level(spdlog::level::from_str(log_level));
-  if (exhaustive->parsed()) run_exhaustive(ex, *log);
-  if (at_size->parsed()) run_at_size(at, *log);
-  return 0;
+  return argus::guarded_main(*log, [&] {
+    if (exhaustive->parsed()) run_exhaustive(ex, *log);
+    if (at_size->parsed()) run_at_size(at, *log);
+    return 0;
+  });
 }

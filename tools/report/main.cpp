@@ -2,6 +2,7 @@
 // write them): charts by matplotlib, workspace snapshots and animations by OpenCV,
 // report.html beside them.
 
+#include "argus/app/cli.hpp"
 #include "report.hpp"
 
 #include "argus/scenario/yaml_field.hpp"
@@ -65,6 +66,7 @@ std::vector<std::string> draw_charts(const std::vector<RunDirectory>& runs, cons
 int main(int argc, char** argv) {
   CLI::App app{"argus-report: charts, workspace snapshots and an animation of one or more runs, in report.html.\n"
                "Example: argus-report runs/main   (writes runs/main/report.html)"};
+  argus::standard_cli(app);
   std::vector<std::string> dirs;
   std::string out, python = "/usr/bin/python3", log_level = "info";
   int snapshots = 3;
@@ -82,7 +84,7 @@ int main(int argc, char** argv) {
   app.add_option("--python", python, "Python with matplotlib (Debian's python3-matplotlib)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   auto log = spdlog::stderr_color_mt("argus-report");
   log->set_level(spdlog::level::from_str(log_level));
   return argus::guarded_main(

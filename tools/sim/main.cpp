@@ -1,6 +1,7 @@
 // argus-sim: the single-process simulator. Runs the systems of a scenario through the
 // dispatching library and writes DIR/<system>/{demands.csv,sensors.csv,summary.json}.
 
+#include "argus/app/cli.hpp"
 #include "argus/scenario/yaml_field.hpp"
 #include "argus/sim/episode.hpp"
 #include "argus/sim/output.hpp"
@@ -46,9 +47,10 @@ void add_flags(CLI::App& app, SimFlags& flags) {
 int main(int argc, char** argv) {
   CLI::App app{"argus-sim: run the dispatching systems of a scenario in one process, in simulated time.\n"
                "Example: argus-sim --scenario deploy/scenarios/naish2001-straight.yaml --out runs/straight"};
+  argus::standard_cli(app);
   SimFlags flags;
   add_flags(app, flags);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
 
   auto log = spdlog::stderr_color_mt("argus-sim");
   log->set_level(spdlog::level::from_str(flags.log_level));

@@ -4,6 +4,7 @@
 // path, the mean NEES of its estimate and of its prediction `--lead` seconds ahead beside
 // the chi-square band a consistent filter's mean lies in.
 
+#include "argus/app/cli.hpp"
 #include "argus/scenario/scenario.hpp"
 #include "argus/study/tracker_consistency.hpp"
 
@@ -69,9 +70,10 @@ int main(int argc, char** argv) {
   CLI::App app{"argus-tracker-check: is the scenario's tracker consistent? Monte Carlo NEES on its path and on\n"
                "a circle, a stop-and-go path and a square's corners.\n"
                "Example: argus-tracker-check --scenario deploy/scenarios/naish2001-straight.yaml"};
+  argus::standard_cli(app);
   CheckFlags flags;
   add_flags(app, flags);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   auto log = spdlog::stderr_color_mt("argus-tracker-check");
   log->set_level(spdlog::level::from_str(flags.log_level));
   return argus::guarded_main(*log, [&] {

@@ -2,6 +2,7 @@
 // network per action) for a system's sensors on noisy copies of the scenario's expected
 // trajectory, and writes the policy file argus-sim, argus-launch and argus-sensor load.
 
+#include "argus/app/cli.hpp"
 #include "argus/app/exit_status.hpp"
 #include "argus/learn/training.hpp"
 #include "argus/scenario/yaml_field.hpp"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   CLI::App app{"argus-train: learn a system's positioning policy by SARSA(lambda) (seed 003). Example:\n"
                "  argus-train --scenario deploy/scenarios/naish2001-straight.yaml --system slow --episodes 300 "
                "--out runs/slow.policy.json"};
+  argus::standard_cli(app);
   std::string scenario_file, system, out, curve, reward = "cumulative", log_level = "info";
   argus::TrainingOptions options;
   app.add_option("--scenario", scenario_file, "Scenario YAML file; its trajectory is the expected one")
@@ -53,7 +55,7 @@ int main(int argc, char** argv) {
   app.add_option("--curve", curve, "Also write the learning curve here (CSV: episode, TD updates, return, greedy mean v_n)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   options.reward = reward == "cumulative" ? argus::RewardKind::kCumulative : argus::RewardKind::kPerDemand;
   auto log = spdlog::stderr_color_mt("argus-train");
   log->set_level(spdlog::level::from_str(log_level));
@@ -68,12 +70,13 @@ int main(int argc, char** argv) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const double left = elapsed / static_cast<double>(r.episode) * static_cast<double>(options.episodes - r.episode);
       if (r.greedy_mean_v_n)
-        std::fprintf(stderr, "\repisode %5zu/%zu  return %.4f  greedy mean v_n %.4f  TD updates %7zu  %.0f s left   ",
-                     r.episode, options.episodes, r.return_value, *r.greedy_mean_v_n, r.updates, left);
+        std::fprintf(stderr, "%sepisode %5zu/%zu  return %.4f  greedy mean v_n %.4f  TD updates %7zu  %.0f s left   %s",
+                     argus::progress_start(), r.episode, options.episodes, r.return_value, *r.greedy_mean_v_n, r.updates,
+                     left, argus::progress_end());
       return true;
     };
     const argus::TrainingResult result = argus::train_policy(scenario, spec, options, progress);
-    std::fprintf(stderr, "\n");
+    if (argus::progress_on_terminal()) std::fprintf(stderr, "\n");
     argus::save_policy(result.policy, out);
     if (!curve.empty()) write_curve(curve, result);
     std::printf("trained %zu episodes (%zu TD updates); kept the weights after episode %zu: greedy mean v_n %.4f on the "

@@ -3,6 +3,7 @@
 #include "loop_support.hpp"
 
 #include "argus/agents/agents.hpp"
+#include "argus/core/version.hpp"
 #include "argus/sim/output.hpp"
 
 #include <nlohmann/json.hpp>
@@ -78,6 +79,7 @@ void write_round_timing(const std::filesystem::path& path, const RoundLatencies&
   const auto every = [](std::uint32_t) { return true; };
   const auto planning = [&](std::uint32_t round) { return plans.count(round) > 0; };
   nlohmann::ordered_json j;
+  j["argus"] = {{"version", version()}, {"commit", commit()}};  // which build wrote it
   j["startup_all_ready_s"] = startup.all_ready_s;
   j["startup_matched_s"] = startup.matched_s;
   j["startup_last_ready"] = startup.last_ready;

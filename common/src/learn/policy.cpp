@@ -1,5 +1,7 @@
 #include "argus/learn/policy.hpp"
 
+#include "argus/core/version.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -32,6 +34,7 @@ int positive_int(const json& j, const std::string& key, const std::string& path)
 void save_policy(const Policy& policy, const std::string& path) {
   json j;
   j["format"] = "argus-policy";
+  j["argus"] = {{"version", version()}, {"commit", commit()}};  // which build trained it
   j["version"] = kPolicyVersion;
   j["encoding"] = kPolicyEncoding;
   j["inputs"] = policy.q.inputs();

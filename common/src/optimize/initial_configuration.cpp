@@ -1,5 +1,6 @@
 #include "argus/optimize/initial_configuration.hpp"
 
+#include "argus/core/version.hpp"
 #include "argus/scenario/yaml_field.hpp"
 #include "argus/sim/episode.hpp"
 
@@ -153,7 +154,8 @@ std::string scenario_with_initial(const Scenario& scenario, const std::string& s
   }
   YAML::Emitter out;
   out.SetDoublePrecision(10);
-  out << root;
+  out << YAML::Comment("initial poses of " + system + " optimised by argus-optimize, " + version_line());
+  out << YAML::Newline << root;
   return std::string(out.c_str()) + "\n";
 }
 

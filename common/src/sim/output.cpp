@@ -1,5 +1,7 @@
 #include "argus/sim/output.hpp"
 
+#include "argus/core/version.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -81,6 +83,7 @@ std::string summary_json(const EpisodeResult& result, const Scenario& scenario, 
                          std::uint64_t seed) {
   const EpisodeSummary& s = result.summary;
   nlohmann::ordered_json j;
+  j["argus"] = {{"version", version()}, {"commit", commit()}};  // which build wrote it
   j["scenario"] = scenario.name;
   j["system"] = system.name;
   j["dispatcher"] = to_string(system.dispatcher);
