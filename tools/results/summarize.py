@@ -419,9 +419,10 @@ def camera_section(runs: Path, seeds: int):
                    f"{per_model:.2f} / {per_images:.2f} | {none} |")
     text = (runs / "calibrate.md").read_text()
     ratios = survey_ratios(text)
-    out += ["", "Fewer cameras measure from images than from the model where the marker is cut by the image border "
-            "(the pinhole's 56 x 44 degree view is not the model's 60 degree cone) or shadowed in part (the detector "
-            "refuses a cut disc rather than fit it).", "",
+    out += ["", "Fewer cameras measure from images than from the model: a camera whose frame holds no whole marker "
+            "answers that nothing was in view, where the marker is cut by the image border (the pinhole's 56 x 44 "
+            "degree view is not the model's 60 degree cone) or in part behind an obstacle (the detector refuses a "
+            "cut disc rather than fit it).", "",
             "### Calibration and the camera model against the pipeline", "",
             "`argus-calibrate --scenario deploy/scenarios/bakhtari2008-sim.yaml --runs 100` (below, verbatim): "
             "the scenario's first camera calibrated from 20 rendered checkerboard views, then the pipeline's "
