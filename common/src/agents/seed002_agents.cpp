@@ -125,7 +125,11 @@ DecisionMessage JudgeAgent::decide(const TickMessage& tick, const ForecastMessag
 DecisionMessage JudgeAgent::replan(const TickMessage& tick, const ForecastMessage& forecast) {
   if (!plan_) throw ArgusError("judge: round " + std::to_string(tick.round) + " asks to replan before any plan");
   const int replanned = replan_agents(cell_, agents_, search_, replan_test_, *plan_, request_of(tick, forecast));
-  return {tick.round, *plan_, replanned};
+  DecisionMessage decision;
+  decision.round = tick.round;
+  decision.plan = *plan_;
+  decision.replanned = replanned;
+  return decision;
 }
 
 }  // namespace argus

@@ -116,7 +116,8 @@ GapInstance random_gap_instance(std::uint64_t seed, size_t sensors, size_t insta
   const auto model = std::make_shared<ProximityModel>(ProximityParams{}, 2);
   for (size_t j = 0; j < sensors; ++j) {
     RailSensor s;
-    s.id = "S" + std::to_string(j + 1);
+    s.id = "S";  // appended, not "S" + ...: GCC 12 warns -Wrestrict on that operator+ (a false positive)
+    s.id += std::to_string(j + 1);
     s.model = model;
     const int edge = static_cast<int>(unit(engine) * 4.0) % 4;  // bottom, right, top, left
     const double a = 0.6 * unit(engine), b = a + 0.2 + 0.2 * unit(engine);

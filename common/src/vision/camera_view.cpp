@@ -2,6 +2,8 @@
 
 #include "argus/models/camera.hpp"
 
+#include <cmath>
+
 namespace argus {
 
 namespace {
@@ -35,9 +37,10 @@ Measurement SensorMeasuring::measure(const Reading& reading) const {
   if (!reading.scene) return to_world(sensor, cell_.dimension, reading);
   if (!dynamic_cast<const CameraModel*>(sensor.model.get()))
     throw ArgusError("reading of sensor " + sensor.id + ": a scene to image, but it is not a camera");
-  if (!reading.scene->position.allFinite() || !reading.scene->normal.allFinite())
+  if (!reading.scene->position.allFinite() || !reading.scene->normal.allFinite() || !std::isfinite(reading.state.u) ||
+      !std::isfinite(reading.state.alpha) || !std::isfinite(reading.time))
     throw ArgusError("reading of sensor " + sensor.id + " at demand " + std::to_string(reading.demand) +
-                     ": the scene is not finite");
+                     ": the scene or the encoder state is not finite");
   const SensorPose pose = sensor.sensing_pose(reading.state);
   const cv::Mat frame = camera_frame(cell_, reading.sensor, pose, *reading.scene, obstacles_at(cell_.obstacles, reading.time),
                                      options_, seed_, reading.demand);
