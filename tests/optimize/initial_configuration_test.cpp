@@ -21,7 +21,7 @@ TEST(InitialConfiguration, VectorBoundsAndTheWrittenScenarioAgree) {
   Eigen::VectorXd moved = x;
   moved(2) = 0.6;   // S2 position
   moved(7) = -1.0;  // S4 pan
-  const Scenario again = parse_scenario(scenario_with_initial(s, "slow", moved), "written.yaml");
+  const Scenario again = parse_scenario(scenario_with_initial(s, "slow", moved, "written.yaml"), "written.yaml");
   EXPECT_EQ(initial_vector(again, again.system("slow")), moved);
   EXPECT_EQ(initial_vector(again, again.system("fast")), initial_vector(s, s.system("fast"))) << "other systems untouched";
 }

@@ -19,6 +19,12 @@ assert found > given, (found, given)
 PY
 "$sim" --scenario "$work/a.yaml" --system slow --out "$work/run" --log-level warn > /dev/null || fail "argus-sim cannot run the written scenario"
 grep -q "initial:" "$work/a.yaml" || fail "no initial poses written"
+# Written into another directory, the scenario still finds its learned systems' policies (its
+# relative policy paths are rewritten from the written file's directory).
+"$opt" --scenario "$scenario" --system slow --out "$work/elsewhere/deeper/f.yaml" --max-evaluations 20 --log-level warn \
+  > /dev/null 2>&1 || fail "argus-optimize into another directory failed"
+"$sim" --scenario "$work/elsewhere/deeper/f.yaml" --system slow-rl --out "$work/run-rl" --log-level warn > /dev/null \
+  || fail "argus-sim cannot find the policy of a scenario written elsewhere: $(grep -n policy "$work/elsewhere/deeper/f.yaml")"
 
 set +e
 "$opt" --scenario "$scenario" --system slow --out "$work/c.yaml" --trajectory "$scenario:0.7" \

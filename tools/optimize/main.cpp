@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
         const std::filesystem::path target(out);
         if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
         const std::filesystem::path partial = target.string() + ".partial";
-        std::ofstream(partial) << argus::scenario_with_initial(scenario, system, r.x);
+        std::ofstream(partial) << argus::scenario_with_initial(scenario, system, r.x, target);
         std::filesystem::rename(partial, target);
         std::printf("v_c %.5f (given configuration %.5f) after %d simulations: %s\nwrote %s\n", r.value, start_value,
                     r.evaluations, r.message.c_str(), out.c_str());

@@ -138,9 +138,26 @@ FtmResult optimize_initial_configuration(const InitialConfigurationProblem& prob
   return best;
 }
 
-std::string scenario_with_initial(const Scenario& scenario, const std::string& system, const VectorXd& x) {
+namespace {
+
+// A scenario's relative path `file` (from its own directory) as seen from `destination`'s.
+std::string moved_path(const std::string& file, const Scenario& scenario, const std::filesystem::path& destination) {
+  namespace fs = std::filesystem;
+  if (fs::path(file).is_absolute()) return file;
+  const fs::path target = fs::absolute(fs::path(scenario.source).parent_path() / file).lexically_normal();
+  const fs::path from = fs::absolute(destination).parent_path().lexically_normal();
+  const fs::path relative = target.lexically_relative(from);
+  return relative.empty() ? target.string() : relative.string();
+}
+
+}  // namespace
+
+std::string scenario_with_initial(const Scenario& scenario, const std::string& system, const VectorXd& x,
+                                  const std::filesystem::path& destination) {
   const Scenario s = configured(scenario, system, x);
   YAML::Node root = YAML::Load(scenario.text);
+  for (auto spec : root["systems"])
+    if (spec["policy"]) spec["policy"] = moved_path(spec["policy"].as<std::string>(), scenario, destination);
   for (auto spec : root["systems"]) {
     if (spec["name"].as<std::string>() != system) continue;
     YAML::Node initial(YAML::NodeType::Map);

@@ -9,6 +9,7 @@
 #include "argus/scenario/scenario.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,10 @@ Eigen::VectorXd start_from(const std::string& spec, const Scenario& scenario, co
 
 // The scenario's YAML with `system`'s initial poses set to `x`, ready for argus-sim and
 // argus-launch (comments are not kept).
-std::string scenario_with_initial(const Scenario& scenario, const std::string& system, const Eigen::VectorXd& x);
+// `destination` is where the text will be written: relative policy paths (systems[].policy,
+// relative to the scenario's own directory) are rewritten relative to it, so that the written
+// scenario finds its policies wherever it is written.
+std::string scenario_with_initial(const Scenario& scenario, const std::string& system, const Eigen::VectorXd& x,
+                                  const std::filesystem::path& destination);
 
 }  // namespace argus
