@@ -117,7 +117,7 @@ TEST(MarkerImage, AMarkerBehindAnObstacleGivesNoMeasurement) {
   EXPECT_LT((seen.position - m.target.position).norm(), 0.0075 * 0.5);
 }
 
-// The pipeline's errors over noisy renders (what argus-camera-check sets beside the parametric
+// The pipeline's errors over noisy renders (what argus-calibrate sets beside the parametric
 // camera model): seed 002's 25 mm marker at 0.3 m seen 30 degrees from its normal is measured
 // every time, sub-millimetre across the line of sight, within 3 mm along it and 2 degrees in its
 // normal; farther, the depth error grows (about as d^2: the marker's size in pixels falls as 1/d).

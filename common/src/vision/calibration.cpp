@@ -198,51 +198,75 @@ double shape_term(const CameraGeometry& g, double best_bearing, double bearing_g
 
 }  // namespace
 
+namespace {
+
+// The shape constants the fit tries: every (best_bearing, bearing_gain, axis_gain) of a grid.
+struct Shape {
+  double best_bearing, bearing_gain, axis_gain;
+};
+
+std::vector<Shape> shape_grid() {
+  std::vector<Shape> grid;
+  for (int degrees = 0; degrees <= 60; degrees += 5)
+    for (double bearing_gain : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0})
+      for (double axis_gain : {0.0, 1.0, 2.0, 4.0, 8.0, 16.0}) grid.push_back({degrees * kPi / 180.0, bearing_gain, axis_gain});
+  return grid;
+}
+
+// The fit for one shape, in closed form: least squares for ln(position_variance), ln(the depth
+// variance at d0 and theta*), ln(normal_variance) and p; `cost` is the squared residual.
+CameraModelFit fit_for_shape(const std::vector<Observation>& obs, const Shape& shape, const CameraParams& start,
+                             double& cost) {
+  const auto n = static_cast<long>(obs.size());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, 4);
+  Eigen::VectorXd y(n);
+  for (long r = 0; r < n; ++r) {
+    const Observation& o = obs[static_cast<size_t>(r)];
+    a(r, o.kind) = 1.0;
+    a(r, 3) = std::log(o.geometry->distance / start.reference_distance);
+    y(r) = o.log_variance - shape_term(*o.geometry, shape.best_bearing, shape.bearing_gain, shape.axis_gain);
+  }
+  const Eigen::Vector4d x = a.colPivHouseholderQr().solve(y);
+  const Eigen::VectorXd residual = a * x - y;
+  cost = residual.squaredNorm();
+  CameraModelFit fit;
+  fit.params = start;
+  fit.params.position_variance = std::exp(x(0));
+  fit.params.depth_ratio = std::exp(x(1) - x(0));
+  fit.params.normal_variance = std::exp(x(2));
+  fit.params.distance_exponent = x(3);
+  fit.params.best_bearing = shape.best_bearing;
+  fit.params.bearing_gain = shape.bearing_gain;
+  fit.params.axis_gain = shape.axis_gain;
+  double sums[3] = {0, 0, 0};
+  int counts[3] = {0, 0, 0};
+  for (long r = 0; r < n; ++r) {
+    const double in_log_sigma = 0.5 * residual(r);
+    sums[obs[static_cast<size_t>(r)].kind] += in_log_sigma * in_log_sigma;
+    ++counts[obs[static_cast<size_t>(r)].kind];
+  }
+  auto rms = [&](int kind) { return counts[kind] ? std::sqrt(sums[kind] / counts[kind]) : 0.0; };
+  fit.lateral_log_rms = rms(0);
+  fit.depth_log_rms = rms(1);
+  fit.normal_log_rms = rms(2);
+  return fit;
+}
+
+}  // namespace
+
 CameraModelFit fit_camera_model(const std::vector<PipelineSample>& survey, const CameraParams& start) {
   const std::vector<Observation> obs = observations_of(survey);
   if (obs.size() < 4) throw ArgusError("camera model fit: fewer than four measured errors in the survey");
   CameraModelFit best;
   double best_cost = std::numeric_limits<double>::infinity();
-  const double bearing_gains[] = {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0};
-  const double axis_gains[] = {0.0, 1.0, 2.0, 4.0, 8.0, 16.0};
-  for (int b = 0; b <= 12; ++b)
-    for (double bearing_gain : bearing_gains)
-      for (double axis_gain : axis_gains) {
-        const double best_bearing = b * 5.0 * kPi / 180.0;
-        // Unknowns: ln(position_variance), ln(depth variance at d0, theta*), ln(normal_variance), p.
-        Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<long>(obs.size()), 4);
-        Eigen::VectorXd y(static_cast<long>(obs.size()));
-        for (size_t i = 0; i < obs.size(); ++i) {
-          const auto r = static_cast<long>(i);
-          a(r, obs[i].kind) = 1.0;
-          a(r, 3) = std::log(obs[i].geometry->distance / start.reference_distance);
-          y(r) = obs[i].log_variance - shape_term(*obs[i].geometry, best_bearing, bearing_gain, axis_gain);
-        }
-        const Eigen::Vector4d x = a.colPivHouseholderQr().solve(y);
-        const Eigen::VectorXd residual = a * x - y;
-        const double cost = residual.squaredNorm();
-        if (!(cost < best_cost)) continue;
-        best_cost = cost;
-        best.params = start;
-        best.params.position_variance = std::exp(x(0));
-        best.params.depth_ratio = std::exp(x(1) - x(0));
-        best.params.normal_variance = std::exp(x(2));
-        best.params.distance_exponent = x(3);
-        best.params.best_bearing = best_bearing;
-        best.params.bearing_gain = bearing_gain;
-        best.params.axis_gain = axis_gain;
-        double sums[3] = {0, 0, 0};
-        int counts[3] = {0, 0, 0};
-        for (size_t i = 0; i < obs.size(); ++i) {
-          const double half = 0.5 * residual(static_cast<long>(i));  // in ln sigma
-          sums[obs[i].kind] += half * half;
-          ++counts[obs[i].kind];
-        }
-        auto rms = [&](int kind) { return counts[kind] ? std::sqrt(sums[kind] / counts[kind]) : 0.0; };
-        best.lateral_log_rms = rms(0);
-        best.depth_log_rms = rms(1);
-        best.normal_log_rms = rms(2);
-      }
+  for (const Shape& shape : shape_grid()) {
+    double cost = 0.0;
+    CameraModelFit fit = fit_for_shape(obs, shape, start, cost);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = fit;
+    }
+  }
   return best;
 }
 
