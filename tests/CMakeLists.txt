@@ -180,7 +180,9 @@ if(ARGUS_WITH_DDS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/secured_run_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-contract>
                    $<TARGET_FILE:argus-test-intruder> ${PROJECT_SOURCE_DIR} 157)
-  set_tests_properties(secured_run PROPERTIES TIMEOUT 600)
+  # Alone: beside the long lossy_network run, Fast DDS 2.9.1's security handshakes stalled in all
+  # three attempts once (docs/security.md, "Known problem"); alone they complete in seconds.
+  set_tests_properties(secured_run PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
 
 # >>> DDS-Security (tests/dds/security_test.cpp, docs/security.md) >>>

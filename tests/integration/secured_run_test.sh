@@ -29,11 +29,11 @@ impostor=$!
 # Fast DDS 2.9.1 sometimes never completes one pair's handshake at start-up even with the
 # agents a second apart (docs/security.md, "Known problem"): the run then fails at its start-up
 # wait, before any round, naming the endpoints still short. Only that failure is tried again,
-# up to three times in all; any other fails the test at once.
-for attempt in 1 2 3; do
+# up to five times in all (each stall costs the 45 s start-up wait); any other fails the test at once.
+for attempt in 1 2 3 4 5; do
   code=0
   timeout 240 "$launch" --scenario "$work/s.yaml" --out "$work/multi" --system "$system" --seed "$seed" --domain "$domain" \
-    --timeout 30 --profile "$src/deploy/dds/udp-only.xml" --security "$work/keys" > /dev/null 2> "$work/launch.err" || code=$?
+    --timeout 45 --profile "$src/deploy/dds/udp-only.xml" --security "$work/keys" > /dev/null 2> "$work/launch.err" || code=$?
   [ $code -ne 0 ] && ! grep -q "every agent ready" "$work/launch.err" && grep -q "waiting: .* to match" "$work/launch.err" || break
   echo "attempt $attempt: the secured agents did not all match at start-up (Fast DDS 2.9.1's stalled handshake); again"
   pkill -f -- "--domain $domain .*--security" 2> /dev/null || true
