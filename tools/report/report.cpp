@@ -219,9 +219,10 @@ std::string fixed(double v, int digits = 4) {
 SensorPose recorded_sensing_pose(const SystemRun& system, int demand, const RailSensor& sensor) {
   for (const SensorRow& row : system.sensors)
     if (row.demand == demand && row.sensor == sensor.id) {
-      SensorPose pose{row.position, row.alpha, sensor.tilt};
-      pose.position += head_frame(pose.alpha, pose.beta) * sensor.rotation_offset;
-      return pose;
+      RailState state;
+      state.u = sensor.rail.closest(row.position);
+      state.alpha = row.alpha;
+      return sensor.sensing_pose(state);
     }
   throw ArgusError(system.name + "/sensors.csv: no row for sensor " + sensor.id + " at demand " + std::to_string(demand));
 }

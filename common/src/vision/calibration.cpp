@@ -31,8 +31,6 @@ std::vector<cv::Point3d> outline(double x0, double y0, double x1, double y1) {
   return out;
 }
 
-cv::Mat distortion_of(const PinholeCamera& camera) { return cv::Mat(camera.distortion, true).reshape(1, 1); }
-
 // `polygon` (board frame) projected into the fine canvas, in fillPoly's fixed point.
 std::vector<cv::Point> on_fine_canvas(const PinholeCamera& camera, const Eigen::Isometry3d& board_to_camera,
                                       const std::vector<cv::Point3d>& polygon) {
@@ -43,7 +41,7 @@ std::vector<cv::Point> on_fine_canvas(const PinholeCamera& camera, const Eigen::
     in_camera.emplace_back(c.x(), c.y(), c.z());
   }
   std::vector<cv::Point2d> projected;
-  cv::projectPoints(in_camera, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(camera), distortion_of(camera),
+  cv::projectPoints(in_camera, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(camera), distortion_coefficients(camera),
                     projected);
   std::vector<cv::Point> fine;
   for (const cv::Point2d& p : projected)

@@ -17,6 +17,8 @@ namespace argus {
 
 cv::Matx33d camera_matrix(const PinholeCamera& c) { return {c.fx, 0.0, c.cx, 0.0, c.fy, c.cy, 0.0, 0.0, 1.0}; }
 
+cv::Mat distortion_coefficients(const PinholeCamera& c) { return cv::Mat(c.distortion, true).reshape(1, 1); }
+
 Eigen::Matrix3d camera_axes(const SensorPose& pose) {
   const Eigen::Matrix3d head = head_frame(pose.alpha, pose.beta);
   Eigen::Matrix3d axes;
@@ -31,8 +33,6 @@ namespace {
 void require_usable(const PinholeCamera& camera) {
   if (const auto why = camera.violation(); !why.empty()) throw ArgusError("pinhole camera: " + why);
 }
-
-cv::Mat distortion_of(const PinholeCamera& camera) { return cv::Mat(camera.distortion, true).reshape(1, 1); }
 
 // Points of the marker's rim in the camera frame.
 std::vector<cv::Point3d> rim_in_camera(const SensorPose& pose, const Marker& marker, int count) {
@@ -201,7 +201,7 @@ void hide_behind_obstacles(cv::Mat& image, const cv::Rect& box, const PinholeCam
   pixels.reserve(static_cast<size_t>(box.area()));
   for (int y = box.y; y < box.y + box.height; ++y)
     for (int x = box.x; x < box.x + box.width; ++x) pixels.emplace_back(x, y);
-  cv::undistortPoints(pixels, ideal, camera_matrix(camera), distortion_of(camera));  // normalised coordinates
+  cv::undistortPoints(pixels, ideal, camera_matrix(camera), distortion_coefficients(camera));  // normalised coordinates
   const Eigen::Matrix3d axes = camera_axes(pose);
   const double reach = 1.5 * marker.radius;  // the blurred rim included
   for (size_t i = 0; i < pixels.size(); ++i) {
@@ -226,7 +226,7 @@ cv::Mat render_marker(const PinholeCamera& camera, const SensorPose& pose, const
   if (in_front && facing) {
     const std::vector<cv::Point3d> rim = rim_in_camera(pose, marker, 256);
     std::vector<cv::Point2d> projected;
-    cv::projectPoints(rim, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(camera), distortion_of(camera), projected);
+    cv::projectPoints(rim, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(camera), distortion_coefficients(camera), projected);
     const cv::Rect drawn = fill_exact(image, projected, options.foreground, options.background);
     hide_behind_obstacles(image, drawn, camera, pose, marker, options);
     // The background is uniform: blurring it changes nothing, so only the marker's box is blurred.
@@ -276,7 +276,7 @@ std::optional<ImageEllipse> detect_marker_ellipse(const PinholeCamera& camera, c
   if (!blob) return std::nullopt;
   std::vector<cv::Point2d> raw = edge_points(grey, *blob), ideal;
   if (raw.size() < 20) return std::nullopt;
-  cv::undistortPoints(raw, ideal, camera_matrix(camera), distortion_of(camera), cv::noArray(), camera_matrix(camera));
+  cv::undistortPoints(raw, ideal, camera_matrix(camera), distortion_coefficients(camera), cv::noArray(), camera_matrix(camera));
   std::vector<cv::Point2f> points(ideal.begin(), ideal.end());
   ImageEllipse out;
   out.box = cv::fitEllipse(points);
@@ -295,7 +295,7 @@ std::vector<cv::Point2d> ellipse_outline(const PinholeCamera& camera, const Imag
   for (const cv::Point2d& p : ideal) rays.emplace_back((p.x - camera.cx) / camera.fx, (p.y - camera.cy) / camera.fy, 1.0);
   std::vector<cv::Point2d> outline;
   if (!rays.empty())
-    cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(camera), distortion_of(camera), outline);
+    cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera_matrix(camera), distortion_coefficients(camera), outline);
   return outline;
 }
 

@@ -24,8 +24,9 @@
 
 namespace argus {
 
-// The camera matrix K of `camera`.
+// The camera matrix K of `camera`, and its distortion coefficients as OpenCV takes them (1 x 5).
 cv::Matx33d camera_matrix(const PinholeCamera& camera);
+cv::Mat distortion_coefficients(const PinholeCamera& camera);
 
 // The camera frame of a sensor pose (columns: the camera's x, y, z axes in world coordinates).
 Eigen::Matrix3d camera_axes(const SensorPose& pose);
