@@ -31,17 +31,16 @@ struct AgentFlags {
   std::string clock = "lockstep";
   std::string policy;  // overrides the scenario's policy of systems with positioning: rl
   std::string security;  // DDS-Security directory (deploy/security/make-keys.sh), or empty
+  ScenarioLimits limits;
 };
 
 inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
-  app.add_option("--scenario", f.scenario, "Scenario YAML file (docs/scenarios.md)")->required()->check(CLI::ExistingFile);
+  argus::add_scenario_flag(app, f.scenario);
   app.add_option("--system", f.system, "System of the scenario to run")->required();
-  app.add_option("--seed", f.seed, "Random seed of the run; default: the scenario's")->each([&](const std::string&) { f.seed_given = true; });
-  app.add_option("--domain", f.domain, "DDS domain id, 0..232; every agent of a run uses the same")->check(CLI::Range(0, 232));
-  app.add_option("--profile", f.profile, "Fast DDS XML profile file (deploy/dds/*.xml) with participant profile 'argus'")
-      ->check(CLI::ExistingFile);
-  app.add_option("--log-level", f.log_level, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  argus::add_seed_flag(app, f.seed, "Random seed of the run; default: the scenario's")->each([&](const std::string&) { f.seed_given = true; });
+  argus::add_domain_flag(app, f.domain, "every agent of a run uses the same");
+  argus::add_profile_flag(app, f.profile);
+  argus::add_log_level_flag(app, f.log_level);
   app.add_option("--timeout", f.timeout_s, "Seconds to wait for a peer, at start-up and for each round")
       ->check(CLI::PositiveNumber);
   app.add_option("--clock", f.clock,
@@ -56,6 +55,7 @@ inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
                  "own certificate there and may publish only what its permissions grant (docs/security.md); every "
                  "agent of a run needs it, or none")
       ->check(CLI::ExistingDirectory);
+  add_limits_flag(app, f.limits);
 }
 
 // SIGINT and SIGTERM ask the agent to stop: a thread of its own takes them (they are blocked
@@ -98,7 +98,7 @@ int run_agent(const std::string& name, const AgentFlags& flags, Body body) {
   return guarded_main(
       *log,
       [&] {
-        Scenario scenario = load_scenario(flags.scenario);
+        Scenario scenario = load_scenario(flags.scenario, flags.limits);
         if (!flags.policy.empty()) override_policy(scenario, flags.policy);
         scenario.system(flags.system);
         body(scenario, config_from(flags, scenario), *log);

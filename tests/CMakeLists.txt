@@ -157,6 +157,15 @@ add_test(NAME argus_optimize_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_optimize_test.sh
                  $<TARGET_FILE:argus-optimize> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(argus_optimize_cli PROPERTIES TIMEOUT 300)
+# Strict inputs from outside (docs/scenarios.md, "Limits and strict reading"): 500 mutated
+# scenarios and command lines, each run with finite outputs or refused with exit 2 and nothing
+# written, none hanging. Debian's python3, standard library only.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME scenario_fuzz
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.py
+                 --sim $<TARGET_FILE:argus-sim> --scenarios ${PROJECT_SOURCE_DIR}/deploy/scenarios
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/scenario_fuzz --cases 500 --seed 1 --timeout 60 --jobs 2)
+set_tests_properties(scenario_fuzz PROPERTIES TIMEOUT 900)
 if(ARGUS_WITH_DDS)
   add_test(NAME argus_train_cli
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_train_test.sh

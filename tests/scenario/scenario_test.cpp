@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <tuple>
 #include <sstream>
 
 namespace argus {
@@ -66,7 +67,7 @@ TEST(Scenario, WrongTypeIsReported) {
 TEST(Scenario, NegativeSpeedIsReported) {
   const std::string e = error_of(with("dynamics: {max_speed: 0.2, max_rot_speed: pi/2}",
                                       "dynamics: {max_speed: -0.2, max_rot_speed: pi/2}"));
-  EXPECT_NE(e.find("systems[1].dynamics.max_speed: must be >= 0 (got -0.2)"), std::string::npos) << e;
+  EXPECT_NE(e.find("systems[1].dynamics.max_speed: must be in [0, 1000] (got -0.2)"), std::string::npos) << e;
 }
 
 TEST(Scenario, FusionSubsetLargerThanTheSensorSet) {
@@ -239,7 +240,7 @@ TEST(Scenario, SeedTwoKeysAreValidated) {
                 .find("unknown referee rule 'at-least-two'"),
             std::string::npos);
   EXPECT_NE(error(bakhtari_with("reference_distance: 0.4", "reference_distance: -0.4"))
-                .find("sensor_models.camera.reference_distance: must be a finite number > 0"),
+                .find("sensor_models.camera.reference_distance: must be in [0.001, 1000]"),
             std::string::npos);
   EXPECT_NE(error(bakhtari_with("z_range: [0.0, 0.15]\n    path: {type: straight, from: [0.45",
                                 "z_range: [0.15, 0.0]\n    path: {type: straight, from: [0.45"))
@@ -321,6 +322,119 @@ TEST(Scenario, FusionAndFaultsAreReadAndValidated) {
   EXPECT_FALSE(parse_scenario(shipped_text() + "fusion: {measurements: cartesian}\n", "c.yaml").fusion.range_bearing);
   EXPECT_NE(error_of(shipped_text() + "fusion: {measurements: polar}\n").find("fusion.measurements: unknown way"),
             std::string::npos);
+}
+
+// Issue 18's list of scenarios that hung or ran with NaN: each is refused before it runs, with
+// the key that asks for too much.
+TEST(ScenarioLimitsTest, WorkBeyondTheLimitsIsRefusedBeforeItRuns) {
+  const auto refused = [](const std::string& yaml, const std::string& key) {
+    const std::string e = error_of(yaml);
+    EXPECT_NE(e.find(key), std::string::npos) << e;
+    EXPECT_NE(e.find("--limits-scale"), std::string::npos) << "says how to raise it: " << e;
+  };
+  refused(with("  lead_time: 0.0", "  lead_time: 1e6"), "overhead.rate, overhead.lead_time");
+  refused(with("  speed: 0.2 ", "  speed: 1e-6 "), "dispatch.demands, dispatch.delta");
+  refused(with("  delta: 0.6 ", "  delta: 1e-4 "), "dispatch.demands, dispatch.delta");
+  refused(with("  first_demand: 0.6 ", "  first_demand: 0.6\n  demands: 100000\n "), "dispatch.demands");
+  refused(with("  positions: 32 ", "  positions: 100000\n  refinements: 200\n "), "dispatch.positions");
+  // k = 16 of 32 sensors on 32 different rails: C(32, 16) = 6e8 subsets per instant for v_p;
+  // on one rail they are interchangeable, and v_p has one subset to position.
+  const auto cell_of_32 = [](bool different_rails) {
+    std::string sensors = "sensors:\n";
+    for (int i = 0; i < 32; ++i)
+      sensors += "  - {id: T" + std::to_string(i) + ", model: proximity, rail: {from: [0.0, 0.0], to: [1.0, " +
+                 std::to_string(different_rails ? i / 100.0 : 0.0) + "]}, pan: [0, pi], initial: {position: 0.5, "
+                 "alpha: 1.5}, dynamics: {max_speed: 0.1, max_rot_speed: 1}}\n";
+    std::string text = with("  k: 3 ", "  k: 16 ");
+    const size_t from = text.find("sensors:\n"), to = text.find("# Seed 001 Table 1");
+    return text.replace(from, to - from, sensors + "\n");
+  };
+  refused(cell_of_32(true), "dispatch.k, sensors");
+  EXPECT_NO_THROW(parse_scenario(cell_of_32(false), "alike.yaml"));
+}
+
+TEST(ScenarioLimitsTest, LimitsScaleRaisesTheLimits) {
+  const std::string big = with("  speed: 0.2 ", "  speed: 0.0005 ");  // 2359 s of path: 47 000 frames, 3 931 instants
+  EXPECT_NO_THROW(parse_scenario(big, "big.yaml"));
+  std::string both = with("  rate: 20 ", "  rate: 1000 ");
+  both.replace(both.find("  speed: 0.2 "), 13, "  speed: 0.0005 ");
+  EXPECT_THROW(parse_scenario(both, "both.yaml"), ScenarioError);  // 2.4e6 frames
+  ScenarioLimits raised;
+  raised.scale = 10.0;
+  EXPECT_NO_THROW(parse_scenario(both, "both.yaml", raised));
+}
+
+TEST(ScenarioLimitsTest, HugeAndTinyValuesAreRefused) {
+  for (const auto& [from, to, key] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"  noise_sigma: 0.02 ", "  noise_sigma: 1e308 ", "overhead.noise_sigma"},
+           {"  initial_velocity_sigma: 0.5", "  initial_velocity_sigma: 1e308", "tracker.initial_velocity_sigma"},
+           {"    c: 8.0e-5", "    c: 1e308", "sensor_models.proximity.c"},
+           {"    d: 50", "    d: 1e308", "sensor_models.proximity.d"},
+           {"    a: 2.5e-5", "    a: 1e-300", "sensor_models.proximity.a"},
+           {"  rate: 20 ", "  rate: 1e6 ", "overhead.rate"},
+           {"  max: [1.0, 0.875]", "  max: [1e300, 0.875]", "workspace.max"},
+       }) {
+    const std::string e = error_of(with(from, to));
+    EXPECT_NE(e.find(key), std::string::npos) << from << " -> " << e;
+  }
+  const auto sensor = with("    initial: {position: 0.25, alpha: 1.8925469}",
+                           "    rotation_offset: [1e6, 0]\n    initial: {position: 0.25, alpha: 1.8925469}");
+  EXPECT_NE(error_of(sensor).find("sensors[0].rotation_offset: longer than the workspace's diagonal"), std::string::npos);
+  EXPECT_NE(error_of(shipped_text() + "faults:\n  - {sensor: S1, kind: bias, from: 0, offset: [1e5, 0]}\n")
+                .find("faults[0].offset"),
+            std::string::npos);
+  EXPECT_NE(error_of(shipped_text() + "fusion: {interval_sigmas: 1e300}\n").find("fusion.interval_sigmas"), std::string::npos);
+  const std::string camera = with("sensor_models:\n", "sensor_models:\n  cam:\n    type: camera\n    reference_distance: 1e308\n");
+  EXPECT_NE(error_of(camera).find("sensor_models.cam.reference_distance"), std::string::npos);
+}
+
+TEST(ScenarioLimitsTest, DuplicateKeysAndSecondDocumentsAreRefused) {
+  const std::string twice = error_of(with("seed: 1\n", "seed: 1\nseed: 2\n"));
+  EXPECT_NE(twice.find("bad.yaml:7: seed: duplicate key"), std::string::npos) << twice;
+  const std::string nested = error_of(with("  k: 3 ", "  k: 3\n  k: 2\n "));
+  EXPECT_NE(nested.find("dispatch.k: duplicate key"), std::string::npos) << nested;
+  const std::string second = error_of(shipped_text() + "---\nname: other\n");
+  EXPECT_NE(second.find("a second YAML document"), std::string::npos) << second;
+}
+
+TEST(ScenarioLimitsTest, PathsThatLeaveTheWorkspaceAreRefused) {
+  // Three points inside a 1 x 0.875 cell, the arc through them reaching y = 2.
+  const std::string arc = with("  type: straight\n  from: [0.0, 0.75]\n  to: [1.0, 0.125]",
+                               "  type: parabola\n  from: [0.0, 0.1]\n  through: [0.1, 0.8]\n  to: [1.0, 0.1]");
+  const std::string e = error_of(arc);
+  EXPECT_NE(e.find("trajectory: the path leaves the workspace"), std::string::npos) << e;
+}
+
+TEST(ScenarioLimitsTest, NamesThatCannotBeFileNamesAreRefused) {
+  EXPECT_NE(error_of(with("  - name: fast\n", "  - name: scenario.yaml\n")).find("system name 'scenario.yaml'"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("  - name: fast\n", "  - name: " + std::string(300, 'x') + "\n")).find("300 characters"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("policy: ../policies/naish2001-slow.json", "policy: ''")).find("policy: must name a policy file"),
+            std::string::npos);
+}
+
+TEST(ScenarioLimitsTest, OnlyARegularFileIsRead) {
+  for (const char* special : {"/dev/zero", "/dev/null", "/tmp"}) {
+    try {
+      load_scenario(special);
+      ADD_FAILURE() << special << " was read";
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ScenarioLimitsTest, DemandInstantsPastThePathFindTheObjectStoppedAtItsEnd) {
+  const Scenario s = parse_scenario(with("  first_demand: 0.6 ", "  first_demand: 0.6\n  demands: 50\n "), "long.yaml");
+  const std::vector<double> times = demand_times(s);
+  ASSERT_EQ(times.size(), 50u);
+  EXPECT_GT(times.back(), s.trajectory.duration());
+  for (double t : times) {
+    const Vec3 p = object_position(s, t);
+    EXPECT_TRUE(p.x() >= -1e-9 && p.x() <= 1.0 + 1e-9 && p.y() >= -1e-9 && p.y() <= 0.875 + 1e-9) << t;
+  }
+  EXPECT_TRUE(object_position(s, times.back()).isApprox(Vec3(1.0, 0.125, 0.0)));
 }
 
 }  // namespace

@@ -53,9 +53,9 @@ int main(int argc, char** argv) {
   int domain = 90, samples = 2000;
   bool is_pong = false;
   std::string profile;
-  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
+  argus::add_domain_flag(app, domain, "the ping and the pong use the same");
   app.add_option("--samples", samples, "Round trips to time")->check(CLI::PositiveNumber);
-  app.add_option("--profile", profile, "Fast DDS XML profile file");
+  argus::add_profile_flag(app, profile);
   app.add_flag("--pong", is_pong, "Run as the echoing side");
   if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   if (is_pong) return pong(domain, profile);

@@ -32,14 +32,11 @@ struct CalibrateFlags {
 };
 
 void add_flags(CLI::App& app, CalibrateFlags& flags) {
-  app.add_option("--scenario", flags.scenario, "Scenario YAML file with a camera sensor (its pinhole and model)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  argus::add_scenario_flag(app, flags.scenario, "Scenario YAML file with a camera sensor (its pinhole and model)");
   app.add_option("--views", flags.views, "Checkerboard views to calibrate from")->check(CLI::Range(3, 200));
   app.add_option("--runs", flags.runs, "Noisy marker renders per surveyed view")->check(CLI::Range(10, 100000));
-  app.add_option("--seed", flags.seed, "Seed of the board poses and the pixel noise");
-  app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  argus::add_seed_flag(app, flags.seed, "Seed of the board poses and the pixel noise");
+  argus::add_log_level_flag(app, flags.log_level);
 }
 
 // The scenario's first camera sensor.

@@ -51,6 +51,7 @@ struct LaunchFlags {
   std::string discovery_server_exe = "fast-discovery-server";
   std::optional<int> restarts;  // per agent; default: kDefaultRealTimeRestarts in real time, none in lockstep
   std::string security;          // deploy/security/make-keys.sh's directory, or empty
+  argus::ScenarioLimits limits;  // passed on to every agent
 };
 
 // With DDS-Security, agents started together sometimes never finish authenticating one pair
@@ -111,6 +112,10 @@ std::vector<std::string> agent_args(const std::string& exe, const LaunchFlags& f
   if (!f.security.empty()) {
     a.push_back("--security");
     a.push_back(f.security);
+  }
+  if (f.limits.scale != 1.0) {
+    a.push_back("--limits-scale");
+    a.push_back(std::to_string(f.limits.scale));
   }
   return a;
 }
@@ -181,18 +186,17 @@ int main(int argc, char** argv) {
                "Example: argus-launch --scenario deploy/scenarios/naish2001-straight.yaml --out runs/cluster --domain 7"};
   argus::standard_cli(app);
   LaunchFlags f;
-  app.add_option("--scenario", f.scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  argus::add_scenario_flag(app, f.scenario);
   app.add_option("--out", f.out, "Output directory; one sub-directory per system")->required();
   app.add_option("--system", f.systems, "Run only this system (repeatable); default: every system");
-  app.add_option("--seed", f.seed, "Random seed; default: the scenario's");
+  argus::add_seed_flag(app, f.seed, "Random seed; default: the scenario's");
   app.add_option("--clock", f.clock,
                  "lockstep: simulated time, each round waits for its decision (results equal argus-sim's); "
                  "realtime: wall clock, late proposals are left out and a lost sensor agent does not stop the run")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
-  app.add_option("--domain", f.domain, "DDS domain id, 0..232; use a different one per concurrent run")->check(CLI::Range(0, 232));
-  app.add_option("--profile", f.profile, "Fast DDS XML profile file for every agent (deploy/dds/)")->check(CLI::ExistingFile);
-  app.add_option("--log-level", f.log_level, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  argus::add_domain_flag(app, f.domain, "use a different one per concurrent run");
+  argus::add_profile_flag(app, f.profile);
+  argus::add_log_level_flag(app, f.log_level);
   app.add_option("--timeout", f.timeout_s, "Seconds an agent waits for a peer, at start-up and per round")->check(CLI::PositiveNumber);
   app.add_option("--bin-dir", f.bin_dir, "Directory holding the agent executables (argus-world, argus-tracker, ...)");
   app.add_option("--policy", f.policy, "Learned policy file (argus-train) for systems with positioning: rl, passed to every agent")
@@ -215,6 +219,7 @@ int main(int argc, char** argv) {
                  "authenticates with its own certificate there and may publish only what its permissions grant "
                  "(docs/security.md). Agents then start a second apart")
       ->check(CLI::ExistingDirectory);
+  argus::add_limits_flag(app, f.limits);
   app.add_option("--discovery-server-exe", f.discovery_server_exe,
                  "The discovery server executable, looked up on the PATH (Debian's fastdds-tools)");
   if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
@@ -226,7 +231,7 @@ int main(int argc, char** argv) {
   return argus::guarded_main(
       *log,
       [&] {
-        argus::Scenario scenario = argus::load_scenario(f.scenario);
+        argus::Scenario scenario = argus::load_scenario(f.scenario, f.limits);
         if (!f.policy.empty()) argus::override_policy(scenario, f.policy);
         std::vector<std::string> systems = f.systems;
         if (systems.empty())
@@ -235,6 +240,7 @@ int main(int argc, char** argv) {
           const argus::SystemSpec& spec = scenario.system(s);
           if (spec.positioning == argus::Positioning::kLearned) argus::load_rail_policy(spec.policy);
         }
+        if (!f.print_commands) argus::prepare_output_dir(f.out);
         const std::uint64_t seed = f.seed.value_or(scenario.seed);
         const std::string bin = f.bin_dir.empty() ? default_bin_dir() : f.bin_dir;
         std::optional<ServerCommand> server;

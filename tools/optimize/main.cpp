@@ -6,6 +6,7 @@
 #include "argus/app/exit_status.hpp"
 #include "argus/optimize/initial_configuration.hpp"
 #include "argus/scenario/yaml_field.hpp"
+#include "argus/sim/output.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
   options.initial_size = 0.1;
   options.tolerance = 1e-4;
   options.max_evaluations = 3000;
-  app.add_option("--scenario", scenario_file, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  argus::add_scenario_flag(app, scenario_file);
   app.add_option("--trajectory", trajectories,
                  "FILE:PROBABILITY, repeatable: optimise over these scenarios' trajectories weighted by probability "
                  "(they must sum to 1); default: the scenario's own trajectory");
@@ -39,13 +40,12 @@ int main(int argc, char** argv) {
                  "in scenario FILE (a configuration found before, say for another trajectory or a faster system); "
                  "besides the given configuration and its mirror image");
   app.add_option("--out", out, "Scenario file to write, with the optimised initial poses")->required();
-  app.add_option("--seed", seed,
+  argus::add_seed_flag(app, seed,
                  "Seed of the simulations' observation noise (the search is deterministic for it); default: the scenario's");
   app.add_option("--max-evaluations", options.max_evaluations, "Simulations at most")->check(CLI::PositiveNumber);
   app.add_option("--initial-size", options.initial_size, "Edge of the initial polyhedron (m and rad)")->check(CLI::PositiveNumber);
   app.add_option("--tolerance", options.tolerance, "Stop when the flexible tolerance falls below this")->check(CLI::PositiveNumber);
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  argus::add_log_level_flag(app, log_level);
   if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   auto log = spdlog::stderr_color_mt("argus-optimize");
   log->set_level(spdlog::level::from_str(log_level));
@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
       *log,
       [&] {
         const argus::Scenario scenario = argus::load_scenario(scenario_file);
+        argus::prepare_output_file(out);
         argus::InitialConfigurationProblem problem{&scenario, system, {}, seed.value_or(scenario.seed)};
         for (const std::string& t : trajectories) problem.trajectories.push_back(argus::weighted_trajectory(t));
         if (const std::string why = problem.violation(); !why.empty()) throw argus::ScenarioError(why);

@@ -135,15 +135,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // --log-level after the subcommand too
   std::string log_level = "info";
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  argus::add_log_level_flag(app, log_level);
 
   ExhaustiveFlags ex;
   CLI::App* exhaustive = app.add_subcommand(
       "exhaustive", "Seed 002's agents and IDDFS judge against an exhaustive oracle (n = 2, 3; m = 2, 3)");
   exhaustive->add_option("--instances", ex.instances, "Number of random instances (cycling n = 2, 3 and m = 2, 3)")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  exhaustive->add_option("--seed", ex.seed, "Seed of the first instance; instance i uses seed + i")->capture_default_str();
+  argus::add_seed_flag(*exhaustive, ex.seed, "Seed of the first instance; instance i uses seed + i")->capture_default_str();
   exhaustive->add_option("--positions", ex.positions, "Rail positions per feasible region, for agents and oracle alike")
       ->check(CLI::Range(2, 16))->capture_default_str();
 
@@ -154,7 +153,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024))->capture_default_str();
   at_size->add_option("--instances", at.instances, "Random cases per size; case i uses seed + i")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  at_size->add_option("--seed", at.seed, "Seed of the first case")->capture_default_str();
+  argus::add_seed_flag(*at_size, at.seed, "Seed of the first case")->capture_default_str();
   at_size->add_option("--instants", at.instants, "Demand instants of the horizon (m)")->check(CLI::Range(1, 8))->capture_default_str();
   at_size->add_option("--k", at.k, "At most k sensors per instant")->check(CLI::Range(1, 64))->capture_default_str();
   at_size->add_option("--budget-ms", at.budget_ms, "Wall-clock budget of the judge and of the IDDFS, ms")

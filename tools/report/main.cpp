@@ -82,8 +82,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-camera-images", no_camera_images,
                "Skip the camera images (each camera's frame at the snapshot instants, the detected ellipse drawn on it)");
   app.add_option("--python", python, "Python with matplotlib (Debian's python3-matplotlib)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  argus::add_log_level_flag(app, log_level);
   if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   auto log = spdlog::stderr_color_mt("argus-report");
   log->set_level(spdlog::level::from_str(log_level));

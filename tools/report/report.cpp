@@ -6,6 +6,7 @@
 #include "argus/sim/output.hpp"
 #include "argus/vision/camera_view.hpp"
 
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -88,7 +89,9 @@ SystemRun load_system(const fs::path& dir, const std::string& name) {
 }  // namespace
 
 RunDirectory load_run(const fs::path& dir) {
-  RunDirectory run{dir, load_scenario((dir / "scenario.yaml").string()), {}};
+  // A run that was made is reported whatever its size (it may have run with --limits-scale).
+  const ScenarioLimits any_size{std::numeric_limits<double>::infinity()};
+  RunDirectory run{dir, load_scenario((dir / "scenario.yaml").string(), any_size), {}};
   for (const SystemSpec& system : run.scenario.systems)
     if (fs::exists(dir / system.name / "demands.csv")) run.systems.push_back(load_system(dir / system.name, system.name));
   if (run.systems.empty()) throw ArgusError(dir.string() + ": no system of " + run.scenario.name + " has results here");

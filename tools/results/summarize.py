@@ -39,7 +39,9 @@ def load(runs: Path, scenario: str):
 
 
 def mean(values):
-    return statistics.fmean(values)
+    # Errors over no fused instant are null in summary.json: they take no part in a mean.
+    present = [v for v in values if v is not None]
+    return statistics.fmean(present) if present else float("nan")
 
 
 def row(name, speeds, paper, runs):

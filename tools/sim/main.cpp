@@ -27,19 +27,19 @@ struct SimFlags {
   std::optional<std::uint64_t> seed;
   std::string log_level = "info";
   std::string policy;
+  argus::ScenarioLimits limits;
 };
 
 void add_flags(CLI::App& app, SimFlags& flags) {
-  app.add_option("--scenario", flags.scenario, "Scenario YAML file (see docs/scenarios.md)")
-      ->required()->check(CLI::ExistingFile);
+  argus::add_scenario_flag(app, flags.scenario);
   app.add_option("--out", flags.out, "Output directory; one sub-directory per system is (re)written")->required();
   app.add_option("--system", flags.systems, "Run only this system (repeatable); default: every system");
-  app.add_option("--seed", flags.seed, "Random seed of the observation noise; default: the scenario's seed");
-  app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  argus::add_seed_flag(app, flags.seed, "Random seed of the observation noise; default: the scenario's seed");
+  argus::add_log_level_flag(app, flags.log_level);
   app.add_option("--policy", flags.policy,
                  "Learned policy file (argus-train) for every system with positioning: rl, instead of the scenario's")
       ->check(CLI::ExistingFile);
+  argus::add_limits_flag(app, flags.limits);
 }
 
 }  // namespace
@@ -57,8 +57,11 @@ int main(int argc, char** argv) {
   return argus::guarded_main(
       *log,
       [&] {
-        argus::Scenario scenario = argus::load_scenario(flags.scenario);
+        argus::Scenario scenario = argus::load_scenario(flags.scenario, flags.limits);
         if (!flags.policy.empty()) argus::override_policy(scenario, flags.policy);
+        // Every refusal before the run: nothing is written when one comes.
+        for (const std::string& system : flags.systems) scenario.system(system);
+        argus::prepare_output_dir(flags.out);
         const std::uint64_t seed = flags.seed.value_or(scenario.seed);
         log->info("scenario {} ({} sensors, {} systems), seed {}", scenario.name, scenario.sensors.size(),
                   scenario.systems.size(), seed);

@@ -31,19 +31,17 @@ struct CheckFlags {
 };
 
 void add_flags(CLI::App& app, CheckFlags& flags) {
-  app.add_option("--scenario", flags.scenario, "Scenario YAML file: its tracker, overhead camera and trajectory")
-      ->required()->check(CLI::ExistingFile);
+  argus::add_scenario_flag(app, flags.scenario, "Scenario YAML file: its tracker, overhead camera and trajectory");
   app.add_option("--runs", flags.study.runs, "Monte Carlo runs per path")->check(CLI::Range(10, 100000));
   app.add_option("--lead", flags.study.lead, "Prediction lead, s (the demand interval is usual)")->check(CLI::PositiveNumber);
-  app.add_option("--seed", flags.study.seed, "Seed of the simulated camera noise");
+  argus::add_seed_flag(app, flags.study.seed, "Seed of the simulated camera noise");
   app.add_option("--model", flags.model, "Override tracker.model")
       ->check(CLI::IsMember({"constant-velocity", "constant-acceleration"}));
   app.add_option("--process-noise", flags.process_noise, "Override tracker.process_noise")->check(CLI::NonNegativeNumber);
   app.add_option("--manoeuvre-noise", flags.manoeuvre_noise, "Override tracker.manoeuvre_noise (0: one mode)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--mode-sojourn", flags.mode_sojourn, "Override tracker.mode_sojourn, s")->check(CLI::PositiveNumber);
-  app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  argus::add_log_level_flag(app, flags.log_level);
 }
 
 std::vector<std::pair<std::string, argus::PathFunction>> test_paths(const argus::Scenario& s) {

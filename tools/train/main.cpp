@@ -6,6 +6,7 @@
 #include "argus/app/exit_status.hpp"
 #include "argus/learn/training.hpp"
 #include "argus/scenario/yaml_field.hpp"
+#include "argus/sim/output.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -37,13 +38,12 @@ int main(int argc, char** argv) {
   argus::standard_cli(app);
   std::string scenario_file, system, out, curve, reward = "cumulative", log_level = "info";
   argus::TrainingOptions options;
-  app.add_option("--scenario", scenario_file, "Scenario YAML file; its trajectory is the expected one")
-      ->required()->check(CLI::ExistingFile);
+  argus::add_scenario_flag(app, scenario_file, "Scenario YAML file; its trajectory is the expected one");
   app.add_option("--system", system, "System whose sensors learn (dispatcher: heuristic; its dynamics and initial poses)")
       ->required();
   app.add_option("--episodes", options.episodes, "Training episodes (one object pass each)")->required()->check(CLI::PositiveNumber);
   app.add_option("--out", out, "Policy file to write (JSON, docs/models.md)")->required();
-  app.add_option("--seed", options.seed, "Seed of the initial weights, the noisy trajectories and the exploration");
+  argus::add_seed_flag(app, options.seed, "Seed of the initial weights, the noisy trajectories and the exploration");
   app.add_option("--noise", options.trajectory_noise, "Standard deviation of the noise on the expected path, m")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--reward", reward, "cumulative (eq 11a) or per-demand (eq 11a')")->check(CLI::IsMember({"cumulative", "per-demand"}));
@@ -53,8 +53,7 @@ int main(int argc, char** argv) {
   app.add_option("--tau", options.sarsa.tau, "Softmax temperature")->check(CLI::PositiveNumber);
   app.add_option("--hidden", options.sarsa.hidden, "Hidden units per network")->check(CLI::PositiveNumber);
   app.add_option("--curve", curve, "Also write the learning curve here (CSV: episode, TD updates, return, greedy mean v_n)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  argus::add_log_level_flag(app, log_level);
   if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   options.reward = reward == "cumulative" ? argus::RewardKind::kCumulative : argus::RewardKind::kPerDemand;
   auto log = spdlog::stderr_color_mt("argus-train");
@@ -64,6 +63,7 @@ int main(int argc, char** argv) {
     const argus::SystemSpec& spec = scenario.system(system);
     if (spec.dispatcher != argus::DispatcherKind::kHeuristic)
       throw argus::ScenarioError(scenario_file + ": systems: '" + system + "' must use dispatcher: heuristic to train positioning");
+    argus::prepare_output_file(out);
     log->info("{} / {}: {} episodes, seed {}", scenario.name, system, options.episodes, options.seed);
     const auto started = std::chrono::steady_clock::now();
     const auto progress = [&](const argus::EpisodeReport& r) {

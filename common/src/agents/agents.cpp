@@ -95,7 +95,7 @@ void WorldAgent::schedule_step() {
   const bool demand_due = t_dem - t < kSameInstant;
   if (observation_due) {
     const int d = scenario_.dimension;
-    Vec3 z = scenario_.trajectory.position(t);
+    Vec3 z = object_position(scenario_, t);
     if (!scenario_.overhead.noise_free)
       for (int i = 0; i < d; ++i) z(i) += scenario_.overhead.noise_sigma * noise_.next();
     unsent_observation_ = z;
@@ -195,7 +195,7 @@ void WorldAgent::service(size_t demand) {
   DemandRecord record;
   record.demand = static_cast<int>(demand);
   record.time = now_;
-  record.truth = scenario_.trajectory.position(now_);
+  record.truth = object_position(scenario_, now_);
   record.planned = to_point(slot.planned.mean);
   record.assigned = plan_->fusion_subset;
   const size_t k = scenario_.dispatch.k;
@@ -287,7 +287,7 @@ void WorldAgent::record_missed(size_t demand) {
   DemandRecord record;
   record.demand = static_cast<int>(demand);
   record.time = now_;
-  record.truth = scenario_.trajectory.position(now_);
+  record.truth = object_position(scenario_, now_);
   record.planned = record.truth;
   const Demand truth = cell_.demand_at(record.truth, now_);
   record.v_p = record.v_p_true = best_possible_visibility(cell_, scenario_.dispatch.k, truth, scenario_.dispatch.search);

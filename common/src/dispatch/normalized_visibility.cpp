@@ -233,6 +233,26 @@ class ClassSequenceSearch {
 
 }  // namespace
 
+// The distinct class sequences of length k among the index-increasing subsequences of the
+// class list: the leaves ClassSequenceSearch may visit. The standard count of distinct
+// subsequences: a sensor of class c ends count[j - 1] sequences of length j, of which those
+// its class's previous sensor already ended (the counts before that sensor) are not new.
+// Doubles: the count is only compared with a limit, and C(64, 32) ~ 1.8e18 fits.
+double best_possible_search_size(const SensorCell& cell, size_t k) {
+  std::vector<size_t> firsts;
+  const std::vector<size_t> class_of = interchangeable_classes(cell, firsts);
+  k = std::min(k, cell.size());
+  std::vector<double> count(k + 1, 0.0);
+  count[0] = 1.0;
+  std::vector<std::vector<double>> before_previous(firsts.size(), std::vector<double>(k + 1, 0.0));
+  for (size_t c : class_of) {
+    const std::vector<double> before = count;
+    for (size_t j = 1; j <= k; ++j) count[j] += before[j - 1] - before_previous[c][j - 1];
+    before_previous[c] = before;
+  }
+  return count[k];
+}
+
 BestPossible best_possible_visibility_by_enumeration(const SensorCell& cell, size_t k, const Demand& demand,
                                                      const PoseSearchOptions& options) {
   const size_t n = cell.size();

@@ -29,48 +29,7 @@ int positive_int(const json& j, const std::string& key, const std::string& path)
   return v.get<int>();
 }
 
-}  // namespace
-
-void save_policy(const Policy& policy, const std::string& path) {
-  json j;
-  j["format"] = "argus-policy";
-  j["argus"] = {{"version", version()}, {"commit", commit()}};  // which build trained it
-  j["version"] = kPolicyVersion;
-  j["encoding"] = kPolicyEncoding;
-  j["inputs"] = policy.q.inputs();
-  j["hidden"] = policy.q.hidden();
-  json actions = json::array();
-  for (int a = 0; a < policy.actions.size(); ++a) actions.push_back(policy.actions.name(a));
-  j["actions"] = actions;
-  j["axes"] = policy.actions.axes;
-  json networks = json::array();
-  for (const ActionNetwork& n : policy.q.networks())
-    networks.push_back(std::vector<double>(n.weights().data(), n.weights().data() + n.weights().size()));
-  j["networks"] = networks;
-  const TrainingRecord& t = policy.trained;
-  j["trained"] = {{"scenario", t.scenario}, {"system", t.system}, {"episodes", t.episodes}, {"updates", t.updates},
-                  {"seed", t.seed}, {"eta", t.sarsa.eta}, {"gamma", t.sarsa.gamma}, {"lambda", t.sarsa.lambda},
-                  {"tau", t.sarsa.tau}, {"reward", t.reward}};
-  const std::filesystem::path target(path);
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream out(partial);
-    out << j.dump(1) << "\n";
-    if (!out.flush()) throw PolicyError(path + ": cannot write");
-  }
-  std::filesystem::rename(partial, target);
-}
-
-Policy load_policy(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw PolicyError(path + ": cannot open policy file");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::exception& e) {
-    throw PolicyError(path + ": not valid JSON: " + e.what());
-  }
+Policy read_policy(const json& j, const std::string& path) {
   if (!j.is_object() || j.value("format", "") != "argus-policy") bad(path, "format", "not an argus-policy file");
   const json& version = field(j, "version", path);
   if (!version.is_number_integer() || version.get<int>() != kPolicyVersion)
@@ -110,6 +69,61 @@ Policy load_policy(const std::string& path) {
     p.trained.reward = t.value("reward", "");
   }
   return p;
+}
+
+}  // namespace
+
+void save_policy(const Policy& policy, const std::string& path) {
+  json j;
+  j["format"] = "argus-policy";
+  j["argus"] = {{"version", version()}, {"commit", commit()}};  // which build trained it
+  j["version"] = kPolicyVersion;
+  j["encoding"] = kPolicyEncoding;
+  j["inputs"] = policy.q.inputs();
+  j["hidden"] = policy.q.hidden();
+  json actions = json::array();
+  for (int a = 0; a < policy.actions.size(); ++a) actions.push_back(policy.actions.name(a));
+  j["actions"] = actions;
+  j["axes"] = policy.actions.axes;
+  json networks = json::array();
+  for (const ActionNetwork& n : policy.q.networks())
+    networks.push_back(std::vector<double>(n.weights().data(), n.weights().data() + n.weights().size()));
+  j["networks"] = networks;
+  const TrainingRecord& t = policy.trained;
+  j["trained"] = {{"scenario", t.scenario}, {"system", t.system}, {"episodes", t.episodes}, {"updates", t.updates},
+                  {"seed", t.seed}, {"eta", t.sarsa.eta}, {"gamma", t.sarsa.gamma}, {"lambda", t.sarsa.lambda},
+                  {"tau", t.sarsa.tau}, {"reward", t.reward}};
+  const std::filesystem::path target(path);
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+  const std::string partial = path + ".partial";
+  {
+    std::ofstream out(partial);
+    out << j.dump(1) << "\n";
+    if (!out.flush()) throw PolicyError(path + ": cannot write");
+  }
+  std::filesystem::rename(partial, target);
+}
+
+Policy load_policy(const std::string& path) {
+  if (path.empty()) throw PolicyError("policy file: no file named (an empty path)");
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw PolicyError(path + ": cannot open policy file (" +
+                      (std::filesystem::exists(path, error) ? "not a regular file" : "no such file") + ")");
+  std::ifstream in(path);
+  if (!in) throw PolicyError(path + ": cannot open policy file");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    throw PolicyError(path + ": not valid JSON: " + e.what());
+  }
+  try {
+    return read_policy(j, path);
+  } catch (const json::exception& e) {
+    // A value of the wrong JSON type somewhere the checks below do not look (nlohmann's text).
+    throw PolicyError(path + ": " + e.what());
+  }
 }
 
 Policy load_rail_policy(const std::string& path) {

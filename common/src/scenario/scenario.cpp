@@ -1,5 +1,6 @@
 #include "argus/scenario/scenario.hpp"
 
+#include "argus/dispatch/normalized_visibility.hpp"
 #include "argus/models/camera.hpp"
 #include "argus/models/proximity_sensor.hpp"
 #include "argus/scenario/yaml_field.hpp"
@@ -37,6 +38,45 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kBoundsTolerance = 1e-9;
 
+// Upper bounds of the physical constants (docs/scenarios.md, "Limits"): far beyond any real
+// cell, and low enough that squares and sums of them stay finite in the models.
+constexpr double kMaxSpeed = 1e3;           // m/s, of the object and of the sensors
+constexpr double kMinSpeed = 1e-6;          // m/s, of a path (the frames limit refuses a slow one's run)
+constexpr double kMinVariance = 1e-12;      // m^2 (1 um^2): an information of 1e12 still squares finitely
+constexpr double kMaxCoordinate = 1e4;      // m, of the workspace's corners
+constexpr double kMaxRotSpeed = 1e3;        // rad/s
+constexpr double kMaxRate = 1e4;            // overhead frames per second
+constexpr double kMaxSeconds = 1e6;         // lead time, delta, first demand, fault onset
+constexpr double kMaxModelConstant = 1e6;   // variances (m^2) and gains of the sensor models
+constexpr double kMaxTrackerNoise = 1e6;    // process noises, velocity and acceleration sigmas
+constexpr size_t kMaxNameLength = 64;
+
+std::string limit_text(double limit, const ScenarioLimits& limits) {
+  std::ostringstream out;
+  out << limit * limits.scale;
+  if (limits.scale == 1.0) out << "; --limits-scale raises it";
+  return out.str();
+}
+
+// yaml-cpp keeps the first of two equal keys and drops the second without a word: a scenario
+// edited by hand would silently run with the value the editor did not mean.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& path, const std::string& file) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) refuse_duplicate_keys(node[i], path + "[" + std::to_string(i) + "]", file);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    const std::string child = path.empty() ? key : path + "." + key;
+    if (!seen.insert(key).second)
+      throw ScenarioError(file + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + child +
+                          ": duplicate key (YAML would keep only the first)");
+    refuse_duplicate_keys(kv.second, child, file);
+  }
+}
+
 bool inside(const Scenario& s, const Vec3& p) {
   for (int i = 0; i < s.dimension; ++i)
     if (p(i) < s.workspace_min(i) - kBoundsTolerance || p(i) > s.workspace_max(i) + kBoundsTolerance) return false;
@@ -52,6 +92,21 @@ void read_workspace(const YamlField& root, Scenario& s) {
   s.workspace_max = max_field.point(s.dimension);
   for (int i = 0; i < s.dimension; ++i)
     if (!(s.workspace_max(i) > s.workspace_min(i))) max_field.fail("must exceed workspace.min on every axis");
+  for (const auto& [corner, key] : {std::pair{s.workspace_min, "min"}, std::pair{s.workspace_max, "max"}})
+    if (corner.head(s.dimension).cwiseAbs().maxCoeff() > kMaxCoordinate)
+      ws.required(key).fail("coordinates beyond +-" + std::to_string(static_cast<int>(kMaxCoordinate)) + " m");
+}
+
+double diagonal(const Scenario& s) {
+  return (s.workspace_max - s.workspace_min).head(s.dimension).norm();
+}
+
+std::string format_point(const Vec3& p, int dimension) {
+  std::ostringstream out;
+  out << "(";
+  for (int i = 0; i < dimension; ++i) out << (i ? ", " : "") << p(i);
+  out << ")";
+  return out.str();
 }
 
 void require_inside(const Scenario& s, const YamlField& field, const Vec3& p) {
@@ -62,7 +117,7 @@ void require_inside(const Scenario& s, const YamlField& field, const Vec3& p) {
 // names keys the caller reads itself. Points must lie in the workspace when `inside`.
 Trajectory read_path(const YamlField& t, const Scenario& s, bool inside, std::initializer_list<std::string_view> extra) {
   const std::string type = t.required("type").text();
-  const double speed = t.required("speed").number_above(0.0);
+  const double speed = t.required("speed").number_in(kMinSpeed, kMaxSpeed);
   auto checked_point = [&](const YamlField& f) {
     const Vec3 p = f.point(s.dimension);
     if (inside) require_inside(s, f, p);
@@ -106,7 +161,11 @@ Trajectory read_trajectory(const YamlField& root, Scenario& s) {
     if (!(n.norm() > 0.0)) normal->fail("must be a non-zero vector");
     s.target_normal = n.normalized();
   }
-  return read_path(t, s, true, {"normal"});
+  Trajectory path = read_path(t, s, true, {"normal"});
+  // A parabola is checked at its three points only; its arc may bulge out of the cell.
+  for (const Vec3& p : path.waypoints())
+    if (!inside(s, p)) t.fail("the path leaves the workspace (it passes " + format_point(p, s.dimension) + ")");
+  return path;
 }
 
 MovingObstacle read_obstacle(const YamlField& o, const Scenario& s) {
@@ -127,7 +186,7 @@ MovingObstacle read_obstacle(const YamlField& o, const Scenario& s) {
     o.required("shape").fail("unknown obstacle shape '" + kind + "' (expected " +
                              (s.dimension == 2 ? "circle" : "sphere or cylinder") + ")");
   }
-  shape.radius = o.required("radius").number_above(0.0);
+  shape.radius = o.required("radius").number_in(1e-6, 10.0 * diagonal(s));
   if (auto path = o.optional("path")) {
     if (o.optional("centre")) o.required("centre").fail("give either centre (static) or path (moving), not both");
     m.path = read_path(*path, s, false, {});
@@ -148,9 +207,10 @@ void read_overhead(const YamlField& root, Scenario& s) {
   const YamlField o = root.required("overhead");
   o.only_keys({"noise_sigma", "rate", "lead_time", "noise_free"});
   if (auto f = o.optional("noise_free")) s.overhead.noise_free = read_boolean(*f);
-  s.overhead.noise_sigma = o.required("noise_sigma").number_above(0.0);
-  if (auto f = o.optional("rate")) s.overhead.rate = f->number_above(0.0);
-  if (auto f = o.optional("lead_time")) s.overhead.lead_time = f->number_at_least(0.0);
+  // Ten workspaces wide is a camera that sees nothing; below a micrometre, none is that good.
+  s.overhead.noise_sigma = o.required("noise_sigma").number_in(1e-6, 10.0 * diagonal(s));
+  if (auto f = o.optional("rate")) s.overhead.rate = f->number_in(1e-3, kMaxRate);
+  if (auto f = o.optional("lead_time")) s.overhead.lead_time = f->number_in(0.0, kMaxSeconds);
 }
 
 void read_tracker(const YamlField& root, Scenario& s) {
@@ -166,15 +226,15 @@ void read_tracker(const YamlField& root, Scenario& s) {
     else if (model == "constant-acceleration") s.tracker.model = MotionModel::kConstantAcceleration;
     else f->fail("unknown motion model '" + model + "' (expected constant-velocity or constant-acceleration)");
   }
-  if (auto f = t->optional("process_noise")) s.tracker.process_noise = f->number_at_least(0.0);
-  if (auto f = t->optional("initial_velocity_sigma")) s.tracker.initial_velocity_sigma = f->number_above(0.0);
-  if (auto f = t->optional("initial_accel_sigma")) s.tracker.initial_accel_sigma = f->number_above(0.0);
+  if (auto f = t->optional("process_noise")) s.tracker.process_noise = f->number_in(0.0, kMaxTrackerNoise);
+  if (auto f = t->optional("initial_velocity_sigma")) s.tracker.initial_velocity_sigma = f->number_in(1e-6, kMaxTrackerNoise);
+  if (auto f = t->optional("initial_accel_sigma")) s.tracker.initial_accel_sigma = f->number_in(1e-6, kMaxTrackerNoise);
   if (auto f = t->optional("manoeuvre_noise")) {
-    s.tracker.manoeuvre_noise = f->number_at_least(0.0);
+    s.tracker.manoeuvre_noise = f->number_in(0.0, kMaxTrackerNoise);
     if (s.tracker.manoeuvre_noise > 0.0 && !(s.tracker.manoeuvre_noise > s.tracker.process_noise))
       f->fail("must exceed process_noise (" + std::to_string(s.tracker.process_noise) + "): it is the manoeuvring mode's");
   }
-  if (auto f = t->optional("mode_sojourn")) s.tracker.mode_sojourn = f->number_above(0.0);
+  if (auto f = t->optional("mode_sojourn")) s.tracker.mode_sojourn = f->number_in(1e-6, kMaxSeconds);
   if (auto f = t->optional("replan_rule")) {
     const std::string rule = f->text();
     if (rule == "either-outside") s.dispatch.replan_rule = ReplanRule::kEitherOutside;
@@ -198,8 +258,8 @@ void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
     k.fail("fusion subset size k = " + std::to_string(s.dispatch.k) + " exceeds the number of sensors n = " +
            std::to_string(sensor_count));
   s.schedule.m = static_cast<size_t>(d.required("m").integer_in(1, 64));
-  s.schedule.delta = d.required("delta").number_above(0.0);
-  if (auto f = d.optional("first_demand")) s.schedule.first_demand = f->number_at_least(0.0);
+  s.schedule.delta = d.required("delta").number_in(1e-6, kMaxSeconds);
+  if (auto f = d.optional("first_demand")) s.schedule.first_demand = f->number_in(0.0, kMaxSeconds);
   if (auto f = d.optional("demands")) s.schedule.count = static_cast<int>(f->integer_in(1, 100000));
   if (auto f = d.optional("positions")) s.dispatch.search.positions = static_cast<int>(f->integer_in(2, 100000));
   if (auto f = d.optional("refinements")) s.dispatch.search.refinements = static_cast<int>(f->integer_in(0, 200));
@@ -230,8 +290,8 @@ void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
   }
   if (auto w = d.optional("weights")) {
     w->only_keys({"w1", "w2"});
-    s.weights.w1 = w->required("w1").number_at_least(0.0);
-    s.weights.w2 = w->required("w2").number_at_least(0.0);
+    s.weights.w1 = w->required("w1").number_in(0.0, kMaxModelConstant);
+    s.weights.w2 = w->required("w2").number_in(0.0, kMaxModelConstant);
     if (s.weights.w1 + s.weights.w2 <= 0.0) w->fail("w1 + w2 must be > 0");
   }
 }
@@ -239,18 +299,20 @@ void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
 SensorModelPtr read_proximity(const YamlField& m, const Scenario& s) {
   m.only_keys({"type", "a", "b1", "b2", "r_star", "c", "d", "theta_max", "e", "f", "phi_max"});
   ProximityParams p;
-  p.a = m.required("a").number_above(0.0);
-  p.b1 = m.required("b1").number_at_least(0.0);
-  p.b2 = m.required("b2").number_at_least(0.0);
-  p.r_star = m.required("r_star").number_at_least(0.0);
-  p.c = m.required("c").number_above(0.0);
-  p.d = m.required("d").number_at_least(0.0);
+  auto variance = [&](const char* key) { return m.required(key).number_in(kMinVariance, kMaxModelConstant); };
+  auto gain = [&](const char* key) { return m.required(key).number_in(0.0, kMaxModelConstant); };
+  p.a = variance("a");
+  p.b1 = gain("b1");
+  p.b2 = gain("b2");
+  p.r_star = m.required("r_star").number_in(0.0, 10.0 * diagonal(s));
+  p.c = variance("c");
+  p.d = gain("d");
   const YamlField theta_max = m.required("theta_max");
   p.theta_max = theta_max.angle();
   if (!(p.theta_max > 0.0 && p.theta_max <= kPi)) theta_max.fail("must be in (0, pi]");
   // Elevation constants matter in 3-D only; they default to the bearing ones.
-  p.e = m.optional("e") ? m.required("e").number_above(0.0) : p.c;
-  p.f = m.optional("f") ? m.required("f").number_at_least(0.0) : p.d;
+  p.e = m.optional("e") ? variance("e") : p.c;
+  p.f = m.optional("f") ? gain("f") : p.d;
   p.phi_max = m.optional("phi_max") ? m.required("phi_max").angle() : std::min(p.theta_max, kPi / 2);
   if (!(p.phi_max > 0.0 && p.phi_max <= kPi / 2)) m.required("phi_max").fail("must be in (0, pi/2]");
   return std::make_shared<ProximityModel>(p, s.dimension);
@@ -261,20 +323,22 @@ SensorModelPtr read_camera(const YamlField& m, const Scenario& s) {
   m.only_keys({"type", "position_variance", "reference_distance", "distance_exponent", "depth_ratio", "best_bearing",
                "bearing_gain", "max_bearing", "normal_variance", "fov", "axis_gain"});
   CameraParams p;
-  auto number = [&](const char* key, double& value) {
-    if (auto f = m.optional(key)) value = f->number();
+  // CameraParams::violation checks the lower bounds and the angles; the magnitudes here keep
+  // (d / reference_distance)^exponent and its products finite.
+  auto number = [&](const char* key, double& value, double lo = -kMaxModelConstant, double hi = kMaxModelConstant) {
+    if (auto f = m.optional(key)) value = f->number_in(lo, hi);
   };
   auto angle = [&](const char* key, double& value) {
     if (auto f = m.optional(key)) value = f->angle();
   };
-  number("position_variance", p.position_variance);
-  number("reference_distance", p.reference_distance);
-  number("distance_exponent", p.distance_exponent);
+  number("position_variance", p.position_variance, kMinVariance);
+  number("reference_distance", p.reference_distance, 1e-3, 1e3);
+  number("distance_exponent", p.distance_exponent, -kMaxModelConstant, 8.0);
   number("depth_ratio", p.depth_ratio);
   angle("best_bearing", p.best_bearing);
   number("bearing_gain", p.bearing_gain);
   angle("max_bearing", p.max_bearing);
-  number("normal_variance", p.normal_variance);
+  number("normal_variance", p.normal_variance, kMinVariance);
   angle("fov", p.fov);
   number("axis_gain", p.axis_gain);
   if (const std::string why = p.violation(); !why.empty()) {
@@ -299,10 +363,11 @@ std::map<std::string, SensorModelPtr> read_models(const YamlField& root, const S
 Dynamics read_dynamics(const YamlField& f) {
   f.only_keys({"max_speed", "max_accel", "max_rot_speed"});
   Dynamics d;
-  d.max_speed = f.required("max_speed").number_at_least(0.0);
+  d.max_speed = f.required("max_speed").number_in(0.0, kMaxSpeed);
   d.max_accel = f.optional("max_accel") ? f.required("max_accel").number_above(0.0, true) : kInf;
   d.max_rot_speed = f.required("max_rot_speed").angle();
-  if (d.max_rot_speed < 0.0) f.required("max_rot_speed").fail("must be >= 0");
+  if (d.max_rot_speed < 0.0 || d.max_rot_speed > kMaxRotSpeed)
+    f.required("max_rot_speed").fail("must be in [0, " + std::to_string(static_cast<int>(kMaxRotSpeed)) + "] rad/s");
   return d;
 }
 
@@ -321,11 +386,19 @@ RailState read_initial(const YamlField& f, const RailSensor& sensor) {
   return state;
 }
 
-std::string checked_name(const YamlField& f, const char* what) {
+// Names become file and directory names (OUT/<system>/, topic keys, certificates): letters,
+// digits, '_' and '-', 64 at most; sensor ids and scenario names may also hold '.', system
+// names not, so that no system's directory can take the place of a file such as scenario.yaml.
+std::string checked_name(const YamlField& f, const char* what, bool dots = true) {
   const std::string name = f.text();
-  static const std::regex allowed("^[A-Za-z0-9][A-Za-z0-9._-]*$");
-  if (!std::regex_match(name, allowed))
-    f.fail(std::string(what) + " '" + name + "' must start with a letter or digit and use only letters, digits, '.', '_' and '-'");
+  static const std::regex with_dots("^[A-Za-z0-9][A-Za-z0-9._-]*$");
+  static const std::regex without_dots("^[A-Za-z0-9][A-Za-z0-9_-]*$");
+  if (!std::regex_match(name, dots ? with_dots : without_dots))
+    f.fail(std::string(what) + " '" + name + "' must start with a letter or digit and use only letters, digits, " +
+           (dots ? "'.', " : "") + "'_' and '-'");
+  if (name.size() > kMaxNameLength)
+    f.fail(std::string(what) + " is " + std::to_string(name.size()) + " characters long; at most " +
+           std::to_string(kMaxNameLength));
   return name;
 }
 
@@ -379,7 +452,11 @@ SensorSpec read_sensor(const YamlField& f, const Scenario& s, const std::map<std
     sensor.tilt = tilt->angle();
     if (s.dimension == 2 && sensor.tilt != 0.0) tilt->fail("must be 0 in a planar workspace");
   }
-  if (auto offset = f.optional("rotation_offset")) sensor.rotation_offset = offset->point(s.dimension);
+  if (auto offset = f.optional("rotation_offset")) {
+    // The sensing point sits at a mount's length from the rotation axis, not outside the cell.
+    sensor.rotation_offset = offset->point(s.dimension);
+    if (sensor.rotation_offset.norm() > diagonal(s)) offset->fail("longer than the workspace's diagonal");
+  }
   if (auto pinhole = f.optional("pinhole")) {
     if (!dynamic_cast<const CameraModel*>(sensor.model.get())) pinhole->fail("only a camera has a pinhole");
     sensor.pinhole = read_pinhole(*pinhole);
@@ -399,7 +476,7 @@ void read_fusion(const YamlField& root, Scenario& s) {
     else if (method == "optimal-region") s.fusion.method = FusionMethod::kOptimalRegion;
     else m->fail("unknown fusion method '" + method + "' (expected optimal-region or information)");
   }
-  if (auto k = f->optional("interval_sigmas")) s.fusion.interval_sigmas = k->number_above(0.0);
+  if (auto k = f->optional("interval_sigmas")) s.fusion.interval_sigmas = k->number_in(1e-3, 100.0);
   if (auto p = f->optional("prior")) {
     const std::string prior = p->text();
     if (prior == "tracker") s.fusion.tracker_prior = true;
@@ -449,13 +526,14 @@ size_t sensor_named(const YamlField& f, const Scenario& s) {
 SensorFault read_fault(const YamlField& f, const Scenario& s) {
   SensorFault fault;
   fault.sensor = sensor_named(f.required("sensor"), s);
-  fault.from = f.required("from").number();
+  fault.from = f.required("from").number_in(-kMaxSeconds, kMaxSeconds);
   const YamlField kind = f.required("kind");
   const std::string k = kind.text();
   if (k == "bias") {
     f.only_keys({"sensor", "kind", "from", "offset"});
     fault.kind = FaultKind::kBias;
     fault.offset = f.required("offset").point(s.dimension);
+    if (fault.offset.norm() > 10.0 * diagonal(s)) f.required("offset").fail("longer than ten workspace diagonals");
   } else if (k == "stuck") {
     f.only_keys({"sensor", "kind", "from"});
     fault.kind = FaultKind::kStuck;
@@ -463,7 +541,7 @@ SensorFault read_fault(const YamlField& f, const Scenario& s) {
     f.only_keys({"sensor", "kind", "from", "probability", "sigma"});
     fault.kind = FaultKind::kOutliers;
     fault.probability = f.required("probability").number_in(0.0, 1.0);
-    fault.sigma = f.required("sigma").number_above(0.0);
+    fault.sigma = f.required("sigma").number_in(1e-6, 10.0 * diagonal(s));
   } else {
     kind.fail("unknown fault kind '" + k + "' (expected bias, stuck or outliers)");
   }
@@ -487,7 +565,7 @@ std::vector<RuleSpec> read_rules(const YamlField& f) {
   for (const YamlField& r : f.items()) {
     if (r.is_map()) {
       r.only_keys({"min-fused-visibility"});
-      rules.push_back({RuleKind::kMinFusedVisibility, r.required("min-fused-visibility").number_above(0.0)});
+      rules.push_back({RuleKind::kMinFusedVisibility, r.required("min-fused-visibility").number_in(1e-12, 1e12)});
       continue;
     }
     const std::string name = r.text();
@@ -548,6 +626,7 @@ void read_positioning(const YamlField& f, const Scenario& s, SystemSpec& system)
   }
   if (!policy) f.required("policy");  // says it is missing
   const std::filesystem::path file = policy->text();
+  if (file.empty()) policy->fail("must name a policy file (argus-train writes one)");
   const std::filesystem::path base = std::filesystem::path(s.source).parent_path();
   system.policy = (file.is_relative() && !base.empty() ? base / file : file).string();
 }
@@ -555,7 +634,7 @@ void read_positioning(const YamlField& f, const Scenario& s, SystemSpec& system)
 SystemSpec read_system(const YamlField& f, const Scenario& s) {
   f.only_keys({"name", "dispatcher", "dynamics", "initial", "agents", "positioning", "policy"});
   SystemSpec system;
-  system.name = checked_name(f.required("name"), "system name");
+  system.name = checked_name(f.required("name"), "system name", false);
   const YamlField dispatcher = f.required("dispatcher");
   const std::string kind = dispatcher.text();
   if (kind == "heuristic") system.dispatcher = DispatcherKind::kHeuristic;
@@ -625,18 +704,86 @@ Scenario read_scenario(const YAML::Node& document, const std::string& source) {
   return s;
 }
 
+std::string count_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// How many demand instants the schedule has (a double: it is checked against the limits
+// before any list of that length is made).
+double demand_count(const Scenario& scenario) {
+  const DemandSchedule& s = scenario.schedule;
+  if (s.count > 0) return s.count;
+  const double span = scenario.trajectory.duration() - s.first_demand;
+  // The 1e-9 s tolerance keeps an instant that lands on the path's end by rounding.
+  const double count = span < 0.0 ? 0.0 : std::floor(span / s.delta + 1e-9) + 1.0;
+  if (count <= 0.0)
+    throw ScenarioError(scenario.source + ": dispatch.first_demand: comes after the object has left its path (at " +
+                        count_text(scenario.trajectory.duration()) + " s)");
+  return count;
+}
+
+// The work the scenario asks for, against ScenarioLimits, before anything runs.
+void check_work(const Scenario& s, const ScenarioLimits& limits) {
+  auto refuse_above = [&](double value, double limit, const std::string& keys, const std::string& what) {
+    if (value > limit * limits.scale)
+      throw ScenarioError(s.source + ": " + keys + ": " + what + " " + count_text(value) + ", more than a run may (" +
+                          limit_text(limit, limits) + ")");
+  };
+  const double sensors = static_cast<double>(s.sensors.size());
+  refuse_above(sensors, ScenarioLimits::kSensors, "sensors", "lists sensors:");
+  const double instants = demand_count(s);
+  refuse_above(instants, ScenarioLimits::kDemandInstants, "dispatch.demands, dispatch.delta",
+               "asks for demand instants:");
+  const double last_instant = s.schedule.first_demand + (instants - 1.0) * s.schedule.delta;
+  const double frames = std::floor((last_instant + s.overhead.lead_time) * s.overhead.rate) + 1.0;
+  refuse_above(frames, ScenarioLimits::kFrames, "overhead.rate, overhead.lead_time",
+               "asks for overhead frames (rate x (lead_time + the last demand instant)):");
+  // Every system's cell has the same rails, pan limits and models: v_p's subsets are the same.
+  const double subsets = best_possible_search_size(make_cell(s, s.systems.front()), s.dispatch.k);
+  refuse_above(subsets, ScenarioLimits::kSubsetsPerInstant, "dispatch.k, sensors",
+               "v_p positions distinct fusion subsets of k sensors per demand instant, up to");
+  const double poses = instants * static_cast<double>(s.schedule.m) * sensors *
+                       static_cast<double>(s.dispatch.search.positions) * (1.0 + s.dispatch.search.refinements);
+  refuse_above(poses, ScenarioLimits::kPoseEvaluations, "dispatch.positions, dispatch.refinements, dispatch.m",
+               "the positioning searches evaluate poses (instants x m x sensors x positions x (1 + refinements)):");
+}
+
 }  // namespace
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name) {
-  YAML::Node document;
+std::vector<double> demand_times(const Scenario& scenario) {
+  // load_scenario has checked the count against the limits.
+  std::vector<double> times(static_cast<size_t>(demand_count(scenario)));
+  for (size_t j = 0; j < times.size(); ++j)
+    times[j] = scenario.schedule.first_demand + static_cast<double>(j) * scenario.schedule.delta;
+  return times;
+}
+
+Vec3 object_position(const Scenario& scenario, double t) {
+  return scenario.trajectory.position(std::min(t, scenario.trajectory.duration()));
+}
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name, const ScenarioLimits& limits) {
+  if (static_cast<double>(yaml_text.size()) > ScenarioLimits::kFileBytes * limits.scale)
+    throw ScenarioError(source_name + ": holds " + std::to_string(yaml_text.size()) + " bytes, more than a scenario may (" +
+                        limit_text(ScenarioLimits::kFileBytes, limits) + ")");
+  std::vector<YAML::Node> documents;
   try {
-    document = YAML::Load(yaml_text);
+    documents = YAML::LoadAll(yaml_text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  if (!document.IsMap()) throw ScenarioError(source_name + ": (top level): must be a mapping of keys to values");
+  if (documents.size() > 1)
+    throw ScenarioError(source_name + ":" + std::to_string(documents[1].Mark().line + 1) + ": a second YAML document ('---'); "
+                        "a scenario is one document");
+  if (documents.empty() || !documents.front().IsMap())
+    throw ScenarioError(source_name + ": (top level): must be a mapping of keys to values");
+  const YAML::Node& document = documents.front();
+  refuse_duplicate_keys(document, "", source_name);
   try {
     Scenario s = read_scenario(document, source_name);
+    check_work(s, limits);
     s.text = yaml_text;
     return s;
   } catch (const YAML::Exception& e) {
@@ -644,12 +791,19 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
   }
 }
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path, const ScenarioLimits& limits) {
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status)) throw ScenarioError(path + ": cannot open scenario file (no such file)");
+  if (!std::filesystem::is_regular_file(status))
+    throw ScenarioError(path + ": cannot read a scenario from it (not a regular file)");
+  if (static_cast<double>(std::filesystem::file_size(path, error)) > ScenarioLimits::kFileBytes * limits.scale)
+    throw ScenarioError(path + ": larger than a scenario may be (" + limit_text(ScenarioLimits::kFileBytes, limits) + ")");
   std::ifstream in(path);
   if (!in) throw ScenarioError(path + ": cannot open scenario file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+  return parse_scenario(text.str(), path, limits);
 }
 
 void override_policy(Scenario& scenario, const std::string& policy) {

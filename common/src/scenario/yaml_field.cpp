@@ -148,7 +148,9 @@ Vec3 YamlField::point(int dimension) const {
   if (static_cast<int>(xs.size()) != dimension)
     fail("must list " + std::to_string(dimension) + " coordinates (got " + std::to_string(xs.size()) + ")");
   Vec3 p = Vec3::Zero();
-  for (int i = 0; i < dimension; ++i) p(i) = xs[i].number();
+  // Metres: a coordinate a thousand kilometres away is a typo, and its square must stay finite.
+  constexpr double kFarthest = 1e6;
+  for (int i = 0; i < dimension; ++i) p(i) = xs[i].number_in(-kFarthest, kFarthest);
   return p;
 }
 

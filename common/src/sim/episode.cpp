@@ -14,20 +14,6 @@
 
 namespace argus {
 
-std::vector<double> demand_times(const Scenario& scenario) {
-  const DemandSchedule& s = scenario.schedule;
-  int count = s.count;
-  if (count == 0) {
-    const double span = scenario.trajectory.duration() - s.first_demand;
-    // The 1e-9 s tolerance keeps an instant that lands on the path's end by rounding.
-    count = span < 0.0 ? 0 : static_cast<int>(std::floor(span / s.delta + 1e-9)) + 1;
-  }
-  if (count <= 0) throw ArgusError(scenario.source + ": dispatch.first_demand: comes after the object has left its path");
-  std::vector<double> times(static_cast<size_t>(count));
-  for (int j = 0; j < count; ++j) times[static_cast<size_t>(j)] = s.first_demand + j * s.delta;
-  return times;
-}
-
 std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const SensorCell& cell,
                                             const DispatchOptions& options, PositioningService positioning) {
   switch (system.dispatcher) {

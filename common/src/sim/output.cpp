@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -12,8 +13,12 @@ namespace argus {
 
 namespace {
 
-// %.9g keeps visibilities (1e-3 .. 1e5) and positions to well below their noise.
+// %.9g keeps visibilities (1e-3 .. 1e5) and positions to well below their noise. A result is
+// never written with NaN or inf in it: the scenario's limits keep every value finite, and
+// should one not, the run fails before anything is written rather than leave a file no
+// reader can trust.
 std::string num(double v) {
+  if (!std::isfinite(v)) throw ArgusError("a result is not a finite number; nothing written (please report the scenario)");
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.9g", v);
   return buffer;
@@ -32,11 +37,16 @@ std::string error_cells(const std::optional<EstimationError>& e) {
   return e ? num(e->position) + ',' + maybe(e->orientation) : std::string(",");
 }
 
+// An error over the fused instants: null, not 0, when nothing was fused.
+nlohmann::ordered_json measured(const ErrorSummary& e, double value) {
+  return e.fused ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
+}
+
 nlohmann::ordered_json error_json(const ErrorSummary& e) {
   nlohmann::ordered_json j;
   j["fused"] = e.fused;
-  j["mean_e_position"] = e.mean_e_position;
-  j["max_e_position"] = e.max_e_position;
+  j["mean_e_position"] = measured(e, e.mean_e_position);
+  j["max_e_position"] = measured(e, e.max_e_position);
   j["mean_e_orientation"] = e.mean_e_orientation ? nlohmann::ordered_json(*e.mean_e_orientation) : nullptr;
   j["max_e_orientation"] = e.max_e_orientation ? nlohmann::ordered_json(*e.max_e_orientation) : nullptr;
   return j;
@@ -111,30 +121,57 @@ std::string summary_json(const EpisodeResult& result, const Scenario& scenario, 
   // Estimation errors (seed 002 eqs 20-21) of the method the scenario selects, then of both.
   const ErrorSummary& chosen = scenario.fusion.method == FusionMethod::kInformation ? s.information : s.optimal_region;
   j["fusion_method"] = to_string(scenario.fusion.method);
-  j["mean_e_position"] = chosen.mean_e_position;
-  j["max_e_position"] = chosen.max_e_position;
+  j["mean_e_position"] = measured(chosen, chosen.mean_e_position);
+  j["max_e_position"] = measured(chosen, chosen.max_e_position);
   j["errors"]["information"] = error_json(s.information);
   j["errors"]["optimal-region"] = error_json(s.optimal_region);
   return j.dump(2) + "\n";
 }
 
+void prepare_output_dir(const std::filesystem::path& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error))
+    throw InputError("--out " + out_dir.string() + ": is not a directory");
+  fs::create_directories(out_dir, error);
+  if (error) throw InputError("--out " + out_dir.string() + ": cannot create it (" + error.message() + ")");
+  // Permissions say little to root or on a read-only mount: a file made and removed says it all.
+  const fs::path probe = out_dir / ".argus-write-check";
+  if (!std::ofstream(probe)) throw InputError("--out " + out_dir.string() + ": cannot write in it");
+  fs::remove(probe, error);
+}
+
+void prepare_output_file(const std::filesystem::path& file) {
+  std::error_code error;
+  if (std::filesystem::is_directory(file, error)) throw InputError("--out " + file.string() + ": is a directory");
+  const std::filesystem::path dir = file.parent_path();
+  prepare_output_dir(dir.empty() ? std::filesystem::path(".") : dir);
+}
+
 void write_results(const std::filesystem::path& out_dir, const Scenario& scenario,
                    const std::vector<EpisodeResult>& results, std::uint64_t seed) {
   namespace fs = std::filesystem;
+  // Every file's text first: a value that cannot be written stops the run before any file is.
+  struct SystemFiles {
+    std::string system, demands, sensors, summary;
+  };
+  std::vector<SystemFiles> files;
+  for (const EpisodeResult& result : results)
+    files.push_back({result.system, demands_csv(result, scenario), sensors_csv(result, scenario),
+                     summary_json(result, scenario, scenario.system(result.system), seed)});
   fs::create_directories(out_dir);
   // The scenario beside its results, so a report or a rerun needs nothing else.
   const fs::path scenario_copy = out_dir / "scenario.yaml";
   write_file(out_dir / ".scenario.yaml.partial", scenario.text);
   fs::rename(out_dir / ".scenario.yaml.partial", scenario_copy);
-  for (const EpisodeResult& result : results) {
-    const SystemSpec& system = scenario.system(result.system);
-    const fs::path final_dir = out_dir / result.system;
-    const fs::path staging = out_dir / ("." + result.system + ".partial");
+  for (const SystemFiles& f : files) {
+    const fs::path final_dir = out_dir / f.system;
+    const fs::path staging = out_dir / ("." + f.system + ".partial");
     fs::remove_all(staging);
     fs::create_directories(staging);
-    write_file(staging / "demands.csv", demands_csv(result, scenario));
-    write_file(staging / "sensors.csv", sensors_csv(result, scenario));
-    write_file(staging / "summary.json", summary_json(result, scenario, system, seed));
+    write_file(staging / "demands.csv", f.demands);
+    write_file(staging / "sensors.csv", f.sensors);
+    write_file(staging / "summary.json", f.summary);
     fs::remove_all(final_dir);
     fs::rename(staging, final_dir);
   }
@@ -164,8 +201,9 @@ SummaryRow read_summary(const std::filesystem::path& summary_json) {
     for (auto [key, errors] : {std::pair{"information", &row.summary.information}, std::pair{"optimal-region", &row.summary.optimal_region}}) {
       const auto& e = j.at("errors").at(key);
       errors->fused = e.at("fused").get<size_t>();
-      errors->mean_e_position = e.at("mean_e_position").get<double>();
-      errors->max_e_position = e.at("max_e_position").get<double>();
+      // null when nothing was fused (the summary keeps 0 for it).
+      errors->mean_e_position = e.at("mean_e_position").is_null() ? 0.0 : e.at("mean_e_position").get<double>();
+      errors->max_e_position = e.at("max_e_position").is_null() ? 0.0 : e.at("max_e_position").get<double>();
     }
     return row;
   } catch (const nlohmann::json::exception& e) {

@@ -5,8 +5,7 @@
 //   lost (argus-launch in real time); 130 stopped by a signal.
 // Header-only: it is executable plumbing, and argus_core does not link spdlog.
 
-#include "argus/learn/policy.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/types.hpp"
 
 #include <spdlog/logger.h>
 
@@ -23,17 +22,14 @@ enum ExitStatus : int {
   kExitInterrupted = 130,
 };
 
-// Runs `body` (returning an exit status) and maps what escapes it: a ScenarioError or a
-// PolicyError is bad input, anything else a failure, or an interruption when `interrupted()`
-// says so.
+// Runs `body` (returning an exit status) and maps what escapes it: an InputError (a scenario,
+// a policy, an output path) is bad input, anything else a failure, or an interruption when
+// `interrupted()` says so.
 template <typename Body>
 int guarded_main(spdlog::logger& log, Body body, const std::function<bool()>& interrupted = [] { return false; }) {
   try {
     return body();
-  } catch (const ScenarioError& e) {
-    log.error("{}", e.what());
-    return kExitBadInput;
-  } catch (const PolicyError& e) {
+  } catch (const InputError& e) {
     log.error("{}", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -24,6 +24,13 @@ class ArgusError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Bad input from the user (a scenario, a policy, a flag, an output path): executables exit
+// with status 2 for it, and nothing has run or been written.
+class InputError : public ArgusError {
+ public:
+  using ArgusError::ArgusError;
+};
+
 // A closed interval [lo, hi].
 struct Interval {
   double lo = 0.0;

@@ -32,6 +32,10 @@ BestPossible best_possible_visibility_by_enumeration(const SensorCell& cell, siz
 BestPossible best_possible_visibility_by_search(const SensorCell& cell, size_t k, const Demand& demand,
                                                 const PoseSearchOptions& options);
 
+// How many subsets the search may position jointly per demand instant at most (its distinct
+// class sequences; pruning visits fewer): what a scenario's work limit is checked against.
+double best_possible_search_size(const SensorCell& cell, size_t k);
+
 // v_p (best_possible_visibility_by_search's value).
 double best_possible_visibility(const SensorCell& cell, size_t k, const Demand& demand,
                                 const PoseSearchOptions& options);

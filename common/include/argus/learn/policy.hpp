@@ -15,9 +15,9 @@
 
 namespace argus {
 
-class PolicyError : public ArgusError {
+class PolicyError : public InputError {
  public:
-  using ArgusError::ArgusError;
+  using InputError::InputError;
 };
 
 inline constexpr int kPolicyVersion = 1;

@@ -92,12 +92,41 @@ struct Scenario {
   const SystemSpec& system(const std::string& name) const;  // throws naming the known systems
 };
 
-// Reads and validates a scenario; throws ScenarioError "file:line: key.path: reason".
-Scenario load_scenario(const std::string& path);
-Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name);
+// The work a scenario may ask for before it is refused, checked before anything runs (docs/
+// scenarios.md, "Limits"): each keeps a mistyped value (a rate of 1e6, a speed of 1e-6, 32
+// sensors with k = 16) from running for hours or filling the memory. `scale` (the tools'
+// --limits-scale) multiplies every limit, for runs known to be that large.
+struct ScenarioLimits {
+  double scale = 1.0;
+  static constexpr double kFileBytes = 4.0 * 1024 * 1024;  // a 64-sensor cell is ~20 kB
+  static constexpr double kFrames = 1e6;                    // overhead frames: 14 h at 20 Hz
+  // 20 minutes at seed 000's 0.6 s; a 16-sensor agents cell takes ~12 ms per instant.
+  static constexpr double kDemandInstants = 2e3;
+  static constexpr double kSensors = 1024;
+  // Subsets v_p may position jointly per demand instant (best_possible_search_size).
+  static constexpr double kSubsetsPerInstant = 2e4;
+  // Poses the positioning searches may evaluate in a run: instants x m x sensors x positions x
+  // (1 + refinements).
+  static constexpr double kPoseEvaluations = 2e9;
+};
+
+// Reads and validates a scenario; throws ScenarioError "file:line: key.path: reason". Only a
+// regular file is read (a FIFO or /dev/zero would block or never end).
+Scenario load_scenario(const std::string& path, const ScenarioLimits& limits = {});
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
+                        const ScenarioLimits& limits = {});
 
 // Points every system with `positioning: rl` at `policy` (the --policy flag of the tools).
 void override_policy(Scenario& scenario, const std::string& policy);
+
+// Demand instants of the scenario: `count` if set, else every t_j on the object's path.
+// Throws ScenarioError when the first comes after the object has left its path.
+std::vector<double> demand_times(const Scenario& scenario);
+
+// Where the object is at t: on its path, coming in on the path's first tangent before t = 0
+// (the overhead camera's lead time), and stopped at the path's end after it: demand instants
+// past the end never take the object out of the cell (docs/scenarios.md).
+Vec3 object_position(const Scenario& scenario, double t);
 
 // The cell and initial states of one system of a scenario.
 SensorCell make_cell(const Scenario& scenario, const SystemSpec& system);

@@ -14,9 +14,9 @@
 
 namespace argus {
 
-class ScenarioError : public ArgusError {
+class ScenarioError : public InputError {
  public:
-  using ArgusError::ArgusError;
+  using InputError::InputError;
 };
 
 class YamlField {

@@ -101,8 +101,6 @@ struct EpisodeResult {
   EpisodeSummary summary;
 };
 
-// Demand instants of the scenario: `count` if set, else every t_j on the object's path.
-std::vector<double> demand_times(const Scenario& scenario);
 
 // Runs `system` of `scenario` with the observation noise drawn from `seed`. Every system run
 // with the same seed sees the same noisy observations (common random numbers).

@@ -21,6 +21,15 @@ std::string summary_json(const EpisodeResult& result, const Scenario& scenario, 
 // Writes the three files of every result under `out_dir`. Each system directory is written
 // beside its final name and renamed into place, so a failure never leaves a half-written
 // system directory behind.
+// Before a run, once its input is accepted: creates `out_dir` (empty) or throws InputError when
+// it cannot be a directory Argus writes in (a file stands there or on its way, it cannot be
+// made, it is not writable). A run refused for its input has not got this far: it writes nothing.
+void prepare_output_dir(const std::filesystem::path& out_dir);
+
+// The same for a file Argus will write (a policy, an optimised scenario): its directory is made
+// and checked, and the file itself must not be a directory.
+void prepare_output_file(const std::filesystem::path& file);
+
 void write_results(const std::filesystem::path& out_dir, const Scenario& scenario,
                    const std::vector<EpisodeResult>& results, std::uint64_t seed);
 
