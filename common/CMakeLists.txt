@@ -2,6 +2,7 @@
 add_library(argus_core
   src/core/types.cpp
   src/core/version.cpp
+  src/app/cluster_topology.cpp
   src/models/sensor_model.cpp
   src/models/proximity_sensor.cpp
   src/models/camera.cpp

@@ -89,7 +89,14 @@ if(ARGUS_WITH_DDS)
                    $<TARGET_FILE:argus-launch> 138)
   set_tests_properties(lossy_network PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
-argus_test(deploy_test deploy/compose_test.cpp)
+argus_test(deploy_test deploy/compose_test.cpp deploy/cluster_topology_test.cpp)
+if(ARGUS_WITH_DDS)
+  # The compose files against argus-launch itself, and the image's runtime packages against
+  # the built executables (no Docker engine here; no DDS participant either).
+  add_test(NAME docker_image
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/docker_image_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE_DIR:argus-world> $<TARGET_FILE_DIR:argus-sim>)
+endif()
 if(TARGET argus-report)
   add_test(NAME argus_report
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.sh

@@ -3,8 +3,11 @@
 // systems) or argus-referee and argus-judge (systems dispatched by agents), one argus-sensor
 // per sensor, and argus-fusion; with --discovery-server, first the Fast DDS discovery server
 // the profile's participants are clients of. Writes the same result files as argus-sim.
+// Which agents a run has comes from argus::cluster_topology; --print-commands prints their
+// command lines and --print-compose the same run as a docker-compose file.
 
 #include "argus/app/cli.hpp"
+#include "argus/app/cluster_topology.hpp"
 #include "process_group.hpp"
 
 #include "argus/dds/node.hpp"
@@ -47,6 +50,8 @@ struct LaunchFlags {
   std::string bin_dir;
   std::string policy;
   bool print_commands = false;
+  bool print_compose = false;
+  std::string compose_root = "..";  // the repository root seen from the compose file's directory
   bool discovery_server = false;
   std::string discovery_server_exe = "fast-discovery-server";
   std::optional<int> restarts;  // per agent; default: kDefaultRealTimeRestarts in real time, none in lockstep
@@ -95,24 +100,9 @@ std::string default_bin_dir() {
   return (fs::canonical("/proc/self/exe").parent_path().parent_path() / "agents").string();
 }
 
-std::vector<std::string> agent_args(const std::string& exe, const LaunchFlags& f, const std::string& system,
-                                    std::uint64_t seed) {
-  std::vector<std::string> a{exe, "--scenario", f.scenario, "--system", system, "--seed", std::to_string(seed),
-                             "--domain", std::to_string(f.domain), "--log-level", f.log_level,
-                             "--timeout", std::to_string(f.timeout_s), "--clock", f.clock};
-  if (!f.profile.empty()) {
-    a.push_back("--profile");
-    a.push_back(f.profile);
-  }
-  if (!f.policy.empty()) {
-    a.push_back("--policy");
-    a.push_back(f.policy);
-  }
-  if (!f.security.empty()) {
-    a.push_back("--security");
-    a.push_back(f.security);
-  }
-  return a;
+// The flags every agent of `system`'s run shares, from the launcher's own.
+argus::RunFlags run_flags(const LaunchFlags& f, const std::string& system, std::uint64_t seed) {
+  return {f.scenario, system, seed, f.domain, f.log_level, f.timeout_s, f.clock, f.profile, f.policy, f.security};
 }
 
 struct AgentCommand {
@@ -121,29 +111,27 @@ struct AgentCommand {
   std::vector<std::string> argv;
 };
 
-// The processes of one system's run: the world and tracker, the coordinator (unless agents
-// dispatch the system), one sensor agent per sensor, the referee and judge (when agents
-// dispatch it), and the data-fusion agent.
+// The processes of one system's run (argus::cluster_topology), their executables in `bin`.
 std::vector<AgentCommand> cluster_of(const argus::Scenario& scenario, const LaunchFlags& f, const std::string& bin,
                                      const std::string& system, std::uint64_t seed) {
-  const bool by_agents = scenario.system(system).dispatcher == argus::DispatcherKind::kAgents;
+  const argus::RunFlags run = run_flags(f, system, seed);
   std::vector<AgentCommand> out;
-  std::vector<std::string> world = agent_args(bin + "/argus-world", f, system, seed);
-  world.insert(world.end(), {"--out", f.out});
-  out.push_back({"world", "argus-world", world});
-  out.push_back({"tracker", "argus-tracker", agent_args(bin + "/argus-tracker", f, system, seed)});
-  if (!by_agents) out.push_back({"coordinator", "argus-coordinator", agent_args(bin + "/argus-coordinator", f, system, seed)});
-  for (const auto& sensor : scenario.sensors) {
-    std::vector<std::string> args = agent_args(bin + "/argus-sensor", f, system, seed);
-    args.insert(args.end(), {"--id", sensor.sensor.id});
-    out.push_back({"sensor", "argus-sensor --id " + sensor.sensor.id, args});
-  }
-  if (by_agents) {
-    out.push_back({"referee", "argus-referee", agent_args(bin + "/argus-referee", f, system, seed)});
-    out.push_back({"judge", "argus-judge", agent_args(bin + "/argus-judge", f, system, seed)});
-  }
-  out.push_back({"fusion", "argus-fusion", agent_args(bin + "/argus-fusion", f, system, seed)});
+  for (const argus::ClusterAgent& agent : argus::cluster_topology(scenario, scenario.system(system), f.out))
+    out.push_back({agent.role, agent.label(), argus::agent_command(agent, run, bin + "/" + agent.executable)});
   return out;
+}
+
+// --print-compose: the run of the one system asked for as a docker-compose file on stdout.
+// Throws ScenarioError (bad input) for what a compose file cannot hold.
+void print_compose(const argus::Scenario& scenario, const LaunchFlags& f, std::uint64_t seed) {
+  if (f.systems.size() != 1)
+    throw argus::ScenarioError("--print-compose writes the run of one system: give exactly one --system (" +
+                               std::to_string(f.systems.size()) + " given)");
+  if (f.discovery_server)
+    throw argus::ScenarioError("--print-compose cannot start a discovery server: the image has no fast-discovery-server; "
+                               "leave out --discovery-server or start the server on the host");
+  const argus::ComposeOptions options{f.compose_root, "argus:latest", "/argus", restarts_per_agent(f)};
+  std::printf("%s", argus::compose_file(scenario, run_flags(f, f.systems.front(), seed), f.out, options).c_str());
 }
 
 // Each agent's exit status and peak resident memory, beside the result files; the discovery
@@ -199,6 +187,14 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_flag("--print-commands", f.print_commands,
                "Print each agent's role and command line (one per line) instead of running them");
+  app.add_flag("--print-compose", f.print_compose,
+               "Print the run of the one --system as a docker-compose file (one service per agent, the flags "
+               "--print-commands prints, image argus:latest from deploy/Dockerfile) instead of running it; "
+               "deploy/compose/make-compose.sh writes the shipped ones")
+      ->excludes("--print-commands");
+  app.add_option("--compose-root", f.compose_root,
+                 "With --print-compose: the repository root as seen from the directory the compose file goes to "
+                 "(its build context and the world's --out volume); \"..\" for deploy/, \"../..\" for deploy/compose/");
   app.add_flag("--discovery-server", f.discovery_server,
                "Start the Fast DDS discovery server that --profile's participants are clients of (its id, address "
                "and port from the profile, e.g. deploy/dds/discovery-server.xml: id 0 on 127.0.0.1:11811) before the "
@@ -236,6 +232,10 @@ int main(int argc, char** argv) {
           if (spec.positioning == argus::Positioning::kLearned) argus::load_rail_policy(spec.policy);
         }
         const std::uint64_t seed = f.seed.value_or(scenario.seed);
+        if (f.print_compose) {
+          print_compose(scenario, f, seed);
+          return argus::kExitOk;
+        }
         const std::string bin = f.bin_dir.empty() ? default_bin_dir() : f.bin_dir;
         std::optional<ServerCommand> server;
         if (f.discovery_server) server = discovery_server_command(f);

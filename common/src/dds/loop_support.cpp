@@ -3,6 +3,7 @@
 #include "loop_support.hpp"
 
 #include "argus/agents/agents.hpp"
+#include "argus/app/cluster_topology.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -199,15 +200,9 @@ std::optional<std::pair<TickMessage, ForecastMessage>> next_round(RoundFeed& fee
 }
 
 std::vector<std::string> peers_of(const Scenario& scenario, const SystemSpec& system) {
-  std::vector<std::string> peers{"tracker"};
-  const bool by_agents = system.dispatcher == DispatcherKind::kAgents;
-  if (!by_agents) peers.push_back("coordinator");
-  for (const SensorSpec& s : scenario.sensors) peers.push_back("sensor:" + s.sensor.id);
-  if (by_agents) {
-    peers.push_back("referee");
-    peers.push_back("judge");
-  }
-  peers.push_back("fusion");
+  std::vector<std::string> peers;
+  for (const ClusterAgent& agent : cluster_topology(scenario, system, ""))
+    if (agent.role != "world") peers.push_back(agent.status_name());
   return peers;
 }
 
