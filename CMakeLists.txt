@@ -13,6 +13,11 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ArgusTarget)
+# Where `cmake --install` puts things (docs/design.md, "The installed layout"); set before the
+# subdirectories, whose targets install themselves and whose executables find data from them.
+include(GNUInstallDirs)
+set(ARGUS_INSTALL_SHAREDIR ${CMAKE_INSTALL_DATADIR}/argus)
+set(ARGUS_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Argus)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -38,6 +43,7 @@ if(ARGUS_WITH_DDS)
   add_subdirectory(agents)
 endif()
 add_subdirectory(tools)
+include(ArgusPackage)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

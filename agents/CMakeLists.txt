@@ -3,6 +3,9 @@ function(argus_agent name source)
   add_executable(${name} ${source})
   argus_target_options(${name})
   target_link_libraries(${name} PRIVATE Argus::dds CLI11::CLI11 spdlog::spdlog)
+  # Beside argus-launch in bin/: users start agents by hand on other hosts (deploy/multihost),
+  # so they belong on the PATH, and argus-launch looks beside itself first.
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
 argus_agent(argus-world world/main.cpp)

@@ -64,7 +64,8 @@ add_dependencies(argus_core argus_commit)
 set_source_files_properties(src/core/version.cpp PROPERTIES
   COMPILE_DEFINITIONS "ARGUS_VERSION=\"${PROJECT_VERSION}\""
   INCLUDE_DIRECTORIES ${ARGUS_GENERATED_DIR})
-target_include_directories(argus_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(argus_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # OpenCV: seed 002's cameras measuring the marker from images (common/vision), which the world
 # runs for `measurement: image`.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
@@ -94,4 +95,19 @@ if(ARGUS_WITH_DDS)
   argus_target_options(argus_dds)
   target_link_libraries(argus_dds PUBLIC argus_core Argus::msgs spdlog::spdlog PRIVATE nlohmann_json::nlohmann_json)
 endif()
+
+# Installed as static archives with their headers, exported as Argus::core and Argus::dds
+# (cmake/ArgusPackage.cmake). Static, so that the installed executables need no RPATH and a
+# consumer's program runs without LD_LIBRARY_PATH; the version and commit are compiled into
+# argus_core (src/core/version.cpp), so argus::version_line() holds in the installed layout.
+set_target_properties(argus_core PROPERTIES EXPORT_NAME core)
+install(TARGETS argus_core EXPORT ArgusTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set(ARGUS_HEADER_EXCLUDES)
+if(ARGUS_WITH_DDS)
+  set_target_properties(argus_dds PROPERTIES EXPORT_NAME dds)
+  install(TARGETS argus_dds EXPORT ArgusTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+else()
+  set(ARGUS_HEADER_EXCLUDES PATTERN dds EXCLUDE)  # their library is not built
+endif()
+install(DIRECTORY include/argus DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${ARGUS_HEADER_EXCLUDES})
 

@@ -243,3 +243,37 @@ if(ARGUS_WITH_DDS)
     set_tests_properties(interop_cyclone_referee PROPERTIES TIMEOUT 300)
   endif()
 endif()
+
+# Installing and packaging (tests/package/): `cmake --install` into a scratch prefix under the
+# build dir (the fixture), a separate project built against it with find_package(Argus), the
+# installed argus-launch and argus-report run from it, and the .deb CPack makes, unpacked with
+# dpkg-deb -x. Nothing here builds Argus again: install and cpack copy what is built.
+set(ARGUS_PACKAGE_WORK ${CMAKE_BINARY_DIR}/package-test)
+if(ARGUS_WITH_DDS)
+  set(ARGUS_PACKAGE_DDS ON)
+else()
+  set(ARGUS_PACKAGE_DDS OFF)
+endif()
+add_test(NAME package_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh
+                 ${CMAKE_BINARY_DIR} ${ARGUS_PACKAGE_WORK}/prefix ${CMAKE_INSTALL_LIBDIR} ${ARGUS_PACKAGE_DDS}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP argus_installed TIMEOUT 120 LABELS integration)
+add_test(NAME package_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh
+                 ${PROJECT_SOURCE_DIR} ${ARGUS_PACKAGE_WORK}/prefix ${ARGUS_PACKAGE_WORK}/consumer
+                 ${PROJECT_VERSION} ${ARGUS_PACKAGE_DDS})
+set_tests_properties(package_consumer PROPERTIES FIXTURES_REQUIRED argus_installed TIMEOUT 300 LABELS integration)
+if(ARGUS_WITH_DDS)
+  # DDS domain 193.
+  add_test(NAME package_installed_launch
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/installed_launch_test.sh
+                   ${ARGUS_PACKAGE_WORK}/prefix ${ARGUS_PACKAGE_WORK}/launch 193)
+  set_tests_properties(package_installed_launch PROPERTIES FIXTURES_REQUIRED argus_installed TIMEOUT 180
+                       LABELS integration)
+endif()
+add_test(NAME package_deb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh
+                 ${CMAKE_BINARY_DIR} ${ARGUS_PACKAGE_WORK}/deb ${PROJECT_VERSION} ${CMAKE_INSTALL_LIBDIR}
+                 ${ARGUS_PACKAGE_DDS})
+set_tests_properties(package_deb PROPERTIES TIMEOUT 300 LABELS integration)

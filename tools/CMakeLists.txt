@@ -29,7 +29,15 @@ if(OpenCV_FOUND)
   argus_target_options(argus-report)
   target_link_libraries(argus-report PRIVATE Argus::core ${OpenCV_LIBS} CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
   target_include_directories(argus-report SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-  target_compile_definitions(argus-report PRIVATE ARGUS_CHARTS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/charts.py")
+  # The chart script: installed in share/argus/report, which argus-report finds relative to
+  # its own directory (so any --prefix and the .deb's /usr work); in a build tree, the source's.
+  set(ARGUS_CHARTS_INSTALL_DIR ${ARGUS_INSTALL_SHAREDIR}/report)
+  cmake_path(RELATIVE_PATH ARGUS_CHARTS_INSTALL_DIR BASE_DIRECTORY ${CMAKE_INSTALL_BINDIR}
+             OUTPUT_VARIABLE ARGUS_CHARTS_FROM_BIN)
+  target_compile_definitions(argus-report PRIVATE
+    ARGUS_CHARTS_SCRIPT_FROM_BIN="${ARGUS_CHARTS_FROM_BIN}/charts.py"
+    ARGUS_CHARTS_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/report/charts.py")
+  install(PROGRAMS report/charts.py DESTINATION ${ARGUS_CHARTS_INSTALL_DIR})
 endif()
 
 add_executable(argus-optimize optimize/main.cpp)
@@ -47,3 +55,15 @@ target_link_libraries(argus-tracker-check PRIVATE Argus::core CLI11::CLI11 spdlo
 add_executable(argus-calibrate calibrate/main.cpp)
 argus_target_options(argus-calibrate)
 target_link_libraries(argus-calibrate PRIVATE Argus::core CLI11::CLI11 spdlog::spdlog)
+
+# Every executable a user runs goes to bin/ (docs/design.md, "The installed layout"). The
+# Google Benchmark programs (argus-bench-episode, -planning, ...) stay in the build tree: they
+# read their scenarios from the source tree (ARGUS_SOURCE_DIR) and docs/performance.md runs
+# them from there.
+set(ARGUS_INSTALLED_TOOLS argus-sim argus-oracle-gap argus-optimize argus-train argus-tracker-check argus-calibrate
+    argus-launch argus-contract argus-report argus-ftm-compare argus-bench-pingpong)
+foreach(tool IN LISTS ARGUS_INSTALLED_TOOLS)
+  if(TARGET ${tool})  # the DDS ones, argus-report and tools/bench's are optional
+    install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endforeach()

@@ -8,7 +8,8 @@
 # run's own, named after its process id, and removed on exit.
 #
 # Usage: deploy/multihost/netns-cluster.sh SCENARIO SYSTEM OUT_DIR [SEED] [DOMAIN] [BIN_DIR]
-#   BIN_DIR holds the agent executables argus-world, argus-tracker, ... (default: build/agents).
+#   BIN_DIR holds the agent executables argus-world, argus-tracker, ... (default: build/agents,
+#   or, installed in share/argus/multihost, the directory of the argus-world on the PATH).
 # Environment: ARGUS_NETNS_TIMEOUT (s, default 30) bounds every wait for a peer;
 #   ARGUS_NETNS_CUT=1 leaves the links off the bridge, so the hosts cannot reach each other
 #   (the test uses it to show the run really goes over the links);
@@ -19,9 +20,11 @@
 #   ARGUS_NETNS_PROFILE (default deploy/dds/udp-only.xml), ARGUS_NETNS_LOG_LEVEL (default warn),
 #   ARGUS_NETNS_LOGS=DIR: each agent's stderr in DIR/<role>[-<n>].log instead of this script's.
 set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-scenario=$1 system=$2 out=$3 seed=${4:-1} domain=${5:-60} bin=${6:-$root/build/agents}
-profile=${ARGUS_NETNS_PROFILE:-$root/deploy/dds/udp-only.xml}
+deploy=$(cd "$(dirname "$0")/.." && pwd)  # deploy/ of the source, or share/argus installed
+default_bin=$deploy/../build/agents
+[[ -d $default_bin ]] || default_bin=$(dirname "$(command -v argus-world || echo build/agents/argus-world)")
+scenario=$1 system=$2 out=$3 seed=${4:-1} domain=${5:-60} bin=${6:-$default_bin}
+profile=${ARGUS_NETNS_PROFILE:-$deploy/dds/udp-only.xml}
 logs=${ARGUS_NETNS_LOGS:-}
 tag=a$$
 hosts=(sensors deciders tracking)
@@ -83,7 +86,10 @@ outage() {
 
 # The launcher says which agents the run needs (--print-commands); each goes to the host of
 # its role.
-launch=${ARGUS_LAUNCH:-$bin/../tools/argus-launch}  # the launcher of the build the agents come from
+# The launcher of the build the agents come from: beside them when installed (bin/), else tools/.
+launch=$bin/../tools/argus-launch
+[[ -x $bin/argus-launch ]] && launch=$bin/argus-launch
+launch=${ARGUS_LAUNCH:-$launch}
 pids=()
 while read -r role command; do
   case $role in

@@ -90,9 +90,12 @@ ServerCommand discovery_server_command(const LaunchFlags& f) {
   return {s, {f.discovery_server_exe, "-i", std::to_string(s.id), "-l", s.address, "-p", std::to_string(s.port)}};
 }
 
-// The agents sit in ../agents beside this executable's tools/ directory in a build tree.
+// The agents: beside this executable when installed (every executable in bin/), else in
+// ../agents beside a build tree's tools/ directory.
 std::string default_bin_dir() {
-  return (fs::canonical("/proc/self/exe").parent_path().parent_path() / "agents").string();
+  const fs::path here = fs::canonical("/proc/self/exe").parent_path();
+  if (fs::exists(here / "argus-world")) return here.string();
+  return (here.parent_path() / "agents").string();
 }
 
 std::vector<std::string> agent_args(const std::string& exe, const LaunchFlags& f, const std::string& system,

@@ -46,11 +46,25 @@ nlohmann::json chart_data(const std::vector<RunDirectory>& runs) {
   return data;
 }
 
-std::vector<std::string> draw_charts(const std::vector<RunDirectory>& runs, const fs::path& out, const std::string& python) {
+// The chart script: where `cmake --install` puts it relative to this executable (any prefix,
+// the .deb's /usr), else in the source tree this build was configured from.
+fs::path charts_script() {
+  const fs::path installed =
+      (fs::canonical("/proc/self/exe").parent_path() / ARGUS_CHARTS_SCRIPT_FROM_BIN).lexically_normal();
+  if (fs::is_regular_file(installed)) return installed;
+  if (fs::is_regular_file(ARGUS_CHARTS_SCRIPT_SOURCE)) return ARGUS_CHARTS_SCRIPT_SOURCE;
+  throw argus::ArgusError("the chart script is neither at " + installed.string() + " (installed) nor at " +
+                          std::string(ARGUS_CHARTS_SCRIPT_SOURCE) + " (source tree)");
+}
+
+std::vector<std::string> draw_charts(const std::vector<RunDirectory>& runs, const fs::path& out, const std::string& python,
+                                     spdlog::logger& log) {
   const fs::path data = out / "report-data.json";
   std::ofstream(data) << chart_data(runs).dump();
   const fs::path names = out / "report-charts.txt";
-  const std::string command = "'" + python + "' '" + ARGUS_CHARTS_SCRIPT + "' '" + data.string() + "' '" + out.string() +
+  const fs::path script = charts_script();
+  log.debug("chart script {}", script.string());
+  const std::string command = "'" + python + "' '" + script.string() + "' '" + data.string() + "' '" + out.string() +
                               "' > '" + names.string() + "'";
   if (std::system(command.c_str()) != 0) throw argus::ArgusError("the chart script failed: " + command);
   std::vector<std::string> charts;
@@ -95,7 +109,7 @@ int main(int argc, char** argv) {
         const fs::path target = out.empty() ? fs::path(dirs.front()) : fs::path(out);
         fs::create_directories(target);
         argus::report::Figures figures;
-        figures.charts = draw_charts(runs, target, python);
+        figures.charts = draw_charts(runs, target, python, *log);
         for (size_t r = 0; r < runs.size(); ++r) {
           for (const auto& s : runs[r].systems) {
             const size_t n = s.demands.size();
