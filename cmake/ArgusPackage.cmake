@@ -32,7 +32,7 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "Sensor dispatching: simulator, multi-process agents over Fast DDS, launcher, reports, library")
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-set(CPACK_STRIP_FILES ON)  # Debian ships stripped executables; it also halves the package
+set(CPACK_STRIP_FILES ON)  # as Debian ships executables (a Release build has no debug info to lose)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "Argus maintainers <argus@localhost>")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
