@@ -5,7 +5,7 @@
 # path: its mean v_n equals the installed argus-sim's. The version file refuses 0.2 and 1.0.
 # Usage: consumer_test.sh SOURCE_DIR PREFIX WORK VERSION WITH_DDS(ON|OFF)
 set -euo pipefail
-src=$1 prefix=$2 work=$3 version=$4 with_dds=$5
+src=$(realpath "$1") prefix=$(realpath "$2") work=$(realpath -m "$3") version=$4 with_dds=$5
 fail() { echo "FAIL: $*" >&2; exit 1; }
 rm -rf "$work"
 mkdir -p "$work"

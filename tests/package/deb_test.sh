@@ -4,7 +4,7 @@
 # scratch root with dpkg-deb -x (no root, no dpkg database), argus-sim runs from there.
 # Usage: deb_test.sh BUILD_DIR WORK VERSION LIBDIR WITH_DDS(ON|OFF)
 set -euo pipefail
-build=$1 work=$2 version=$3 libdir=$4 with_dds=$5
+build=$1 work=$(realpath -m "$2") version=$3 libdir=$4 with_dds=$5
 fail() { echo "FAIL: $*" >&2; exit 1; }
 rm -rf "$work"
 mkdir -p "$work"

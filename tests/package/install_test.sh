@@ -5,7 +5,7 @@
 # of the source or build tree. The fixture of the other package tests, which use PREFIX.
 # Usage: install_test.sh BUILD_DIR PREFIX LIBDIR WITH_DDS(ON|OFF) SOURCE_DIR
 set -euo pipefail
-build=$1 prefix=$2 libdir=$3 with_dds=$4 src=$5
+build=$1 prefix=$(realpath -m "$2") libdir=$3 with_dds=$4 src=$(realpath "$5")
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 rm -rf "$prefix"

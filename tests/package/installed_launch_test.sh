@@ -5,7 +5,7 @@
 # The launcher ends its own agents (docs/protocol.md, "Supervision"); `timeout` bounds it.
 # Usage: installed_launch_test.sh PREFIX WORK DOMAIN
 set -euo pipefail
-prefix=$(realpath "$1") work=$2 domain=$3
+prefix=$(realpath "$1") work=$(realpath -m "$2") domain=$3
 fail() { echo "FAIL: $*" >&2; exit 1; }
 rm -rf "$work"
 mkdir -p "$work"
