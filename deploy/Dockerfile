@@ -16,17 +16,12 @@ COPY . /src
 WORKDIR /src
 RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
     && cmake --build build --parallel "$(nproc)"
-# The executables staged as the build tree lays them out (agents/ beside tools/), where
-# argus-launch finds its agents, and deploy/ (scenarios, profiles, policies) beside them.
-# MERGER: once `cmake --install` exists (issue 18 item 1), replace this RUN with
-#   RUN cmake --install build --prefix /opt/argus
-# and the runtime stage's PATH with /opt/argus/bin. argus-report stays out: it needs
-# matplotlib and OpenCV's video and image codecs, which the agents do not.
-RUN mkdir -p /opt/argus/agents /opt/argus/tools \
-    && cp build/agents/argus-* /opt/argus/agents/ \
-    && cp build/tools/argus-* /opt/argus/tools/ \
-    && rm -f /opt/argus/tools/argus-report \
-    && cp -r deploy /opt/argus/deploy
+# The installed layout (docs/design.md, "The installed layout"): the executables in bin/, the
+# scenarios, profiles and policies in share/argus/. argus-report stays out: it needs matplotlib
+# and OpenCV's video and image codecs, which the agents do not.
+RUN cmake --install build --prefix /opt/argus \
+    && rm -f /opt/argus/bin/argus-report \
+    && rm -rf /opt/argus/include /opt/argus/lib
 
 FROM debian:12-slim AS runtime
 # Only what the executables load (their NEEDED libraries, found with ldd and mapped to
@@ -43,9 +38,9 @@ RUN useradd --system --uid 10001 --user-group --home-dir /argus --shell /usr/sbi
 COPY --from=build /opt/argus /opt/argus
 # Relative paths in the compose files' flags (deploy/scenarios/..., runs/...) resolve here.
 WORKDIR /argus
-RUN ln -s /opt/argus/deploy /argus/deploy && install -d -o argus -g argus /argus/runs
+RUN ln -s /opt/argus/share/argus /argus/deploy && install -d -o argus -g argus /argus/runs
 USER argus
-ENV PATH=/opt/argus/tools:/opt/argus/agents:$PATH
+ENV PATH=/opt/argus/bin:$PATH
 # The whole cluster in one container by default (argus-launch --scenario ... --out runs/...);
 # each compose service names its own agent as its entrypoint instead.
 ENTRYPOINT ["argus-launch"]

@@ -220,7 +220,7 @@ TEST(Dockerfile, BuildsInOneStageAndRunsInASlimOneAsAUserWhoIsNotRoot) {
   EXPECT_NE(who.substr(0, who.find(':')), "0");
   EXPECT_LT(index_of(runtime, "WORKDIR "), runtime.instructions.size());
   EXPECT_LT(index_of(runtime, "ENTRYPOINT "), runtime.instructions.size());
-  EXPECT_NE(runtime.instructions[index_of(runtime, "ENV PATH=")].find("/opt/argus/agents"), std::string::npos)
+  EXPECT_NE(runtime.instructions[index_of(runtime, "ENV PATH=")].find("/opt/argus/bin"), std::string::npos)
       << "the agents must be on the PATH: compose services name them bare";
   EXPECT_LT(index_of(runtime, "COPY --from=build "), runtime.instructions.size()) << "nothing taken from the build stage";
 }

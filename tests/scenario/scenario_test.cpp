@@ -354,11 +354,11 @@ TEST(ScenarioLimitsTest, WorkBeyondTheLimitsIsRefusedBeforeItRuns) {
 }
 
 TEST(ScenarioLimitsTest, LimitsScaleRaisesTheLimits) {
-  const std::string big = with("  speed: 0.2 ", "  speed: 0.0005 ");  // 2359 s of path: 47 000 frames, 3 931 instants
+  const std::string big = with("  speed: 0.2 ", "  speed: 0.001 ");  // 1180 s of path: 23 600 frames, 1 965 instants
   EXPECT_NO_THROW(parse_scenario(big, "big.yaml"));
   std::string both = with("  rate: 20 ", "  rate: 1000 ");
-  both.replace(both.find("  speed: 0.2 "), 13, "  speed: 0.0005 ");
-  EXPECT_THROW(parse_scenario(both, "both.yaml"), ScenarioError);  // 2.4e6 frames
+  both.replace(both.find("  speed: 0.2 "), 13, "  speed: 0.001 ");
+  EXPECT_THROW(parse_scenario(both, "both.yaml"), ScenarioError);  // 1.2e6 frames
   ScenarioLimits raised;
   raised.scale = 10.0;
   EXPECT_NO_THROW(parse_scenario(both, "both.yaml", raised));

@@ -39,7 +39,7 @@ expect_rejected() {  # name, sed edit, expected message fragment
 }
 expect_rejected missing-key '/^  delta:/d' "dispatch: missing required key 'delta'"
 expect_rejected wrong-type 's/^  k: 3 /  k: many /' "dispatch.k: must be an integer"
-expect_rejected negative-speed 's/max_speed: 0.2,/max_speed: -0.2,/' "systems[1].dynamics.max_speed: must be >= 0"
+expect_rejected negative-speed 's/max_speed: 0.2,/max_speed: -0.2,/' "systems[1].dynamics.max_speed: must be in [0, 1000]"
 expect_rejected k-above-n 's/^  k: 3 /  k: 9 /' "exceeds the number of sensors"
 expect_rejected degenerate-path 's/to: \[1.0, 0.125\]/to: [0.0, 0.75]/' "coincide"
 expect_rejected nan 's/noise_sigma: 0.02/noise_sigma: .nan/' "overhead.noise_sigma: must be a number, not NaN"

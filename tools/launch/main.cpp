@@ -229,13 +229,8 @@ int main(int argc, char** argv) {
       [&] {
         argus::Scenario scenario = argus::load_scenario(f.scenario, f.limits);
         if (!f.policy.empty()) argus::override_policy(scenario, f.policy);
-        std::vector<std::string> systems = f.systems;
-        if (systems.empty())
-          for (const auto& s : scenario.systems) systems.push_back(s.name);
-        for (const auto& s : systems) {  // every name and policy must hold before anything starts
-          const argus::SystemSpec& spec = scenario.system(s);
-          if (spec.positioning == argus::Positioning::kLearned) argus::load_rail_policy(spec.policy);
-        }
+        // Every name and policy must hold before anything starts.
+        const std::vector<std::string> systems = argus::checked_systems(scenario, f.systems);
         if (!f.print_commands) argus::prepare_output_dir(f.out);
         const std::uint64_t seed = f.seed.value_or(scenario.seed);
         if (f.print_compose) {

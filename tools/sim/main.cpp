@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
         argus::Scenario scenario = argus::load_scenario(flags.scenario, flags.limits);
         if (!flags.policy.empty()) argus::override_policy(scenario, flags.policy);
         // Every refusal before the run: nothing is written when one comes.
-        for (const std::string& system : flags.systems) scenario.system(system);
+        argus::checked_systems(scenario, flags.systems);
         argus::prepare_output_dir(flags.out);
         const std::uint64_t seed = flags.seed.value_or(scenario.seed);
         log->info("scenario {} ({} sensors, {} systems), seed {}", scenario.name, scenario.sensors.size(),

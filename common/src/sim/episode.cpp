@@ -14,6 +14,17 @@
 
 namespace argus {
 
+std::vector<std::string> checked_systems(const Scenario& scenario, const std::vector<std::string>& names) {
+  std::vector<std::string> systems = names;
+  if (systems.empty())
+    for (const SystemSpec& s : scenario.systems) systems.push_back(s.name);
+  for (const std::string& name : systems) {
+    const SystemSpec& spec = scenario.system(name);
+    if (spec.positioning == Positioning::kLearned) load_rail_policy(spec.policy);
+  }
+  return systems;
+}
+
 std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const SensorCell& cell,
                                             const DispatchOptions& options, PositioningService positioning) {
   switch (system.dispatcher) {

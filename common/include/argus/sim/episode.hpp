@@ -117,6 +117,11 @@ EpisodeSummary summarize(const std::vector<DemandRecord>& demands, const Visibil
 
 namespace argus {
 
+// The systems named (every system of the scenario when none is): each must exist, and each
+// learned one's policy must load. Throws ScenarioError or PolicyError (bad input): what a tool
+// checks before it writes or starts anything. Returns the names.
+std::vector<std::string> checked_systems(const Scenario& scenario, const std::vector<std::string>& names);
+
 // Runs the named systems (every system of the scenario when `names` is empty), in the
 // scenario's order; throws ScenarioError for a name the scenario does not define.
 std::vector<EpisodeResult> run_systems(const Scenario& scenario, const std::vector<std::string>& names,
