@@ -1,13 +1,28 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable per room of common/, mirroring its tree.
+# Every test carries one label (tools/ci/check-labels.sh fails the gate on a test without one):
+#   unit         in-process GoogleTest suites that start no other process (`ctest -L unit`; the
+#                ASan+UBSan build runs these);
+#   integration  tests that start processes: the executables' command lines, the DDS agents.
+# One test executable per room of common/, mirroring its tree. argus-unit-tests builds them all
+# and nothing else (the sanitizer builds, tools/ci/sanitizers.sh).
+add_custom_target(argus-unit-tests)
 function(argus_test name)
   add_executable(${name} ${ARGN})
+  add_dependencies(argus-unit-tests ${name})
   argus_target_options(${name})
   target_link_libraries(${name} PRIVATE Argus::core GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+endfunction()
+
+# A test that starts processes: add_test(NAME name COMMAND ...) labelled integration, with its
+# name in ARGUS_TEST_NAME, from which tests/integration/lib.sh's claim_domain starts its search
+# for a DDS domain of the test's own (no test is given a domain by hand).
+function(argus_process_test name)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS integration ENVIRONMENT ARGUS_TEST_NAME=${name})
 endfunction()
 
 argus_test(models_test models/proximity_sensor_test.cpp models/camera_test.cpp models/variance_floor_test.cpp)
@@ -23,8 +38,7 @@ argus_test(sim_test sim/episode_test.cpp)
 argus_test(learn_test learn/learn_test.cpp)
 argus_test(fusion_test fusion/optimal_region_test.cpp fusion/fuse_test.cpp fusion/measurement_test.cpp)
 
-add_test(NAME argus_sim_cli
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_sim_cli_test.sh
+argus_process_test(argus_sim_cli bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_sim_cli_test.sh
                  $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
 # Every executable's command line: --version, --help, exit status 2 on a bad one.
 set(ARGUS_EXECUTABLES argus-sim argus-optimize argus-train argus-tracker-check argus-calibrate argus-oracle-gap
@@ -40,107 +54,103 @@ set(ARGUS_EXECUTABLE_FILES)
 foreach(exe IN LISTS ARGUS_EXECUTABLES)
   list(APPEND ARGUS_EXECUTABLE_FILES $<TARGET_FILE:${exe}>)
 endforeach()
-add_test(NAME cli_contract
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_contract_test.sh
+argus_process_test(cli_contract bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_contract_test.sh
                  $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} ${ARGUS_EXECUTABLE_FILES})
 argus_test(study_test study/optimality_gap_test.cpp)
 argus_test(agents_test agents/agents_test.cpp)
 argus_test(vision_test vision/marker_image_test.cpp vision/calibration_test.cpp)
 
-# Multi-process tests on loopback. Each uses its own DDS domain so they can run in parallel.
+# Multi-process tests on loopback. Each claims a DDS domain of its own (lib.sh's claim_domain)
+# so that they can run in parallel, beside other runs of the suite on the same machine.
 if(ARGUS_WITH_DDS)
-  set(ARGUS_DOMAIN 101)
   foreach(scenario naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight)
-    add_test(NAME launch_equivalence_${scenario}
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_equivalence_test.sh
-                     $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim>
-                     ${PROJECT_SOURCE_DIR}/deploy/scenarios/${scenario}.yaml ${ARGUS_DOMAIN})
+    argus_process_test(launch_equivalence_${scenario}
+                       bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_equivalence_test.sh
+                       $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim>
+                       ${PROJECT_SOURCE_DIR}/deploy/scenarios/${scenario}.yaml)
     set_tests_properties(launch_equivalence_${scenario} PROPERTIES TIMEOUT 900)
-    math(EXPR ARGUS_DOMAIN "${ARGUS_DOMAIN} + 1")
   endforeach()
   # Every deeper rank on request (unasked_ranks: 1): the judge's RankRequest path gives the
   # same numbers as the single-process run too.
-  add_test(NAME launch_equivalence_rank_requests
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rank_requests_test.sh
-                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} 105)
+  argus_process_test(launch_equivalence_rank_requests
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rank_requests_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
   set_tests_properties(launch_equivalence_rank_requests PROPERTIES TIMEOUT 300)
-  add_test(NAME launch_equivalence_expected_objective
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/expected_objective_test.sh
-                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} 160)
+  argus_process_test(launch_equivalence_expected_objective
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/expected_objective_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
   set_tests_properties(launch_equivalence_expected_objective PROPERTIES TIMEOUT 600)
-  add_test(NAME launch_equivalence_image_measurement
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/image_measurement_test.sh
-                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} 161)
+  argus_process_test(launch_equivalence_image_measurement
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/image_measurement_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
   set_tests_properties(launch_equivalence_image_measurement PROPERTIES TIMEOUT 600)
-  add_test(NAME launch_faults
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_faults_test.sh
-                   $<TARGET_FILE:argus-launch> $<TARGET_FILE_DIR:argus-world> ${PROJECT_SOURCE_DIR} 110)
+  argus_process_test(launch_faults
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_faults_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE_DIR:argus-world> ${PROJECT_SOURCE_DIR})
   set_tests_properties(launch_faults PROPERTIES TIMEOUT 300)
 endif()
 if(ARGUS_WITH_DDS)
-  add_test(NAME multihost_netns
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/multihost_test.sh
-                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:argus-world> $<TARGET_FILE:argus-sim> 120)
+  argus_process_test(multihost_netns
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/multihost_test.sh
+                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:argus-world> $<TARGET_FILE:argus-sim>)
   set_tests_properties(multihost_netns PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
-  # The same across a lossy network: an 8 s outage and 50 % loss (domain 138).
-  add_test(NAME lossy_network
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/lossy_network_test.sh
+  # The same across a lossy network: an 8 s outage and 50 % loss.
+  argus_process_test(lossy_network
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/lossy_network_test.sh
                    ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:argus-world> $<TARGET_FILE:argus-sim>
-                   $<TARGET_FILE:argus-launch> 138)
+                   $<TARGET_FILE:argus-launch>)
   set_tests_properties(lossy_network PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
 argus_test(deploy_test deploy/compose_test.cpp)
 if(TARGET argus-report)
-  add_test(NAME argus_report
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.sh
+  argus_process_test(argus_report
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.sh
                    $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-report> ${PROJECT_SOURCE_DIR})
   set_tests_properties(argus_report PROPERTIES TIMEOUT 300)
 endif()
 if(ARGUS_WITH_DDS)
-  add_test(NAME realtime_fault
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/realtime_fault_test.sh
-                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 125)
+  argus_process_test(realtime_fault
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/realtime_fault_test.sh
+                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR})
   set_tests_properties(realtime_fault PROPERTIES TIMEOUT 300)
-  add_test(NAME rejoin
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rejoin_test.sh
-                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 126)
+  argus_process_test(rejoin
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/rejoin_test.sh
+                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR})
   set_tests_properties(rejoin PROPERTIES TIMEOUT 300)
-  # argus-launch restarts crashed agents, which catch up (tests/integration/restart_test.sh),
-  # one DDS domain each.
-  foreach(restart "tracker_rejoin:127:fast:tracker" "coordinator_rejoin:128:fast:coordinator"
-                  "judge_rejoin:129:fast-agents:judge referee" "fusion_rejoin:132:fast:fusion"
-                  "referee_rejoin:135:fast-agents:referee" "sensor_rejoin:136:fast-agents:sensor")
+  # argus-launch restarts crashed agents, which catch up (tests/integration/restart_test.sh).
+  foreach(restart "tracker_rejoin:fast:tracker" "coordinator_rejoin:fast:coordinator"
+                  "judge_rejoin:fast-agents:judge referee" "fusion_rejoin:fast:fusion"
+                  "referee_rejoin:fast-agents:referee" "sensor_rejoin:fast-agents:sensor")
     string(REPLACE ":" ";" parts "${restart}")
     list(GET parts 0 name)
-    list(GET parts 1 domain)
-    list(GET parts 2 system)
-    list(GET parts 3 roles)
+    list(GET parts 1 system)
+    list(GET parts 2 roles)
     separate_arguments(roles)
-    add_test(NAME ${name}
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/restart_test.sh
-                     $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} ${domain} ${system} ${roles})
+    argus_process_test(${name}
+             bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/restart_test.sh
+                     $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} ${system} ${roles})
     set_tests_properties(${name} PROPERTIES TIMEOUT 300)
   endforeach()
-  # The agents die with argus-launch; a stopped run keeps what it recorded (domain 137).
-  add_test(NAME launcher_death
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher_death_test.sh
-                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 137)
+  # The agents die with argus-launch; a stopped run keeps what it recorded.
+  argus_process_test(launcher_death
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launcher_death_test.sh
+                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR})
   set_tests_properties(launcher_death PROPERTIES TIMEOUT 300)
-  # 16 sensor agents over a discovery server in real time (domain 134; its server's port from it).
-  add_test(NAME scale_discovery_server
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/scale_test.sh
-                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR} 134)
+  # 16 sensor agents over a discovery server in real time (its server's port from its domain).
+  argus_process_test(scale_discovery_server
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/scale_test.sh
+                   $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR})
   set_tests_properties(scale_discovery_server PROPERTIES TIMEOUT 600)
 endif()
 if(ARGUS_WITH_DDS)
   # docs/protocol.md's topic table is the wire contract's (argus-contract prints it).
-  add_test(NAME contract_docs COMMAND $<TARGET_FILE:argus-contract> --check ${PROJECT_SOURCE_DIR}/docs/protocol.md)
+  argus_process_test(contract_docs $<TARGET_FILE:argus-contract> --check ${PROJECT_SOURCE_DIR}/docs/protocol.md)
 endif()
 if(ARGUS_WITH_DDS)
-  argus_test(dds_test dds/convert_test.cpp dds/contract_test.cpp dds/doorbell_test.cpp)
+  argus_test(dds_test dds/convert_test.cpp dds/contract_test.cpp dds/doorbell_test.cpp dds/listener_test.cpp)
   target_link_libraries(dds_test PRIVATE Argus::dds)
   # An agent as a process fed by hand by tests/dds/<role>_process_test.cpp, which reads the
-  # executable from ARGUS_AGENT_EXE (DDS domains: fusion 130, judge 133).
+  # executable from ARGUS_AGENT_EXE (each test claims a DDS domain: tests/dds/test_domain.hpp).
   foreach(role fusion judge)
     add_executable(${role}_process_test dds/${role}_process_test.cpp)
     argus_target_options(${role}_process_test)
@@ -148,38 +158,38 @@ if(ARGUS_WITH_DDS)
     target_compile_definitions(${role}_process_test PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                ARGUS_AGENT_EXE="$<TARGET_FILE:argus-${role}>")
     add_dependencies(${role}_process_test argus-${role})
-    add_test(NAME ${role}_process COMMAND ${role}_process_test)
+    argus_process_test(${role}_process ${role}_process_test)
     set_tests_properties(${role}_process PROPERTIES TIMEOUT 120)
   endforeach()
 endif()
 argus_test(optimize_test optimize/flexible_tolerance_test.cpp optimize/initial_configuration_test.cpp)
-add_test(NAME argus_optimize_cli
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_optimize_test.sh
+argus_process_test(argus_optimize_cli
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_optimize_test.sh
                  $<TARGET_FILE:argus-optimize> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(argus_optimize_cli PROPERTIES TIMEOUT 300)
 if(ARGUS_WITH_DDS)
-  add_test(NAME argus_train_cli
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_train_test.sh
+  argus_process_test(argus_train_cli
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_train_test.sh
                    $<TARGET_FILE:argus-train> $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-launch> ${PROJECT_SOURCE_DIR})
   set_tests_properties(argus_train_cli PROPERTIES TIMEOUT 300)
 endif()
 
 # Hostile participants without security (tests/integration/intruder_test.sh): forged
-# decisions, verdicts and a proposal flood, each refused with its sender named (domain 139).
+# decisions, verdicts and a proposal flood, each refused with its sender named.
 if(ARGUS_WITH_DDS)
   add_executable(argus-test-intruder dds/intruder.cpp)
   argus_target_options(argus-test-intruder)
   target_link_libraries(argus-test-intruder PRIVATE Argus::dds CLI11::CLI11)
-  add_test(NAME intruders
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/intruder_test.sh
+  argus_process_test(intruders
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/intruder_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-test-intruder>
-                   ${PROJECT_SOURCE_DIR} 139)
+                   ${PROJECT_SOURCE_DIR})
   set_tests_properties(intruders PROPERTIES TIMEOUT 600)
-  # The same intruder against a run under DDS-Security, which must equal argus-sim's (domain 157).
-  add_test(NAME secured_run
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/secured_run_test.sh
+  # The same intruder against a run under DDS-Security, which must equal argus-sim's.
+  argus_process_test(secured_run
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/secured_run_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> $<TARGET_FILE:argus-contract>
-                   $<TARGET_FILE:argus-test-intruder> ${PROJECT_SOURCE_DIR} 157)
+                   $<TARGET_FILE:argus-test-intruder> ${PROJECT_SOURCE_DIR})
   # Alone: beside the long lossy_network run, Fast DDS 2.9.1's security handshakes stalled in all
   # three attempts once (docs/security.md, "Known problem"); alone they complete in seconds.
   set_tests_properties(secured_run PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
@@ -188,7 +198,8 @@ endif()
 # >>> DDS-Security (tests/dds/security_test.cpp, docs/security.md) >>>
 # The documents derived from the wire contract, and real participants over UDP on loopback
 # with keys that deploy/security/make-keys.sh makes for the run (it calls argus-contract). The
-# test runs itself again as its peer processes, so it has a main of its own. DDS domains 150-156.
+# test runs itself again as its peer processes, so it has a main of its own; each test claims a
+# DDS domain (tests/dds/test_domain.hpp).
 if(ARGUS_WITH_DDS)
   add_executable(security_test dds/security_test.cpp)
   argus_target_options(security_test)
@@ -197,7 +208,8 @@ if(ARGUS_WITH_DDS)
                              ARGUS_MAKE_KEYS="${PROJECT_SOURCE_DIR}/deploy/security/make-keys.sh"
                              ARGUS_CONTRACT_EXE="$<TARGET_FILE:argus-contract>")
   add_dependencies(security_test argus-contract)
-  gtest_discover_tests(security_test TEST_PREFIX "Security." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(security_test TEST_PREFIX "Security." DISCOVERY_TIMEOUT 30
+                       PROPERTIES TIMEOUT 120 LABELS integration)
 endif()
 # <<< DDS-Security <<<
 
@@ -205,7 +217,7 @@ endif()
 # DDS plays seed 002's referee in a live lockstep run of the Argus agents, its types generated
 # from idl/argus.idl by Cyclone's idlc here (nothing generated is committed). Built only where
 # Cyclone DDS is found: Debian's cyclonedds-dev (C API, CMake package) and cyclonedds-tools
-# (idlc), both installed by tools/install-deps.sh. DDS domain 140.
+# (idlc), both installed by tools/install-deps.sh.
 if(ARGUS_WITH_DDS)
   find_package(CycloneDDS CONFIG QUIET)
   find_program(ARGUS_CYCLONE_IDLC idlc)
@@ -236,10 +248,10 @@ if(ARGUS_WITH_DDS)
     set_target_properties(cyclone_referee PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
     target_compile_options(cyclone_referee PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes)
     target_link_libraries(cyclone_referee PRIVATE argus_cyclone_msgs m)
-    add_test(NAME interop_cyclone_referee
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_referee_test.sh
+    argus_process_test(interop_cyclone_referee
+             bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/cyclone_referee_test.sh
                      $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> $<TARGET_FILE:cyclone_referee>
-                     ${PROJECT_SOURCE_DIR} 140)
+                     ${PROJECT_SOURCE_DIR})
     set_tests_properties(interop_cyclone_referee PROPERTIES TIMEOUT 300)
   endif()
 endif()

@@ -13,6 +13,9 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libopencv-dev python3-matplotlib chromium
   iproute2 nftables procps python3
+  # The CI gate (tools/test.sh): the clang build and its sanitizer runtimes, g++'s TSan runtime,
+  # the linters; git for the lint base, util-linux for setsid and flock (tests/integration/lib.sh).
+  clang-14 libclang-rt-14-dev libtsan2 clang-tidy-14 clang-format-14 shellcheck git util-linux
 )
 
 missing=()

@@ -137,21 +137,25 @@ optimize_mix() {  # P1 P2 TAG [--start FILE ...]
 }
 starts=()
 for p in "1.0 0.0" "0.0 1.0" "0.9 0.1" "0.5 0.5"; do
+  # shellcheck disable=SC2086  # "P1 P2": two words, split on purpose
   set -- $p
   optimize_mix "$1" "$2" "p$1-$2" "${starts[@]}"
   starts+=(--start "$work/optimized/p$1-$2.yaml")
 done
 firsts=()
 for p in "1.0 0.0" "0.0 1.0" "0.9 0.1" "0.5 0.5"; do
+  # shellcheck disable=SC2086  # "P1 P2": two words, split on purpose
   set -- $p
   cp "$work/optimized/p$1-$2.yaml" "$work/optimized/first-p$1-$2.yaml"
   firsts+=(--start "$work/optimized/first-p$1-$2.yaml")
 done
 for p in "1.0 0.0" "0.0 1.0" "0.9 0.1" "0.5 0.5"; do
+  # shellcheck disable=SC2086  # "P1 P2": two words, split on purpose
   set -- $p
   optimize_mix "$1" "$2" "p$1-$2" "${firsts[@]}"
 done
 for p in "1.0 0.0" "0.9 0.1" "0.5 0.5" "0.0 1.0"; do
+  # shellcheck disable=SC2086  # "P1 P2": two words, split on purpose
   set -- $p
   tag=p$1-$2
   # Each configuration then meets both trajectories.

@@ -4,6 +4,7 @@
 // a logged reason; the agent keeps fusing and exits cleanly at the end of the run.
 
 #include "agent_process.hpp"
+#include "test_domain.hpp"
 #include "argus/dds/convert.hpp"
 #include "argus/dds/cluster.hpp"
 #include "argus/dds/node.hpp"
@@ -17,7 +18,6 @@ namespace {
 using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::DataWriter;
 
-constexpr int kDomain = 130;
 const char* kScenario = ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml";
 
 Measurement good(size_t sensor, int demand) {
@@ -38,6 +38,7 @@ ReadingsMessage readings(int demand, std::initializer_list<size_t> sensors) {
 }
 
 TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
+  const int kDomain = test::claim_domain_for_this_test();
   const Scenario s = load_scenario(kScenario);
   AgentConfig config;
   config.system = "slow";
@@ -108,13 +109,14 @@ TEST(FusionProcess, TurnsAwayBadMeasurementsAndKeepsFusing) {
 // A world built from another version of the protocol: the agent refuses to go on with it and
 // says which versions met.
 TEST(FusionProcess, RefusesAWorldOfAnotherProtocolVersion) {
+  const int kDomain = test::claim_domain_for_this_test();
   const Scenario s = load_scenario(kScenario);
   AgentConfig config;
   config.system = "slow";
   const std::string run = run_id(s, config);
   const std::vector<std::string> ids = sensor_ids(s);
   Inbox<msg::AgentStatus> statuses;
-  Node node(kDomain + 1, "fusion-test", "", run_partition(run));
+  Node node(kDomain, "fusion-test", "", run_partition(run));
   DataWriter* world_status = node.writer<msg::AgentStatusPubSubType>(TopicId::kWorldStatus);
   node.writer<msg::ReadingSetPubSubType>(TopicId::kReadings);
   for (size_t i = 0; i < ids.size(); ++i) node.writer<msg::MeasurementPubSubType>(TopicId::kMeasurement);
@@ -122,7 +124,7 @@ TEST(FusionProcess, RefusesAWorldOfAnotherProtocolVersion) {
   node.reader<msg::FusedEstimatePubSubType>(TopicId::kFused, &fused);
   node.reader<msg::AgentStatusPubSubType>(TopicId::kAgentStatus, &statuses);
 
-  AgentProcess agent(ARGUS_AGENT_EXE, kScenario, "slow", kDomain + 1, ::testing::TempDir() + "argus-fusion-version.log");
+  AgentProcess agent(ARGUS_AGENT_EXE, kScenario, "slow", kDomain, ::testing::TempDir() + "argus-fusion-version.log");
   ASSERT_TRUE(agent.started());
   const auto ready = statuses.take([](const msg::AgentStatus& m) { return m.state() == msg::AGENT_READY; },
                                    Clock::now() + std::chrono::seconds(20), [] { return false; });

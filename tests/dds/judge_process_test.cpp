@@ -6,6 +6,7 @@
 // cleanly at the end of the run.
 
 #include "agent_process.hpp"
+#include "test_domain.hpp"
 #include "argus/agents/agents.hpp"
 #include "argus/agents/seed002_agents.hpp"
 #include "argus/dds/cluster.hpp"
@@ -21,7 +22,6 @@ namespace {
 using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::DataWriter;
 
-constexpr int kDomain = 133;
 const char* kScenario = ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml";
 constexpr const char* kSystem = "slow-agents";
 
@@ -39,6 +39,7 @@ bool all_matched(const std::vector<DataWriter*>& writers, const std::vector<Data
 }
 
 TEST(JudgeProcess, ARoundWithBadProposalsStillEndsInADecisionThatSaysWhy) {
+  const int kDomain = test::claim_domain_for_this_test();
   const Scenario s = load_scenario(kScenario);
   const SystemSpec& system = s.system(kSystem);
   AgentConfig config;

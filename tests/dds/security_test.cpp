@@ -6,10 +6,11 @@
 // identity cannot create a decision writer, nor act in another system's partition.
 //
 // The peers are this executable run again (`--peer-write ...`), so that each is a process of its
-// own, as agents are. DDS domains 150-156; partitions carry this process's id, so that parallel
+// own, as agents are. Each test claims a DDS domain (test_domain.hpp); partitions carry this process's id, so that parallel
 // runs never meet.
 
 #include "agent_process.hpp"
+#include "test_domain.hpp"
 #include "argus/dds/contract.hpp"
 #include "argus/dds/node.hpp"
 #include "argus/dds/security.hpp"
@@ -407,7 +408,7 @@ class SecuredRun : public Keys {
 };
 
 TEST_F(SecuredRun, ASecuredJudgesDecisionReachesTheSecuredWorldWhichKnowsWhoWroteIt) {
-  constexpr int kDomain = 150;
+  const int kDomain = test::claim_domain_for_this_test();
   const std::string partition = run_in("fast-agents");
   Recorder<msg::Decision> decisions;
   Node world(kDomain, "argus-world", kProfile, partition, ours());
@@ -421,7 +422,7 @@ TEST_F(SecuredRun, ASecuredJudgesDecisionReachesTheSecuredWorldWhichKnowsWhoWrot
 }
 
 TEST_F(SecuredRun, ForgedDecisionsAndVerdictsOfAnUnsecuredIntruderAreNeverHeard) {
-  constexpr int kDomain = 151;
+  const int kDomain = test::claim_domain_for_this_test();
   const std::string partition = run_in("fast-agents");
   // The secured run's readers: the world's decisions, the judge's verdicts.
   Recorder<msg::Decision> decisions;
@@ -461,7 +462,7 @@ TEST_F(SecuredRun, ForgedDecisionsAndVerdictsOfAnUnsecuredIntruderAreNeverHeard)
 }
 
 TEST_F(SecuredRun, AJudgeCertifiedByAnotherCaIsNeverHeard) {
-  constexpr int kDomain = 152;
+  const int kDomain = test::claim_domain_for_this_test();
   const std::string partition = run_in("fast-agents");
   Recorder<msg::Decision> decisions;
   Node world(kDomain, "argus-world", kProfile, partition, ours());
@@ -478,7 +479,7 @@ TEST_F(SecuredRun, AJudgeCertifiedByAnotherCaIsNeverHeard) {
 }
 
 TEST_F(SecuredRun, ASensorsIdentityCannotCreateADecisionWriter) {
-  constexpr int kDomain = 153;
+  const int kDomain = test::claim_domain_for_this_test();
   Node sensor(kDomain, "argus-sensor-S1", kProfile, run_in("fast-agents"), ours());
   EXPECT_NO_THROW(sensor.writer<msg::ProposalPubSubType>(TopicId::kProposal));
   EXPECT_THROW(sensor.writer<msg::DecisionPubSubType>(TopicId::kDecision), ArgusError);
@@ -490,7 +491,7 @@ TEST_F(SecuredRun, ASensorsIdentityCannotCreateADecisionWriter) {
 }
 
 TEST_F(SecuredRun, AJudgeCannotDecideInACoordinatedSystemNorACoordinatorInAnAgentsSystem) {
-  constexpr int kDomain = 154;
+  const int kDomain = test::claim_domain_for_this_test();
   Node judge(kDomain, "argus-judge", kProfile, run_in("fast"), ours());
   EXPECT_THROW(judge.writer<msg::DecisionPubSubType>(TopicId::kDecision), ArgusError);
   Node coordinator(kDomain, "argus-coordinator", kProfile, run_in("fast-agents"), ours());
@@ -500,6 +501,7 @@ TEST_F(SecuredRun, AJudgeCannotDecideInACoordinatedSystemNorACoordinatorInAnAgen
 }
 
 TEST_F(SecuredRun, AnIdentityWithAnotherAgentsOrExpiredPermissionsCannotJoin) {
+  const int kDomain = test::claim_domain_for_this_test();
   // S1's certificate with the judge's (genuinely signed) permissions: their subject is not S1's.
   const std::string forged = root() + "/forged";
   fs::create_directories(forged + "/argus-sensor-S1");
@@ -508,7 +510,7 @@ TEST_F(SecuredRun, AnIdentityWithAnotherAgentsOrExpiredPermissionsCannotJoin) {
   for (const char* f : {"cert.pem", "key.pem"})
     fs::copy_file(ours() + "/argus-sensor-S1/" + f, forged + "/argus-sensor-S1/" + f);
   fs::copy_file(ours() + "/argus-judge/permissions.p7s", forged + "/argus-sensor-S1/permissions.p7s");
-  EXPECT_THROW(Node(155, "argus-sensor-S1", kProfile, run_in("fast-agents"), forged), ArgusError);
+  EXPECT_THROW(Node(kDomain, "argus-sensor-S1", kProfile, run_in("fast-agents"), forged), ArgusError);
 
   // The judge's own permissions, genuinely signed, but expired.
   const std::string expired = root() + "/expired";
@@ -524,7 +526,7 @@ TEST_F(SecuredRun, AnIdentityWithAnotherAgentsOrExpiredPermissionsCannotJoin) {
                         "/ca/permissions_ca.pem -inkey " + ours() + "/private/ca.key"),
             "");
   try {
-    Node judge(155, "argus-judge", kProfile, run_in("fast-agents"), expired);
+    Node judge(kDomain, "argus-judge", kProfile, run_in("fast-agents"), expired);
     FAIL() << "expired permissions were accepted";
   } catch (const ArgusError& e) {
     EXPECT_NE(std::string(e.what()).find("security refused it"), std::string::npos) << e.what();
@@ -535,7 +537,7 @@ TEST_F(SecuredRun, TheWriterIsNamedByItsCertificateNotByTheNameItGivesItself) {
   // The referee's identity under the judge's name: a participant names itself as it likes, but
   // it can only do what its certificate's permissions allow (verdicts), and the receiver learns
   // the certificate's agent.
-  constexpr int kDomain = 156;
+  const int kDomain = test::claim_domain_for_this_test();
   const std::string liar = root() + "/liar";
   fs::create_directories(liar);
   fs::copy(ours() + "/ca", liar + "/ca");

@@ -4,12 +4,12 @@
 # still write identical files (a copy of the seed-002 scenario with the source set), and the
 # measurements are the images', not the camera model's (the files differ from the same run
 # measuring from the model).
-# Usage: image_measurement_test.sh ARGUS_LAUNCH ARGUS_SIM SOURCE_DIR DOMAIN
+# Usage: image_measurement_test.sh ARGUS_LAUNCH ARGUS_SIM SOURCE_DIR
 set -euo pipefail
-launch=$1 sim=$2 source=$3 domain=$4
+launch=$1 sim=$2 source=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-bash "$(dirname "$0")/edited_equivalence_test.sh" "$launch" "$sim" "$source" "$domain" bakhtari2008-sim \
+bash "$(dirname "$0")/edited_equivalence_test.sh" "$launch" "$sim" "$source" bakhtari2008-sim \
   's/^systems:/measurement:\n  source: image\n\nsystems:/' "source: image" "$work/scenarios" fast fast-heuristic
 "$sim" --scenario "$work/scenarios/edited.yaml" --out "$work/images" --seed 5 --system fast --log-level warn > /dev/null
 "$sim" --scenario "$source/deploy/scenarios/bakhtari2008-sim.yaml" --out "$work/model" --seed 5 --system fast \

@@ -12,16 +12,17 @@
 #                       refuses them as they come, before they are queued
 # What is not refused here, a well-formed decision for the round in progress, takes
 # DDS-Security (docs/security.md; tests/dds/security_test.cpp). Waits on conditions.
-# Usage: intruder_test.sh ARGUS_LAUNCH ARGUS_SIM INTRUDER SOURCE_DIR DOMAIN
+# Usage: intruder_test.sh ARGUS_LAUNCH ARGUS_SIM INTRUDER SOURCE_DIR
 set -euo pipefail
-launch=$1 sim=$2 intruder=$3 src=$4 domain=$5
+launch=$1 sim=$2 intruder=$3 src=$4
 seed=5
 max_rss_mb=60  # every agent stays under this however long the flood (about 20-25 MB without one)
-work=$(mktemp -d)
-cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
-trap cleanup EXIT
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
+claim_domain
+work=$(mktemp -d)
+cleanup() { stop_groups; rm -rf "$work"; }
+trap cleanup EXIT
 
 # $work/NAME.yaml: the straight-line scenario named NAME, seed 002's judge if JUDGE is iddfs, with
 # DEMANDS demand instants (the floods: a run that lasts while they pile up).
@@ -45,11 +46,11 @@ attack() {
   scenario_copy "intruded-$name" "$judge" "$demands"
   local scenario=$work/intruded-$name.yaml
   # shellcheck disable=SC2086  # KINDS is a list of words
-  "$intruder" $kinds --domain "$domain" --partition "argus/intruded-$name/$system/$seed" --sensors S1,S2,S3,S4 \
-    2> "$dir/intruder.log" &
-  local attacker=$!
+  spawn "$intruder" $kinds --domain "$domain" --partition "argus/intruded-$name/$system/$seed" --sensors S1,S2,S3,S4 \
+    2> "$dir/intruder.log"
+  local attacker=$spawned
   local code=0
-  timeout 240 "$launch" --scenario "$scenario" --out "$dir/multi" --system "$system" --seed "$seed" --domain "$domain" \
+  in_group timeout 240 "$launch" --scenario "$scenario" --out "$dir/multi" --system "$system" --seed "$seed" --domain "$domain" \
     --timeout 60 > /dev/null 2> "$dir/launch.err" || code=$?
   kill "$attacker" 2> /dev/null || true
   wait "$attacker" 2> /dev/null || true

@@ -4,16 +4,20 @@
 # and seed write identical result files, for every system of the scenario, or for SYSTEM only.
 # With EXPECTED, the agents' debug log must also match that extended regex (to show that a
 # path of the protocol was taken).
-# Usage: launch_equivalence_test.sh ARGUS_LAUNCH ARGUS_SIM SCENARIO DOMAIN [SYSTEM [EXPECTED]]
+# Usage: launch_equivalence_test.sh ARGUS_LAUNCH ARGUS_SIM SCENARIO [SYSTEM [EXPECTED]]
 set -euo pipefail
-launch=$1 sim=$2 scenario=$3 domain=$4 system=${5:-} expected=${6:-}
+launch=$1 sim=$2 scenario=$3 system=${4:-} expected=${5:-}
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+claim_domain
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+cleanup() { stop_groups; rm -rf "$work"; }
+trap cleanup EXIT
 only=()
 [ -n "$system" ] && only=(--system "$system")
 level=warn
 [ -n "$expected" ] && level=debug
-timeout 600 "$launch" --scenario "$scenario" --out "$work/multi" --seed 5 --domain "$domain" --timeout 30 --log-level "$level" \
+in_group timeout 600 "$launch" --scenario "$scenario" --out "$work/multi" --seed 5 --domain "$domain" --timeout 30 --log-level "$level" \
   "${only[@]}" > /dev/null 2> "$work/launch.err" || { tail -5 "$work/launch.err"; exit 1; }
 if [ -n "$expected" ]; then
   grep -Eq "$expected" "$work/launch.err" || { echo "FAIL: no log line matches '$expected'"; exit 1; }

@@ -3,13 +3,15 @@
 # non-zero status; SIGTERM to the launcher ends every agent (no orphan); a bad scenario
 # starts nothing; an agent whose peers never come names what it is missing. Fake agents
 # stand in for the failing ones; the real world and tracker run.
-# Usage: launch_faults_test.sh ARGUS_LAUNCH AGENTS_DIR SOURCE_DIR DOMAIN
+# Usage: launch_faults_test.sh ARGUS_LAUNCH AGENTS_DIR SOURCE_DIR
 set -euo pipefail
-launch=$1 agents=$(cd "$2" && pwd) src=$3 domain=$4
+launch=$1 agents=$(cd "$2" && pwd) src=$3
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+claim_domain
 work=$(mktemp -d)
-cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
+cleanup() { stop_groups; rm -rf "$work"; }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
 scenario=$src/deploy/scenarios/naish2001-straight.yaml
 
 make_bin() {  # a bin dir with the real agents but for the given coordinator script
@@ -22,33 +24,31 @@ make_bin() {  # a bin dir with the real agents but for the given coordinator scr
 # 1. A coordinator that dies: the launcher names it and fails, and nobody is left running.
 make_bin crash 'exit 3'
 set +e
-timeout 120 "$launch" --scenario "$scenario" --out "$work/out1" --system slow --domain "$domain" \
+in_group timeout 120 "$launch" --scenario "$scenario" --out "$work/out1" --system slow --domain "$domain" \
   --bin-dir "$work/crash" --timeout 20 --log-level warn 2> "$work/crash.err" > /dev/null
 code=$?
 set -e
 [ $code -ne 0 ] || fail "a crashed coordinator was not reported"
 grep -q "argus-coordinator exited with status 3" "$work/crash.err" || fail "failure not named: $(cat "$work/crash.err")"
-! pgrep -f -- "--domain $domain " > /dev/null || fail "agents left running after a failure"
+group_empty "$spawned" 2 || fail "agents left running after a failure: $(group_pids "$spawned")"
 
 # 2. SIGTERM while the world waits for a coordinator that never answers: all agents end.
 make_bin hang 'exec sleep 600'
-timeout 120 "$launch" --scenario "$scenario" --out "$work/out2" --system slow --domain "$domain" \
-  --bin-dir "$work/hang" --timeout 60 --log-level warn 2> "$work/hang.err" > /dev/null &
-launcher=$!
+spawn timeout 120 "$launch" --scenario "$scenario" --out "$work/out2" --system slow --domain "$domain" \
+  --bin-dir "$work/hang" --timeout 60 --log-level warn 2> "$work/hang.err" > /dev/null
+launcher=$spawned
 for _ in $(seq 1 200); do  # wait (at most 20 s) until the world is up
-  pgrep -f -- "argus-world .*--domain $domain " > /dev/null && break
+  [ -n "$(group_pids "$launcher" "argus-world ")" ] && break
   sleep 0.1
 done
-pgrep -f -- "argus-world .*--domain $domain " > /dev/null || fail "the world never started"
+[ -n "$(group_pids "$launcher" "argus-world ")" ] || fail "the world never started"
 kill -TERM "$launcher"
 set +e
 wait "$launcher"
 code=$?
 set -e
 [ $code -eq 130 ] || fail "SIGTERM gave status $code, expected 130: $(cat "$work/hang.err")"
-sleep 0.2
-! pgrep -f -- "--domain $domain " > /dev/null || fail "orphan agents after SIGTERM: $(pgrep -af -- "--domain $domain ")"
-! pgrep -f "sleep 600" > /dev/null || true
+group_empty "$launcher" 2 || fail "orphan agents after SIGTERM: $(group_pids "$launcher" | xargs -r ps -o args= -p)"
 
 # 3. A bad scenario: a clear message, status 2, nothing started, nothing written.
 sed -e 's/^  k: 3 /  k: 9 /' "$scenario" > "$work/bad.yaml"

@@ -6,14 +6,15 @@
 #   2. argus-launch asked to stop (SIGINT) mid-run: exit status 130, the same partial results,
 #      and agents.json beside them.
 # Waits on conditions, with timeouts.
-# Usage: launcher_death_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN
+# Usage: launcher_death_test.sh ARGUS_LAUNCH SOURCE_DIR
 set -euo pipefail
-launch=$1 src=$2 domain=$3
-work=$(mktemp -d)
-cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
-trap cleanup EXIT
+launch=$1 src=$2
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
+claim_domain
+work=$(mktemp -d)
+cleanup() { stop_groups; rm -rf "$work"; }
+trap cleanup EXIT
 
 long_scenario naish2001-launcher-death "$src" "$work/long.yaml"
 
@@ -22,21 +23,16 @@ long_scenario naish2001-launcher-death "$src" "$work/long.yaml"
 # wall clock: the first comes 0.6 s after the start, then one every 0.6 s).
 start_run() {
   local out=$1 log=$2
-  "$launch" --scenario "$work/long.yaml" --out "$out" --system fast --clock realtime --domain "$domain" \
-    --timeout 20 --log-level info --profile "$src/deploy/dds/udp-only.xml" > /dev/null 2> "$log" &
-  launcher=$!
+  spawn "$launch" --scenario "$work/long.yaml" --out "$out" --system fast --clock realtime --domain "$domain" \
+    --timeout 20 --log-level info --profile "$src/deploy/dds/udp-only.xml" > /dev/null 2> "$log"
+  launcher=$spawned
   wait_for_line "$log" "every agent ready" 30
   sleep 1.5
 }
 
-# Whether no agent of this test's domain runs, waiting up to 10 s.
-agents_gone() {
-  for _ in $(seq 1 100); do
-    pgrep -f -- "--domain $domain " > /dev/null || return 0
-    sleep 0.1
-  done
-  return 1
-}
+# Whether no agent of the launcher's process group is left, waiting up to 10 s (the agents
+# stay in their launcher's group: argus-launch forks them without a group of their own).
+agents_gone() { group_empty "$launcher" 10; }
 
 # The partial results in OUT: fewer than the 20 instants, at least one, marked incomplete.
 check_partial() {
@@ -57,7 +53,7 @@ EOF
 start_run "$work/killed" "$work/killed.err"
 kill -KILL "$launcher"
 wait "$launcher" 2> /dev/null || true
-agents_gone || fail "agents outlived their launcher: $(pgrep -fa -- "--domain $domain " | cut -c1-120)"
+agents_gone || fail "agents outlived their launcher: $(group_pids "$launcher" | xargs -r ps -o args= -p | cut -c1-120)"
 check_partial "$work/killed"
 
 start_run "$work/stopped" "$work/stopped.err"

@@ -1,5 +1,7 @@
-# What the integration tests share (source it): failing with a message, and waiting for a
-# line in a log with a timeout instead of sleeping and hoping.
+# shellcheck shell=bash
+# What the integration tests share (source it): failing with a message, waiting for a line in
+# a log with a timeout instead of sleeping and hoping, a DDS domain of the test's own, and
+# starting processes in process groups that the test alone stops.
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
@@ -21,4 +23,103 @@ long_scenario() {  # NAME SOURCE_DIR OUT [DEMANDS]
   sed -e "s/^name: naish2001-straight/name: $name/" -e "s/^  first_demand: 0.6 /  first_demand: 0.6\n  demands: $demands\n /" \
     "$src/deploy/scenarios/naish2001-straight.yaml" > "$out"
   grep -q "demands: $demands" "$out" || fail "could not make $out"
+}
+
+# --- A DDS domain of this test's own ---------------------------------------------------------
+# claim_domain sets $domain to a DDS domain no other test on this machine is using, in
+# ARGUS_TEST_DOMAIN_FIRST..232 (default 100..232; Fast DDS's ports limit ids to 0-232): it takes
+# an exclusive lock on $ARGUS_TEST_DOMAIN_DIR/D.lock (default /tmp/argus-test-domains, shared by
+# every checkout and every concurrent ctest run on the machine, network namespaces included).
+# The lock is on a file descriptor that this shell and everything it starts inherit, so the
+# domain stays claimed until the last process of the test has exited. The search starts at a
+# hash of the test's name (ctest's ARGUS_TEST_NAME, else the script's), so a test alone on the
+# machine always gets the same domain; it is logged. tests/dds/test_domain.hpp does the same
+# for the C++ tests. A nested script (one test script running another) inherits the domain
+# through ARGUS_TEST_DOMAIN and claims nothing.
+claim_domain() {
+  if [ -n "${ARGUS_TEST_DOMAIN:-}" ]; then
+    domain=$ARGUS_TEST_DOMAIN
+    return 0
+  fi
+  local name=${ARGUS_TEST_NAME:-$(basename "$0" .sh)} dir=${ARGUS_TEST_DOMAIN_DIR:-/tmp/argus-test-domains}
+  local first=${ARGUS_TEST_DOMAIN_FIRST:-100} last=232
+  # exit, not fail: a sourcing script may define a fail of its own with other arguments.
+  { [ "$first" -ge 0 ] && [ "$first" -le "$last" ]; } || { echo "FAIL: ARGUS_TEST_DOMAIN_FIRST=$first: not in 0-$last" >&2; exit 1; }
+  local span=$((last - first + 1)) hash candidate fd
+  hash=$(printf '%s' "$name" | cksum | cut -d' ' -f1)
+  mkdir -p "$dir"
+  for i in $(seq 0 $((span - 1))); do
+    candidate=$((first + (hash + i) % span))
+    exec {fd}>> "$dir/$candidate.lock"
+    if flock -n "$fd"; then
+      domain=$candidate
+      export ARGUS_TEST_DOMAIN=$domain
+      echo "$name: DDS domain $domain (lock $dir/$domain.lock)" >&2
+      return 0
+    fi
+    exec {fd}>&-
+  done
+  echo "FAIL: no free DDS domain in $first-$last (every lock in $dir is held)" >&2
+  exit 1
+}
+
+# --- Processes this test started, and only those ---------------------------------------------
+# spawn CMD...: starts CMD in the background as the leader of a new session and process group
+# (setsid; a background job of a non-interactive shell is never a group leader, so setsid
+# execs CMD itself and $! is CMD's pid and the group's id). Sets $spawned to it and records it
+# for stop_groups. Redirections given to spawn apply to CMD. Whatever CMD starts (argus-launch's
+# agents, timeout's child) stays in that group unless it leaves it itself.
+argus_groups=()
+spawn() {
+  setsid "$@" &
+  spawned=$!
+  argus_groups+=("$spawned")
+}
+
+# in_group CMD...: runs CMD in a group of its own as spawn does and waits for it; returns its
+# status. For runs in the foreground, so that a test stopped mid-run still stops them.
+in_group() {
+  spawn "$@"
+  local code=0
+  wait "$spawned" || code=$?
+  return $code
+}
+
+# The pids in process group GROUP whose command line matches PATTERN (pgrep -f; all with no
+# PATTERN).
+group_pids() { pgrep -g "$1" -f -- "${2:-.}" 2> /dev/null || true; }
+
+# kill_in_group GROUP SIGNAL PATTERN: sends SIGNAL to the processes of GROUP matching PATTERN;
+# fails if there is none (the process to kill is part of what the test checks).
+kill_in_group() {
+  local pids
+  pids=$(group_pids "$1" "$3")
+  [ -n "$pids" ] || fail "no process matching '$3' in process group $1"
+  # shellcheck disable=SC2086  # one pid a word
+  kill "-$2" $pids 2> /dev/null || true
+}
+
+# group_empty GROUP [SECONDS]: whether no process of GROUP is left, waiting up to SECONDS
+# (default 10) for its members to exit.
+group_empty() {
+  local group=$1 seconds=${2:-10}
+  for _ in $(seq 1 $((seconds * 10))); do
+    [ -z "$(group_pids "$group")" ] && return 0
+    sleep 0.1
+  done
+  return 1
+}
+
+# stop_groups: ends every process group spawn started that still has members: SIGTERM (agents
+# leave the run cleanly), then SIGKILL after 5 s. Only those groups: never a pattern that could
+# match another run's processes on the same machine.
+stop_groups() {
+  local group
+  for group in "${argus_groups[@]}"; do
+    [ -n "$(group_pids "$group")" ] && kill -TERM -- "-$group" 2> /dev/null
+  done
+  for group in "${argus_groups[@]}"; do
+    group_empty "$group" 5 || kill -KILL -- "-$group" 2> /dev/null || true
+  done
+  wait 2> /dev/null || true
 }

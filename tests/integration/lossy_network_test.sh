@@ -14,19 +14,21 @@
 #      at 50 % loss took 53 s alone and once more than 120 s with the whole suite beside it: the
 #      agents wait up to 300 s for a peer here.
 # Skips (status 77) where namespaces or nftables are not available (needs root, iproute2, nft).
-# Usage: lossy_network_test.sh SOURCE_DIR AGENTS_DIR ARGUS_SIM ARGUS_LAUNCH DOMAIN
+# Usage: lossy_network_test.sh SOURCE_DIR AGENTS_DIR ARGUS_SIM ARGUS_LAUNCH
 set -euo pipefail
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
-src=$1 agents=$(cd "$2" && pwd) sim=$3 launch=$4 domain=$5
+src=$1 agents=$(cd "$2" && pwd) sim=$3 launch=$4
 if [ "$(id -u)" -ne 0 ] || ! command -v ip > /dev/null || ! command -v nft > /dev/null ||
    ! ip netns add "argus-probe-$$" 2> /dev/null; then
   echo "SKIP: network namespaces or nftables are not available here (needs root, iproute2 and nftables)"
   exit 77
 fi
 ip netns del "argus-probe-$$"
+claim_domain
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+cleanup() { stop_groups; rm -rf "$work"; }
+trap cleanup EXIT
 scenario=$src/deploy/scenarios/naish2001-straight.yaml
 system=slow-agents seed=4
 "$sim" --scenario "$scenario" --out "$work/single" --seed "$seed" --system "$system" --log-level warn > /dev/null
@@ -36,7 +38,7 @@ system=slow-agents seed=4
 run_case() {
   local dir=$1
   shift
-  env "$@" ARGUS_NETNS_LOGS="$dir/logs" ARGUS_NETNS_LOG_LEVEL=info ARGUS_LAUNCH="$launch" \
+  in_group env "$@" ARGUS_NETNS_LOGS="$dir/logs" ARGUS_NETNS_LOG_LEVEL=info ARGUS_LAUNCH="$launch" \
     timeout 500 "$src/deploy/multihost/netns-cluster.sh" "$scenario" "$system" "$dir/multi" "$seed" "$domain" "$agents" \
     > "$dir.out" 2>&1 || fail "$dir: $(tail -3 "$dir.out"; grep -h error "$dir"/logs/*.log | head -5)"
   for file in demands.csv sensors.csv summary.json; do
@@ -53,7 +55,7 @@ outage_done=$(date +%s)
 
 # Real time: no file to compare with, but outcomes to account for.
 long_scenario naish2001-outage "$src" "$work/outage-rt.yaml" 40
-env ARGUS_NETNS_OUTAGE=8 ARGUS_NETNS_TIMEOUT=30 ARGUS_NETNS_CLOCK=realtime ARGUS_NETNS_LOGS="$work/realtime/logs" \
+in_group env ARGUS_NETNS_OUTAGE=8 ARGUS_NETNS_TIMEOUT=30 ARGUS_NETNS_CLOCK=realtime ARGUS_NETNS_LOGS="$work/realtime/logs" \
   ARGUS_NETNS_LOG_LEVEL=info ARGUS_LAUNCH="$launch" \
   timeout 300 "$src/deploy/multihost/netns-cluster.sh" "$work/outage-rt.yaml" "$system" "$work/realtime/multi" "$seed" \
   "$domain" "$agents" > "$work/realtime.out" 2>&1 ||

@@ -4,22 +4,24 @@
 # agents finish, later decisions leave the dead sensor out and say why, argus-launch (told not
 # to restart it, --restart 0) names it
 # and exits 3 ("finished, an agent was lost"). Waits on conditions, with timeouts.
-# Usage: realtime_fault_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN
+# Usage: realtime_fault_test.sh ARGUS_LAUNCH SOURCE_DIR
 set -euo pipefail
-launch=$1 src=$2 domain=$3
+launch=$1 src=$2
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+claim_domain
 work=$(mktemp -d)
-cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
+cleanup() { stop_groups; rm -rf "$work"; }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # One real-time run of SYSTEM with S2 killed a second and a half in; later decisions must leave
 # S2 out with REASON.
 run_and_kill() {
   local system=$1 reason=$2
-  timeout 180 "$launch" --scenario "$src/deploy/scenarios/naish2001-straight.yaml" --out "$work/out-$system" \
+  spawn timeout 180 "$launch" --scenario "$src/deploy/scenarios/naish2001-straight.yaml" --out "$work/out-$system" \
     --system "$system" --clock realtime --domain "$domain" --timeout 20 --log-level info --restart 0 \
-    2> "$work/$system.err" > /dev/null &
-  launcher=$!
+    2> "$work/$system.err" > /dev/null
+  launcher=$spawned
   # Wait (at most 30 s) until the run is under way: the world has logged its first agent ready.
   for _ in $(seq 1 300); do
     grep -q "is ready" "$work/$system.err" 2> /dev/null && break
@@ -27,7 +29,7 @@ run_and_kill() {
   done
   grep -q "is ready" "$work/$system.err" || fail "$system: the run never started: $(cat "$work/$system.err")"
   sleep 1.5  # into the run (it lasts 5.4 s of wall-clock time)
-  pkill -KILL -f -- "argus-sensor .*--domain $domain .*--id S2" || fail "no S2 agent to kill"
+  kill_in_group "$launcher" KILL "argus-sensor .*--id S2"
   set +e
   wait "$launcher"
   code=$?
@@ -49,7 +51,7 @@ run_and_kill() {
   read -r served short nobody missed <<< "$(/usr/bin/python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); print(s["served"], s["served_short"], s["no_sensor"], s["missed"])' "$summary")"
   [ $((served + short + nobody + missed)) -eq 9 ] || fail "$system: outcome counts $served + $short + $nobody + $missed are not the 9 instants"
   [ $((short + nobody + missed)) -ge 3 ] || fail "$system: summary.json counts fewer than 3 instants short of S2 ($short, $nobody, $missed)"
-  ! pgrep -f -- "--domain $domain " > /dev/null || fail "agents left running"
+  group_empty "$launcher" 2 || fail "agents left running: $(group_pids "$launcher")"
 }
 
 # Seed 002's agents: the judge leaves S2 out when its proposal does not come.

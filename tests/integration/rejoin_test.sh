@@ -5,13 +5,15 @@
 # state from before: the coordinator's pose queries and the world's readings carry what it
 # needs, and the run's end reaches it on the durable status topic). Waits on conditions, with
 # timeouts.
-# Usage: rejoin_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN
+# Usage: rejoin_test.sh ARGUS_LAUNCH SOURCE_DIR
 set -euo pipefail
-launch=$1 src=$2 domain=$3
+launch=$1 src=$2
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+claim_domain
 work=$(mktemp -d)
-cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
+cleanup() { stop_groups; rm -rf "$work"; }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # The seed-000 cell with 20 demand instants (12 s of wall-clock time).
 sed -e 's/^name: naish2001-straight/name: naish2001-rejoin/' -e 's/^  first_demand: 0.6 /  first_demand: 0.6\n  demands: 20\n /' \
@@ -24,15 +26,15 @@ flags=(--scenario "$work/long.yaml" --out "$work/out" --system fast --clock real
 s2=$("$launch" --print-commands "${flags[@]}" | awk '$1 == "sensor" && /--id S2/ { $1 = ""; print }')
 [ -n "$s2" ] || fail "no S2 command"
 
-timeout 120 "$launch" "${flags[@]}" --log-level info 2> "$work/launch.err" > /dev/null &
-launcher=$!
+spawn timeout 120 "$launch" "${flags[@]}" --log-level info 2> "$work/launch.err" > /dev/null
+launcher=$spawned
 for _ in $(seq 1 300); do
   grep -q "is ready" "$work/launch.err" 2> /dev/null && break
   sleep 0.1
 done
 grep -q "is ready" "$work/launch.err" || fail "the run never started"
 sleep 1.5  # into the run
-pkill -KILL -f -- "argus-sensor .*--domain $domain .*--id S2" || fail "no S2 agent to kill"
+kill_in_group "$launcher" KILL "argus-sensor .*--id S2"
 # Restart it once the coordinator has left it out of a round (at most 10 s).
 for _ in $(seq 1 100); do
   grep -q "S2 left out: no pose offer by the deadline" "$work/launch.err" && break
@@ -40,8 +42,8 @@ for _ in $(seq 1 100); do
 done
 grep -q "S2 left out: no pose offer by the deadline" "$work/launch.err" || fail "S2 was never left out while it was gone"
 # shellcheck disable=SC2086  # the launcher's arguments contain no spaces
-timeout 120 $s2 2> "$work/s2.err" &
-rejoined=$!
+spawn timeout 120 $s2 2> "$work/s2.err"
+rejoined=$spawned
 set +e
 wait "$launcher"
 code=$?

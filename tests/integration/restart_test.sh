@@ -13,33 +13,34 @@
 # Over UDP only: Fast DDS 2.9's shared-memory transport may deliver nothing to a participant
 # that took over the port of one killed with SIGKILL (docs/protocol.md, "Late joining").
 # Waits on conditions, with timeouts.
-# Usage: restart_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN SYSTEM ROLE...   (ROLE: tracker,
+# Usage: restart_test.sh ARGUS_LAUNCH SOURCE_DIR SYSTEM ROLE...   (ROLE: tracker,
 #        coordinator, judge, referee, fusion, or sensor, which kills S2)
 set -euo pipefail
-launch=$1 src=$2 domain=$3 system=$4
-shift 4
+launch=$1 src=$2 system=$3
+shift 3
 roles=("$@")
-work=$(mktemp -d)
-cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
-trap cleanup EXIT
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
+claim_domain
+work=$(mktemp -d)
+cleanup() { stop_groups; rm -rf "$work"; }
+trap cleanup EXIT
 
-# The agent's name in agents.json and its process's pattern for pkill.
+# The agent's name in agents.json and its process's pattern (pgrep -f) in the launcher's group.
 agent_of() { if [ "$1" = sensor ]; then echo "argus-sensor --id S2"; else echo "argus-$1"; fi; }
-pattern_of() { if [ "$1" = sensor ]; then echo "argus-sensor .*--domain $domain .*--id S2"; else echo "argus-$1 .*--domain $domain "; fi; }
+pattern_of() { if [ "$1" = sensor ]; then echo "argus-sensor .*--id S2"; else echo "argus-$1 "; fi; }
 
 long_scenario naish2001-restart "$src" "$work/long.yaml"
 log=$work/launch.err
-timeout 180 "$launch" --scenario "$work/long.yaml" --out "$work/out" --system "$system" --clock realtime \
+spawn timeout 180 "$launch" --scenario "$work/long.yaml" --out "$work/out" --system "$system" --clock realtime \
   --domain "$domain" --timeout 20 --log-level info --profile "$src/deploy/dds/udp-only.xml" --restart 1 \
-  > "$work/launch.out" 2> "$log" &
-launcher=$!
+  > "$work/launch.out" 2> "$log"
+launcher=$spawned
 # The run is under way once the world has seen every peer ready and matched (at most 30 s).
 wait_for_line "$log" "every agent ready" 30
 sleep 1.5  # into the run: it follows the wall clock and lasts 12 s
 for role in "${roles[@]}"; do
-  pkill -KILL -f -- "$(pattern_of "$role")" || fail "no $role to kill"
+  kill_in_group "$launcher" KILL "$(pattern_of "$role")"
 done
 set +e
 wait "$launcher"

@@ -11,9 +11,12 @@
 # two cores, and a planning round whose processes are not scheduled for Δ (0.2 s) misses its
 # instant. Alone on the machine the 16-sensor cell misses none (docs/performance.md, "64 sensor
 # agents"); a cluster that does not keep up misses tens of instants, which this still catches.
-# Usage: scale_test.sh ARGUS_LAUNCH SOURCE_DIR DOMAIN
+# Usage: scale_test.sh ARGUS_LAUNCH SOURCE_DIR
 set -euo pipefail
-launch=$1 src=$2 domain=$3
+launch=$1 src=$2
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+claim_domain
 work=$(mktemp -d)
 launcher=""
 cleanup() {
@@ -22,10 +25,10 @@ cleanup() {
     kill -TERM "$launcher" 2> /dev/null || true
     wait "$launcher" 2> /dev/null || true
   fi
+  stop_groups
   rm -rf "$work"
 }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # 16 sensors on the loop of cell64-loop, by tools/cells/make-cells.py's own functions.
 python3 - "$src/tools/cells/make-cells.py" "$work/cell16.yaml" <<'PY'
@@ -45,10 +48,10 @@ grep -q "<port>$port</port>" "$work/ds.xml" || fail "could not make the discover
 for system in fast fast-agents; do
   out=$work/out-$system
   status=0
-  timeout 240 "$launch" --scenario "$work/cell16.yaml" --out "$out" --system "$system" --clock realtime \
+  spawn timeout 240 "$launch" --scenario "$work/cell16.yaml" --out "$out" --system "$system" --clock realtime \
     --domain "$domain" --profile "$work/ds.xml" --discovery-server --timeout 30 --log-level info \
-    > /dev/null 2> "$work/$system.err" &
-  launcher=$!
+    > /dev/null 2> "$work/$system.err"
+  launcher=$spawned
   wait "$launcher" || status=$?
   launcher=""
   [ "$status" -eq 0 ] || fail "$system: launcher exited $status: $(grep -E 'error|warn' "$work/$system.err" | tail -5)"

@@ -7,40 +7,44 @@
 # compromised agent) publishes proposals for S1. The files must equal argus-sim's, the first
 # intruder must never have been heard at all (nothing of it refused: it was never delivered),
 # and every proposal of the second must be refused as one S2 wrote for S1. Waits on conditions.
-# Usage: secured_run_test.sh ARGUS_LAUNCH ARGUS_SIM ARGUS_CONTRACT INTRUDER SOURCE_DIR DOMAIN
+# Usage: secured_run_test.sh ARGUS_LAUNCH ARGUS_SIM ARGUS_CONTRACT INTRUDER SOURCE_DIR
 set -euo pipefail
-launch=$1 sim=$2 contract=$3 intruder=$4 src=$5 domain=$6
+launch=$1 sim=$2 contract=$3 intruder=$4 src=$5
 system=fast-agents seed=5
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+claim_domain
 work=$(mktemp -d)
-cleanup() { pkill -f -- "--domain $domain " 2>/dev/null || true; rm -rf "$work"; }
+cleanup() { stop_groups; rm -rf "$work"; }
 trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 sed -e 's/^name: naish2001-straight$/name: naish2001-secured/' "$src/deploy/scenarios/naish2001-straight.yaml" > "$work/s.yaml"
 "$src/deploy/security/make-keys.sh" --contract "$contract" "$work/s.yaml" "$work/keys" > "$work/keys.log" 2>&1 ||
   fail "make-keys.sh: $(tail -5 "$work/keys.log")"
-"$intruder" decision-over-k --domain "$domain" --partition "argus/naish2001-secured/$system/$seed" --sensors S1,S2,S3,S4 \
-  --profile "$src/deploy/dds/udp-only.xml" 2> "$work/intruder.log" &
-attacker=$!
-"$intruder" proposal-impersonation --as argus-sensor-S2 --security "$work/keys" --domain "$domain" \
+spawn "$intruder" decision-over-k --domain "$domain" --partition "argus/naish2001-secured/$system/$seed" --sensors S1,S2,S3,S4 \
+  --profile "$src/deploy/dds/udp-only.xml" 2> "$work/intruder.log"
+attacker=$spawned
+spawn "$intruder" proposal-impersonation --as argus-sensor-S2 --security "$work/keys" --domain "$domain" \
   --partition "argus/naish2001-secured/$system/$seed" --sensors S1,S2,S3,S4 --profile "$src/deploy/dds/udp-only.xml" \
-  2> "$work/impostor.log" &
-impostor=$!
+  2> "$work/impostor.log"
+impostor=$spawned
 # Fast DDS 2.9.1 sometimes never completes one pair's handshake at start-up even with the
 # agents a second apart (docs/security.md, "Known problem"): the run then fails at its start-up
 # wait, before any round, naming the endpoints still short. Only that failure is tried again,
 # up to five times in all (each stall costs the 45 s start-up wait); any other fails the test at once.
 for attempt in 1 2 3 4 5; do
   code=0
-  timeout 240 "$launch" --scenario "$work/s.yaml" --out "$work/multi" --system "$system" --seed "$seed" --domain "$domain" \
+  in_group timeout 240 "$launch" --scenario "$work/s.yaml" --out "$work/multi" --system "$system" --seed "$seed" --domain "$domain" \
     --timeout 45 --profile "$src/deploy/dds/udp-only.xml" --security "$work/keys" > /dev/null 2> "$work/launch.err" || code=$?
-  [ $code -ne 0 ] && ! grep -q "every agent ready" "$work/launch.err" && grep -q "waiting: .* to match" "$work/launch.err" || break
+  { [ $code -ne 0 ] && ! grep -q "every agent ready" "$work/launch.err" && grep -q "waiting: .* to match" "$work/launch.err"; } ||
+    break
   echo "attempt $attempt: the secured agents did not all match at start-up (Fast DDS 2.9.1's stalled handshake); again"
-  pkill -f -- "--domain $domain .*--security" 2> /dev/null || true
+  # Whatever of the failed attempt's agents is left, in its launcher's group.
+  kill -KILL -- "-$spawned" 2> /dev/null || true
 done
 kill "$attacker" "$impostor" 2> /dev/null || true
 wait "$attacker" "$impostor" 2> /dev/null || true
-[ $code -eq 0 ] || fail "the secured run exited with $code: $(grep -E 'error' "$work/launch.err" | head -5)"
+[ "$code" -eq 0 ] || fail "the secured run exited with $code: $(grep -E 'error' "$work/launch.err" | head -5)"
 grep -q "argus-test-intruder: decision-over-k" "$work/intruder.log" || fail "the intruder did not run: $(cat "$work/intruder.log")"
 grep -q "argus-test-intruder: proposal-impersonation" "$work/impostor.log" || fail "the impostor did not run: $(cat "$work/impostor.log")"
 impersonation="refused a proposal: it speaks for argus-sensor-S1, but argus-sensor-S2 wrote it from argus-sensor-S2"

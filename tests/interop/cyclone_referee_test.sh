@@ -12,20 +12,20 @@
 #      (--always-satisfied) where the first ranks break at-most-k. Seed 002's judge would keep
 #      them without a search; Argus's judge checks a "satisfied" against the rules itself, logs
 #      each refusal, and searches: the files still equal argus-sim's.
-# Usage: cyclone_referee_test.sh ARGUS_LAUNCH ARGUS_SIM CYCLONE_REFEREE SOURCE_DIR DOMAIN
+# Usage: cyclone_referee_test.sh ARGUS_LAUNCH ARGUS_SIM CYCLONE_REFEREE SOURCE_DIR
 set -euo pipefail
-launch=$1 sim=$2 referee=$3 src=$4 domain=$5
+launch=$1 sim=$2 referee=$3 src=$4
+# shellcheck source=../integration/lib.sh
+source "$src/tests/integration/lib.sh"
+claim_domain
 system=fast-agents seed=5
 limit=120        # seconds any process of a case may take (a lockstep run takes about 1 s)
 peer_timeout=30  # the agents' own --timeout for every wait on a peer
 work=$(mktemp -d)
-# On any exit, stop whatever this script started and is still running (each is a `timeout`
-# wrapper, which passes the signal on to its agent).
+# On any exit, stop whatever this script started and is still running (each in a process
+# group of its own, lib.sh's spawn).
 cleanup() {
-  local running
-  running=$(jobs -pr)
-  [ -z "$running" ] || kill $running 2>/dev/null || true
-  wait 2>/dev/null || true
+  stop_groups
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -70,15 +70,15 @@ iddfs_copy() {
   sed -e "s/^name: naish2001-straight$/name: $name/" \
       -e "s/$rules/agents: {rules: [at-least-one-per-instant, at-most-k-per-instant], judge: iddfs}/" \
       "$src/deploy/scenarios/naish2001-straight.yaml" > "$out"
-  grep -q "judge: iddfs" "$out" && grep -q "^name: $name$" "$out" || { echo "FAIL: could not make $out"; exit 1; }
+  { grep -q "judge: iddfs" "$out" && grep -q "^name: $name$" "$out"; } || { echo "FAIL: could not make $out"; exit 1; }
 }
 
 # Starts ARGV... bounded by $limit, its output in LOG; its pid in $started.
 start() {
   local log=$1
   shift
-  timeout "$limit" "$@" > "$log" 2>&1 &
-  started=$!
+  spawn timeout "$limit" "$@" > "$log" 2>&1
+  started=$spawned
 }
 
 # Runs one case: every agent of SCENARIO's fast-agents but argus-referee, and the Cyclone referee
@@ -122,7 +122,7 @@ run_case() {
   local counts
   counts=$(sed -n 's/.*decoded \([0-9]*\) decisions.*, \([0-9]*\) forecasts, \([0-9]*\) proposals;.*/\1 \2 \3/p' "$dir/cyclone.log")
   read -r decisions forecasts proposals <<< "${counts:-0 0 0}"
-  [ "$decisions" -gt 0 ] && [ "$forecasts" -gt 0 ] && [ "$proposals" -gt 0 ] ||
+  { [ "$decisions" -gt 0 ] && [ "$forecasts" -gt 0 ] && [ "$proposals" -gt 0 ]; } ||
     fail "$dir" "the Cyclone referee decoded $decisions decisions, $forecasts forecasts, $proposals proposals"
   "$sim" --scenario "$scenario" --out "$dir/single" --system "$system" --seed "$seed" --log-level warn > /dev/null
 }
@@ -155,7 +155,7 @@ iddfs_copy naish2001-straight-iddfs
 run_case "$work/iddfs" "$work/naish2001-straight-iddfs.yaml"
 same_as_sim "$work/iddfs" || fail "$work/iddfs" "result files differ from argus-sim's (judge: iddfs)"
 read -r _ _ violated_lawful violated_searched <<< "$(judged "$work/iddfs")"
-[ "${violated_searched:-0}" -gt 0 ] && [ "${violated_lawful:-1}" -eq 0 ] ||
+{ [ "${violated_searched:-0}" -gt 0 ] && [ "${violated_lawful:-1}" -eq 0 ]; } ||
   fail "$work/iddfs" "seed 002's judge did not search after each violation the Cyclone referee found"
 echo "seed 002's judge: $(decoded "$work/iddfs")"
 
@@ -167,7 +167,7 @@ refused=$(grep -c 'refused a verdict "satisfied"' "$work/control/"*-judge.log ||
 # Every planning round was searched although the verdict said "satisfied", and the judge said
 # why (its log shows the first refusals of a kind in full, then counts them).
 read -r _ _ _ _ verdicts_sent <<< "$(sed -n 's/.*decoded \([0-9]*\) decisions.*, \([0-9]*\) forecasts, \([0-9]*\) proposals; published \([0-9]*\) verdicts.*/\1 \2 \3 x \4/p' "$work/control/cyclone.log")"
-[ "${lied_searched:-0}" -gt 0 ] && [ "$lied_searched" -eq "${verdicts_sent:-0}" ] && [ "$refused" -ge 1 ] ||
+{ [ "${lied_searched:-0}" -gt 0 ] && [ "$lied_searched" -eq "${verdicts_sent:-0}" ] && [ "$refused" -ge 1 ]; } ||
   fail "$work/control" "the judge did not refuse each false \"satisfied\" ($refused refusal lines, $lied_searched of ${verdicts_sent:-?} rounds searched)"
 echo "control: the judge refused a lying referee's \"satisfied\" in all $lied_searched planning rounds and kept the rules"
 

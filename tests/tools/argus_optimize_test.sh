@@ -38,7 +38,7 @@ set +e
 "$opt" --scenario "$scenario" --system turbo --out "$work/d.yaml" 2> "$work/bad2.err" > /dev/null
 code=$?
 set -e
-[ $code -eq 2 ] && grep -q "no system named 'turbo'" "$work/bad2.err" || fail "unknown system: $code $(cat "$work/bad2.err")"
+{ [ $code -eq 2 ] && grep -q "no system named 'turbo'" "$work/bad2.err"; } || fail "unknown system: $code $(cat "$work/bad2.err")"
 # A start from a configuration found before: the result is never worse than that configuration.
 "$opt" --scenario "$scenario" --system slow --out "$work/e.yaml" --start "$work/a.yaml" --max-evaluations 150 \
   --log-level warn > "$work/e.txt" 2> /dev/null || fail "a --start from a written scenario failed"
@@ -53,6 +53,6 @@ set +e
   2> "$work/bad3.err" > /dev/null
 code=$?
 set -e
-[ $code -eq 2 ] && grep -q "sensor 1 is C1, the scenario's is S1" "$work/bad3.err" || fail "foreign start: $code $(cat "$work/bad3.err")"
+{ [ $code -eq 2 ] && grep -q "sensor 1 is C1, the scenario's is S1" "$work/bad3.err"; } || fail "foreign start: $code $(cat "$work/bad3.err")"
 [ ! -e "$work/f.yaml" ] || fail "output written for a bad start"
 echo "argus-optimize: all checks passed"

@@ -23,7 +23,7 @@ grep -q '"mean_v_n"' "$work/a/slow/summary.json" || fail "summary.json keys"
 grep -q '^fast ' "$work/table" || fail "summary table on stdout"
 
 "$sim" --scenario "$src/deploy/scenarios/naish2001-straight.yaml" --out "$work/one" --system slow --log-level warn > /dev/null
-[ -d "$work/one/slow" ] && [ ! -e "$work/one/fast" ] || fail "--system runs only that system"
+{ [ -d "$work/one/slow" ] && [ ! -e "$work/one/fast" ]; } || fail "--system runs only that system"
 
 expect_rejected() {  # name, sed edit, expected message fragment
   local name=$1 edit=$2 message=$3
@@ -49,6 +49,6 @@ set +e
 "$sim" --scenario "$src/deploy/scenarios/naish2001-straight.yaml" --out "$work/unknown" --system turbo 2> "$work/unknown.err" > /dev/null
 code=$?
 set -e
-[ $code -ne 0 ] && grep -q "no system named 'turbo'" "$work/unknown.err" && [ ! -e "$work/unknown" ] || fail "unknown system"
+{ [ $code -ne 0 ] && grep -q "no system named 'turbo'" "$work/unknown.err" && [ ! -e "$work/unknown" ]; } || fail "unknown system"
 
 echo "argus-sim CLI: all checks passed"

@@ -5,9 +5,11 @@
 # Usage: argus_train_test.sh ARGUS_TRAIN ARGUS_SIM ARGUS_LAUNCH SOURCE_DIR
 set -euo pipefail
 train=$1 sim=$2 launch=$3 src=$4
+# shellcheck source=../integration/lib.sh
+source "$src/tests/integration/lib.sh"
+claim_domain  # argus-launch refuses the policy before it joins a domain, but it is given one
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
 scenario=$src/deploy/scenarios/naish2001-straight.yaml
 
 "$train" --scenario "$scenario" --system slow --episodes 12 --seed 4 --out "$work/a.json" 2> "$work/a.err" > "$work/a.txt"
@@ -39,7 +41,7 @@ p["networks"] = p["networks"] * 3  # nine networks: an x-y stage's policy
 json.dump(p, open(sys.argv[2], "w"))
 PY
 set +e
-"$launch" --scenario "$scenario" --system slow-rl --policy "$work/nine.json" --out "$work/bad2" --domain 131 \
+"$launch" --scenario "$scenario" --system slow-rl --policy "$work/nine.json" --out "$work/bad2" --domain "$domain" \
   2> "$work/bad2.err" > /dev/null
 code=$?
 set -e
@@ -51,6 +53,6 @@ set +e
 "$train" --scenario "$scenario" --system slow-agents --episodes 2 --out "$work/d.json" 2> "$work/bad3.err" > /dev/null
 code=$?
 set -e
-[ $code -eq 2 ] && grep -q "must use dispatcher: heuristic" "$work/bad3.err" || fail "agents system: $code $(cat "$work/bad3.err")"
+{ [ $code -eq 2 ] && grep -q "must use dispatcher: heuristic" "$work/bad3.err"; } || fail "agents system: $code $(cat "$work/bad3.err")"
 [ ! -e "$work/d.json" ] || fail "a policy written for a system that cannot learn"
 echo "argus-train: all checks passed"

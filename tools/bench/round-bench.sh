@@ -20,7 +20,8 @@ profile=${PROFILE:-$root/deploy/dds/loopback.xml}
 # The launcher's security flags for SCENARIO: none, or (SECURE=1) its keys, made once.
 security_flags() {
   [ "${SECURE:-0}" = 1 ] || return 0
-  local keys=$work/keys-$(basename "$1" .yaml)
+  local keys
+  keys=$work/keys-$(basename "$1" .yaml)
   [ -d "$keys" ] || "$root/deploy/security/make-keys.sh" --contract "$build/tools/argus-contract" "$1" "$keys" > /dev/null
   echo "--security $keys"
 }
