@@ -6,8 +6,8 @@
 // identity cannot create a decision writer, nor act in another system's partition.
 //
 // The peers are this executable run again (`--peer-write ...`), so that each is a process of its
-// own, as agents are. Each test claims a DDS domain (test_domain.hpp); partitions carry this process's id, so that parallel
-// runs never meet.
+// own, as agents are. Each test claims a DDS domain (test_domain.hpp); partitions carry this
+// process's id, so that parallel runs never meet.
 
 #include "agent_process.hpp"
 #include "test_domain.hpp"

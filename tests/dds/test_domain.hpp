@@ -34,7 +34,8 @@ inline int claim_domain(const std::string& name) {
   for (const unsigned char c : name) hash = (hash ^ c) * 16777619u;
   const int span = kLast - first + 1;
   for (int i = 0; i < span; ++i) {
-    const int domain = first + static_cast<int>((hash + static_cast<std::uint32_t>(i)) % static_cast<std::uint32_t>(span));
+    const int domain =
+        first + static_cast<int>((hash + static_cast<std::uint32_t>(i)) % static_cast<std::uint32_t>(span));
     const std::string path = dir + "/" + std::to_string(domain) + ".lock";
     const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0666);
     if (fd < 0) throw std::runtime_error("cannot open " + path);
@@ -44,7 +45,8 @@ inline int claim_domain(const std::string& name) {
     }
     close(fd);
   }
-  throw std::runtime_error("no free DDS domain in " + std::to_string(first) + "-232 (every lock in " + dir + " is held)");
+  throw std::runtime_error("no free DDS domain in " + std::to_string(first) + "-232 (every lock in " + dir +
+                           " is held)");
 }
 
 // A domain for the running gtest test, claimed under its full name (Suite.Test).

@@ -173,6 +173,7 @@ class ClassSequenceSearch {
 
   std::vector<size_t> classes_of(const std::vector<size_t>& members) const {
     std::vector<size_t> classes;
+    classes.reserve(members.size());
     for (size_t i : members) classes.push_back(class_of_[i]);
     return classes;
   }
