@@ -4,6 +4,7 @@
 // matches cross threads only under the inbox's, the bell's and the match bell's locks.
 
 #include "argus/dds/node.hpp"
+#include "argusPubSubTypes.h"
 #include "test_domain.hpp"
 
 #include <gtest/gtest.h>
