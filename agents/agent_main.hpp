@@ -37,7 +37,9 @@ struct AgentFlags {
 inline void add_agent_flags(CLI::App& app, AgentFlags& f) {
   argus::add_scenario_flag(app, f.scenario);
   app.add_option("--system", f.system, "System of the scenario to run")->required();
-  argus::add_seed_flag(app, f.seed, "Random seed of the run; default: the scenario's")->each([&](const std::string&) { f.seed_given = true; });
+  argus::add_seed_flag(app, f.seed, "Random seed of the run; default: the scenario's")->each([&](const std::string&) {
+    f.seed_given = true;
+  });
   argus::add_domain_flag(app, f.domain, "every agent of a run uses the same");
   argus::add_profile_flag(app, f.profile);
   argus::add_log_level_flag(app, f.log_level);

@@ -178,10 +178,9 @@ set_tests_properties(argus_optimize_cli PROPERTIES TIMEOUT 300)
 # scenarios and command lines, each run with finite outputs or refused with exit 2 and nothing
 # written, none hanging. Debian's python3, standard library only.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
-add_test(NAME scenario_fuzz
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.py
-                 --sim $<TARGET_FILE:argus-sim> --scenarios ${PROJECT_SOURCE_DIR}/deploy/scenarios
-                 --work ${CMAKE_CURRENT_BINARY_DIR}/scenario_fuzz --cases 500 --seed 1 --timeout 60 --jobs 2)
+argus_process_test(scenario_fuzz ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scenario_fuzz.py
+                   --sim $<TARGET_FILE:argus-sim> --scenarios ${PROJECT_SOURCE_DIR}/deploy/scenarios
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/scenario_fuzz --cases 500 --seed 1 --timeout 60 --jobs 2)
 set_tests_properties(scenario_fuzz PROPERTIES TIMEOUT 900)
 if(ARGUS_WITH_DDS)
   argus_process_test(argus_train_cli
@@ -293,12 +292,9 @@ add_test(NAME package_consumer
                  ${PROJECT_VERSION} ${ARGUS_PACKAGE_DDS})
 set_tests_properties(package_consumer PROPERTIES FIXTURES_REQUIRED argus_installed TIMEOUT 300 LABELS integration)
 if(ARGUS_WITH_DDS)
-  # DDS domain 193.
-  add_test(NAME package_installed_launch
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/installed_launch_test.sh
-                   ${ARGUS_PACKAGE_WORK}/prefix ${ARGUS_PACKAGE_WORK}/launch 193)
-  set_tests_properties(package_installed_launch PROPERTIES FIXTURES_REQUIRED argus_installed TIMEOUT 180
-                       LABELS integration)
+  argus_process_test(package_installed_launch bash ${CMAKE_CURRENT_SOURCE_DIR}/package/installed_launch_test.sh
+                     ${ARGUS_PACKAGE_WORK}/prefix ${ARGUS_PACKAGE_WORK}/launch)
+  set_tests_properties(package_installed_launch PROPERTIES FIXTURES_REQUIRED argus_installed TIMEOUT 180)
 endif()
 add_test(NAME package_deb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh

@@ -57,7 +57,9 @@ TEST(ClusterTopology, ASystemDispatchedByAgentsHasARefereeAndAJudgeInsteadOfACoo
   // The same scenario's heuristic system: a coordinator, no referee, no judge.
   const auto heuristic = roles_of(argus::cluster_topology(scenario, scenario.system("fast-heuristic"), "runs/x"));
   EXPECT_EQ(std::count(heuristic.begin(), heuristic.end(), "coordinator"), 1);
-  EXPECT_EQ(std::count(heuristic.begin(), heuristic.end(), "referee") + std::count(heuristic.begin(), heuristic.end(), "judge"), 0);
+  EXPECT_EQ(std::count(heuristic.begin(), heuristic.end(), "referee") +
+                std::count(heuristic.begin(), heuristic.end(), "judge"),
+            0);
 }
 
 TEST(ClusterTopology, SharedFlagsComeInTheLaunchersOrderWithOptionalOnesOnlyWhenSet) {

@@ -94,8 +94,10 @@ TEST(Compose, EveryShippedFileHoldsOneServicePerAgentWithTheLaunchersFlags) {
       EXPECT_EQ(strings_of(s["entrypoint"]), std::vector<std::string>{agent.executable}) << agent.service();
       const auto argv = argus::agent_command(agent, r.run, agent.executable);
       EXPECT_EQ(strings_of(s["command"]), std::vector<std::string>(argv.begin() + 1, argv.end())) << agent.service();
-      EXPECT_EQ(s["network_mode"].as<std::string>(), "host") << agent.service() << ": DDS discovery needs the host network";
-      EXPECT_EQ(s["ipc"].as<std::string>(), "host") << agent.service() << ": Fast DDS shared memory needs the host's IPC";
+      EXPECT_EQ(s["network_mode"].as<std::string>(), "host")
+          << agent.service() << ": DDS discovery needs the host network";
+      EXPECT_EQ(s["ipc"].as<std::string>(), "host")
+          << agent.service() << ": Fast DDS shared memory needs the host's IPC";
       EXPECT_EQ(s["image"].as<std::string>(), "argus:latest");
       const fs::path context = file.parent_path() / s["build"]["context"].as<std::string>();
       EXPECT_TRUE(fs::equivalent(context, kSource)) << "the build context is the repository root";
@@ -137,7 +139,8 @@ TEST(Compose, ShippedFilesCoverAHeuristicSystemAndOneDispatchedByAgents) {
 
 TEST(Compose, TheGeneratorWritesRefereeJudgeRestartsAndTheKeysOfASecuredRealTimeRun) {
   const argus::Scenario scenario = argus::load_scenario((kSource / "deploy/scenarios/bakhtari2008-sim.yaml").string());
-  argus::RunFlags run{"deploy/scenarios/bakhtari2008-sim.yaml", "fast", 3, 9, "info", 20, "realtime", "p.xml", "", "keys"};
+  argus::RunFlags run{
+      "deploy/scenarios/bakhtari2008-sim.yaml", "fast", 3, 9, "info", 20, "realtime", "p.xml", "", "keys"};
   argus::ComposeOptions options;
   options.restarts = 3;
   const YAML::Node services = YAML::Load(argus::compose_file(scenario, run, "runs/rt", options))["services"];
@@ -222,7 +225,8 @@ TEST(Dockerfile, BuildsInOneStageAndRunsInASlimOneAsAUserWhoIsNotRoot) {
   EXPECT_LT(index_of(runtime, "ENTRYPOINT "), runtime.instructions.size());
   EXPECT_NE(runtime.instructions[index_of(runtime, "ENV PATH=")].find("/opt/argus/bin"), std::string::npos)
       << "the agents must be on the PATH: compose services name them bare";
-  EXPECT_LT(index_of(runtime, "COPY --from=build "), runtime.instructions.size()) << "nothing taken from the build stage";
+  EXPECT_LT(index_of(runtime, "COPY --from=build "), runtime.instructions.size())
+      << "nothing taken from the build stage";
 }
 
 TEST(Dockerfile, TheRuntimeStageInstallsNoCompilerNoDevPackageAndNoBrowser) {
@@ -230,8 +234,9 @@ TEST(Dockerfile, TheRuntimeStageInstallsNoCompilerNoDevPackageAndNoBrowser) {
   ASSERT_EQ(stages.size(), 2u);
   const std::vector<std::string> packages = installed_packages(stages[1]);
   EXPECT_FALSE(packages.empty()) << "the runtime stage installs no shared libraries";
-  const std::vector<std::string> build_only{"g++", "gcc", "clang", "cmake", "ninja-build", "ccache", "make",
-                                            "build-essential", "fastddsgen", "chromium", "pkg-config"};
+  const std::vector<std::string> build_only{"g++",         "gcc",      "clang",     "cmake",
+                                            "ninja-build", "ccache",   "make",      "build-essential",
+                                            "fastddsgen",  "chromium", "pkg-config"};
   for (const std::string& p : packages) {
     EXPECT_FALSE(p.size() > 4 && p.compare(p.size() - 4, 4, "-dev") == 0) << p << " is a -dev package";
     EXPECT_EQ(std::find(build_only.begin(), build_only.end(), p), build_only.end()) << p << " is a build tool";
@@ -273,7 +278,7 @@ TEST(Dockerignore, BuildTreesRunsAndGitStayOutOfTheContextAndTheSourceGoesIn) {
   for (const char* out : {"build", "build-asan", "build-tsan", "runs", ".git", "build.configure.log"})
     EXPECT_TRUE(ignored(patterns, out)) << out << " would be copied into the image";
   for (const char* in_context : {"common", "agents", "tools", "idl", "cmake", "deploy", "CMakeLists.txt",
-                                        "tools/install-deps.sh", "deploy/Dockerfile"})
+                                 "tools/install-deps.sh", "deploy/Dockerfile"})
     EXPECT_FALSE(ignored(patterns, in_context)) << in_context << " is needed to build";
 }
 

@@ -68,10 +68,14 @@ def system_names(text):
 
 # ---- scenario mutations: each returns the new text -------------------------------------------------
 
+def some_key_value(rng, lines):
+    """A random `key: value` line: its index and its match (indent, key, space, value)."""
+    i = rng.choice([i for i, l in enumerate(lines) if KEY_VALUE.match(l)])
+    return i, KEY_VALUE.match(lines[i])
+
+
 def replace_value(rng, lines):
-    candidates = [i for i, l in enumerate(lines) if KEY_VALUE.match(l)]
-    i = rng.choice(candidates)
-    m = KEY_VALUE.match(lines[i])
+    i, m = some_key_value(rng, lines)
     lines[i] = f"{m.group(1)}{m.group(2)}:{m.group(3)}{changed_number(rng, m.group(4))}"
 
 
@@ -95,9 +99,7 @@ def double_line(rng, lines):
 
 
 def misspell_key(rng, lines):
-    candidates = [i for i, l in enumerate(lines) if KEY_VALUE.match(l)]
-    i = rng.choice(candidates)
-    m = KEY_VALUE.match(lines[i])
+    i, m = some_key_value(rng, lines)
     lines[i] = f"{m.group(1)}{m.group(2)}x:{m.group(3)}{m.group(4)}"
 
 

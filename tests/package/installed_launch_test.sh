@@ -3,10 +3,12 @@
 # system from the installed scenario, whose files equal the installed argus-sim's; the
 # installed argus-report finds its chart script in PREFIX/share/argus and reports that run.
 # The launcher ends its own agents (docs/protocol.md, "Supervision"); `timeout` bounds it.
-# Usage: installed_launch_test.sh PREFIX WORK DOMAIN
+# Usage: installed_launch_test.sh PREFIX WORK   (the DDS domain is claimed: tests/integration/lib.sh)
 set -euo pipefail
-prefix=$(realpath "$1") work=$(realpath -m "$2") domain=$3
-fail() { echo "FAIL: $*" >&2; exit 1; }
+prefix=$(realpath "$1") work=$(realpath -m "$2")
+# shellcheck source=../integration/lib.sh
+source "$(dirname "$0")/../integration/lib.sh"
+claim_domain
 rm -rf "$work"
 mkdir -p "$work"
 scenario=$prefix/share/argus/scenarios/naish2001-straight.yaml

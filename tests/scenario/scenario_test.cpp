@@ -343,7 +343,8 @@ TEST(ScenarioLimitsTest, WorkBeyondTheLimitsIsRefusedBeforeItRuns) {
     std::string sensors = "sensors:\n";
     for (int i = 0; i < 32; ++i)
       sensors += "  - {id: T" + std::to_string(i) + ", model: proximity, rail: {from: [0.0, 0.0], to: [1.0, " +
-                 std::to_string(different_rails ? i / 100.0 : 0.0) + "]}, pan: [0, pi], initial: {position: 0.5, "
+                 std::to_string(different_rails ? i / 100.0 : 0.0) +
+                 "]}, pan: [0, pi], initial: {position: 0.5, "
                  "alpha: 1.5}, dynamics: {max_speed: 0.1, max_rot_speed: 1}}\n";
     std::string text = with("  k: 3 ", "  k: 16 ");
     const size_t from = text.find("sensors:\n"), to = text.find("# Seed 001 Table 1");
@@ -379,12 +380,15 @@ TEST(ScenarioLimitsTest, HugeAndTinyValuesAreRefused) {
   }
   const auto sensor = with("    initial: {position: 0.25, alpha: 1.8925469}",
                            "    rotation_offset: [1e6, 0]\n    initial: {position: 0.25, alpha: 1.8925469}");
-  EXPECT_NE(error_of(sensor).find("sensors[0].rotation_offset: longer than the workspace's diagonal"), std::string::npos);
+  EXPECT_NE(error_of(sensor).find("sensors[0].rotation_offset: longer than the workspace's diagonal"),
+            std::string::npos);
   EXPECT_NE(error_of(shipped_text() + "faults:\n  - {sensor: S1, kind: bias, from: 0, offset: [1e5, 0]}\n")
                 .find("faults[0].offset"),
             std::string::npos);
-  EXPECT_NE(error_of(shipped_text() + "fusion: {interval_sigmas: 1e300}\n").find("fusion.interval_sigmas"), std::string::npos);
-  const std::string camera = with("sensor_models:\n", "sensor_models:\n  cam:\n    type: camera\n    reference_distance: 1e308\n");
+  EXPECT_NE(error_of(shipped_text() + "fusion: {interval_sigmas: 1e300}\n").find("fusion.interval_sigmas"),
+            std::string::npos);
+  const std::string camera =
+      with("sensor_models:\n", "sensor_models:\n  cam:\n    type: camera\n    reference_distance: 1e308\n");
   EXPECT_NE(error_of(camera).find("sensor_models.cam.reference_distance"), std::string::npos);
 }
 
@@ -410,8 +414,9 @@ TEST(ScenarioLimitsTest, NamesThatCannotBeFileNamesAreRefused) {
             std::string::npos);
   EXPECT_NE(error_of(with("  - name: fast\n", "  - name: " + std::string(300, 'x') + "\n")).find("300 characters"),
             std::string::npos);
-  EXPECT_NE(error_of(with("policy: ../policies/naish2001-slow.json", "policy: ''")).find("policy: must name a policy file"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(with("policy: ../policies/naish2001-slow.json", "policy: ''")).find("policy: must name a policy file"),
+      std::string::npos);
 }
 
 TEST(ScenarioLimitsTest, OnlyARegularFileIsRead) {

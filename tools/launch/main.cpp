@@ -106,8 +106,8 @@ std::string default_bin_dir() {
 
 // The flags every agent of `system`'s run shares, from the launcher's own.
 argus::RunFlags run_flags(const LaunchFlags& f, const std::string& system, std::uint64_t seed) {
-  return {f.scenario, system, seed, f.domain, f.log_level, f.timeout_s, f.clock, f.profile, f.policy, f.security,
-          f.limits.scale};
+  return {f.scenario, system,    seed,     f.domain,   f.log_level,   f.timeout_s,
+          f.clock,    f.profile, f.policy, f.security, f.limits.scale};
 }
 
 struct AgentCommand {
@@ -133,8 +133,9 @@ void print_compose(const argus::Scenario& scenario, const LaunchFlags& f, std::u
     throw argus::ScenarioError("--print-compose writes the run of one system: give exactly one --system (" +
                                std::to_string(f.systems.size()) + " given)");
   if (f.discovery_server)
-    throw argus::ScenarioError("--print-compose cannot start a discovery server: the image has no fast-discovery-server; "
-                               "leave out --discovery-server or start the server on the host");
+    throw argus::ScenarioError(
+        "--print-compose cannot start a discovery server: the image has no fast-discovery-server; "
+        "leave out --discovery-server or start the server on the host");
   const argus::ComposeOptions options{f.compose_root, "argus:latest", "/argus", restarts_per_agent(f)};
   std::printf("%s", argus::compose_file(scenario, run_flags(f, f.systems.front(), seed), f.out, options).c_str());
 }
@@ -304,5 +305,6 @@ int main(int argc, char** argv) {
         }
         if (!f.print_commands) print_table(f.out, systems);
         return lost_any ? argus::kExitAgentLost : argus::kExitOk;
-      }, [] { return g_stop.load(); });
+      },
+      [] { return g_stop.load(); });
 }

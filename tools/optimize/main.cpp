@@ -40,8 +40,9 @@ int main(int argc, char** argv) {
                  "in scenario FILE (a configuration found before, say for another trajectory or a faster system); "
                  "besides the given configuration and its mirror image");
   app.add_option("--out", out, "Scenario file to write, with the optimised initial poses")->required();
-  argus::add_seed_flag(app, seed,
-                 "Seed of the simulations' observation noise (the search is deterministic for it); default: the scenario's");
+  argus::add_seed_flag(
+      app, seed,
+      "Seed of the simulations' observation noise (the search is deterministic for it); default: the scenario's");
   app.add_option("--max-evaluations", options.max_evaluations, "Simulations at most")->check(CLI::PositiveNumber);
   app.add_option("--initial-size", options.initial_size, "Edge of the initial polyhedron (m and rad)")->check(CLI::PositiveNumber);
   app.add_option("--tolerance", options.tolerance, "Stop when the flexible tolerance falls below this")->check(CLI::PositiveNumber);

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -69,7 +70,7 @@ argus::JudgeDecision timed_judge(const argus::JudgeCase& c, const argus::JudgeOp
                                  Clock::duration budget, double& ms) {
   const argus::RankProvider ranks = c.provider();
   const auto start = Clock::now();
-  const argus::JudgeDecision d = argus::judge(c.input(ranks), options, argus::deadline_after(budget));
+  argus::JudgeDecision d = argus::judge(c.input(ranks), options, argus::deadline_after(budget));
   ms = milliseconds_since(start);
   return d;
 }
@@ -83,7 +84,7 @@ struct SizeRow {
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+  return v[static_cast<size_t>(std::lround(q * static_cast<double>(v.size() - 1)))];
 }
 
 void run_at_size(const AtSizeFlags& flags, spdlog::logger& log) {
@@ -142,7 +143,8 @@ int main(int argc, char** argv) {
       "exhaustive", "Seed 002's agents and IDDFS judge against an exhaustive oracle (n = 2, 3; m = 2, 3)");
   exhaustive->add_option("--instances", ex.instances, "Number of random instances (cycling n = 2, 3 and m = 2, 3)")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  argus::add_seed_flag(*exhaustive, ex.seed, "Seed of the first instance; instance i uses seed + i")->capture_default_str();
+  argus::add_seed_flag(*exhaustive, ex.seed, "Seed of the first instance; instance i uses seed + i")
+      ->capture_default_str();
   exhaustive->add_option("--positions", ex.positions, "Rail positions per feasible region, for agents and oracle alike")
       ->check(CLI::Range(2, 16))->capture_default_str();
 

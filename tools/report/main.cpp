@@ -49,7 +49,7 @@ nlohmann::json chart_data(const std::vector<RunDirectory>& runs) {
 // The chart script: where `cmake --install` puts it relative to this executable (any prefix,
 // the .deb's /usr), else in the source tree this build was configured from.
 fs::path charts_script() {
-  const fs::path installed =
+  fs::path installed =
       (fs::canonical("/proc/self/exe").parent_path() / ARGUS_CHARTS_SCRIPT_FROM_BIN).lexically_normal();
   if (fs::is_regular_file(installed)) return installed;
   if (fs::is_regular_file(ARGUS_CHARTS_SCRIPT_SOURCE)) return ARGUS_CHARTS_SCRIPT_SOURCE;
@@ -57,8 +57,8 @@ fs::path charts_script() {
                           std::string(ARGUS_CHARTS_SCRIPT_SOURCE) + " (source tree)");
 }
 
-std::vector<std::string> draw_charts(const std::vector<RunDirectory>& runs, const fs::path& out, const std::string& python,
-                                     spdlog::logger& log) {
+std::vector<std::string> draw_charts(const std::vector<RunDirectory>& runs, const fs::path& out,
+                                     const std::string& python, spdlog::logger& log) {
   const fs::path data = out / "report-data.json";
   std::ofstream(data) << chart_data(runs).dump();
   const fs::path names = out / "report-charts.txt";

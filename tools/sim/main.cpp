@@ -54,21 +54,19 @@ int main(int argc, char** argv) {
 
   auto log = spdlog::stderr_color_mt("argus-sim");
   log->set_level(spdlog::level::from_str(flags.log_level));
-  return argus::guarded_main(
-      *log,
-      [&] {
-        argus::Scenario scenario = argus::load_scenario(flags.scenario, flags.limits);
-        if (!flags.policy.empty()) argus::override_policy(scenario, flags.policy);
-        // Every refusal before the run: nothing is written when one comes.
-        argus::checked_systems(scenario, flags.systems);
-        argus::prepare_output_dir(flags.out);
-        const std::uint64_t seed = flags.seed.value_or(scenario.seed);
-        log->info("scenario {} ({} sensors, {} systems), seed {}", scenario.name, scenario.sensors.size(),
-                  scenario.systems.size(), seed);
-        const auto results = argus::run_systems(scenario, flags.systems, seed);
-        argus::write_results(flags.out, scenario, results, seed);
-        log->info("wrote {} system(s) to {}", results.size(), flags.out);
-        std::cout << argus::summary_table(results);
-        return 0;
-      });
+  return argus::guarded_main(*log, [&] {
+    argus::Scenario scenario = argus::load_scenario(flags.scenario, flags.limits);
+    if (!flags.policy.empty()) argus::override_policy(scenario, flags.policy);
+    // Every refusal before the run: nothing is written when one comes.
+    argus::checked_systems(scenario, flags.systems);
+    argus::prepare_output_dir(flags.out);
+    const std::uint64_t seed = flags.seed.value_or(scenario.seed);
+    log->info("scenario {} ({} sensors, {} systems), seed {}", scenario.name, scenario.sensors.size(),
+              scenario.systems.size(), seed);
+    const auto results = argus::run_systems(scenario, flags.systems, seed);
+    argus::write_results(flags.out, scenario, results, seed);
+    log->info("wrote {} system(s) to {}", results.size(), flags.out);
+    std::cout << argus::summary_table(results);
+    return 0;
+  });
 }

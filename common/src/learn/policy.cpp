@@ -33,10 +33,12 @@ Policy read_policy(const json& j, const std::string& path) {
   if (!j.is_object() || j.value("format", "") != "argus-policy") bad(path, "format", "not an argus-policy file");
   const json& version = field(j, "version", path);
   if (!version.is_number_integer() || version.get<int>() != kPolicyVersion)
-    bad(path, "version", "this Argus reads version " + std::to_string(kPolicyVersion) + ", the file is " + version.dump());
+    bad(path, "version",
+        "this Argus reads version " + std::to_string(kPolicyVersion) + ", the file is " + version.dump());
   if (field(j, "encoding", path) != kPolicyEncoding) bad(path, "encoding", std::string("expected ") + kPolicyEncoding);
   const int inputs = positive_int(j, "inputs", path), hidden = positive_int(j, "hidden", path);
-  if (inputs != kEgocentricInputs) bad(path, "inputs", "the seed-003 encoding has " + std::to_string(kEgocentricInputs));
+  if (inputs != kEgocentricInputs)
+    bad(path, "inputs", "the seed-003 encoding has " + std::to_string(kEgocentricInputs));
   ActionSet actions;
   actions.axes = positive_int(j, "axes", path);
   if (actions.axes > 2) bad(path, "axes", "at most 2 (a rail, or an x-y stage)");

@@ -40,15 +40,15 @@ constexpr double kBoundsTolerance = 1e-9;
 
 // Upper bounds of the physical constants (docs/scenarios.md, "Limits"): far beyond any real
 // cell, and low enough that squares and sums of them stay finite in the models.
-constexpr double kMaxSpeed = 1e3;           // m/s, of the object and of the sensors
-constexpr double kMinSpeed = 1e-6;          // m/s, of a path (the frames limit refuses a slow one's run)
-constexpr double kMinVariance = 1e-12;      // m^2 (1 um^2): an information of 1e12 still squares finitely
-constexpr double kMaxCoordinate = 1e4;      // m, of the workspace's corners
-constexpr double kMaxRotSpeed = 1e3;        // rad/s
-constexpr double kMaxRate = 1e4;            // overhead frames per second
-constexpr double kMaxSeconds = 1e6;         // lead time, delta, first demand, fault onset
-constexpr double kMaxModelConstant = 1e6;   // variances (m^2) and gains of the sensor models
-constexpr double kMaxTrackerNoise = 1e6;    // process noises, velocity and acceleration sigmas
+constexpr double kMaxSpeed = 1e3;  // m/s, of the object and of the sensors
+constexpr double kMinSpeed = 1e-6;  // m/s, of a path (the frames limit refuses a slow one's run)
+constexpr double kMinVariance = 1e-12;  // m^2 (1 um^2): an information of 1e12 still squares finitely
+constexpr double kMaxCoordinate = 1e4;  // m, of the workspace's corners
+constexpr double kMaxRotSpeed = 1e3;  // rad/s
+constexpr double kMaxRate = 1e4;  // overhead frames per second
+constexpr double kMaxSeconds = 1e6;  // lead time, delta, first demand, fault onset
+constexpr double kMaxModelConstant = 1e6;  // variances (m^2) and gains of the sensor models
+constexpr double kMaxTrackerNoise = 1e6;  // process noises, velocity and acceleration sigmas
 constexpr size_t kMaxNameLength = 64;
 
 std::string limit_text(double limit, const ScenarioLimits& limits) {
@@ -97,9 +97,7 @@ void read_workspace(const YamlField& root, Scenario& s) {
       ws.required(key).fail("coordinates beyond +-" + std::to_string(static_cast<int>(kMaxCoordinate)) + " m");
 }
 
-double diagonal(const Scenario& s) {
-  return (s.workspace_max - s.workspace_min).head(s.dimension).norm();
-}
+double diagonal(const Scenario& s) { return (s.workspace_max - s.workspace_min).head(s.dimension).norm(); }
 
 std::string format_point(const Vec3& p, int dimension) {
   std::ostringstream out;
@@ -119,7 +117,7 @@ Trajectory read_path(const YamlField& t, const Scenario& s, bool inside, std::in
   const std::string type = t.required("type").text();
   const double speed = t.required("speed").number_in(kMinSpeed, kMaxSpeed);
   auto checked_point = [&](const YamlField& f) {
-    const Vec3 p = f.point(s.dimension);
+    Vec3 p = f.point(s.dimension);
     if (inside) require_inside(s, f, p);
     return p;
   };
@@ -227,7 +225,8 @@ void read_tracker(const YamlField& root, Scenario& s) {
     else f->fail("unknown motion model '" + model + "' (expected constant-velocity or constant-acceleration)");
   }
   if (auto f = t->optional("process_noise")) s.tracker.process_noise = f->number_in(0.0, kMaxTrackerNoise);
-  if (auto f = t->optional("initial_velocity_sigma")) s.tracker.initial_velocity_sigma = f->number_in(1e-6, kMaxTrackerNoise);
+  if (auto f = t->optional("initial_velocity_sigma"))
+    s.tracker.initial_velocity_sigma = f->number_in(1e-6, kMaxTrackerNoise);
   if (auto f = t->optional("initial_accel_sigma")) s.tracker.initial_accel_sigma = f->number_in(1e-6, kMaxTrackerNoise);
   if (auto f = t->optional("manoeuvre_noise")) {
     s.tracker.manoeuvre_noise = f->number_in(0.0, kMaxTrackerNoise);
@@ -390,7 +389,7 @@ RailState read_initial(const YamlField& f, const RailSensor& sensor) {
 // digits, '_' and '-', 64 at most; sensor ids and scenario names may also hold '.', system
 // names not, so that no system's directory can take the place of a file such as scenario.yaml.
 std::string checked_name(const YamlField& f, const char* what, bool dots = true) {
-  const std::string name = f.text();
+  std::string name = f.text();
   static const std::regex with_dots("^[A-Za-z0-9][A-Za-z0-9._-]*$");
   static const std::regex without_dots("^[A-Za-z0-9][A-Za-z0-9_-]*$");
   if (!std::regex_match(name, dots ? with_dots : without_dots))
@@ -766,8 +765,8 @@ Vec3 object_position(const Scenario& scenario, double t) {
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name, const ScenarioLimits& limits) {
   if (static_cast<double>(yaml_text.size()) > ScenarioLimits::kFileBytes * limits.scale)
-    throw ScenarioError(source_name + ": holds " + std::to_string(yaml_text.size()) + " bytes, more than a scenario may (" +
-                        limit_text(ScenarioLimits::kFileBytes, limits) + ")");
+    throw ScenarioError(source_name + ": holds " + std::to_string(yaml_text.size()) +
+                        " bytes, more than a scenario may (" + limit_text(ScenarioLimits::kFileBytes, limits) + ")");
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(yaml_text);
@@ -775,7 +774,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
     throw ScenarioError(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   if (documents.size() > 1)
-    throw ScenarioError(source_name + ":" + std::to_string(documents[1].Mark().line + 1) + ": a second YAML document ('---'); "
+    throw ScenarioError(source_name + ":" + std::to_string(documents[1].Mark().line + 1) +
+                        ": a second YAML document ('---'); "
                         "a scenario is one document");
   if (documents.empty() || !documents.front().IsMap())
     throw ScenarioError(source_name + ": (top level): must be a mapping of keys to values");
@@ -798,7 +798,8 @@ Scenario load_scenario(const std::string& path, const ScenarioLimits& limits) {
   if (!std::filesystem::is_regular_file(status))
     throw ScenarioError(path + ": cannot read a scenario from it (not a regular file)");
   if (static_cast<double>(std::filesystem::file_size(path, error)) > ScenarioLimits::kFileBytes * limits.scale)
-    throw ScenarioError(path + ": larger than a scenario may be (" + limit_text(ScenarioLimits::kFileBytes, limits) + ")");
+    throw ScenarioError(path + ": larger than a scenario may be (" + limit_text(ScenarioLimits::kFileBytes, limits) +
+                        ")");
   std::ifstream in(path);
   if (!in) throw ScenarioError(path + ": cannot open scenario file");
   std::ostringstream text;

@@ -23,8 +23,9 @@ std::string child_path(const std::string& parent, std::string_view key) {
 
 }  // namespace
 
-YamlField::YamlField(YAML::Node node, std::string path, std::string file)
-    : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)) {}
+// YAML::Node has no move constructor (a copy shares the same node): taken by reference.
+YamlField::YamlField(const YAML::Node& node, std::string path, std::string file)
+    : node_(node), path_(std::move(path)), file_(std::move(file)) {}
 
 void YamlField::fail(const std::string& reason) const {
   std::ostringstream out;

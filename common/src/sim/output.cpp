@@ -18,7 +18,8 @@ namespace {
 // should one not, the run fails before anything is written rather than leave a file no
 // reader can trust.
 std::string num(double v) {
-  if (!std::isfinite(v)) throw ArgusError("a result is not a finite number; nothing written (please report the scenario)");
+  if (!std::isfinite(v))
+    throw ArgusError("a result is not a finite number; nothing written (please report the scenario)");
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.9g", v);
   return buffer;

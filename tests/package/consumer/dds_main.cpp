@@ -9,7 +9,7 @@ int main() {
   argus::TickMessage message;
   message.round = 7;
   const argus::msg::Tick tick = argus::dds::to_wire(message);
-  std::printf("protocol %u topics %zu tick_round %u\n", argus::dds::protocol_version(), argus::dds::wire_contract().size(),
-              static_cast<unsigned>(tick.round()));
+  std::printf("protocol %u topics %zu tick_round %u\n", argus::dds::protocol_version(),
+              argus::dds::wire_contract().size(), static_cast<unsigned>(tick.round()));
   return 0;
 }

@@ -50,8 +50,8 @@ inline CLI::Option* add_log_level_flag(CLI::App& app, std::string& level) {
 inline const CLI::Validator& seed_number() {
   static const CLI::Validator check(
       [](const std::string& text) -> std::string {
-        const bool digits = !text.empty() && text.size() <= 20 &&
-                            text.find_first_not_of("0123456789") == std::string::npos;
+        const bool digits =
+            !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos;
         if (!digits || (text.size() == 20 && text > "18446744073709551615"))
           return "a seed is an integer from 0 to 18446744073709551615 (got '" + text + "')";
         return {};
@@ -70,19 +70,22 @@ inline CLI::Option* add_domain_flag(CLI::App& app, int& domain, const std::strin
 }
 
 inline CLI::Option* add_profile_flag(CLI::App& app, std::string& profile) {
-  return app.add_option("--profile", profile, "Fast DDS XML profile file (deploy/dds/*.xml) with participant profile 'argus'")
+  return app
+      .add_option("--profile", profile, "Fast DDS XML profile file (deploy/dds/*.xml) with participant profile 'argus'")
       ->check(CLI::ExistingFile);
 }
 
 // --limits-scale: the work limits of a scenario (docs/scenarios.md, "Limits") times S.
 inline CLI::Option* add_limits_flag(CLI::App& app, ScenarioLimits& limits) {
-  return app.add_option("--limits-scale", limits.scale,
-                        "Multiply every work limit of a scenario (docs/scenarios.md, Limits) by this, for runs known "
-                        "to be that large")
+  return app
+      .add_option("--limits-scale", limits.scale,
+                  "Multiply every work limit of a scenario (docs/scenarios.md, Limits) by this, for runs known "
+                  "to be that large")
       ->check(CLI::Range(1e-3, 1e6));
 }
 
-inline CLI::Option* add_scenario_flag(CLI::App& app, std::string& scenario, const std::string& what = "Scenario YAML file (docs/scenarios.md)") {
+inline CLI::Option* add_scenario_flag(CLI::App& app, std::string& scenario,
+                                      const std::string& what = "Scenario YAML file (docs/scenarios.md)") {
   return app.add_option("--scenario", scenario, what)->required()->check(CLI::ExistingFile);
 }
 

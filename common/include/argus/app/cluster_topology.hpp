@@ -14,9 +14,9 @@ namespace argus {
 
 // One agent process of a run.
 struct ClusterAgent {
-  std::string role;        // world, tracker, coordinator, sensor, referee, judge or fusion
+  std::string role;  // world, tracker, coordinator, sensor, referee, judge or fusion
   std::string executable;  // its file name in agents/: argus-world, argus-sensor, ...
-  std::string sensor_id;   // the sensor a sensor agent drives; empty for every other role
+  std::string sensor_id;  // the sensor a sensor agent drives; empty for every other role
   // What this agent takes after the flags every agent of the run shares (shared_flags): the
   // world's `--out DIR`, a sensor agent's `--id ID`; nothing for the others.
   std::vector<std::string> role_flags;
@@ -46,8 +46,8 @@ struct RunFlags {
   std::string log_level = "info";
   double timeout_s = 60.0;
   std::string clock = "lockstep";
-  std::string profile;   // Fast DDS XML profile file; empty: Fast DDS's defaults
-  std::string policy;    // learned policy overriding the scenario's; empty: none
+  std::string profile;  // Fast DDS XML profile file; empty: Fast DDS's defaults
+  std::string policy;  // learned policy overriding the scenario's; empty: none
   std::string security;  // deploy/security/make-keys.sh's directory; empty: no DDS-Security
   double limits_scale = 1.0;  // --limits-scale (docs/scenarios.md, "Limits"); passed on when not 1
 };
@@ -66,7 +66,7 @@ struct ComposeOptions {
   std::string root = "..";
   std::string image = "argus:latest";
   std::string workdir = "/argus";  // the image's WORKDIR, where relative paths in the flags resolve
-  int restarts = 0;                // "restart: on-failure:N" for every agent but the world when > 0
+  int restarts = 0;  // "restart: on-failure:N" for every agent but the world when > 0
 };
 
 // The run of `run.system` as a docker-compose file: one service per agent of its topology, in

@@ -99,7 +99,7 @@ struct Scenario {
 struct ScenarioLimits {
   double scale = 1.0;
   static constexpr double kFileBytes = 4.0 * 1024 * 1024;  // a 64-sensor cell is ~20 kB
-  static constexpr double kFrames = 1e6;                    // overhead frames: 14 h at 20 Hz
+  static constexpr double kFrames = 1e6;  // overhead frames: 14 h at 20 Hz
   // 20 minutes at seed 000's 0.6 s; a 16-sensor agents cell takes ~12 ms per instant.
   static constexpr double kDemandInstants = 2e3;
   static constexpr double kSensors = 1024;

@@ -21,7 +21,7 @@ class ScenarioError : public InputError {
 
 class YamlField {
  public:
-  YamlField(YAML::Node node, std::string path, std::string file);
+  YamlField(const YAML::Node& node, std::string path, std::string file);
 
   const std::string& path() const { return path_; }
   bool is_map() const { return node_.IsMap(); }

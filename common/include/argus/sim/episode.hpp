@@ -101,7 +101,6 @@ struct EpisodeResult {
   EpisodeSummary summary;
 };
 
-
 // Runs `system` of `scenario` with the observation noise drawn from `seed`. Every system run
 // with the same seed sees the same noisy observations (common random numbers).
 EpisodeResult run_episode(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);
