@@ -105,9 +105,8 @@ argus_test(deploy_test deploy/compose_test.cpp deploy/cluster_topology_test.cpp)
 if(ARGUS_WITH_DDS)
   # The compose files against argus-launch itself, and the image's runtime packages against
   # the built executables (no Docker engine here; no DDS participant either).
-  add_test(NAME docker_image
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/docker_image_test.sh ${PROJECT_SOURCE_DIR}
-                   $<TARGET_FILE:argus-launch> $<TARGET_FILE_DIR:argus-world> $<TARGET_FILE_DIR:argus-sim>)
+  argus_process_test(docker_image bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/docker_image_test.sh ${PROJECT_SOURCE_DIR}
+                     $<TARGET_FILE:argus-launch> $<TARGET_FILE_DIR:argus-world> $<TARGET_FILE_DIR:argus-sim>)
 endif()
 if(TARGET argus-report)
   argus_process_test(argus_report

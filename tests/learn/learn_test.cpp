@@ -211,6 +211,21 @@ TEST(PolicyFile, RoundTripsAndRefusesCorruptOrMismatchedFiles) {
   EXPECT_NE(error_of(j.dump()).find("networks[2][7]: not a finite number"), std::string::npos);
   EXPECT_NE(error_of("{\"format\": \"something-else\"}").find("format"), std::string::npos);
   EXPECT_THROW(load_policy(temp("does-not-exist.json")), PolicyError);
+  // Each refusal names the file (a directory, an empty path, a value of the wrong JSON type).
+  const auto refusal = [](const std::string& path) {
+    try {
+      load_policy(path);
+    } catch (const PolicyError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal(temp("")).find("not a regular file"), std::string::npos) << refusal(temp(""));
+  EXPECT_NE(refusal("").find("no file named"), std::string::npos);
+  j = nlohmann::json::parse(text);
+  j["trained"]["episodes"] = "many";
+  { std::ofstream(temp("typed.json")) << j.dump(); }
+  EXPECT_EQ(refusal(temp("typed.json")).rfind(temp("typed.json") + ": ", 0), 0u) << refusal(temp("typed.json"));
 
   ActionSet stage;
   stage.axes = 2;

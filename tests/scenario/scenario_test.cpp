@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <tuple>
+#include <unistd.h>
 #include <sstream>
 
 namespace argus {
@@ -417,6 +419,21 @@ TEST(ScenarioLimitsTest, NamesThatCannotBeFileNamesAreRefused) {
   EXPECT_NE(
       error_of(with("policy: ../policies/naish2001-slow.json", "policy: ''")).find("policy: must name a policy file"),
       std::string::npos);
+}
+
+TEST(ScenarioLimitsTest, AFileLargerThanTheLimitIsRefusedUnread) {
+  // A 5 MB waypoint list (a comment will do: the size is checked before YAML is read).
+  const std::string big = shipped_text() + "# " + std::string(5 * 1024 * 1024, 'x') + "\n";
+  EXPECT_NE(error_of(big).find("more than a scenario may (4194304; --limits-scale raises it)"), std::string::npos);
+  const auto path = std::filesystem::temp_directory_path() / ("argus-big-" + std::to_string(::getpid()) + ".yaml");
+  { std::ofstream(path) << big; }
+  try {
+    load_scenario(path.string());
+    ADD_FAILURE() << "a 5 MB scenario was read";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than a scenario may be"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(ScenarioLimitsTest, OnlyARegularFileIsRead) {

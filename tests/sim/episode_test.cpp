@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 #include <map>
 
@@ -127,6 +128,30 @@ TEST(Output, SummaryJsonReadsBackAsWritten) {
   EXPECT_EQ(row.summary.replans, results[0].summary.replans);
   std::filesystem::remove_all(dir);
   EXPECT_THROW(read_summary(dir / "missing.json"), ArgusError);
+}
+
+TEST(Output, AnErrorOverNoFusedInstantIsNullAndNoNumberIsEverNaN) {
+  const Scenario& s = scenario("naish2001-straight");
+  EpisodeResult result = run_systems(s, {"slow"}, 4).front();
+  result.summary.information = {};  // nothing fused by inverse covariance
+  const std::string json = summary_json(result, s, s.system("slow"), 4);
+  EXPECT_NE(json.find("\"information\": {\n      \"fused\": 0,\n      \"mean_e_position\": null"), std::string::npos)
+      << json;
+  result.demands.front().v_n = std::nan("");
+  EXPECT_THROW(demands_csv(result, s), ArgusError);
+  const auto dir = std::filesystem::temp_directory_path() / ("argus-nan-" + std::to_string(::getpid()));
+  EXPECT_THROW(write_results(dir, s, {result}, 4), ArgusError);
+  EXPECT_FALSE(std::filesystem::exists(dir)) << "nothing is written when a value cannot be";
+}
+
+TEST(Output, AnOutputDirectoryThatCannotBeIsRefusedAsBadInput) {
+  const auto file = std::filesystem::temp_directory_path() / ("argus-out-file-" + std::to_string(::getpid()));
+  { std::ofstream(file) << "x"; }
+  EXPECT_THROW(prepare_output_dir(file), InputError);
+  EXPECT_THROW(prepare_output_dir(file / "below"), InputError);
+  EXPECT_THROW(prepare_output_dir("/dev/null"), InputError);
+  EXPECT_THROW(prepare_output_file(std::filesystem::temp_directory_path()), InputError);
+  std::filesystem::remove(file);
 }
 
 TEST(Episode, SummaryFollowsEquation10) {

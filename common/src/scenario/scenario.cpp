@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <regex>
 #include <set>
@@ -51,9 +52,12 @@ constexpr double kMaxModelConstant = 1e6;  // variances (m^2) and gains of the s
 constexpr double kMaxTrackerNoise = 1e6;  // process noises, velocity and acceleration sigmas
 constexpr size_t kMaxNameLength = 64;
 
+// Counts and limits in full ("4194304", "2000000000"), not as 4.1943e+06.
+constexpr int kCountDigits = 12;
+
 std::string limit_text(double limit, const ScenarioLimits& limits) {
   std::ostringstream out;
-  out << limit * limits.scale;
+  out << std::setprecision(kCountDigits) << limit * limits.scale;
   if (limits.scale == 1.0) out << "; --limits-scale raises it";
   return out.str();
 }
@@ -705,7 +709,7 @@ Scenario read_scenario(const YAML::Node& document, const std::string& source) {
 
 std::string count_text(double value) {
   std::ostringstream out;
-  out << value;
+  out << std::setprecision(kCountDigits) << value;
   return out.str();
 }
 
