@@ -33,21 +33,26 @@ scenario=$src/deploy/scenarios/naish2001-straight.yaml
 system=slow-agents seed=4
 "$sim" --scenario "$scenario" --out "$work/single" --seed "$seed" --system "$system" --log-level warn > /dev/null
 
-# Runs the cluster across the namespaces with the environment given (netns-cluster.sh's
-# ARGUS_NETNS_* settings); its agents' logs in DIR/logs. Fails naming the agents' errors.
+# Runs SCENARIO's cluster across the namespaces with the environment given (netns-cluster.sh's
+# ARGUS_NETNS_* settings); its agents' logs in DIR/logs; its files must equal argus-sim's in
+# SINGLE. Fails naming the agents' errors.
 run_case() {
-  local dir=$1
-  shift
+  local dir=$1 scenario=$2 single=$3
+  shift 3
   in_group env "$@" ARGUS_NETNS_LOGS="$dir/logs" ARGUS_NETNS_LOG_LEVEL=info ARGUS_LAUNCH="$launch" \
     timeout 500 "$src/deploy/multihost/netns-cluster.sh" "$scenario" "$system" "$dir/multi" "$seed" "$domain" "$agents" \
     > "$dir.out" 2>&1 || fail "$dir: $(tail -3 "$dir.out"; grep -h error "$dir"/logs/*.log | head -5)"
   for file in demands.csv sensors.csv summary.json; do
-    cmp "$work/single/$system/$file" "$dir/multi/$system/$file" || fail "$dir: $system/$file differs from argus-sim's"
+    cmp "$single/$system/$file" "$dir/multi/$system/$file" || fail "$dir: $system/$file differs from argus-sim's"
   done
 }
 
 began=$(date +%s)
-run_case "$work/outage" ARGUS_NETNS_OUTAGE=8 ARGUS_NETNS_TIMEOUT=30
+# 40 demand instants: a warm lockstep run of the straight line's 9 once ended before the cut
+# (the cutter starts once every agent is ready), and no lease could expire.
+long_scenario naish2001-lockstep-outage "$src" "$work/outage.yaml" 40
+"$sim" --scenario "$work/outage.yaml" --out "$work/outage-single" --seed "$seed" --system "$system" --log-level warn > /dev/null
+run_case "$work/outage" "$work/outage.yaml" "$work/outage-single" ARGUS_NETNS_OUTAGE=8 ARGUS_NETNS_TIMEOUT=30
 grep -q "is cut off for 8 s" "$work/outage.out" || fail "the outage did not happen: $(cat "$work/outage.out")"
 grep -qh "lost argus-.*: its lease expired" "$work/outage/logs/"*.log || fail "no agent lost a peer during the 8 s outage"
 grep -qh "found argus-.* again" "$work/outage/logs/"*.log || fail "no agent found a lost peer again"
@@ -73,7 +78,7 @@ assert summary["no_sensor"] + summary["missed"] + summary["served_short"] >= 5, 
 assert outcomes[-5:] == ["served"] * 5, f"the last five instants, after the sensors came back: {outcomes[-5:]}"
 EOF
 realtime_done=$(date +%s)
-run_case "$work/loss" ARGUS_NETNS_LOSS=50 ARGUS_NETNS_TIMEOUT=300 ARGUS_NETNS_PROFILE="$src/deploy/dds/lossy-udp.xml"
+run_case "$work/loss" "$scenario" "$work/single" ARGUS_NETNS_LOSS=50 ARGUS_NETNS_TIMEOUT=300 ARGUS_NETNS_PROFILE="$src/deploy/dds/lossy-udp.xml"
 echo "lockstep over three namespaces: an 8 s outage ($((outage_done - began)) s) and 50 % loss" \
      "($(($(date +%s) - realtime_done)) s) both end with argus-sim's files; in real time the same outage is" \
      "accounted for and the run recovers ($((realtime_done - outage_done)) s)"
