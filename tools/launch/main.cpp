@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
         if (!f.policy.empty()) argus::override_policy(scenario, f.policy);
         // Every name and policy must hold before anything starts.
         const std::vector<std::string> systems = argus::checked_systems(scenario, f.systems);
-        if (!f.print_commands) argus::prepare_output_dir(f.out);
+        if (!f.print_commands && !f.print_compose) argus::prepare_output_dir(f.out);  // printing writes nothing
         const std::uint64_t seed = f.seed.value_or(scenario.seed);
         if (f.print_compose) {
           print_compose(scenario, f, seed);
