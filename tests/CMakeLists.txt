@@ -80,6 +80,10 @@ if(ARGUS_WITH_DDS)
            bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/expected_objective_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
   set_tests_properties(launch_equivalence_expected_objective PROPERTIES TIMEOUT 600)
+  argus_process_test(launch_equivalence_every_prediction
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/every_prediction_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(launch_equivalence_every_prediction PROPERTIES TIMEOUT 600)
   argus_process_test(launch_equivalence_image_measurement
            bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/image_measurement_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
@@ -173,6 +177,10 @@ argus_process_test(argus_optimize_cli
          bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/argus_optimize_test.sh
                  $<TARGET_FILE:argus-optimize> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(argus_optimize_cli PROPERTIES TIMEOUT 300)
+argus_process_test(learned_keeps_up
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/learned_keeps_up_test.sh
+                 $<TARGET_FILE:argus-optimize> $<TARGET_FILE:argus-train> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(learned_keeps_up PROPERTIES TIMEOUT 300)
 # Strict inputs from outside (docs/scenarios.md, "Limits and strict reading"): 500 mutated
 # scenarios and command lines, each run with finite outputs or refused with exit 2 and nothing
 # written, none hanging. Debian's python3, standard library only.

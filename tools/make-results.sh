@@ -6,7 +6,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seeds=${1:-20}
-for tool in tools/argus-sim tools/argus-oracle-gap tools/argus-optimize tools/argus-report tools/argus-calibrate tools/bench/argus-ftm-compare; do
+for tool in tools/argus-sim tools/argus-train tools/argus-oracle-gap tools/argus-optimize tools/argus-report tools/argus-calibrate tools/bench/argus-ftm-compare; do
   [ -x "$root/build/$tool" ] || { "$root/tools/build.sh"; break; }
 done
 work=$(mktemp -d)
@@ -45,11 +45,13 @@ for variant in "${!fusion_variants[@]}"; do
   done
 done
 # Aiming at the object (issue 16): the same runs with the tracker and replanning rule of the
-# earlier scenarios (CV, q = 0.02, seed 000's replanning test), and with the expected-visibility
-# objective; sed edits of copies (both keys exist in the shipped files).
+# earlier scenarios (CV, q = 0.02, seed 000's replanning test), with the expected-visibility
+# objective, and with the sensors re-aimed at every newer forecast; sed edits of copies (every
+# key edited exists in the shipped files).
 declare -A aim_variants=(
   [earlier-tracker]='s/^  model: .*/  model: constant-velocity/; s/^  process_noise: .*/  process_noise: 0.02/; s/^tracker:/tracker:\n  replan_rule: new-outside-planned/'
   [expected-objective]='s/^dispatch:/dispatch:\n  objective: expected/'
+  [every-prediction]='s/^tracker:/tracker:\n  replan_rule: every-prediction/'
 )
 for variant in "${!aim_variants[@]}"; do
   mkdir -p "$work/$variant"
@@ -64,34 +66,6 @@ done
   > "$work/gap-at-size.txt"
 "$root/build/tools/argus-oracle-gap" at-size --sizes 16,64 --instants 8 --instances 20 --budget-ms 20 --log-level warn \
   | tail -n +3 >> "$work/gap-at-size.txt"
-
-# Seed 003: a policy per system (static to 0.2 m/s, pi/2 rad/s) trained by argus-train on noisy
-# copies of the straight line; then the learned, heuristic and agent-based dispatchers with the
-# same dynamics on both trajectories, seeds 1..SEEDS. The scenarios are copies with the systems
-# the comparison needs appended (the systems list ends each shipped scenario).
-mkdir -p "$work/rl"
-for scenario in naish2001-straight naish2001-parabolic; do
-  cp "$root/deploy/scenarios/$scenario.yaml" "$work/rl/$scenario.yaml"
-  cat >> "$work/rl/$scenario.yaml" <<'YAML'
-  - {name: static-rl, dispatcher: heuristic, dynamics: {max_speed: 0.0, max_rot_speed: 0}, positioning: rl, policy: none.json}
-  - {name: rotate-only-rl, dispatcher: heuristic, dynamics: {max_speed: 0.0, max_rot_speed: pi/3}, positioning: rl, policy: none.json}
-  - {name: static-agents, dispatcher: agents, dynamics: {max_speed: 0.0, max_rot_speed: 0}, agents: {rules: [at-least-one-per-instant, at-most-k-per-instant]}}
-  - {name: rotate-only-agents, dispatcher: agents, dynamics: {max_speed: 0.0, max_rot_speed: pi/3}, agents: {rules: [at-least-one-per-instant, at-most-k-per-instant]}}
-  - {name: medium-agents, dispatcher: agents, dynamics: {max_speed: 0.2, max_rot_speed: pi/2}, agents: {rules: [at-least-one-per-instant, at-most-k-per-instant]}}
-YAML
-done
-for system in static rotate-only slow medium; do
-  "$root/build/tools/argus-train" --scenario "$root/deploy/scenarios/naish2001-straight.yaml" --system "$system" \
-    --episodes 400 --seed 1 --out "$work/rl/$system.json" --curve "$work/rl/$system-curve.csv" --log-level warn \
-    2> /dev/null | head -1 > "$work/rl/$system.txt"
-  for scenario in naish2001-straight naish2001-parabolic; do
-    for seed in $(seq 1 "$seeds"); do
-      "$root/build/tools/argus-sim" --scenario "$work/rl/$scenario.yaml" --system "$system-rl" --system "$system" \
-        --system "$system-agents" --policy "$work/rl/$system.json" --out "$work/rl/$scenario/seed-$seed" --seed "$seed" \
-        --log-level warn > /dev/null
-    done
-  done
-done
 
 # Seed 002 data fusion: the simulated example with 0, 1 and 2 faulty cameras of 4 (faults
 # appended to a copy of the scenario), system `fast`, seeds 1..SEEDS.
@@ -161,19 +135,8 @@ for p in "1.0 0.0" "0.9 0.1" "0.5 0.5" "0.0 1.0"; do
   # Each configuration then meets both trajectories.
   "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag.yaml" --system slow --out "$work/optimized/$tag-straight" \
     --log-level warn > /dev/null
-  python3 - "$work/optimized/$tag.yaml" "$parabola" "$work/optimized/$tag-parabolic.yaml" <<'PY'
-import sys
-# The optimised scenario with the parabola's trajectory block instead of the straight line's.
-opt, parabola, out = sys.argv[1:4]
-def block(text):
-    lines = text.splitlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("trajectory:"))
-    end = next(i for i in range(start + 1, len(lines)) if lines[i] and not lines[i].startswith(" "))
-    return start, end, lines
-s0, e0, a = block(open(opt).read())
-s1, e1, b = block(open(parabola).read())
-open(out, "w").write("\n".join(a[:s0] + b[s1:e1] + a[e0:]) + "\n")
-PY
+  python3 "$root/tools/results/scenario_copy.py" trajectory "$work/optimized/$tag.yaml" "$parabola" \
+    "$work/optimized/$tag-parabolic.yaml"
   "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag-parabolic.yaml" --system slow \
     --out "$work/optimized/$tag-parabolic" --log-level warn > /dev/null
 done
@@ -210,6 +173,39 @@ for system in fast medium slow rotate-only static; do
     | head -1 > "$work/optimized/noise-free-$system.txt"
   "$root/build/tools/argus-sim" --scenario "$work/optimized/noise-free-$system.yaml" --system "$system" \
     --out "$work/optimized/noise-free-run-$system" --log-level warn > /dev/null
+done
+# Why the ordering of slow and rotate-only turns on the expected trajectory: the slow system
+# from rotate-only's noise-free configuration, instant by instant.
+python3 "$root/tools/results/scenario_copy.py" poses "$work/optimized/noise-free-rotate-only.yaml" rotate-only:slow \
+  "$work/optimized/noise-free-slow-on-rotate-only.yaml"
+"$root/build/tools/argus-sim" --scenario "$work/optimized/noise-free-slow-on-rotate-only.yaml" --system slow \
+  --out "$work/optimized/noise-free-run-slow-on-rotate-only" --log-level warn > /dev/null
+# Seed 003: a policy per system (static to 0.2 m/s, pi/2 rad/s), trained as seed 003 did from
+# the configuration seed 001's method found for that system (the noisy Table 1 chain above), by
+# argus-train on noisy copies of the straight line: ours (the fusion subset positioned jointly
+# after the learned actions) and seed 003's (each sensor at its own action's goal). Then the
+# learned, heuristic and agent-based dispatchers with the same dynamics and configuration on
+# both trajectories, seeds 1..SEEDS.
+mkdir -p "$work/rl"
+for system in static rotate-only slow medium; do
+  optimized=$work/optimized/$system.yaml
+  python3 "$root/tools/results/scenario_copy.py" learned "$optimized" "$system" "$work/rl/$system-straight.yaml"
+  python3 "$root/tools/results/scenario_copy.py" trajectory "$work/rl/$system-straight.yaml" "$parabola" \
+    "$work/rl/$system-parabolic.yaml"
+  "$root/build/tools/argus-train" --scenario "$optimized" --system "$system" \
+    --episodes 400 --seed 1 --out "$work/rl/$system.json" --curve "$work/rl/$system-curve.csv" --log-level warn \
+    2> /dev/null | head -1 > "$work/rl/$system.txt"
+  "$root/build/tools/argus-train" --scenario "$optimized" --system "$system" --joint-positioning false \
+    --episodes 400 --seed 1 --out "$work/rl/$system-own.json" --log-level warn > /dev/null 2>&1
+  for trajectory in straight parabolic; do
+    for seed in $(seq 1 "$seeds"); do
+      out=$work/rl/naish2001-$trajectory/seed-$seed
+      "$root/build/tools/argus-sim" --scenario "$work/rl/$system-$trajectory.yaml" --system "$system-rl" --system "$system" \
+        --system "$system-agents" --policy "$work/rl/$system.json" --out "$out" --seed "$seed" --log-level warn > /dev/null
+      "$root/build/tools/argus-sim" --scenario "$work/rl/$system-$trajectory.yaml" --system "$system-rl-own" \
+        --policy "$work/rl/$system-own.json" --out "$out" --seed "$seed" --log-level warn > /dev/null
+    done
+  done
 done
 "$root/build/tools/bench/argus-ftm-compare" > "$work/ftm.md"
 # Snapshots of the optimised configurations at the first demand instant (seed 000 Fig. 8 style).

@@ -125,6 +125,23 @@ TEST_P(DispatcherContract, AVaguePlanIsReplannedOnceASharpPredictionRulesItOut) 
   }
 }
 
+// Under every-prediction the sensors re-aim at each newer forecast, however close to the planned
+// one; the same forecast twice changes nothing.
+TEST_P(DispatcherContract, EveryPredictionReplansAtEachNewerForecast) {
+  const Scenario& s = straight_scenario();
+  DispatchOptions options = s.dispatch;
+  options.replan_rule = ReplanRule::kEveryPrediction;
+  DispatchFixture in = make_fixture(GetParam());
+  const auto dispatcher = make_dispatcher(s.system(GetParam()), in.cell, options);
+  DispatchPlan plan = dispatcher->plan(in.request());
+  EXPECT_EQ(dispatcher->replan(plan, in.request()), 0) << "the forecast the plan was made from";
+  const size_t slots = plan.slots.size();
+  for (PointPrediction& p : in.horizon) p.mean(0) += 0.001;  // 1 mm: inside every confidence region
+  EXPECT_EQ(dispatcher->replan(plan, in.request()), static_cast<int>(slots));
+  EXPECT_EQ(plan.slots[0].planned.mean, in.horizon[0].mean);
+  EXPECT_EQ(dispatcher->replan(plan, in.request()), 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(ShippedSystems, DispatcherContract,
                          ::testing::Values("fast", "medium", "slow", "rotate-only", "static", "non-dispatching",
                                            "fast-agents", "slow-agents"),

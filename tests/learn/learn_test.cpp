@@ -1,4 +1,5 @@
 #include "argus/dispatch/learned_dispatcher.hpp"
+#include "argus/dispatch/normalized_visibility.hpp"
 #include "argus/learn/encoding.hpp"
 #include "argus/learn/network.hpp"
 #include "argus/learn/policy.hpp"
@@ -171,6 +172,59 @@ TEST(MotionControl, EquationsThirteenToFifteen) {
   EXPECT_NEAR(goal_for_action(cell, 0, at, +1, 1.0, near).u, 0.35, 1e-9);  // |dx| < |delta x|: to the demand point
 }
 
+// Every sensor stops, whatever it sees: the goals its own actions lead to are known.
+class StopChooser final : public ActionChooser {
+ public:
+  int choose(size_t, const Eigen::VectorXd&) override {
+    const ActionSet rail;
+    for (int a = 0; a < rail.size(); ++a)
+      if (rail.rho(a, 0) == 0) return a;
+    return -1;
+  }
+};
+
+DispatchPlan plan_of(const SensorCell& cell, const LearnedOptions& learned, const std::vector<RailState>& states,
+                     const std::vector<PointPrediction>& horizon) {
+  const LearnedDispatcher dispatcher(cell, straight().dispatch, std::make_shared<StopChooser>(), {}, learned);
+  DispatchRequest request;
+  request.states = &states;
+  request.horizon = &horizon;
+  for (size_t s = 0; s < horizon.size(); ++s) request.demands.push_back(static_cast<int>(s));
+  return dispatcher.plan(request);
+}
+
+TEST(LearnedDispatcher, JointPositioningLiftsTheFusionSubsetFromWhereItsActionsLed) {
+  const Scenario& s = straight();
+  const SensorCell cell = make_cell(s, s.system("medium"));
+  const std::vector<RailState> states = initial_states(s, s.system("medium"));
+  std::vector<PointPrediction> horizon;
+  for (int j = 0; j < 3; ++j)
+    horizon.push_back({Eigen::Vector2d(0.3 + 0.1 * j, 0.45), Eigen::Matrix2d::Identity() * 1e-4, 1.0 + j});
+  LearnedOptions own;
+  own.joint_positioning = false;
+  const DispatchPlan alone = plan_of(cell, own, states, horizon);
+  const DispatchPlan joint = plan_of(cell, LearnedOptions{}, states, horizon);
+  ASSERT_EQ(alone.fusion_subset, joint.fusion_subset);
+  const Demand demand = planned_demand(cell, joint.slots.front());
+  std::vector<RailState> alone_goals, joint_goals;
+  for (size_t i = 0; i < cell.size(); ++i) {
+    alone_goals.push_back(alone.tasks[i].goal);
+    joint_goals.push_back(joint.tasks[i].goal);
+    // Seed 003's goals: a stopped sensor keeps its place on the rail.
+    EXPECT_DOUBLE_EQ(alone.tasks[i].goal.u, states[i].u);
+  }
+  const double before = subset_visibility(cell, joint.fusion_subset, alone_goals, demand);
+  const double after = subset_visibility(cell, joint.fusion_subset, joint_goals, demand);
+  EXPECT_GT(after, before * 1.05) << "joint positioning did not move the fusion subset";
+  for (size_t i = 0; i < cell.size(); ++i) {
+    const bool member =
+        std::find(joint.fusion_subset.begin(), joint.fusion_subset.end(), i) != joint.fusion_subset.end();
+    if (!member) EXPECT_EQ(joint.tasks[i].goal.u, alone.tasks[i].goal.u) << "sensor " << i << " is not in the subset";
+    const FeasibleRegion reach = feasible_region(cell, i, states[i], horizon.front().time);
+    EXPECT_TRUE(reach.positions.contains(joint.tasks[i].goal.u)) << "sensor " << i << " was sent out of its reach";
+  }
+}
+
 std::string temp(const std::string& name) { return ::testing::TempDir() + name; }
 
 TEST(PolicyFile, RoundTripsAndRefusesCorruptOrMismatchedFiles) {
@@ -281,6 +335,17 @@ TEST(Scenario, LearnedPositioningKeysAreValidated) {
             std::string::npos);
   EXPECT_NE(error_of("  - {name: x, dispatcher: heuristic, positioning: neural}\n").find("unknown positioning"),
             std::string::npos);
+  EXPECT_NE(error_of("  - {name: x, dispatcher: heuristic, joint_positioning: false}\n")
+                .find("only a system with positioning: rl takes joint_positioning"),
+            std::string::npos);
+  EXPECT_NE(error_of("  - {name: x, dispatcher: heuristic, positioning: rl, policy: p.json, joint_positioning: 3}\n")
+                .find("joint_positioning"),
+            std::string::npos);
+  EXPECT_TRUE(ok.system("slow-rl2").learned.joint_positioning);  // ours by default
+  const Scenario paper = parse_scenario(
+      with_system("  - {name: x, dispatcher: heuristic, positioning: rl, policy: p.json, joint_positioning: false}\n"),
+      "s.yaml");
+  EXPECT_FALSE(paper.system("x").learned.joint_positioning);
 }
 
 }  // namespace

@@ -270,6 +270,8 @@ TEST(Scenario, TrackerModesAndReplanRuleAreReadAndValidated) {
   EXPECT_DOUBLE_EQ(s.tracker.mode_sojourn, 1.5);
   EXPECT_EQ(s.dispatch.replan_rule, ReplanRule::kNewOutsidePlanned);
   EXPECT_EQ(parse_scenario(shipped_text(), "default.yaml").dispatch.replan_rule, ReplanRule::kEitherOutside);
+  EXPECT_EQ(parse_scenario(with(tracker, tracker + "  replan_rule: every-prediction\n"), "e.yaml").dispatch.replan_rule,
+            ReplanRule::kEveryPrediction);
   EXPECT_NE(error_of(with(tracker, tracker + "  manoeuvre_noise: 1.0e-9\n")).find("tracker.manoeuvre_noise: must exceed process_noise"),
             std::string::npos);
   EXPECT_NE(error_of(with(tracker, tracker + "  mode_sojourn: 0\n")).find("tracker.mode_sojourn"), std::string::npos);

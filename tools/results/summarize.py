@@ -144,20 +144,23 @@ def aim_section(runs: Path, seeds: int):
            "scenarios (constant velocity, q = 0.02, seed 000's replanning test), in this run. *Ours*: the shipped "
            "scenarios (a tracker consistent on its path, replanning when either prediction rules the other out; "
            "docs/models.md \"Tracker\"). *Expected*: ours with `dispatch.objective: expected` (docs/models.md "
-           "\"Aiming at the object\"). The ratio is ours' v_n(true) over the earlier one's.", "",
-           "| scenario | system | earlier | ours | v_n(true) ratio | expected objective | replans per run (earlier / ours) |",
-           "|---|---|---|---|---|---|---|"]
+           "\"Aiming at the object\"). *Every prediction*: ours with `tracker.replan_rule: every-prediction`, the "
+           "sensors re-aimed at each newer forecast (docs/models.md \"Replanning\"). The ratios are v_n(true) over "
+           "the earlier one's; the issue's target is 1.5.", "",
+           "| scenario | system | earlier | ours | ratio | expected objective | every prediction | ratio "
+           "| replans per run (earlier / ours / every prediction) |",
+           "|---|---|---|---|---|---|---|---|---|"]
     for scenario, title in SCENARIOS:
-        earlier, ours, expected = load(runs / "earlier-tracker", scenario), load(runs, scenario), load(runs / "expected-objective", scenario)
+        tables = [load(runs / "earlier-tracker", scenario), load(runs, scenario), load(runs / "expected-objective", scenario),
+                  load(runs / "every-prediction", scenario)]
         for name in ["fast", "medium", "slow", "rotate-only", "fast-agents", "slow-agents"]:
-            cells = []
-            for table in (earlier, ours, expected):
-                cells.append((mean(r["mean_v_n"] for r in table[name]), mean(r["mean_v_n_true"] for r in table[name])))
-            replans = [mean(r["replans"] for r in table[name]) for table in (earlier, ours)]
-            ratio = cells[1][1] / cells[0][1] if cells[0][1] > 0 else float("nan")
-            out.append(f"| {title.split(' (')[0]} | {name} | {cells[0][0]:.3f} / {cells[0][1]:.3f} | "
-                       f"{cells[1][0]:.3f} / {cells[1][1]:.3f} | {ratio:.2f} | {cells[2][0]:.3f} / {cells[2][1]:.3f} | "
-                       f"{replans[0]:.2f} / {replans[1]:.2f} |")
+            cells = [(mean(r["mean_v_n"] for r in table[name]), mean(r["mean_v_n_true"] for r in table[name]))
+                     for table in tables]
+            replans = " / ".join(f"{mean(r['replans'] for r in tables[t][name]):.2f}" for t in (0, 1, 3))
+            ratios = [cells[t][1] / cells[0][1] if cells[0][1] > 0 else float("nan") for t in (1, 3)]
+            pair = [f"{v:.3f} / {t:.3f}" for v, t in cells]
+            out.append(f"| {title.split(' (')[0]} | {name} | {pair[0]} | {pair[1]} | {ratios[0]:.2f} | {pair[2]} | "
+                       f"{pair[3]} | {ratios[1]:.2f} | {replans} |")
     return out + [""]
 
 
@@ -472,40 +475,55 @@ def learning_section(runs: Path, seeds: int):
            "For each system, `argus-train` learns one positioning policy shared by the four sensors (SARSA(λ), one "
            "23-10-1 network per action, η = 1, γ = 1, λ = 0.7, τ = 0.2, w1 = 0.9, w2 = 0.1, rewards of eqs 11a-11c) "
            "on 400 noisy copies (σ = 0.05 m) of the straight line, keeping the weights of its best greedy run on "
-           "the expected line; coordination is seed 000's heuristic (k = 3). Each policy then meets the straight "
-           f"line and the parabola, beside the heuristic and the agents with the same dynamics, seeds 1..{seeds}: "
-           "mean v_n per demand instant (solid: learned; dashed: heuristic; dotted: agents).", "",
+           "the expected line. As in seed 003, each system starts from the configuration seed 001's method found "
+           "for it (the noisy Table 1 chain below), and coordination is seed 000's heuristic (k = 3). *Learned* is "
+           "ours: after the learned actions the fusion subset of the first demand instant is positioned jointly "
+           "from the goals they led to, each within its reach, as the heuristic positions its own "
+           "(`joint_positioning`, docs/models.md \"Learned positioning\"); *seed 003's* is the paper's dispatcher, "
+           "every sensor at its own action's goal, trained the same way with `--joint-positioning false`. Each "
+           "policy then meets the straight line and the parabola, beside the heuristic and the agents with the same "
+           f"dynamics and configuration, seeds 1..{seeds}: mean v_n per demand instant (solid: learned; dashed: "
+           "heuristic; dotted: agents).", "",
            "![learned, straight line](figures/rl-straight.png)", "",
            "![learned, parabola](figures/rl-parabolic.png)", "",
-           "| system | ẋ [m/s], α̇ [rad/s] | straight: learned / heuristic / agents | parabola: learned / heuristic / agents |",
+           "| system | ẋ [m/s], α̇ [rad/s] | straight: learned / seed 003's / heuristic / agents "
+           "| parabola: learned / seed 003's / heuristic / agents |",
            "|---|---|---|---|"]
-    learned = {}
+    learned, own, heuristic = {}, {}, {}
     for system, speeds in RL_SYSTEMS:
         cells = []
         for scenario in ("naish2001-straight", "naish2001-parabolic"):
-            v = [rl_mean(runs, scenario, system + suffix) for suffix in ("-rl", "", "-agents")]
-            learned[(system, scenario)] = v[0]
+            v = [rl_mean(runs, scenario, system + suffix) for suffix in ("-rl", "-rl-own", "", "-agents")]
+            learned[(system, scenario)], own[(system, scenario)], heuristic[(system, scenario)] = v[:3]
             cells.append(" / ".join(f"{x:.4f}" for x in v))
         out.append(f"| {system} | {speeds} | {cells[0]} | {cells[1]} |")
     claims = []
     for scenario, label in (("naish2001-straight", "straight line"), ("naish2001-parabolic", "parabola")):
-        order = [learned[(s, scenario)] for s, _ in RL_SYSTEMS]
-        claims.append((f"{label}: every dynamic learned system beats the static one",
-                       all(v > order[0] for v in order[1:])))
-        claims.append((f"{label}: the faster the sensors, the better (learned)", order[3] >= order[2] >= order[1]))
-    out += ["", "Seed 003's findings on ours:", ""] + [f"- {'holds' if ok else 'DOES NOT HOLD'}: {t}" for t, ok in claims]
-    out += ["", "Learning effort: TD updates (decisions of all four sensors) until the greedy policy first reaches 95 % "
-            "of the best it reaches on the expected line; seed 003 reports 80 to 1600 updates before an effective "
-            "strategy.", "", "| system | episodes | TD updates | best greedy mean v_n |", "|---|---|---|---|"]
+        for name, table in (("learned", learned), ("seed 003's learned", own)):
+            order = [table[(s, scenario)] for s, _ in RL_SYSTEMS]
+            claims.append((f"{label}: every dynamic {name} system beats the static one",
+                           all(v > order[0] for v in order[1:])))
+            claims.append((f"{label}: the faster the sensors, the better ({name})", order[3] >= order[2] >= order[1]))
+            ratios = [table[(s, scenario)] / heuristic[(s, scenario)] for s, _ in RL_SYSTEMS[1:]]
+            claims.append((f"{label}: every dynamic {name} system reaches 0.95 of the heuristic's mean v_n at the "
+                           f"same dynamics (lowest ratio {min(ratios):.3f})", min(ratios) >= 0.95))
+    out += ["", "Seed 003's findings on ours, and the issue's bar:", ""]
+    out += [f"- {'holds' if ok else 'DOES NOT HOLD'}: {t}" for t, ok in claims]
+    out += ["", "Learning effort (ours): TD updates (decisions of all four sensors) until the greedy policy first "
+            "reaches 95 % of the best it reaches on the expected line; seed 003 reports 80 to 1600 updates before "
+            "an effective strategy.", "", "| system | episodes | TD updates | best greedy mean v_n |",
+            "|---|---|---|---|"]
     for system, _ in RL_SYSTEMS:
         episode, updates, best = updates_to_effective(runs / "rl" / f"{system}-curve.csv")
         out.append(f"| {system} | {episode} | {updates} | {best:.4f} |")
-    out += ["", "Differences from seed 003: its systems start from configurations optimised by seed 001's method "
-            "for each system, ours from the scenario's shared hand-made one; its Fig. 3 shows near-perfect v_n for "
-            "its fastest system, which our 0.2 m/s learned system does not reach: the learned policy only chooses "
-            "left, stop or right once per service interval (and when a demand point moves), where seed 000's "
-            "heuristic places each sensor at its best-achievable pose. The static learned system equals the static "
-            "heuristic one: sensors that cannot move have nothing to learn, only the coordination acts.", ""]
+    out += ["", "Why seed 003's dispatcher falls short of the heuristic here: its sensors choose left, stop or right "
+            "each on its own, and eq 15 sends a sensor in reach straight to the demand point's x, where the "
+            "heuristic positions the fusion subset jointly (range variance lies along the line of sight, so sensors "
+            "that look from different directions fuse better than each at its own best pose). Once the subset is "
+            "positioned jointly after the actions, the learned part is what seed 003 meant it for: where the "
+            "sensors wait for the demands ahead. The static learned systems equal the static heuristic one: "
+            "sensors that cannot move have nothing to learn, only the coordination acts. Seed 003's Fig. 3 shows "
+            "near-perfect v_n for its fastest system; ours reaches the mean v_n above.", ""]
     return out
 
 
@@ -608,16 +626,33 @@ def table1_like_for_like(opt: Path):
         out.append(f"- {'holds' if ok else 'DOES NOT HOLD'} ({label}): seed 001's ordering of the five rows, "
                    f"fast > medium > slow > rotate-only > static (ours: {' > '.join(ranked)})")
     if clean["slow"] < clean["rotate-only"]:
-        out += ["",
-                "Why slow falls below rotate-only on the expected trajectory: the second pass starts the slow search "
-                "from rotate-only's configuration too, and the slow system scores less there than rotate-only does. "
-                "So the cause is the dispatching, not the search: seed 000's positioning sends each sensor to its "
-                "best-achievable pose for the next demand instant, so a slow sensor may leave an aim that would have "
-                "served the whole pass for a slightly better pose and be late for the instants after; a rotate-only "
-                "sensor cannot leave. With "
-                f"exact predictions aiming alone is worth most of the visibility, which is why rotate-only gains most "
-                f"from the expected trajectory ({noisy['rotate-only']:.2f} to {clean['rotate-only']:.2f} in v_c here)."]
+        out += ["", slow_against_rotate_only(opt, noisy, clean)]
     return out
+
+
+def demand_v_n(demands: Path):
+    return [float(r["v_n"]) for r in csv.DictReader(open(demands))]
+
+
+def slow_against_rotate_only(opt: Path, noisy, clean):
+    """Why the slow system scores below rotate-only from rotate-only's own configuration."""
+    slow = demand_v_n(opt / "noise-free-run-slow-on-rotate-only" / "slow" / "demands.csv")
+    still = demand_v_n(opt / "noise-free-run-rotate-only" / "rotate-only" / "demands.csv")
+    ahead = sum(a > b for a, b in zip(slow, still))
+    worst = min(range(len(slow)), key=lambda j: slow[j])
+    return ("Why slow falls below rotate-only on the expected trajectory: the second pass starts the slow search "
+            "from rotate-only's configuration too, and from there the slow system scores less than rotate-only. "
+            f"Measured from that configuration: the slow system's mean v_n is {mean(slow):.3f} against rotate-only's "
+            f"{mean(still):.3f}, ahead at {ahead} of {len(slow)} demand instants, but its min v_n is {slow[worst]:.3f} "
+            f"(demand instant {worst}) against rotate-only's {min(still):.3f}, and v_c weighs the min (eq 10, w1 = 0.8). "
+            "So the cause is the dispatching, not the search: seed 000's positioning sends each sensor to its "
+            "best-achievable pose for the next demand instant only, so a slow sensor leaves an aim that would have "
+            "served the instants after for a better pose now, and cannot come back in time; a rotate-only sensor "
+            "cannot leave. Seed 001's dispatcher is the same heuristic, so its ordering needs either its own "
+            "configurations (which we do not have) or a positioning that looks further along the horizon (not "
+            "built). With exact predictions aiming alone is worth most of the visibility, which is why rotate-only "
+            f"gains most from the expected trajectory ({noisy['rotate-only']:.2f} to {clean['rotate-only']:.2f} in "
+            "v_c here).")
 
 
 def positions_of(scenario: Path, system: str):

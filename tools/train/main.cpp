@@ -52,6 +52,11 @@ int main(int argc, char** argv) {
   app.add_option("--gamma", options.sarsa.gamma, "Discount rate")->check(CLI::Range(0.0, 1.0));
   app.add_option("--tau", options.sarsa.tau, "Softmax temperature")->check(CLI::PositiveNumber);
   app.add_option("--hidden", options.sarsa.hidden, "Hidden units per network")->check(CLI::PositiveNumber);
+  bool joint_positioning = true;
+  app.add_option("--joint-positioning", joint_positioning,
+                 "true: after the learned actions the fusion subset is positioned jointly (ours); false: seed 003's "
+                 "dispatcher, every sensor at its own action's goal")
+      ->capture_default_str();
   app.add_option("--curve", curve, "Also write the learning curve here (CSV: episode, TD updates, return, greedy mean v_n)");
   argus::add_log_level_flag(app, log_level);
   if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
@@ -60,7 +65,8 @@ int main(int argc, char** argv) {
   log->set_level(spdlog::level::from_str(log_level));
   return argus::guarded_main(*log, [&] {
     const argus::Scenario scenario = argus::load_scenario(scenario_file);
-    const argus::SystemSpec& spec = scenario.system(system);
+    argus::SystemSpec spec = scenario.system(system);
+    spec.learned.joint_positioning = joint_positioning;
     if (spec.dispatcher != argus::DispatcherKind::kHeuristic)
       throw argus::ScenarioError(scenario_file + ": systems: '" + system + "' must use dispatcher: heuristic to train positioning");
     argus::prepare_output_file(out);

@@ -34,6 +34,7 @@ ReplanTest replan_test_for(const SensorCell& cell, const DispatchOptions& option
 namespace {
 
 bool rules_out(const PointPrediction& latest, const PointPrediction& planned, const ReplanTest& test) {
+  if (test.rule == ReplanRule::kEveryPrediction) return latest.time != planned.time || latest.mean != planned.mean;
   if (nees(latest.mean, planned.mean, planned.covariance) > test.threshold) return true;
   return test.rule == ReplanRule::kEitherOutside && nees(planned.mean, latest.mean, latest.covariance) > test.threshold;
 }

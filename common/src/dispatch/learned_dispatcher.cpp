@@ -55,7 +55,7 @@ PoseChoice answer_learned_query(const SensorCell& cell, ActionChooser& chooser, 
 PositioningService local_learned_positioning(const SensorCell& cell, const PoseSearchOptions& search,
                                              std::shared_ptr<ActionChooser> chooser) {
   if (!chooser) throw ArgusError("learned positioning: no action chooser and no positioning service");
-  return [&cell, search, chooser](const std::vector<PoseQuery>& queries) {
+  return [&cell, search, chooser = std::move(chooser)](const std::vector<PoseQuery>& queries) {
     std::vector<PoseChoice> out;
     for (const PoseQuery& q : queries)
       out.push_back(q.learned ? answer_learned_query(cell, *chooser, q) : answer_pose_query(cell, search, q));
@@ -64,11 +64,12 @@ PositioningService local_learned_positioning(const SensorCell& cell, const PoseS
 }
 
 LearnedDispatcher::LearnedDispatcher(const SensorCell& cell, const DispatchOptions& options,
-                                     std::shared_ptr<ActionChooser> chooser, PositioningService positioning)
-    : cell_(cell),
-      positioning_(positioning ? std::move(positioning) : local_learned_positioning(cell, options.search, std::move(chooser))),
-      coordination_(cell, options, positioning_),
-      replan_test_(replan_test_for(cell, options)) {
+                                     std::shared_ptr<ActionChooser> chooser, PositioningService positioning,
+                                     LearnedOptions learned)
+    : cell_(cell), positioning_(positioning ? std::move(positioning)
+                                            : local_learned_positioning(cell, options.search, std::move(chooser))),
+      coordination_(cell, options, positioning_), replan_test_(replan_test_for(cell, options)), search_(options.search),
+      learned_(learned) {
   if (!(cell.workspace_diagonal > 0.0)) throw ArgusError("learned dispatcher: the workspace diagonal must be > 0");
 }
 
@@ -98,12 +99,17 @@ void LearnedDispatcher::position(DispatchPlan& plan, const std::vector<size_t>& 
   for (size_t k = 0; k < sensors.size(); ++k) plan.tasks[sensors[k]].goal = answers[k].state;
 }
 
+void LearnedDispatcher::position_subset_jointly(DispatchPlan& plan, const DispatchRequest& request) const {
+  if (learned_.joint_positioning) position_fusion_subset(cell_, search_, plan, *request.states, request.now);
+}
+
 DispatchPlan LearnedDispatcher::plan(const DispatchRequest& request) const {
   DispatchPlan plan = coordination_.plan(request);
   plan.coordination = "heuristic+rl";
   std::vector<size_t> everyone(cell_.size());
   for (size_t i = 0; i < everyone.size(); ++i) everyone[i] = i;
   position(plan, everyone, request);
+  position_subset_jointly(plan, request);
   return plan;
 }
 
@@ -115,6 +121,7 @@ int LearnedDispatcher::replan(DispatchPlan& plan, const DispatchRequest& request
   for (size_t i = 0; i < cell_.size(); ++i)
     if (std::find(changed.begin(), changed.end(), reference_slot(plan, i)) != changed.end()) reassess.push_back(i);
   position(plan, reassess, request);
+  if (std::find(changed.begin(), changed.end(), 0) != changed.end()) position_subset_jointly(plan, request);
   return static_cast<int>(changed.size());
 }
 

@@ -96,7 +96,8 @@ EpisodeResult run_with(const Scenario& s, const SystemSpec& system, const Dispat
 double greedy_mean_v_n(const Scenario& scenario, const SystemSpec& system, std::shared_ptr<const QFunction> q,
                        std::uint64_t seed) {
   const SensorCell cell = make_cell(scenario, system);
-  const LearnedDispatcher dispatcher(cell, scenario.dispatch, std::make_shared<GreedyChooser>(std::move(q)));
+  const LearnedDispatcher dispatcher(cell, scenario.dispatch, std::make_shared<GreedyChooser>(std::move(q)), {},
+                                     system.learned);
   return run_with(scenario, system, dispatcher, seed, [](const DemandRecord&) {}).summary.mean_v_n;
 }
 
@@ -116,7 +117,7 @@ TrainingResult train_policy(const Scenario& scenario, const SystemSpec& system, 
     episode.trajectory = noisy_copy(scenario.trajectory, options.trajectory_points, options.trajectory_noise, scenario, rng);
     const SensorCell cell = make_cell(episode, system);
     auto chooser = std::make_shared<LearningChooser>(learner, rng, cell.size());
-    const LearnedDispatcher dispatcher(cell, episode.dispatch, chooser);
+    const LearnedDispatcher dispatcher(cell, episode.dispatch, chooser, {}, system.learned);
     const size_t demands = demand_times(episode).size();
     double mean = 0.0, min_v_n = 1.0, total = 0.0;
     size_t j = 0;

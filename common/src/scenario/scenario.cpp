@@ -242,7 +242,10 @@ void read_tracker(const YamlField& root, Scenario& s) {
     const std::string rule = f->text();
     if (rule == "either-outside") s.dispatch.replan_rule = ReplanRule::kEitherOutside;
     else if (rule == "new-outside-planned") s.dispatch.replan_rule = ReplanRule::kNewOutsidePlanned;
-    else f->fail("unknown replan rule '" + rule + "' (expected either-outside or new-outside-planned)");
+    else if (rule == "every-prediction")
+      s.dispatch.replan_rule = ReplanRule::kEveryPrediction;
+    else
+      f->fail("unknown replan rule '" + rule + "' (expected either-outside, new-outside-planned or every-prediction)");
   }
   if (auto f = t->optional("replan_confidence")) {
     const double p = f->number();
@@ -623,10 +626,15 @@ void read_positioning(const YamlField& f, const Scenario& s, SystemSpec& system)
       p->fail("learned positioning needs dispatcher: heuristic (its coordination, seed 003)");
   }
   const auto policy = f.optional("policy");
+  const auto joint = f.optional("joint_positioning");
   if (system.positioning != Positioning::kLearned) {
     if (policy) policy->fail("only a system with positioning: rl takes a policy");
+    if (joint)
+      joint->fail("only a system with positioning: rl takes joint_positioning (the heuristic always positions its "
+                  "fusion subset jointly; agents have agents: {joint_positioning})");
     return;
   }
+  if (joint) system.learned.joint_positioning = read_boolean(*joint);
   if (!policy) f.required("policy");  // says it is missing
   const std::filesystem::path file = policy->text();
   if (file.empty()) policy->fail("must name a policy file (argus-train writes one)");
@@ -635,7 +643,7 @@ void read_positioning(const YamlField& f, const Scenario& s, SystemSpec& system)
 }
 
 SystemSpec read_system(const YamlField& f, const Scenario& s) {
-  f.only_keys({"name", "dispatcher", "dynamics", "initial", "agents", "positioning", "policy"});
+  f.only_keys({"name", "dispatcher", "dynamics", "initial", "agents", "positioning", "policy", "joint_positioning"});
   SystemSpec system;
   system.name = checked_name(f.required("name"), "system name", false);
   const YamlField dispatcher = f.required("dispatcher");

@@ -34,12 +34,13 @@ std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const Sens
   }
   if (system.positioning == Positioning::kLearned && positioning) {
     // The sensor agents answer the learned queries with their own copies of the policy.
-    return std::make_unique<LearnedDispatcher>(cell, options, nullptr, std::move(positioning));
+    return std::make_unique<LearnedDispatcher>(cell, options, nullptr, std::move(positioning), system.learned);
   }
   if (system.positioning == Positioning::kLearned) {
     Policy policy = load_rail_policy(system.policy);
     auto q = std::make_shared<const QFunction>(std::move(policy.q));
-    return std::make_unique<LearnedDispatcher>(cell, options, std::make_shared<GreedyChooser>(q), std::move(positioning));
+    return std::make_unique<LearnedDispatcher>(cell, options, std::make_shared<GreedyChooser>(q),
+                                               std::move(positioning), system.learned);
   }
   return std::make_unique<HeuristicDispatcher>(cell, options, std::move(positioning));
 }

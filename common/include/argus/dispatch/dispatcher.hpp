@@ -55,6 +55,9 @@ enum class ReplanRule {
   // That, or the planned mean lies outside the new prediction's region: the point is replaced
   // once what is known now rules it out (the default; docs/models.md, "Replanning").
   kEitherOutside,
+  // Every newer prediction replaces the point: the sensors re-aim at each frame's forecast, the
+  // sharpest there is, at the cost of a positioning per frame (docs/models.md, "Replanning").
+  kEveryPrediction,
 };
 
 struct DispatchOptions {
@@ -62,6 +65,15 @@ struct DispatchOptions {
   PoseSearchOptions search;
   double replan_confidence = 0.95;  // confidence region that, once left, triggers replanning
   ReplanRule replan_rule = ReplanRule::kEitherOutside;
+};
+
+// Options of the learned dispatcher (seed 003; learned_dispatcher.hpp), kept here so that a
+// system's specification can hold them.
+struct LearnedOptions {
+  // Ours, the default: after the learned actions, the fusion subset of the first demand instant
+  // is positioned jointly from the goals they led to, each within its reach, as the heuristic
+  // positions its own. false: seed 003's dispatcher, every goal its own sensor's action's.
+  bool joint_positioning = true;
 };
 
 class Dispatcher {

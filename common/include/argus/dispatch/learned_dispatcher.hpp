@@ -54,7 +54,7 @@ class LearnedDispatcher final : public Dispatcher {
   // and the learned ones, goes to `positioning` (the sensor agents over DDS); when it is empty
   // the dispatcher answers them itself with `chooser`.
   LearnedDispatcher(const SensorCell& cell, const DispatchOptions& options, std::shared_ptr<ActionChooser> chooser,
-                    PositioningService positioning = {});
+                    PositioningService positioning = {}, LearnedOptions learned = {});
   std::string name() const override { return "rl"; }
   DispatchPlan plan(const DispatchRequest& request) const override;
   int replan(DispatchPlan& plan, const DispatchRequest& request) const override;
@@ -64,11 +64,14 @@ class LearnedDispatcher final : public Dispatcher {
   size_t reference_slot(const DispatchPlan& plan, size_t sensor) const;
   // One learned query per sensor in `sensors`, answered in one batch; the goals go to the plan.
   void position(DispatchPlan& plan, const std::vector<size_t>& sensors, const DispatchRequest& request) const;
+  void position_subset_jointly(DispatchPlan& plan, const DispatchRequest& request) const;
 
   const SensorCell& cell_;
   PositioningService positioning_;
   HeuristicDispatcher coordination_;
   ReplanTest replan_test_;
+  PoseSearchOptions search_;
+  LearnedOptions learned_;
 };
 
 }  // namespace argus

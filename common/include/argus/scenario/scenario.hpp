@@ -61,6 +61,7 @@ struct SystemSpec {
   AgentOptions agents;                               // for dispatcher: agents
   Positioning positioning = Positioning::kHeuristic;  // `positioning: rl` (dispatcher: heuristic only)
   std::string policy;  // the learned policy's file (`policy:`, relative to the scenario's directory)
+  LearnedOptions learned;  // `joint_positioning:` (positioning: rl); argus-train's for the system it trains
 };
 
 struct Scenario {
