@@ -135,7 +135,7 @@ for p in "1.0 0.0" "0.9 0.1" "0.5 0.5" "0.0 1.0"; do
   # Each configuration then meets both trajectories.
   "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag.yaml" --system slow --out "$work/optimized/$tag-straight" \
     --log-level warn > /dev/null
-  python3 "$root/tools/results/scenario_copy.py" trajectory "$work/optimized/$tag.yaml" "$parabola" \
+  python3 "$root/tools/results/scenario_copy.py" path "$work/optimized/$tag.yaml" "$parabola" \
     "$work/optimized/$tag-parabolic.yaml"
   "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag-parabolic.yaml" --system slow \
     --out "$work/optimized/$tag-parabolic" --log-level warn > /dev/null
@@ -190,7 +190,7 @@ mkdir -p "$work/rl"
 for system in static rotate-only slow medium; do
   optimized=$work/optimized/$system.yaml
   python3 "$root/tools/results/scenario_copy.py" learned "$optimized" "$system" "$work/rl/$system-straight.yaml"
-  python3 "$root/tools/results/scenario_copy.py" trajectory "$work/rl/$system-straight.yaml" "$parabola" \
+  python3 "$root/tools/results/scenario_copy.py" path "$work/rl/$system-straight.yaml" "$parabola" \
     "$work/rl/$system-parabolic.yaml"
   "$root/build/tools/argus-train" --scenario "$optimized" --system "$system" \
     --episodes 400 --seed 1 --out "$work/rl/$system.json" --curve "$work/rl/$system-curve.csv" --log-level warn \

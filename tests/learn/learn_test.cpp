@@ -183,23 +183,41 @@ class StopChooser final : public ActionChooser {
   }
 };
 
-DispatchPlan plan_of(const SensorCell& cell, const LearnedOptions& learned, const std::vector<RailState>& states,
-                     const std::vector<PointPrediction>& horizon) {
-  const LearnedDispatcher dispatcher(cell, straight().dispatch, std::make_shared<StopChooser>(), {}, learned);
+DispatchRequest request_for(const std::vector<RailState>& states, const std::vector<PointPrediction>& horizon) {
   DispatchRequest request;
   request.states = &states;
   request.horizon = &horizon;
   for (size_t s = 0; s < horizon.size(); ++s) request.demands.push_back(static_cast<int>(s));
-  return dispatcher.plan(request);
+  return request;
+}
+
+LearnedDispatcher stopping_dispatcher(const SensorCell& cell, const LearnedOptions& learned) {
+  return {cell, straight().dispatch, std::make_shared<StopChooser>(), {}, learned};
+}
+
+DispatchPlan plan_of(const SensorCell& cell, const LearnedOptions& learned, const std::vector<RailState>& states,
+                     const std::vector<PointPrediction>& horizon) {
+  return stopping_dispatcher(cell, learned).plan(request_for(states, horizon));
+}
+
+std::vector<RailState> goals_of(const DispatchPlan& plan) {
+  std::vector<RailState> goals;
+  for (const SensorTask& task : plan.tasks) goals.push_back(task.goal);
+  return goals;
+}
+
+std::vector<PointPrediction> three_demands() {
+  std::vector<PointPrediction> horizon;
+  for (int j = 0; j < 3; ++j)
+    horizon.push_back({Eigen::Vector2d(0.3 + 0.1 * j, 0.45), Eigen::Matrix2d::Identity() * 1e-4, 1.0 + j});
+  return horizon;
 }
 
 TEST(LearnedDispatcher, JointPositioningLiftsTheFusionSubsetFromWhereItsActionsLed) {
   const Scenario& s = straight();
   const SensorCell cell = make_cell(s, s.system("medium"));
   const std::vector<RailState> states = initial_states(s, s.system("medium"));
-  std::vector<PointPrediction> horizon;
-  for (int j = 0; j < 3; ++j)
-    horizon.push_back({Eigen::Vector2d(0.3 + 0.1 * j, 0.45), Eigen::Matrix2d::Identity() * 1e-4, 1.0 + j});
+  const std::vector<PointPrediction> horizon = three_demands();
   LearnedOptions own;
   own.joint_positioning = false;
   const DispatchPlan alone = plan_of(cell, own, states, horizon);
@@ -220,6 +238,38 @@ TEST(LearnedDispatcher, JointPositioningLiftsTheFusionSubsetFromWhereItsActionsL
     const bool member =
         std::find(joint.fusion_subset.begin(), joint.fusion_subset.end(), i) != joint.fusion_subset.end();
     if (!member) EXPECT_EQ(joint.tasks[i].goal.u, alone.tasks[i].goal.u) << "sensor " << i << " is not in the subset";
+    const FeasibleRegion reach = feasible_region(cell, i, states[i], horizon.front().time);
+    EXPECT_TRUE(reach.positions.contains(joint.tasks[i].goal.u)) << "sensor " << i << " was sent out of its reach";
+  }
+}
+
+// A replanning that moves the first demand point re-positions the fusion subset jointly for the
+// new point, within reach; one that moves a later point leaves the subset's goals alone.
+TEST(LearnedDispatcher, ReplanningTheFirstPointPositionsTheSubsetJointlyAgain) {
+  const Scenario& s = straight();
+  const SensorCell cell = make_cell(s, s.system("medium"));
+  const std::vector<RailState> states = initial_states(s, s.system("medium"));
+  LearnedOptions own;
+  own.joint_positioning = false;
+  std::vector<PointPrediction> horizon = three_demands();
+  const LearnedDispatcher joint_dispatcher = stopping_dispatcher(cell, LearnedOptions{});
+  const LearnedDispatcher own_dispatcher = stopping_dispatcher(cell, own);
+  DispatchPlan joint = joint_dispatcher.plan(request_for(states, horizon));
+  DispatchPlan alone = own_dispatcher.plan(request_for(states, horizon));
+  const std::vector<RailState> planned = goals_of(joint);
+
+  horizon[2].mean(0) += 0.15;  // a later point only
+  ASSERT_EQ(joint_dispatcher.replan(joint, request_for(states, horizon)), 1);
+  for (size_t i : joint.fusion_subset) EXPECT_EQ(joint.tasks[i].goal.u, planned[i].u) << "sensor " << i;
+
+  horizon[0].mean(0) += 0.15;  // 15 cm: far outside the first point's region
+  ASSERT_GE(joint_dispatcher.replan(joint, request_for(states, horizon)), 1);
+  ASSERT_GE(own_dispatcher.replan(alone, request_for(states, horizon)), 1);
+  const Demand demand = planned_demand(cell, joint.slots.front());
+  EXPECT_GT(subset_visibility(cell, joint.fusion_subset, goals_of(joint), demand),
+            subset_visibility(cell, joint.fusion_subset, goals_of(alone), demand) * 1.001)
+      << "the replanned subset was not positioned jointly";
+  for (size_t i : joint.fusion_subset) {
     const FeasibleRegion reach = feasible_region(cell, i, states[i], horizon.front().time);
     EXPECT_TRUE(reach.positions.contains(joint.tasks[i].goal.u)) << "sensor " << i << " was sent out of its reach";
   }

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Copies of a scenario for tools/make-results.sh (standard library only).
 
-  scenario_copy.py trajectory SCENARIO FROM OUT
-      SCENARIO with the trajectory block of FROM instead of its own.
+  scenario_copy.py path SCENARIO FROM OUT
+      SCENARIO with the trajectory and tracker blocks of FROM instead of its own (a shipped
+      scenario's tracker is chosen for its path: docs/models.md, "Tracker").
   scenario_copy.py poses SCENARIO FROM:TO OUT
       SCENARIO with system TO starting from the initial poses of system FROM.
   scenario_copy.py learned SCENARIO SYSTEM OUT
@@ -33,18 +34,25 @@ def top_level(lines, key):
     return start, block(lines, start)
 
 
-def with_trajectory(scenario, source):
-    a, b = scenario.splitlines(), source.splitlines()
-    s0, e0 = top_level(a, "trajectory")
-    s1, e1 = top_level(b, "trajectory")
-    return "\n".join(a[:s0] + b[s1:e1] + a[e0:]) + "\n"
+def with_path_of(scenario, source):
+    lines, other = scenario.splitlines(), source.splitlines()
+    for key in ("trajectory", "tracker"):
+        s0, e0 = top_level(lines, key)
+        s1, e1 = top_level(other, key)
+        lines = lines[:s0] + other[s1:e1] + lines[e0:]
+    return "\n".join(lines) + "\n"
+
+
+def entry_start(lines, name):
+    start = next((i for i, line in enumerate(lines) if line.strip() == f"- name: {name}"), None)
+    if start is None:
+        sys.exit(f"scenario_copy.py: no system '{name}' written as '- name: {name}'")
+    return start
 
 
 def system_entry(lines, name):
     """The lines of the systems entry `name` (block style, as argus-optimize writes it)."""
-    start = next((i for i, line in enumerate(lines) if line.strip() == f"- name: {name}"), None)
-    if start is None:
-        sys.exit(f"scenario_copy.py: no system '{name}' written as '- name: {name}'")
+    start = entry_start(lines, name)
     return lines[start:block(lines, start)]
 
 
@@ -60,8 +68,8 @@ def with_poses_of(scenario, pair):
     poses = initial_block(system_entry(lines, source))
     if not poses:
         sys.exit(f"scenario_copy.py: system '{source}' has no initial poses")
-    start = next(i for i, line in enumerate(lines) if line.strip() == f"- name: {target}")
-    end = start + len(system_entry(lines, target))
+    start = entry_start(lines, target)
+    end = block(lines, start)
     entry = lines[start:end]
     old = initial_block(entry)
     if old:
@@ -74,15 +82,18 @@ def with_poses_of(scenario, pair):
 def with_learned_systems(scenario, name):
     lines = scenario.splitlines()
     entry = system_entry(lines, name)
-    dynamics = next((line for line in entry if line.strip().startswith("dynamics:")), None)
-    if dynamics is None:
+    at = next((i for i, line in enumerate(entry) if line.strip().startswith("dynamics:")), None)
+    if at is None:
         sys.exit(f"scenario_copy.py: system '{name}' has no dynamics")
+    dynamics = entry[at:block(entry, at)]
     poses = initial_block(entry)
+    if not poses:
+        sys.exit(f"scenario_copy.py: system '{name}' has no initial poses (argus-optimize writes them)")
     rules = "    agents: {rules: [at-least-one-per-instant, at-most-k-per-instant]}"
-    added = {f"{name}-rl": ["    dispatcher: heuristic", dynamics, "    positioning: rl", "    policy: none.json"],
-             f"{name}-rl-own": ["    dispatcher: heuristic", dynamics, "    positioning: rl", "    policy: none.json",
-                                "    joint_positioning: false"],
-             f"{name}-agents": ["    dispatcher: agents", dynamics, rules]}
+    learned = ["    dispatcher: heuristic"] + dynamics + ["    positioning: rl", "    policy: none.json"]
+    added = {f"{name}-rl": learned,
+             f"{name}-rl-own": learned + ["    joint_positioning: false"],
+             f"{name}-agents": ["    dispatcher: agents"] + dynamics + [rules]}
     for system in added:  # the shipped scenarios already name some of them
         while any(line.strip() == f"- name: {system}" for line in lines):
             start = next(i for i, line in enumerate(lines) if line.strip() == f"- name: {system}")
@@ -93,7 +104,7 @@ def with_learned_systems(scenario, name):
 
 
 def main(argv):
-    copies = {"trajectory": lambda text, other: with_trajectory(text, open(other).read()),
+    copies = {"path": lambda text, other: with_path_of(text, open(other).read()),
               "poses": with_poses_of, "learned": with_learned_systems}
     if len(argv) != 5 or argv[1] not in copies:
         sys.exit(__doc__)

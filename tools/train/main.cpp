@@ -53,10 +53,11 @@ int main(int argc, char** argv) {
   app.add_option("--tau", options.sarsa.tau, "Softmax temperature")->check(CLI::PositiveNumber);
   app.add_option("--hidden", options.sarsa.hidden, "Hidden units per network")->check(CLI::PositiveNumber);
   bool joint_positioning = true;
-  app.add_option("--joint-positioning", joint_positioning,
-                 "true: after the learned actions the fusion subset is positioned jointly (ours); false: seed 003's "
-                 "dispatcher, every sensor at its own action's goal")
-      ->capture_default_str();
+  const CLI::Option* joint_flag =
+      app.add_option("--joint-positioning", joint_positioning,
+                     "true: after the learned actions the fusion subset is positioned jointly (ours); false: seed "
+                     "003's dispatcher, every sensor at its own action's goal. Default: the system's "
+                     "joint_positioning (true unless it says otherwise)");
   app.add_option("--curve", curve, "Also write the learning curve here (CSV: episode, TD updates, return, greedy mean v_n)");
   argus::add_log_level_flag(app, log_level);
   if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
   return argus::guarded_main(*log, [&] {
     const argus::Scenario scenario = argus::load_scenario(scenario_file);
     argus::SystemSpec spec = scenario.system(system);
-    spec.learned.joint_positioning = joint_positioning;
+    if (joint_flag->count() > 0) spec.learned.joint_positioning = joint_positioning;
     if (spec.dispatcher != argus::DispatcherKind::kHeuristic)
       throw argus::ScenarioError(scenario_file + ": systems: '" + system + "' must use dispatcher: heuristic to train positioning");
     argus::prepare_output_file(out);
