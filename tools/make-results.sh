@@ -135,7 +135,8 @@ for p in "1.0 0.0" "0.9 0.1" "0.5 0.5" "0.0 1.0"; do
   # Each configuration then meets both trajectories.
   "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag.yaml" --system slow --out "$work/optimized/$tag-straight" \
     --log-level warn > /dev/null
-  python3 "$root/tools/results/scenario_copy.py" path "$work/optimized/$tag.yaml" "$parabola" \
+  # The parabola's path in the same cell, its tracker kept, as the search weighed it.
+  python3 "$root/tools/results/scenario_copy.py" trajectory "$work/optimized/$tag.yaml" "$parabola" \
     "$work/optimized/$tag-parabolic.yaml"
   "$root/build/tools/argus-sim" --scenario "$work/optimized/$tag-parabolic.yaml" --system slow \
     --out "$work/optimized/$tag-parabolic" --log-level warn > /dev/null

@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Copies of a scenario for tools/make-results.sh (standard library only).
 
+  scenario_copy.py trajectory SCENARIO FROM OUT
+      SCENARIO with the trajectory block of FROM instead of its own, its tracker kept: the cell
+      of seed 001's several-trajectory search, which argus-optimize --trajectory evaluates so.
   scenario_copy.py path SCENARIO FROM OUT
       SCENARIO with the trajectory and tracker blocks of FROM instead of its own (a shipped
       scenario's tracker is chosen for its path: docs/models.md, "Tracker").
@@ -34,9 +37,9 @@ def top_level(lines, key):
     return start, block(lines, start)
 
 
-def with_path_of(scenario, source):
+def with_blocks_of(scenario, source, keys):
     lines, other = scenario.splitlines(), source.splitlines()
-    for key in ("trajectory", "tracker"):
+    for key in keys:
         s0, e0 = top_level(lines, key)
         s1, e1 = top_level(other, key)
         lines = lines[:s0] + other[s1:e1] + lines[e0:]
@@ -104,7 +107,8 @@ def with_learned_systems(scenario, name):
 
 
 def main(argv):
-    copies = {"path": lambda text, other: with_path_of(text, open(other).read()),
+    copies = {"trajectory": lambda text, other: with_blocks_of(text, open(other).read(), ["trajectory"]),
+              "path": lambda text, other: with_blocks_of(text, open(other).read(), ["trajectory", "tracker"]),
               "poses": with_poses_of, "learned": with_learned_systems}
     if len(argv) != 5 or argv[1] not in copies:
         sys.exit(__doc__)

@@ -150,6 +150,7 @@ def aim_section(runs: Path, seeds: int):
            "| scenario | system | earlier | ours | ratio | expected objective | every prediction | ratio "
            "| replans per run (earlier / ours / every prediction) |",
            "|---|---|---|---|---|---|---|---|---|"]
+    lowest = {}
     for scenario, title in SCENARIOS:
         tables = [load(runs / "earlier-tracker", scenario), load(runs, scenario), load(runs / "expected-objective", scenario),
                   load(runs / "every-prediction", scenario)]
@@ -161,6 +162,9 @@ def aim_section(runs: Path, seeds: int):
             pair = [f"{v:.3f} / {t:.3f}" for v, t in cells]
             out.append(f"| {title.split(' (')[0]} | {name} | {pair[0]} | {pair[1]} | {ratios[0]:.2f} | {pair[2]} | "
                        f"{pair[3]} | {ratios[1]:.2f} | {replans} |")
+            lowest = {label: min(lowest.get(label, math.inf), r) for label, r in zip(("ours", "every prediction"), ratios)}
+    out += [""] + [f"- {'holds' if r >= 1.5 else 'DOES NOT HOLD'}: v_n(true) at least 1.5 times the earlier one's for "
+                   f"every dynamic system ({label}; lowest ratio {r:.2f})" for label, r in lowest.items()]
     return out + [""]
 
 
@@ -567,7 +571,10 @@ def initial_configuration(runs: Path):
     out += ["",
             "### Several trajectories (seed 001 eq 9, Figs. 4-5)", "",
             "The slow system (0.1 m/s, π/3 rad/s) optimised for the straight line and the parabola with "
-            "probabilities (P1, P2), each configuration then run on both trajectories:", "",
+            "probabilities (P1, P2), each configuration then run on both trajectories. One cell meets both "
+            "paths, so the straight line's tracker (constant velocity) predicts the parabola too, in the search "
+            "(argus-optimize --trajectory replaces the path only) and in these runs; the parabola's own scenario, "
+            "with its constant-acceleration tracker, scores higher elsewhere in this file:", "",
             "| P1, P2 | objective Σ P_j (v_c)_j | straight: v_c, mean v_n | parabola: v_c, mean v_n |", "|---|---|---|---|"]
     runs_on = {}
     for p1, p2 in (("1.0", "0.0"), ("0.9", "0.1"), ("0.5", "0.5"), ("0.0", "1.0")):
