@@ -12,7 +12,6 @@ optimize=$1 train=$2 sim=$3 src=$4
 source "$src/tests/integration/lib.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-ln -s "$src/deploy/policies" "$work/policies"  # the scenario's relative policy paths
 "$optimize" --scenario "$src/deploy/scenarios/naish2001-straight.yaml" --system medium --out "$work/opt/medium.yaml" \
   --log-level warn > /dev/null 2>&1 || fail "argus-optimize failed"
 python3 "$src/tools/results/scenario_copy.py" learned "$work/opt/medium.yaml" medium "$work/opt/compare.yaml"

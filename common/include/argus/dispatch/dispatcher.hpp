@@ -56,7 +56,8 @@ enum class ReplanRule {
   // once what is known now rules it out (the default; docs/models.md, "Replanning").
   kEitherOutside,
   // Every newer prediction replaces the point: the sensors re-aim at each frame's forecast, the
-  // sharpest there is, at the cost of a positioning per frame (docs/models.md, "Replanning").
+  // sharpest there is, at the cost of positioning every replaced slot at every frame
+  // (docs/models.md, "Replanning").
   kEveryPrediction,
 };
 
