@@ -6,6 +6,8 @@ add_library(argus_core
   src/models/sensor_model.cpp
   src/models/proximity_sensor.cpp
   src/models/camera.cpp
+  src/models/laser_scanner.cpp
+  src/models/registry.cpp
   src/visibility/matrix_norm.cpp
   src/visibility/fusion.cpp
   src/occlusion/obstacle.cpp

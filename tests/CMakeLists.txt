@@ -25,14 +25,15 @@ function(argus_process_test name)
   set_tests_properties(${name} PROPERTIES LABELS integration ENVIRONMENT ARGUS_TEST_NAME=${name})
 endfunction()
 
-argus_test(models_test models/proximity_sensor_test.cpp models/camera_test.cpp models/variance_floor_test.cpp)
+argus_test(models_test models/proximity_sensor_test.cpp models/camera_test.cpp models/laser_scanner_test.cpp
+           models/variance_floor_test.cpp models/sensor_model_contract_test.cpp)
 argus_test(visibility_test visibility/fusion_test.cpp)
 argus_test(occlusion_test occlusion/obstacle_test.cpp)
 argus_test(kinematics_test kinematics/rail_test.cpp)
 argus_test(world_test world/trajectory_test.cpp)
 argus_test(tracker_test tracker/kalman_test.cpp tracker/chi_square_test.cpp tracker/interacting_test.cpp)
 argus_test(dispatch_test dispatch/pose_search_test.cpp dispatch/normalized_visibility_test.cpp
-           dispatch/dispatcher_test.cpp dispatch/agents_test.cpp dispatch/test_cell.cpp)
+           dispatch/dispatcher_test.cpp dispatch/agents_test.cpp dispatch/tie_break_test.cpp dispatch/test_cell.cpp)
 argus_test(scenario_test scenario/scenario_test.cpp)
 argus_test(sim_test sim/episode_test.cpp)
 argus_test(learn_test learn/learn_test.cpp)
@@ -63,7 +64,7 @@ argus_test(vision_test vision/marker_image_test.cpp vision/calibration_test.cpp)
 # Multi-process tests on loopback. Each claims a DDS domain of its own (lib.sh's claim_domain)
 # so that they can run in parallel, beside other runs of the suite on the same machine.
 if(ARGUS_WITH_DDS)
-  foreach(scenario naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight)
+  foreach(scenario naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight laser-straight)
     argus_process_test(launch_equivalence_${scenario}
                        bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_equivalence_test.sh
                        $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim>

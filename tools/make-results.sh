@@ -15,7 +15,7 @@ trap 'rm -rf "$work"' EXIT
 # agent at its own best pose (appended to a copy; the systems list ends each shipped scenario).
 mkdir -p "$work/scenarios"
 ln -s "$root/deploy/policies" "$work/policies"  # the scenarios' relative policy paths
-for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight cell64-straight-m8 cell64-loop; do
+for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight cell64-straight-m8 cell64-loop laser-straight; do
   cp "$root/deploy/scenarios/$scenario.yaml" "$work/scenarios/$scenario.yaml"
   case $scenario in bakhtari2008-sim) continue ;; esac
   cat >> "$work/scenarios/$scenario.yaml" <<'YAML'
@@ -29,7 +29,7 @@ run_seeds() {  # SCENARIO_FILE OUT
     "$root/build/tools/argus-sim" --scenario "$1" --out "$2/seed-$seed" --seed "$seed" --log-level warn > /dev/null
   done
 }
-for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight cell64-straight-m8 cell64-loop; do
+for scenario in naish2001-straight naish2001-parabolic bakhtari2008-sim cell16-straight cell64-straight-m8 cell64-loop laser-straight; do
   run_seeds "$work/scenarios/$scenario.yaml" "$work/$scenario"
 done
 # The proximity cells' information fusion as seed 000 has it (Cartesian points, no prior) and

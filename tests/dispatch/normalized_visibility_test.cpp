@@ -255,7 +255,8 @@ std::vector<Demand> demands_along(const Scenario& s, const SensorCell& cell) {
 }
 
 TEST(BestPossibleVisibility, ShippedCellsMatchTheEnumeration) {
-  for (const char* file : {"naish2001-straight.yaml", "bakhtari2008-sim.yaml", "cell16-straight.yaml"}) {
+  for (const char* file :
+       {"naish2001-straight.yaml", "bakhtari2008-sim.yaml", "cell16-straight.yaml", "laser-straight.yaml"}) {
     Scenario s;
     const SensorCell cell = shipped_cell(file, s);
     for (const Demand& demand : demands_along(s, cell))

@@ -203,8 +203,8 @@ TEST(RangeBearingFusion, BeatsTheCartesianReadingOffTheAxis) {
   PointPrediction prior;
   prior.mean = predicted.head(2);
   prior.covariance = Covariance::Identity(2, 2) * 0.02 * 0.02;
-  std::vector<const ProximityModel*> models;
-  for (size_t j : sensors) models.push_back(dynamic_cast<const ProximityModel*>(cell.sensors[j].model.get()));
+  std::vector<const SensorModel*> models;
+  for (size_t j : sensors) models.push_back(cell.sensors[j].model.get());
   ReadingSimulator sim(cell, {}, 7);
   double cartesian = 0.0, polar = 0.0;
   constexpr int kDraws = 400;

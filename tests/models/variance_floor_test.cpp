@@ -1,4 +1,4 @@
-// The contract of SensorModel::variance_floor, run over every model: for any pose and any
+// The contract of SensorModel::variance_floor, run over every registered model: for any pose and any
 // target at a distance in [lo, hi] that the sensor sees, every principal variance is at least
 // its floor, so the visibility and the information trace stay under the ceilings the floor
 // implies (what v_p's branch and bound prunes with). And the floors are reached where the
@@ -6,6 +6,7 @@
 
 #include "argus/models/camera.hpp"
 #include "argus/models/proximity_sensor.hpp"
+#include "registered_models.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,13 +24,6 @@ namespace {
 
 // Relative slack for rounding: the floors and the model's variances are computed apart.
 constexpr double kRounding = 1e-12;
-
-struct ModelCase {
-  std::string name;
-  std::shared_ptr<const SensorModel> model;
-};
-
-void PrintTo(const ModelCase& c, std::ostream* out) { *out << c.name; }
 
 VecN sorted(VecN v) {
   std::sort(v.begin(), v.end());
@@ -90,16 +84,7 @@ TEST_P(VarianceFloor, HoldsForEveryViewAtADistanceInTheRange) {
   EXPECT_GT(seen, 2000);  // the views are not vacuous
 }
 
-std::shared_ptr<const SensorModel> proximity(int dimension) {
-  return std::make_shared<ProximityModel>(ProximityParams{}, dimension);
-}
-std::shared_ptr<const SensorModel> camera(int dimension) {
-  return std::make_shared<CameraModel>(CameraParams{}, dimension);
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryModel, VarianceFloor,
-                         ::testing::Values(ModelCase{"proximity2d", proximity(2)}, ModelCase{"proximity3d", proximity(3)},
-                                           ModelCase{"camera2d", camera(2)}, ModelCase{"camera3d", camera(3)}),
+INSTANTIATE_TEST_SUITE_P(EveryModel, VarianceFloor, ::testing::ValuesIn(registered_model_cases()),
                          [](const auto& info) { return info.param.name; });
 
 TEST(ProximityVarianceFloor, IsReachedOnTheAxisAtTheNearestRange) {

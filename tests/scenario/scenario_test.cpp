@@ -225,7 +225,7 @@ TEST(Scenario, ImageMeasurementAndPinholesAreRead) {
                 .find("image needs a 3-D workspace with at least one camera sensor"),
             std::string::npos);
   EXPECT_NE(error_of(with("    model: proximity\n", "    model: proximity\n    pinhole: {fx: 500}\n"))
-                .find("pinhole: only a camera has a pinhole"),
+                .find("pinhole: only a sensor that measures from images (a camera) has a pinhole"),
             std::string::npos);
 }
 

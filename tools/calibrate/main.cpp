@@ -42,7 +42,7 @@ void add_flags(CLI::App& app, CalibrateFlags& flags) {
 // The scenario's first camera sensor.
 const argus::RailSensor& first_camera(const argus::Scenario& s) {
   for (const argus::SensorSpec& spec : s.sensors)
-    if (std::dynamic_pointer_cast<const argus::CameraModel>(spec.sensor.model)) return spec.sensor;
+    if (argus::camera_model_of(*spec.sensor.model)) return spec.sensor;
   throw argus::ArgusError(s.source + ": the scenario has no camera sensor");
 }
 
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     log->info("calibrated {}: {:.3f} px RMS over {} views; surveying the marker pipeline", camera.id,
               calibration.reprojection_rms, calibration.views_used);
 
-    const auto model = std::dynamic_pointer_cast<const argus::CameraModel>(camera.model);
+    const argus::CameraModel* model = argus::camera_model_of(*camera.model);
     constexpr double kDeg = argus::kPi / 180.0;
     const auto survey = argus::survey_pipeline(camera.pinhole, scenario.measurement.marker_radius, {0.2, 0.3, 0.5, 0.8},
                                                {0.0, 15 * kDeg, 30 * kDeg, 45 * kDeg, 60 * kDeg}, {0.0, 15 * kDeg},

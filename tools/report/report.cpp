@@ -1,7 +1,5 @@
 #include "report.hpp"
 
-#include "argus/models/camera.hpp"
-#include "argus/models/proximity_sensor.hpp"
 #include "argus/occlusion/obstacle.hpp"
 #include "argus/sim/output.hpp"
 #include "argus/vision/camera_view.hpp"
@@ -117,12 +115,6 @@ Canvas canvas_of(const Scenario& s) {
   return c;
 }
 
-double half_field_of_view(const SensorModel& model) {
-  if (const auto* p = dynamic_cast<const ProximityModel*>(&model)) return p->params().theta_max;
-  if (const auto* c = dynamic_cast<const CameraModel*>(&model)) return c->params().fov;
-  return kPi / 4;
-}
-
 cv::Mat render(const RunDirectory& run, const SystemRun& system, size_t index) {
   const Scenario& s = run.scenario;
   const Canvas c = canvas_of(s);
@@ -161,7 +153,7 @@ cv::Mat render(const RunDirectory& run, const SystemRun& system, size_t index) {
     const cv::Scalar colour = row.role == "assigned" ? cv::Scalar(0, 0, 0)
                               : row.role == "preassigned" ? cv::Scalar(128, 128, 128)
                                                           : cv::Scalar(205, 205, 205);
-    const double fov = half_field_of_view(*s.sensors[i].sensor.model);
+    const double fov = s.sensors[i].sensor.model->half_field_of_view();
     const double ray = 0.12 * (s.workspace_max.x() - s.workspace_min.x());
     for (double side : {-1.0, 1.0}) {
       const Vec3 edge = row.position + ray * Vec3(std::cos(row.alpha + side * fov), std::sin(row.alpha + side * fov), 0.0);
@@ -245,7 +237,7 @@ std::vector<std::pair<std::string, std::string>> draw_camera_images(const RunDir
   std::vector<std::pair<std::string, std::string>> out;
   for (size_t i = 0; i < cell.size(); ++i) {
     const RailSensor& sensor = cell.sensors[i];
-    if (!dynamic_cast<const CameraModel*>(sensor.model.get())) continue;
+    if (!sensor.model->measures_images()) continue;
     const SensorPose pose = recorded_sensing_pose(system, d.demand, sensor);
     const cv::Mat frame = camera_frame(cell, i, pose, truth, obstacles, s.measurement, seed, d.demand);
     cv::Mat picture;

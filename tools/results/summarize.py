@@ -94,6 +94,7 @@ def main():
     out += aim_section(runs, seeds)
     out += agents_against_heuristic(runs)
     out += cells_section(runs, seeds)
+    out += laser_section(runs, seeds)
     out += bakhtari(runs, seeds)
     out += fusion_section(runs, seeds)
     out += camera_section(runs, seeds)
@@ -228,6 +229,64 @@ def cells_section(runs: Path, seeds: int):
             "sensors) and 11.8 (64). Seed 002's judge now hands over to ours when its search ends without a "
             "lawful combination, so it keeps the rules too; what it loses is the fused geometry and, at m = 8, "
             "the instants a whole proposal ties together.", ""]
+    return out
+
+
+LASER_SYSTEMS = ["fast", "medium", "slow", "rotate-only", "static", "non-dispatching", "fast-agents", "slow-agents",
+                 "fast-agents-iddfs", "slow-agents-iddfs"]
+
+
+def fused_errors(runs: Path, scenario: str, system: str, column: str):
+    """Mean and max of a fused position-error column (m) over every fused instant of every seed."""
+    errors = []
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        with open(seed_dir / system / "demands.csv") as f:
+            errors += [float(r[column]) for r in csv.DictReader(f) if r[column]]
+    return (mean(errors), max(errors)) if errors else (float("nan"), float("nan"))
+
+
+def laser_section(runs: Path, seeds: int):
+    out = ["## Laser range finders (issue 19, `deploy/scenarios/laser-straight.yaml`)", "",
+           "The third sensor model (docs/models.md, \"Laser range finder\"): seed 000's cell and straight line with "
+           "four planar laser range finders (Hokuyo URG-04LX: σ_r = 3.3 mm, beam step 0.35°, 240° scan) in place of "
+           f"its proximity sensors, every system over seeds 1..{seeds}. Beside each, the same system on the proximity "
+           "cell (`naish2001-straight.yaml`). Errors are the fused position errors in mm, mean / max over every "
+           "fused instant (information fusion: range and bearing with the tracker's prior).", "",
+           "| system | mean v_n | min v_n | v_c | mean v_n(true) | information fusion [mm] | Optimal Region [mm] | "
+           "proximity cell: mean v_n | proximity cell: information fusion [mm] |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    laser, proximity = {}, {}
+    for seed_dir in sorted((runs / "laser-straight").glob("seed-*")):
+        for name in LASER_SYSTEMS:
+            laser.setdefault(name, []).append(json.loads((seed_dir / name / "summary.json").read_text()))
+    for seed_dir in sorted((runs / "naish2001-straight").glob("seed-*")):
+        for name in LASER_SYSTEMS:
+            proximity.setdefault(name, []).append(json.loads((seed_dir / name / "summary.json").read_text()))
+    for name in LASER_SYSTEMS:
+        runs_l = laser[name]
+        info = fused_errors(runs, "laser-straight", name, "e_position_information")
+        region = fused_errors(runs, "laser-straight", name, "e_position_optimal_region")
+        info_p = fused_errors(runs, "naish2001-straight", name, "e_position_information")
+        out.append(f"| {name} | {mean(r['mean_v_n'] for r in runs_l):.4f} | {mean(r['min_v_n'] for r in runs_l):.4f} | "
+                   f"{mean(r['v_c'] for r in runs_l):.4f} | {mean(r['mean_v_n_true'] for r in runs_l):.4f} | "
+                   f"{1000 * info[0]:.2f} / {1000 * info[1]:.2f} | {1000 * region[0]:.2f} / {1000 * region[1]:.2f} | "
+                   f"{mean(r['mean_v_n'] for r in proximity[name]):.4f} | {1000 * info_p[0]:.2f} / {1000 * info_p[1]:.2f} |")
+    means = {name: mean(r["mean_v_n"] for r in laser[name]) for name in LASER_SYSTEMS}
+    order = ["fast", "medium", "slow", "rotate-only", "static"]
+    claims = [("a faster system never does worse than a slower one",
+               all(means[a] >= means[b] for a, b in zip(order, order[1:]))),
+              ("the fastest is close to the best achievable (mean v_n >= 0.95)", means["fast"] >= 0.95),
+              ("panning alone gains nothing over static sensors (rotate-only and static within 0.001)",
+               abs(means["rotate-only"] - means["static"]) <= 1e-3)]
+    out += [""] + [f"- {'holds' if ok else 'DOES NOT HOLD'}: {text}" for text, ok in claims]
+    out += ["", "What the table shows: a laser's reading is precise across its line of sight (about 1 mm at 0.5 m) "
+            "and to a few millimetres along it, whatever it points at inside its 240°, so the fused errors are "
+            "an order of magnitude below the proximity cell's, panning is worth nothing (rotate-only is the "
+            "static system), and what dispatching buys is where on the rails the sensors stand: close to the "
+            "object and with crossing lines of sight. Seed 000's ranking by v_s alone cannot see that (a "
+            "laser's v_s is its range variance, flat within a metre); the information tie-break does "
+            "(docs/models.md). Seed 002's agents rank their 2^m combinations by the sum of v_s, which is flat "
+            "here too, so they fall further behind the heuristic than on the proximity cell.", ""]
     return out
 
 

@@ -80,9 +80,8 @@ Estimate FusionAgent::information_estimate(const std::vector<Measurement>& measu
   const bool sighted = std::any_of(measurements.begin(), measurements.end(), [](const Measurement& m) { return m.sighting.has_value(); });
   if (scenario_.dimension != 2 || !scenario_.fusion.range_bearing || !sighted)
     return information_fusion(measurements, scenario_.dimension, prior);
-  std::vector<const ProximityModel*> models;
-  for (const Measurement& m : measurements)
-    models.push_back(dynamic_cast<const ProximityModel*>(scenario_.sensors[m.sensor].sensor.model.get()));
+  std::vector<const SensorModel*> models;
+  for (const Measurement& m : measurements) models.push_back(scenario_.sensors[m.sensor].sensor.model.get());
   return range_bearing_fusion(measurements, models, prior);
 }
 

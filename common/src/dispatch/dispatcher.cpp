@@ -56,13 +56,17 @@ std::vector<size_t> refresh_planned_points(DispatchPlan& plan, const DispatchReq
 
 namespace {
 
-// Sensor indices ordered by visibility, highest first; ties keep the lower index first so
-// that runs are reproducible.
-std::vector<size_t> rank_by_visibility(const std::vector<PoseChoice>& choices) {
+// Sensor indices ordered by the visibility of their answers for `demand`, highest first; of
+// equal visibilities the more informative pose first (information_tie_break), then the lower
+// index, so that runs are reproducible.
+std::vector<size_t> rank_by_visibility(const SensorCell& cell, const std::vector<PoseChoice>& choices,
+                                       const Demand& demand) {
   std::vector<size_t> order(choices.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return choices[a].visibility > choices[b].visibility;
+    if (choices[a].visibility != choices[b].visibility) return choices[a].visibility > choices[b].visibility;
+    return choices[a].visibility > 0.0 && information_tie_break(cell, a, choices[a].state, demand) >
+                                              information_tie_break(cell, b, choices[b].state, demand);
   });
   return order;
 }
@@ -159,7 +163,7 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
   std::vector<PoseQuery> queries;
   for (size_t i = 0; i < n; ++i) queries.push_back(query_for(cell_, i, states[i], request.now, plan.slots[0]));
   choices = ask(queries);
-  const std::vector<size_t> ranked = rank_by_visibility(choices);
+  const std::vector<size_t> ranked = rank_by_visibility(cell_, choices, planned_demand(cell_, plan.slots[0]));
   for (size_t r = 0; r < options_.k; ++r) {
     const size_t i = ranked[r];
     plan.tasks[i] = {Role::kAssigned, 0, choices[i].state};
@@ -180,7 +184,7 @@ DispatchPlan HeuristicDispatcher::plan(const DispatchRequest& request) const {
       queries.push_back(query_for(cell_, i, from, since, plan.slots[p]));
     }
     choices = ask(queries);
-    const std::vector<size_t> order = rank_by_visibility(choices);
+    const std::vector<size_t> order = rank_by_visibility(cell_, choices, planned_demand(cell_, plan.slots[p]));
     for (size_t r = 0; r < options_.k && r < n; ++r) {
       const size_t i = order[r];
       if (plan.tasks[i].role != Role::kIdle) continue;

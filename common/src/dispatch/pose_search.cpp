@@ -11,8 +11,15 @@ RailState aimed_state(const RailSensor& sensor, double u, const Interval& angles
 
 PoseChoice best_pose_within(const SensorCell& cell, size_t sensor, const Interval& positions,
                             const Interval& angles, const Demand& demand, const PoseSearchOptions& options) {
-  return best_pose_for(cell.sensors[sensor], positions, angles, demand, options,
-                       [&](const RailState& s) { return sensor_visibility(cell, sensor, s, demand); });
+  return best_pose_for(
+      cell.sensors[sensor], positions, angles, demand, options,
+      [&](const RailState& s) { return sensor_visibility(cell, sensor, s, demand); },
+      [&](const RailState& s) { return information_tie_break(cell, sensor, s, demand); });
+}
+
+double information_tie_break(const SensorCell& cell, size_t sensor, const RailState& state, const Demand& demand) {
+  const auto information = sensor_information(cell, sensor, state, demand);
+  return information ? information->trace() : 0.0;
 }
 
 FeasibleRegion feasible_region(const SensorCell& cell, size_t sensor, const RailState& state, double dt) {

@@ -102,7 +102,7 @@ namespace {
 // -log of the posterior density of the object at `x` (constants dropped), +inf where a sensor
 // could not have seen it.
 double negative_log_posterior(const Vec3& x, std::span<const Measurement> measurements,
-                              std::span<const ProximityModel* const> models, const std::optional<PointPrediction>& prior) {
+                              std::span<const SensorModel* const> models, const std::optional<PointPrediction>& prior) {
   double cost = 0.0;
   if (prior) {
     const Eigen::Vector2d d = x.head(2) - prior->mean.head(2);
@@ -110,19 +110,20 @@ double negative_log_posterior(const Vec3& x, std::span<const Measurement> measur
   }
   for (size_t i = 0; i < measurements.size(); ++i) {
     const Measurement& m = measurements[i];
-    if (!m.sighting || !models[i]) {
-      const Eigen::Vector2d d = x.head(2) - m.position.head(2);
-      cost += 0.5 * d.dot(m.covariance.topLeftCorner(2, 2).llt().solve(d));
+    const Sighting* s = m.sighting ? &*m.sighting : nullptr;
+    const Eigen::Vector2d d = s ? Eigen::Vector2d(x.head(2) - s->origin.head(2)) : Eigen::Vector2d::Zero();
+    const double range = d.norm();
+    const double bearing = s ? wrap_angle(std::atan2(d.y(), d.x()) - s->axis) : 0.0;
+    const auto variances = s && models[i] ? models[i]->polar_variances(range, bearing) : std::nullopt;
+    if (!variances) {
+      const Eigen::Vector2d e = x.head(2) - m.position.head(2);
+      cost += 0.5 * e.dot(m.covariance.topLeftCorner(2, 2).llt().solve(e));
       continue;
     }
-    const Sighting& s = *m.sighting;
-    const Eigen::Vector2d d = x.head(2) - s.origin.head(2);
-    const double range = d.norm();
-    const double bearing = wrap_angle(std::atan2(d.y(), d.x()) - s.axis);
-    const double range_variance = models[i]->range_variance(range);
-    const double bearing_variance = models[i]->bearing_variance(bearing);
+    const double range_variance = variances->range;
+    const double bearing_variance = variances->bearing;
     if (!std::isfinite(bearing_variance)) return std::numeric_limits<double>::infinity();
-    const double range_error = s.range - range, bearing_error = wrap_angle(s.bearing - bearing);
+    const double range_error = s->range - range, bearing_error = wrap_angle(s->bearing - bearing);
     cost += 0.5 * (range_error * range_error / range_variance + std::log(range_variance));
     cost += 0.5 * (bearing_error * bearing_error / bearing_variance + std::log(bearing_variance));
   }
@@ -167,7 +168,7 @@ Vec3 minimise_in_plane(const std::function<double(const Vec3&)>& cost, const Vec
 
 }  // namespace
 
-Estimate range_bearing_fusion(std::span<const Measurement> measurements, std::span<const ProximityModel* const> models,
+Estimate range_bearing_fusion(std::span<const Measurement> measurements, std::span<const SensorModel* const> models,
                               const std::optional<PointPrediction>& prior) {
   require_some(measurements, "range-bearing");
   if (models.size() != measurements.size())

@@ -1,28 +1,38 @@
 #include "argus/models/camera.hpp"
 
+#include "argus/models/registry.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 namespace argus {
 
-std::string CameraParams::violation() const {
-  std::ostringstream out;
+std::optional<ConstantViolation> CameraParams::first_violation() const {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  if (!positive(position_variance)) out << "position_variance: must be a finite number > 0";
-  else if (!positive(reference_distance)) out << "reference_distance: must be a finite number > 0";
-  else if (!non_negative(distance_exponent)) out << "distance_exponent: must be a finite number >= 0";
-  else if (!(std::isfinite(depth_ratio) && depth_ratio >= 1.0)) out << "depth_ratio: must be a finite number >= 1";
-  else if (!(non_negative(best_bearing) && best_bearing < kPi / 2)) out << "best_bearing: must be in [0, pi/2)";
-  else if (!non_negative(bearing_gain)) out << "bearing_gain: must be a finite number >= 0";
-  else if (!(positive(max_bearing) && max_bearing <= kPi / 2 && max_bearing > best_bearing))
-    out << "max_bearing: must be in (best_bearing, pi/2]";
-  else if (!positive(normal_variance)) out << "normal_variance: must be a finite number > 0";
-  else if (!(positive(fov) && fov < kPi / 2)) out << "fov: must be in (0, pi/2)";
-  else if (!non_negative(axis_gain)) out << "axis_gain: must be a finite number >= 0";
-  return out.str();
+  if (!positive(position_variance)) return ConstantViolation{"position_variance", "must be a finite number > 0"};
+  if (!positive(reference_distance)) return ConstantViolation{"reference_distance", "must be a finite number > 0"};
+  if (!non_negative(distance_exponent)) return ConstantViolation{"distance_exponent", "must be a finite number >= 0"};
+  if (!(std::isfinite(depth_ratio) && depth_ratio >= 1.0))
+    return ConstantViolation{"depth_ratio", "must be a finite number >= 1"};
+  if (!(non_negative(best_bearing) && best_bearing < kPi / 2))
+    return ConstantViolation{"best_bearing", "must be in [0, pi/2)"};
+  if (!non_negative(bearing_gain)) return ConstantViolation{"bearing_gain", "must be a finite number >= 0"};
+  if (!(positive(max_bearing) && max_bearing <= kPi / 2 && max_bearing > best_bearing))
+    return ConstantViolation{"max_bearing", "must be in (best_bearing, pi/2]"};
+  if (!positive(normal_variance)) return ConstantViolation{"normal_variance", "must be a finite number > 0"};
+  if (!(positive(fov) && fov < kPi / 2)) return ConstantViolation{"fov", "must be in (0, pi/2)"};
+  if (!non_negative(axis_gain)) return ConstantViolation{"axis_gain", "must be a finite number >= 0"};
+  return std::nullopt;
+}
+
+std::string CameraParams::violation() const {
+  const auto first = first_violation();
+  return first ? first->text() : std::string();
 }
 
 CameraModel::CameraModel(const CameraParams& params, int dimension) : params_(params), dimension_(dimension) {
@@ -110,6 +120,82 @@ VecN CameraModel::variance_floor(double min_range, double) const {
   VecN floor = VecN::Constant(dimension_, lateral);
   floor(0) = params_.depth_ratio * lateral;
   return floor;
+}
+
+namespace {
+
+// Two unit directions across `n`, for drawing a perturbed normal.
+std::pair<Vec3, Vec3> across(const Vec3& n) {
+  const Vec3 seed = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 a = n.cross(seed).normalized();
+  return {a, n.cross(a)};
+}
+
+}  // namespace
+
+RawReading CameraModel::simulate(const SensorPose& pose, const Target& truth, const NoiseDraws& draws) const {
+  const Covariance r = accuracy(pose, truth);
+  const VecN noise = r.llt().matrixL() * Eigen::Map<const Eigen::VectorXd>(draws.data(), dimension_);
+  Vec3 seen = truth.position;
+  seen.head(dimension_) += noise;
+  const Eigen::Matrix3d frame = head_frame(pose.alpha, pose.beta);
+  const double sigma_n = std::sqrt(params_.normal_variance * variance_factor(geometry(pose, truth)));
+  const auto [a, b] = across(truth.normal);
+  RawReading reading;
+  reading.values = frame.transpose() * (seen - pose.position);
+  reading.normal = frame.transpose() * (truth.normal + sigma_n * (draws[3] * a + draws[4] * b)).normalized();
+  return reading;
+}
+
+WorldReading CameraModel::to_world(const SensorPose& pose, const RawReading& reading) const {
+  if (!reading.normal) throw ArgusError("a camera reading needs the marker's surface normal");
+  const Eigen::Matrix3d frame = head_frame(pose.alpha, pose.beta);
+  WorldReading w;
+  w.position = pose.position + frame * reading.values;
+  w.normal = (frame * *reading.normal).normalized();
+  w.normal_variance = params_.normal_variance * variance_factor(geometry(pose, Target(w.position, *w.normal)));
+  return w;
+}
+
+const CameraModel* camera_model_of(const SensorModel& model) { return dynamic_cast<const CameraModel*>(&model); }
+
+namespace {
+
+// Every camera constant is optional; the defaults are CameraParams' (docs/models.md).
+SensorModelPtr read_camera(const YamlField& m, const ModelContext& context) {
+  m.only_keys({"type", "position_variance", "reference_distance", "distance_exponent", "depth_ratio", "best_bearing",
+               "bearing_gain", "max_bearing", "normal_variance", "fov", "axis_gain"});
+  CameraParams p;
+  // CameraParams::first_violation checks the lower bounds and the angles; the magnitudes here
+  // keep (d / reference_distance)^exponent and its products finite.
+  auto number = [&](const char* key, double& value, double lo = -kMaxModelConstant, double hi = kMaxModelConstant) {
+    if (auto f = m.optional(key)) value = f->number_in(lo, hi);
+  };
+  auto angle = [&](const char* key, double& value) {
+    if (auto f = m.optional(key)) value = f->angle();
+  };
+  number("position_variance", p.position_variance, kMinModelVariance);
+  number("reference_distance", p.reference_distance, 1e-3, 1e3);
+  number("distance_exponent", p.distance_exponent, -kMaxModelConstant, 8.0);
+  number("depth_ratio", p.depth_ratio);
+  angle("best_bearing", p.best_bearing);
+  number("bearing_gain", p.bearing_gain);
+  angle("max_bearing", p.max_bearing);
+  number("normal_variance", p.normal_variance, kMinModelVariance);
+  angle("fov", p.fov);
+  number("axis_gain", p.axis_gain);
+  if (const auto why = p.first_violation()) fail_at_key(m, *why);
+  return std::make_shared<CameraModel>(p, context.dimension);
+}
+
+}  // namespace
+
+SensorModelEntry camera_model_entry() {
+  return {"camera",
+          "the camera of seed 002 (position and surface normal from a marker, eqs 2-4, Appendix A)",
+          {2, 3},
+          read_camera,
+          [](int dimension) { return std::make_shared<CameraModel>(CameraParams{}, dimension); }};
 }
 
 }  // namespace argus

@@ -1,5 +1,7 @@
 #include "argus/models/proximity_sensor.hpp"
 
+#include "argus/models/registry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,10 +18,13 @@ bool non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
 
 }  // namespace
 
-std::string ProximityParams::violation() const {
-  std::ostringstream out;
+std::optional<ConstantViolation> ProximityParams::first_violation() const {
+  std::optional<ConstantViolation> first;
   auto check = [&](bool ok, const char* field, const char* rule, double value) {
-    if (!ok && out.tellp() == 0) out << field << ": " << rule << " (got " << value << ")";
+    if (ok || first) return;
+    std::ostringstream reason;
+    reason << rule << " (got " << value << ")";
+    first = ConstantViolation{field, reason.str()};
   };
   check(positive(a), "a", "must be a finite number > 0", a);
   check(non_negative(b1), "b1", "must be a finite number >= 0", b1);
@@ -31,7 +36,12 @@ std::string ProximityParams::violation() const {
   check(positive(e), "e", "must be a finite number > 0", e);
   check(non_negative(f), "f", "must be a finite number >= 0", f);
   check(positive(phi_max) && phi_max <= kPi / 2, "phi_max", "must be in (0, pi/2]", phi_max);
-  return out.str();
+  return first;
+}
+
+std::string ProximityParams::violation() const {
+  const auto first = first_violation();
+  return first ? first->text() : std::string();
 }
 
 ProximityModel::ProximityModel(const ProximityParams& params, int dimension)
@@ -148,6 +158,65 @@ VecN ProximityModel::variance_floor(double min_range, double max_range) const {
   floor(1) = dimension_ == 2 ? r * r * params_.c : 0.0;
   if (dimension_ == 3) floor(2) = r * r * params_.e;
   return floor;
+}
+
+RawReading ProximityModel::simulate(const SensorPose& pose, const Target& truth, const NoiseDraws& draws) const {
+  const PolarGeometry geo = polar_geometry(pose, truth.position);
+  const double range = geo.range + std::sqrt(range_variance(geo.range)) * draws[0];
+  // The variance formulas without the field-of-view cut: noise can carry a reading just outside.
+  const double bearing = geo.bearing + std::sqrt(params_.c + params_.d * geo.bearing * geo.bearing) * draws[1];
+  const double elevation =
+      dimension_ == 2 ? 0.0
+                      : geo.elevation + std::sqrt(params_.e + params_.f * geo.elevation * geo.elevation) * draws[2];
+  return {Vec3(range, bearing, elevation), std::nullopt};
+}
+
+WorldReading ProximityModel::to_world(const SensorPose& pose, const RawReading& reading) const {
+  const Vec3& v = reading.values;
+  WorldReading w;
+  w.position = to_cartesian(pose, v(0), v(1), v(2));
+  if (dimension_ == 2) w.sighting = Sighting{pose.position, pose.alpha, v(0), v(1)};
+  return w;
+}
+
+std::optional<PolarVariances> ProximityModel::polar_variances(double range, double bearing) const {
+  if (dimension_ != 2) return std::nullopt;
+  return PolarVariances{range_variance(range), bearing_variance(bearing)};
+}
+
+namespace {
+
+// Every constant but the elevation ones is required (seed 000 gives them all); the elevation
+// ones matter in 3-D only and default to the bearing ones.
+SensorModelPtr read_proximity(const YamlField& m, const ModelContext& context) {
+  m.only_keys({"type", "a", "b1", "b2", "r_star", "c", "d", "theta_max", "e", "f", "phi_max"});
+  ProximityParams p;
+  auto variance = [&](const char* key) { return m.required(key).number_in(kMinModelVariance, kMaxModelConstant); };
+  auto gain = [&](const char* key) { return m.required(key).number_in(0.0, kMaxModelConstant); };
+  p.a = variance("a");
+  p.b1 = gain("b1");
+  p.b2 = gain("b2");
+  p.r_star = m.required("r_star").number_in(0.0, 10.0 * context.workspace_diagonal);
+  p.c = variance("c");
+  p.d = gain("d");
+  const YamlField theta_max = m.required("theta_max");
+  p.theta_max = theta_max.angle();
+  if (!(p.theta_max > 0.0 && p.theta_max <= kPi)) theta_max.fail("must be in (0, pi]");
+  p.e = m.optional("e") ? variance("e") : p.c;
+  p.f = m.optional("f") ? gain("f") : p.d;
+  p.phi_max = m.optional("phi_max") ? m.required("phi_max").angle() : std::min(p.theta_max, kPi / 2);
+  if (!(p.phi_max > 0.0 && p.phi_max <= kPi / 2)) m.required("phi_max").fail("must be in (0, pi/2]");
+  return std::make_shared<ProximityModel>(p, context.dimension);
+}
+
+}  // namespace
+
+SensorModelEntry proximity_model_entry() {
+  return {"proximity",
+          "the proximity sensor of seeds 000 and 001 (range, bearing and elevation, eqs 2-5)",
+          {2, 3},
+          read_proximity,
+          [](int dimension) { return std::make_shared<ProximityModel>(ProximityParams{}, dimension); }};
 }
 
 }  // namespace argus

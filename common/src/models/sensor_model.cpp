@@ -31,6 +31,8 @@ double SensorModel::visibility(const SensorPose& pose, const Target& target, Mat
 
 VecN SensorModel::variance_floor(double, double) const { return VecN::Zero(dimension()); }
 
+std::optional<PolarVariances> SensorModel::polar_variances(double, double) const { return std::nullopt; }
+
 Eigen::Matrix3d head_frame(double alpha, double beta) {
   const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
   Eigen::Matrix3d r;

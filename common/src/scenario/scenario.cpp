@@ -1,8 +1,7 @@
 #include "argus/scenario/scenario.hpp"
 
 #include "argus/dispatch/normalized_visibility.hpp"
-#include "argus/models/camera.hpp"
-#include "argus/models/proximity_sensor.hpp"
+#include "argus/models/registry.hpp"
 #include "argus/scenario/yaml_field.hpp"
 
 #include <cmath>
@@ -43,12 +42,11 @@ constexpr double kBoundsTolerance = 1e-9;
 // cell, and low enough that squares and sums of them stay finite in the models.
 constexpr double kMaxSpeed = 1e3;  // m/s, of the object and of the sensors
 constexpr double kMinSpeed = 1e-6;  // m/s, of a path (the frames limit refuses a slow one's run)
-constexpr double kMinVariance = 1e-12;  // m^2 (1 um^2): an information of 1e12 still squares finitely
 constexpr double kMaxCoordinate = 1e4;  // m, of the workspace's corners
 constexpr double kMaxRotSpeed = 1e3;  // rad/s
 constexpr double kMaxRate = 1e4;  // overhead frames per second
 constexpr double kMaxSeconds = 1e6;  // lead time, delta, first demand, fault onset
-constexpr double kMaxModelConstant = 1e6;  // variances (m^2) and gains of the sensor models
+// The sensor models' constants: kMinModelVariance, kMaxModelConstant (models/registry.hpp).
 constexpr double kMaxTrackerNoise = 1e6;  // process noises, velocity and acceleration sigmas
 constexpr size_t kMaxNameLength = 64;
 
@@ -302,66 +300,11 @@ void read_dispatch(const YamlField& root, Scenario& s, long sensor_count) {
   }
 }
 
-SensorModelPtr read_proximity(const YamlField& m, const Scenario& s) {
-  m.only_keys({"type", "a", "b1", "b2", "r_star", "c", "d", "theta_max", "e", "f", "phi_max"});
-  ProximityParams p;
-  auto variance = [&](const char* key) { return m.required(key).number_in(kMinVariance, kMaxModelConstant); };
-  auto gain = [&](const char* key) { return m.required(key).number_in(0.0, kMaxModelConstant); };
-  p.a = variance("a");
-  p.b1 = gain("b1");
-  p.b2 = gain("b2");
-  p.r_star = m.required("r_star").number_in(0.0, 10.0 * diagonal(s));
-  p.c = variance("c");
-  p.d = gain("d");
-  const YamlField theta_max = m.required("theta_max");
-  p.theta_max = theta_max.angle();
-  if (!(p.theta_max > 0.0 && p.theta_max <= kPi)) theta_max.fail("must be in (0, pi]");
-  // Elevation constants matter in 3-D only; they default to the bearing ones.
-  p.e = m.optional("e") ? variance("e") : p.c;
-  p.f = m.optional("f") ? gain("f") : p.d;
-  p.phi_max = m.optional("phi_max") ? m.required("phi_max").angle() : std::min(p.theta_max, kPi / 2);
-  if (!(p.phi_max > 0.0 && p.phi_max <= kPi / 2)) m.required("phi_max").fail("must be in (0, pi/2]");
-  return std::make_shared<ProximityModel>(p, s.dimension);
-}
-
-// Every camera constant is optional; the defaults are CameraParams' (docs/models.md).
-SensorModelPtr read_camera(const YamlField& m, const Scenario& s) {
-  m.only_keys({"type", "position_variance", "reference_distance", "distance_exponent", "depth_ratio", "best_bearing",
-               "bearing_gain", "max_bearing", "normal_variance", "fov", "axis_gain"});
-  CameraParams p;
-  // CameraParams::violation checks the lower bounds and the angles; the magnitudes here keep
-  // (d / reference_distance)^exponent and its products finite.
-  auto number = [&](const char* key, double& value, double lo = -kMaxModelConstant, double hi = kMaxModelConstant) {
-    if (auto f = m.optional(key)) value = f->number_in(lo, hi);
-  };
-  auto angle = [&](const char* key, double& value) {
-    if (auto f = m.optional(key)) value = f->angle();
-  };
-  number("position_variance", p.position_variance, kMinVariance);
-  number("reference_distance", p.reference_distance, 1e-3, 1e3);
-  number("distance_exponent", p.distance_exponent, -kMaxModelConstant, 8.0);
-  number("depth_ratio", p.depth_ratio);
-  angle("best_bearing", p.best_bearing);
-  number("bearing_gain", p.bearing_gain);
-  angle("max_bearing", p.max_bearing);
-  number("normal_variance", p.normal_variance, kMinVariance);
-  angle("fov", p.fov);
-  number("axis_gain", p.axis_gain);
-  if (const std::string why = p.violation(); !why.empty()) {
-    const std::string key = why.substr(0, why.find(':'));
-    (m.optional(key) ? *m.optional(key) : m).fail(why.substr(why.find(':') + 2));
-  }
-  return std::make_shared<CameraModel>(p, s.dimension);
-}
-
+// Each model reads its own constants (models/registry.hpp).
 std::map<std::string, SensorModelPtr> read_models(const YamlField& root, const Scenario& s) {
   std::map<std::string, SensorModelPtr> models;
-  for (const auto& [name, m] : root.required("sensor_models").entries()) {
-    const YamlField type = m.required("type");
-    if (type.text() == "proximity") models[name] = read_proximity(m, s);
-    else if (type.text() == "camera") models[name] = read_camera(m, s);
-    else type.fail("unknown sensor model type '" + type.text() + "' (expected proximity or camera)");
-  }
+  const ModelContext context{s.dimension, diagonal(s)};
+  for (const auto& [name, m] : root.required("sensor_models").entries()) models[name] = read_sensor_model(m, context);
   if (models.empty()) root.required("sensor_models").fail("must define at least one sensor model");
   return models;
 }
@@ -464,7 +407,8 @@ SensorSpec read_sensor(const YamlField& f, const Scenario& s, const std::map<std
     if (sensor.rotation_offset.norm() > diagonal(s)) offset->fail("longer than the workspace's diagonal");
   }
   if (auto pinhole = f.optional("pinhole")) {
-    if (!dynamic_cast<const CameraModel*>(sensor.model.get())) pinhole->fail("only a camera has a pinhole");
+    if (!sensor.model->measures_images())
+      pinhole->fail("only a sensor that measures from images (a camera) has a pinhole");
     sensor.pinhole = read_pinhole(*pinhole);
   }
   spec.initial = read_initial(f.required("initial"), sensor);
@@ -498,9 +442,8 @@ void read_fusion(const YamlField& root, Scenario& s) {
 }
 
 bool has_camera(const Scenario& s) {
-  return std::any_of(s.sensors.begin(), s.sensors.end(), [](const SensorSpec& spec) {
-    return dynamic_cast<const CameraModel*>(spec.sensor.model.get()) != nullptr;
-  });
+  return std::any_of(s.sensors.begin(), s.sensors.end(),
+                     [](const SensorSpec& spec) { return spec.sensor.model->measures_images(); });
 }
 
 // After the sensors: images need cameras in a 3-D cell.

@@ -1,6 +1,6 @@
 #include "argus/vision/camera_view.hpp"
 
-#include "argus/models/camera.hpp"
+#include "argus/models/sensor_model.hpp"
 
 #include <cmath>
 
@@ -35,7 +35,7 @@ Measurement SensorMeasuring::measure(const Reading& reading) const {
   if (reading.sensor >= cell_.size()) throw ArgusError("reading of sensor " + std::to_string(reading.sensor) + ": no such sensor");
   const RailSensor& sensor = cell_.sensors[reading.sensor];
   if (!reading.scene) return to_world(sensor, cell_.dimension, reading);
-  if (!dynamic_cast<const CameraModel*>(sensor.model.get()))
+  if (!sensor.model->measures_images())
     throw ArgusError("reading of sensor " + sensor.id + ": a scene to image, but it is not a camera");
   if (!reading.scene->position.allFinite() || !reading.scene->normal.allFinite() || !std::isfinite(reading.state.u) ||
       !std::isfinite(reading.state.alpha) || !std::isfinite(reading.time))

@@ -30,15 +30,28 @@ struct PoseChoice {
 // The pose at rail coordinate u with the axis turned toward `target` within `angles`.
 RailState aimed_state(const RailSensor& sensor, double u, const Interval& angles, const Demand& demand);
 
-// Best pose for `score(RailState) -> double` with u in `positions`, alpha in `angles`.
-template <typename Score>
+// No tie-break: poses of equal score keep the first found (the lowest rail coordinate).
+struct NoTieBreak {
+  double operator()(const RailState&) const { return 0.0; }
+};
+
+// Best pose for `score(RailState) -> double` with u in `positions`, alpha in `angles`. Where two
+// poses score the same above 0, the one with the higher `tie_break(RailState)` wins; it is only
+// evaluated on such ties.
+template <typename Score, typename TieBreak = NoTieBreak>
 PoseChoice best_pose_for(const RailSensor& sensor, const Interval& positions, const Interval& angles,
-                         const Demand& demand, const PoseSearchOptions& options, const Score& score) {
+                         const Demand& demand, const PoseSearchOptions& options, const Score& score,
+                         const TieBreak& tie_break = {}) {
   auto evaluate = [&](double u) {
     PoseChoice c;
     c.state = aimed_state(sensor, u, angles, demand);
     c.visibility = score(c.state);
     return c;
+  };
+  auto better = [&](const PoseChoice& a, const PoseChoice& b) {
+    if (a.visibility != b.visibility) return a.visibility > b.visibility;
+    // Two poses that see nothing have nothing to tell them apart.
+    return a.visibility > 0.0 && tie_break(a.state) > tie_break(b.state);
   };
   const int samples = positions.width() > 0.0 ? std::max(options.positions, 2) : 1;
   const double step = samples > 1 ? positions.width() / (samples - 1) : 0.0;
@@ -46,7 +59,7 @@ PoseChoice best_pose_for(const RailSensor& sensor, const Interval& positions, co
   int best_index = 0;
   for (int i = 1; i < samples; ++i) {
     const PoseChoice candidate = evaluate(positions.lo + i * step);
-    if (candidate.visibility > best.visibility) {
+    if (better(candidate, best)) {
       best = candidate;
       best_index = i;
     }
@@ -60,7 +73,7 @@ PoseChoice best_pose_for(const RailSensor& sensor, const Interval& positions, co
   double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
   PoseChoice p1 = evaluate(x1), p2 = evaluate(x2);
   for (int i = 0; i < options.refinements; ++i) {
-    if (p1.visibility >= p2.visibility) {
+    if (!better(p2, p1)) {
       hi = x2; x2 = x1; p2 = p1;
       x1 = hi - kInvPhi * (hi - lo);
       p1 = evaluate(x1);
@@ -70,14 +83,22 @@ PoseChoice best_pose_for(const RailSensor& sensor, const Interval& positions, co
       p2 = evaluate(x2);
     }
   }
-  if (p1.visibility > best.visibility) best = p1;
-  if (p2.visibility > best.visibility) best = p2;
+  if (better(p1, best)) best = p1;
+  if (better(p2, best)) best = p2;
   return best;
 }
 
-// Best single-sensor visibility v_s with u in `positions` and alpha in `angles`.
+// Best single-sensor visibility v_s with u in `positions` and alpha in `angles`; of poses with
+// the same v_s, the one whose reading carries the most information (information_tie_break).
 PoseChoice best_pose_within(const SensorCell& cell, size_t sensor, const Interval& positions,
                             const Interval& angles, const Demand& demand, const PoseSearchOptions& options);
+
+// The trace of a sensor's information at `state` for `demand` (0 where it cannot see it): what
+// tells apart poses and sensors of equal v_s. A sensor whose worst-axis variance does not
+// depend on the pose (a laser scanner's range error within a metre) has the same v_s
+// everywhere, yet its reading across the line of sight sharpens as it comes closer, and the
+// fused visibility follows (docs/models.md, "Laser range finder").
+double information_tie_break(const SensorCell& cell, size_t sensor, const RailState& state, const Demand& demand);
 
 // The region a sensor can reach from `state` within dt under its dynamics.
 struct FeasibleRegion {

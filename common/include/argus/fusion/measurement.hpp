@@ -36,22 +36,11 @@ struct Reading {
   int demand = 0;
   double time = 0.0;
   RailState state;             // the sensor's configuration when it read
-  Vec3 values = Vec3::Zero();  // proximity: (range, bearing, elevation); camera: position
+  Vec3 values = Vec3::Zero();  // what the model reads (SensorModel::simulate): proximity (range, bearing, elevation)
   std::optional<Vec3> normal;  // camera: the marker's unit normal in the head frame
   // measurement: image: no values yet, but the marker as it stands before the camera (world
   // frame), which the sensor agent renders through its pinhole and measures (camera_view.hpp).
   std::optional<Target> scene;
-};
-
-// A proximity sensor's reading as it took it: from where, with its axis where, the range and
-// the bearing off the axis (planar cells). What information fusion reads it as
-// (fusion.measurements: range-bearing): the Cartesian covariance, linearised at the measured
-// point, misstates a reading whose bearing error is large (docs/models.md, "Fusion").
-struct Sighting {
-  Vec3 origin = Vec3::Zero();  // the sensing head's position, world frame
-  double axis = 0.0;           // the axis' pan angle alpha, world frame
-  double range = 0.0;
-  double bearing = 0.0;        // off the axis
 };
 
 // A reading in world coordinates with the accuracy the sensor claims for it.
@@ -66,7 +55,10 @@ struct Measurement {
   Covariance covariance;             // dimension x dimension
   std::optional<Vec3> normal;        // unit, world frame
   double normal_variance = 0.0;      // rad^2 per direction across the normal
-  std::optional<Sighting> sighting;  // a planar proximity sensor's reading as taken
+  // A planar polar model's reading as taken, which range-bearing fusion reads by its own
+  // likelihood: the Cartesian covariance, linearised at the measured point, misstates a reading
+  // whose bearing error is large (docs/models.md, "Fusion").
+  std::optional<Sighting> sighting;
 };
 
 // Where the cameras' readings come from (scenario `measurement`): drawn from the camera model's
@@ -96,7 +88,7 @@ class ReadingSimulator {
   Reading read(size_t sensor, const RailState& state, const Target& truth, int demand, double time);
 
  private:
-  Vec3 sensed_values(size_t sensor, const SensorPose& pose, const Target& truth, std::optional<Vec3>& normal);
+  RawReading sensed_values(size_t sensor, const SensorPose& pose, const Target& truth);
 
   const SensorCell& cell_;
   std::vector<SensorFault> faults_;

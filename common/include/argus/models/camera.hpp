@@ -15,9 +15,13 @@
 
 #include "argus/models/sensor_model.hpp"
 
+#include <optional>
 #include <string>
 
 namespace argus {
+
+struct ConstantViolation;
+struct SensorModelEntry;
 
 struct CameraParams {
   double position_variance = 4e-8;  // lateral variance at d0 and theta*, m^2 (0.2 mm)
@@ -31,8 +35,13 @@ struct CameraParams {
   double fov = kPi / 6;             // half field of view, rad
   double axis_gain = 2.0;           // g_axis, 1/rad^2
 
+  // The first constant out of range, or nothing.
+  std::optional<ConstantViolation> first_violation() const;
   std::string violation() const;
 };
+
+// The registry's entry (models/registry.hpp): `type: camera`, planar or 3-D.
+SensorModelEntry camera_model_entry();
 
 // The angles of a camera view: bearing from the marker normal and offset from the axis.
 struct CameraGeometry {
@@ -46,6 +55,7 @@ class CameraModel final : public SensorModel {
  public:
   CameraModel(const CameraParams& params, int dimension);
 
+  std::string_view type() const override { return "camera"; }
   int dimension() const override { return dimension_; }
   const CameraParams& params() const { return params_; }
 
@@ -63,10 +73,21 @@ class CameraModel final : public SensorModel {
   // Lateral variance at least position_variance (d / d0)^p (both other factors of f are >= 1),
   // depth depth_ratio times that.
   VecN variance_floor(double min_range, double max_range) const override;
+  // values = the marker's position in the head frame, drawn from the accuracy (draws 0 to
+  // dimension - 1), and its normal in the head frame, tilted by the normal variance (draws 3, 4).
+  RawReading simulate(const SensorPose& pose, const Target& truth, const NoiseDraws& draws) const override;
+  // Needs the reading's normal; attaches the normal variance at the measured point.
+  WorldReading to_world(const SensorPose& pose, const RawReading& reading) const override;
+  double half_field_of_view() const override { return params_.fov; }
+  bool measures_images() const override { return true; }
 
  private:
   CameraParams params_;
   int dimension_;
 };
+
+// The camera model behind `model`, or nullptr when it is another model: for the camera's own
+// tools (its image pipeline and calibration), which need its constants.
+const CameraModel* camera_model_of(const SensorModel& model);
 
 }  // namespace argus

@@ -5,9 +5,13 @@
 
 #include "argus/models/sensor_model.hpp"
 
+#include <optional>
 #include <string>
 
 namespace argus {
+
+struct ConstantViolation;
+struct SensorModelEntry;
 
 struct ProximityParams {
   double a = 2.5e-5;        // constant range variance at r = r*, m^2
@@ -21,14 +25,20 @@ struct ProximityParams {
   double f = 50.0;          // elevation-variance growth with phi^2 (3-D only)
   double phi_max = kPi / 4;    // half field of view in elevation, rad (3-D only)
 
+  // The first constant out of range, or nothing.
+  std::optional<ConstantViolation> first_violation() const;
   // Empty when every constant is finite and in range; otherwise what is wrong.
   std::string violation() const;
 };
+
+// The registry's entry (models/registry.hpp): `type: proximity`, planar or 3-D.
+SensorModelEntry proximity_model_entry();
 
 class ProximityModel final : public SensorModel {
  public:
   ProximityModel(const ProximityParams& params, int dimension);
 
+  std::string_view type() const override { return "proximity"; }
   int dimension() const override { return dimension_; }
   const ProximityParams& params() const { return params_; }
 
@@ -61,6 +71,14 @@ class ProximityModel final : public SensorModel {
   // Range: eq 2's least value over the ranges; bearing: r^2 c (at least; in 3-D the factor
   // cos^2 of the elevation has no floor, so neither has that eigenvalue); elevation: r^2 e.
   VecN variance_floor(double min_range, double max_range) const override;
+  // values = (range, bearing, elevation) with eqs 2-4's variances at the true geometry
+  // (elevation 0 in a planar cell); draws 0-2.
+  RawReading simulate(const SensorPose& pose, const Target& truth, const NoiseDraws& draws) const override;
+  // The polar reading's point (eq 5's map), and in a planar cell its sighting.
+  WorldReading to_world(const SensorPose& pose, const RawReading& reading) const override;
+  double half_field_of_view() const override { return params_.theta_max; }
+  // Eqs 2 and 3, in a planar cell.
+  std::optional<PolarVariances> polar_variances(double range, double bearing) const override;
 
  private:
   ProximityParams params_;
