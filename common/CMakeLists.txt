@@ -24,9 +24,11 @@ add_library(argus_core
   src/dispatch/combination_search.cpp
   src/dispatch/judge.cpp
   src/dispatch/agent_dispatcher.cpp
+  src/dispatch/rule_registry.cpp
   src/scenario/yaml_field.cpp
   src/scenario/scenario.cpp
   src/sim/random.cpp
+  src/sim/records.cpp
   src/sim/episode.cpp
   src/sim/output.cpp
   src/agents/agents.cpp
@@ -46,6 +48,7 @@ add_library(argus_core
   src/learn/policy.cpp
   src/learn/training.cpp
   src/dispatch/learned_dispatcher.cpp
+  src/dispatch/dispatcher_registry.cpp
   src/vision/pinhole.cpp
   src/vision/marker_image.cpp
   src/vision/pixel_noise.cpp

@@ -149,7 +149,7 @@ TEST(Referee, EachRuleReportsTheInstantsItBreaks) {
   EXPECT_EQ(MinFusedVisibility(0.5 * fused).broken_at(p.set(), context), std::vector<size_t>{1});
   EXPECT_EQ(MinFusedVisibility(2.0 * fused).broken_at(p.set(), context), (std::vector<size_t>{0, 1}));
 
-  Referee referee = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}}, 2);
+  Referee referee = make_referee({{"at-least-one-per-instant", 0.0}, {"at-most-k-per-instant", 0.0}}, 2);
   const auto violations = referee.violations(p.set(), context);
   ASSERT_EQ(violations.size(), 2u);
   EXPECT_EQ(violations[0].rule, "at-least-one-per-instant");
@@ -199,8 +199,7 @@ JudgeOptions iddfs() {
 TEST(Judge, IddfsEqualsBruteForceOnSmallCases) {
   const SensorCell cell = cell_of("slow");
   std::mt19937_64 engine(77);
-  const Referee referee =
-      make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}}, 2);
+  const Referee referee = make_referee({{"at-least-one-per-instant", 0.0}, {"at-most-k-per-instant", 0.0}}, 2);
   SensorSearchOptions search;
   search.prune = false;
   int resolved = 0;
@@ -252,7 +251,7 @@ TEST(Judge, IddfsHandsOverToTheConstructionWhenTimeRunsOut) {
   };
   // At most two sensors per instant, while all four want every instant: a conflict that deeper
   // ranks can resolve (each sensor must still service one of the three instants).
-  const Referee strict = make_referee({{RuleKind::kAtMostKPerInstant, 0.0}}, 2);
+  const Referee strict = make_referee({{"at-most-k-per-instant", 0.0}}, 2);
   const RuleContext context{&cell, &h.demands};
   const JudgeInput input{cell.size(), &provider, &strict, context, &h.weights};
   const JudgeDecision timeout = judge(input, iddfs(), step_budget(3));
@@ -265,11 +264,11 @@ TEST(Judge, IddfsHandsOverToTheConstructionWhenTimeRunsOut) {
   EXPECT_EQ(enough.status, JudgeStatus::kResolved);
   EXPECT_GT(enough.depth, 1u);
 
-  const Referee impossible = make_referee({{RuleKind::kMinFusedVisibility, 1e12}}, 1);
+  const Referee impossible = make_referee({{"min-fused-visibility", 1e12}}, 1);
   const JudgeDecision none = judge({cell.size(), &provider, &impossible, context, &h.weights}, iddfs(), never_stop());
   EXPECT_EQ(none.status, JudgeStatus::kFallbackNoSolution);
   EXPECT_FALSE(none.violations.empty());
-  const Referee easy = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}}, 1);
+  const Referee easy = make_referee({{"at-least-one-per-instant", 0.0}}, 1);
   EXPECT_EQ(judge({cell.size(), &provider, &easy, context, &h.weights}, iddfs(), never_stop()).status,
             JudgeStatus::kNoConflict);
 }
@@ -314,8 +313,8 @@ TEST(Judge, BranchAndBoundEqualsBruteForceOnSmallCases) {
     const size_t m = 1 + trial % 3;
     const HorizonInput h = random_horizon(engine, cell, m);
     const auto states = random_states(engine, cell);
-    std::vector<RuleSpec> rules{{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}};
-    if (trial % 5 == 0) rules.push_back({RuleKind::kMinFusedVisibility, 1e4 * static_cast<double>(1 + trial % 7)});
+    std::vector<RuleSpec> rules{{"at-least-one-per-instant", 0.0}, {"at-most-k-per-instant", 0.0}};
+    if (trial % 5 == 0) rules.push_back({"min-fused-visibility", 1e4 * static_cast<double>(1 + trial % 7)});
     const Referee referee = make_referee(rules, 1 + trial % 3);
     SensorSearchOptions search;
     search.prune = false;
@@ -375,8 +374,7 @@ TEST(Judge, KeepsTheRulesUnderATinyBudget) {
     const SensorCell cell = sixteen_sensor_cell(trial % 2 ? "slow" : "fast");
     const HorizonInput h = random_horizon(engine, cell, 3);
     const auto states = random_states(engine, cell);
-    const Referee referee =
-        make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}}, 3);
+    const Referee referee = make_referee({{"at-least-one-per-instant", 0.0}, {"at-most-k-per-instant", 0.0}}, 3);
     AgentOptions agents;
     const SensorSearchOptions search = search_options(agents, referee);
     std::vector<std::vector<ServicePlan>> ranked;
@@ -433,7 +431,7 @@ TEST(Judge, ChangesABusySensorsRankWhenThatIsTheOnlyWayToCoverAnInstant) {
   const std::vector<double> weights = horizon_weights(2);
   HandRanks h{{{hand_plan(0, {true, false}), hand_plan(0, {false, true})}, {hand_plan(1, {true, false})}, {}, {}}};
   const RankProvider ranks = h.provider();
-  const Referee referee = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}}, 4);
+  const Referee referee = make_referee({{"at-least-one-per-instant", 0.0}}, 4);
   const JudgeInput input{cell.size(), &ranks, &referee, {&cell, &demands}, &weights};
   const JudgeDecision d = judge(input, {}, never_stop());
   EXPECT_EQ(d.status, JudgeStatus::kResolved);
@@ -474,7 +472,7 @@ TEST(Judge, ASensorWithoutProposalsIsStandingBy) {
   const std::vector<double> weights = horizon_weights(1);
   HandRanks h{{{hand_plan(0, {true})}, {}, {hand_plan(2, {true})}, {}}};
   const RankProvider ranks = h.provider();
-  const Referee referee = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}}, 4);
+  const Referee referee = make_referee({{"at-least-one-per-instant", 0.0}}, 4);
   const JudgeInput input{cell.size(), &ranks, &referee, {&cell, &demands}, &weights};
   for (const JudgeOptions& options : {JudgeOptions{}, iddfs()}) {
     const JudgeDecision d = judge(input, options, never_stop());
@@ -523,7 +521,7 @@ TEST(SensorSearch, TheIddfsReachesStandingByWithinItsDeepestRank) {
   const HorizonInput h = random_horizon(engine, cell, 6);  // 2^6 combinations: more than 16
   AgentOptions agents;
   agents.judge.kind = JudgeKind::kIddfs;
-  const Referee referee = make_referee({{RuleKind::kAtMostKPerInstant, 0.0}}, 3);
+  const Referee referee = make_referee({{"at-most-k-per-instant", 0.0}}, 3);
   const SearchOutcome out =
       search_service_combinations(cell, 0, {0.3, 0.0, kPi / 2}, h, search_options(agents, referee), never_stop());
   ASSERT_EQ(out.ranked.size(), agents.judge.max_depth);
@@ -572,8 +570,8 @@ TEST(SensorSearch, OffersStandingByLastWhenTheRulesMayNeedIt) {
   std::mt19937_64 engine(6);
   for (const size_t m : {1u, 3u}) {
     const HorizonInput h = random_horizon(engine, cell, m);
-    const Referee at_most = make_referee({{RuleKind::kAtMostKPerInstant, 0.0}}, 3);
-    const Referee at_least = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}}, 3);
+    const Referee at_most = make_referee({{"at-most-k-per-instant", 0.0}}, 3);
+    const Referee at_least = make_referee({{"at-least-one-per-instant", 0.0}}, 3);
     AgentOptions agents;
     const SensorSearchOptions needs = search_options(agents, at_most);
     const SensorSearchOptions paper = search_options(agents, at_least);
@@ -597,7 +595,7 @@ TEST(AgentDispatcher, TheLastInstantKeepsAtMostK) {
   h.times = {0.6};
   h.weights = horizon_weights(1);
   h.demands = {cell.demand_at(Vec3(0.5, 0.4, 0.0), 0.6)};
-  const Referee referee = make_referee({{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}}, 3);
+  const Referee referee = make_referee({{"at-least-one-per-instant", 0.0}, {"at-most-k-per-instant", 0.0}}, 3);
   for (const JudgeKind kind : {JudgeKind::kBranchAndBound, JudgeKind::kIddfs}) {
     AgentOptions agents;
     agents.judge.kind = kind;

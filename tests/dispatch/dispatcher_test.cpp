@@ -1,6 +1,7 @@
 #include "argus/dispatch/dispatcher.hpp"
 
-#include "argus/sim/episode.hpp"
+#include "argus/agents/agents.hpp"
+#include "argus/dispatch/dispatcher_registry.hpp"
 #include "test_cell.hpp"
 
 #include <gtest/gtest.h>
@@ -44,7 +45,8 @@ DispatchFixture make_fixture(const std::string& system) {
   return out;
 }
 
-// The contract every dispatcher keeps, run over each system of the shipped scenario.
+// The contract every dispatcher keeps, run over each registered dispatcher through the systems
+// of the shipped scenario that name it.
 class DispatcherContract : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DispatcherContract, PlansAreConsistentAndFeasible) {
@@ -69,14 +71,18 @@ TEST_P(DispatcherContract, PlansAreConsistentAndFeasible) {
   for (size_t i = 0; i < in.cell.size(); ++i) {
     const SensorTask& task = plan.tasks[i];
     EXPECT_EQ(subset.count(i) == 1, task.role == Role::kAssigned) << "sensor " << i;
-    if (task.role == Role::kIdle) {
+    // Seed 003's sensors all take their policy's action at a decision point, the idle ones
+    // too (toward the first slot's point): their goals are only held to be reachable.
+    const bool idle_ones_move = system.positioning == Positioning::kLearned;
+    if (task.role == Role::kIdle && !idle_ones_move) {
       EXPECT_EQ(task.goal.u, in.states[i].u);
       EXPECT_EQ(task.goal.alpha, in.states[i].alpha);
       continue;
     }
     // Every goal is reachable by its demand instant (preassigned ones may use the time of
     // the intervals before theirs, so check against their own slot's instant).
-    const double dt = plan.slots[task.slot].planned.time - in.request().now;
+    const size_t slot = task.role == Role::kIdle ? 0 : static_cast<size_t>(task.slot);
+    const double dt = plan.slots[slot].planned.time - in.request().now;
     // A preassigned agent may be released from the instants of its plan before its slot, and
     // then reach its pose directly: the same region up to rounding (the judge's own slack).
     const FeasibleRegion region = feasible_region(in.cell, i, in.states[i], dt);
@@ -142,14 +148,33 @@ TEST_P(DispatcherContract, EveryPredictionReplansAtEachNewerForecast) {
   EXPECT_EQ(dispatcher->replan(plan, in.request()), 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedSystems, DispatcherContract,
-                         ::testing::Values("fast", "medium", "slow", "rotate-only", "static", "non-dispatching",
-                                           "fast-agents", "slow-agents"),
-                         [](const auto& param_info) {
+// The systems of the shipped scenario, entry by entry of the dispatcher registry: each entry's
+// every system, so the contract runs over every registered dispatcher (and
+// EveryRegisteredDispatcherHasAShippedSystem fails for an entry no system exercises).
+std::vector<std::string> systems_by_registered_dispatcher() {
+  std::vector<std::string> names;
+  for (const DispatcherEntry& entry : registered_dispatchers())
+    for (const SystemSpec& system : straight_scenario().systems)
+      if (&dispatcher_entry(system) == &entry) names.push_back(system.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(RegisteredDispatchers, DispatcherContract,
+                         ::testing::ValuesIn(systems_by_registered_dispatcher()), [](const auto& param_info) {
                            std::string name = param_info.param;
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });
+
+TEST(DispatcherContractCoverage, EveryRegisteredDispatcherHasAShippedSystem) {
+  for (const DispatcherEntry& entry : registered_dispatchers()) {
+    const auto& systems = straight_scenario().systems;
+    const bool exercised = std::any_of(systems.begin(), systems.end(),
+                                       [&](const SystemSpec& system) { return &dispatcher_entry(system) == &entry; });
+    EXPECT_TRUE(exercised) << "no system of naish2001-straight.yaml has dispatcher: " << entry.name
+                           << " with positioning: " << entry.positioning << " (add one, so the contract runs over it)";
+  }
+}
 
 TEST(HeuristicDispatcher, AssignsTheTopKByBestAchievableVisibility) {
   const Scenario& s = straight_scenario();

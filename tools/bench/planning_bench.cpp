@@ -6,7 +6,7 @@
 // overhead camera's noise).
 
 #include "argus/scenario/scenario.hpp"
-#include "argus/sim/episode.hpp"
+#include "argus/agents/agents.hpp"
 
 #include <benchmark/benchmark.h>
 

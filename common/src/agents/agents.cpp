@@ -3,6 +3,8 @@
 #include "argus/vision/camera_view.hpp"
 
 #include "argus/dispatch/agent_dispatcher.hpp"
+#include "argus/dispatch/dispatcher_registry.hpp"
+#include "argus/dispatch/learned_dispatcher.hpp"
 #include "argus/dispatch/normalized_visibility.hpp"
 
 #include <algorithm>
@@ -328,6 +330,21 @@ ForecastMessage TrackerAgent::on_tick(const TickMessage& tick) {
     forecast.demands.push_back(static_cast<int>(tick.window_start + p));
   }
   return forecast;
+}
+
+std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const SensorCell& cell,
+                                            const DispatchOptions& options, PositioningService positioning) {
+  DispatcherSettings settings{options, system.agents, system.learned, std::move(positioning), nullptr};
+  // In one process the dispatcher answers its learned queries itself, with the policy read
+  // here; over DDS every sensor agent has read its own copy.
+  const bool learned = system.positioning == Positioning::kLearned;
+  if (learned && !settings.positioning) settings.chooser = load_greedy_chooser(system.policy);
+  return make_dispatcher(dispatcher_entry(system), cell, settings);
+}
+
+const DispatcherEntry& dispatcher_entry(const SystemSpec& system) {
+  const bool learned = system.positioning == Positioning::kLearned;
+  return dispatcher_entry(system.dispatcher_name, learned ? kLearnedPositioning : kHeuristicPositioning);
 }
 
 CoordinatorAgent::CoordinatorAgent(const Scenario& scenario, const SystemSpec& system, PositioningService positioning)

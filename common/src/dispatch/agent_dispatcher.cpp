@@ -1,21 +1,8 @@
 #include "argus/dispatch/agent_dispatcher.hpp"
 
-
 #include <algorithm>
 
 namespace argus {
-
-Referee make_referee(const std::vector<RuleSpec>& specs, size_t k) {
-  Referee referee;
-  for (const RuleSpec& spec : specs) {
-    switch (spec.kind) {
-      case RuleKind::kAtLeastOnePerInstant: referee.add(std::make_unique<AtLeastOnePerInstant>()); break;
-      case RuleKind::kAtMostKPerInstant: referee.add(std::make_unique<AtMostKPerInstant>(k)); break;
-      case RuleKind::kMinFusedVisibility: referee.add(std::make_unique<MinFusedVisibility>(spec.value)); break;
-    }
-  }
-  return referee;
-}
 
 HorizonInput horizon_of(const SensorCell& cell, const DispatchPlan& plan, double now,
                         const std::vector<double>& weights) {

@@ -1,5 +1,6 @@
 #include "argus/dispatch/learned_dispatcher.hpp"
 
+#include "argus/learn/policy.hpp"
 
 #include <algorithm>
 
@@ -38,6 +39,11 @@ RailState goal_for_action(const SensorCell& cell, size_t sensor, const RailState
   // The heuristic rotation: as close to the demand point as the stage turns in the interval.
   const Interval angles = reachable_angles(state.alpha, d, interval, s.pan);
   return aimed_state(s, u, angles, Demand{Target(point), {}, {}});  // aiming needs the point alone
+}
+
+std::shared_ptr<ActionChooser> load_greedy_chooser(const std::string& path) {
+  Policy policy = load_rail_policy(path);
+  return std::make_shared<GreedyChooser>(std::make_shared<const QFunction>(std::move(policy.q)));
 }
 
 PoseChoice answer_learned_query(const SensorCell& cell, ActionChooser& chooser, const PoseQuery& q) {

@@ -16,15 +16,6 @@
 
 namespace argus {
 
-std::string to_string(DispatcherKind kind) {
-  switch (kind) {
-    case DispatcherKind::kHeuristic: return "heuristic";
-    case DispatcherKind::kNonDispatching: return "non-dispatching";
-    case DispatcherKind::kAgents: return "agents";
-  }
-  return "unknown";
-}
-
 const SystemSpec& Scenario::system(const std::string& wanted) const {
   std::string known;
   for (const SystemSpec& s : systems) {
@@ -566,19 +557,31 @@ void read_faults(const YamlField& root, Scenario& s) {
   }
 }
 
+// A rule as a scenario writes it: a bare name, or `{name: V}` for a rule that takes a value;
+// either must be a registered rule (rule_registry.hpp).
+std::string unknown_rule(const std::string& name) {
+  return "unknown referee rule '" + name + "' (registered: " + registered_rule_names() + ")";
+}
+
+RuleSpec read_rule(const YamlField& r) {
+  if (!r.is_map()) {
+    const RuleEntry* entry = find_rule(r.text());
+    if (!entry) r.fail(unknown_rule(r.text()));
+    if (entry->takes_value) r.fail("referee rule '" + r.text() + "' takes a value: {" + r.text() + ": V}");
+    return {r.text(), 0.0};
+  }
+  const auto entries = r.entries();
+  if (entries.size() != 1) r.fail("a referee rule with a value is one key, its name: {name: V}");
+  const auto& [name, value] = entries.front();
+  const RuleEntry* entry = find_rule(name);
+  if (!entry) r.fail(unknown_rule(name));
+  if (!entry->takes_value) value.fail("referee rule '" + name + "' takes no value: write it as " + name);
+  return {name, value.number_in(entry->min_value, entry->max_value)};
+}
+
 std::vector<RuleSpec> read_rules(const YamlField& f) {
   std::vector<RuleSpec> rules;
-  for (const YamlField& r : f.items()) {
-    if (r.is_map()) {
-      r.only_keys({"min-fused-visibility"});
-      rules.push_back({RuleKind::kMinFusedVisibility, r.required("min-fused-visibility").number_in(1e-12, 1e12)});
-      continue;
-    }
-    const std::string name = r.text();
-    if (name == "at-least-one-per-instant") rules.push_back({RuleKind::kAtLeastOnePerInstant, 0.0});
-    else if (name == "at-most-k-per-instant") rules.push_back({RuleKind::kAtMostKPerInstant, 0.0});
-    else r.fail("unknown referee rule '" + name + "' (expected at-least-one-per-instant, at-most-k-per-instant or {min-fused-visibility: V})");
-  }
+  for (const YamlField& r : f.items()) rules.push_back(read_rule(r));
   return rules;
 }
 
@@ -620,10 +623,12 @@ AgentOptions read_agents(const YamlField& f, const Scenario& s) {
 void read_positioning(const YamlField& f, const Scenario& s, SystemSpec& system) {
   if (auto p = f.optional("positioning")) {
     const std::string kind = p->text();
-    if (kind == "rl") system.positioning = Positioning::kLearned;
-    else if (kind != "heuristic") p->fail("unknown positioning '" + kind + "' (expected heuristic or rl)");
-    if (system.positioning == Positioning::kLearned && system.dispatcher != DispatcherKind::kHeuristic)
-      p->fail("learned positioning needs dispatcher: heuristic (its coordination, seed 003)");
+    if (!is_registered_positioning(kind))
+      p->fail("unknown positioning '" + kind + "' (registered: " + registered_positioning_names() + ")");
+    if (!find_dispatcher(system.dispatcher_name, kind))
+      p->fail("positioning: " + kind + " needs dispatcher: " + dispatchers_positioned_by(kind) + " (got " +
+              system.dispatcher_name + ")");
+    if (kind == kLearnedPositioning) system.positioning = Positioning::kLearned;
   }
   const auto policy = f.optional("policy");
   const auto joint = f.optional("joint_positioning");
@@ -647,11 +652,11 @@ SystemSpec read_system(const YamlField& f, const Scenario& s) {
   SystemSpec system;
   system.name = checked_name(f.required("name"), "system name", false);
   const YamlField dispatcher = f.required("dispatcher");
-  const std::string kind = dispatcher.text();
-  if (kind == "heuristic") system.dispatcher = DispatcherKind::kHeuristic;
-  else if (kind == "non-dispatching") system.dispatcher = DispatcherKind::kNonDispatching;
-  else if (kind == "agents") system.dispatcher = DispatcherKind::kAgents;
-  else dispatcher.fail("unknown dispatcher '" + kind + "' (expected heuristic, agents or non-dispatching)");
+  system.dispatcher_name = dispatcher.text();
+  if (!is_registered_dispatcher(system.dispatcher_name))
+    dispatcher.fail("unknown dispatcher '" + system.dispatcher_name +
+                    "' (registered: " + registered_dispatcher_names() + ")");
+  system.dispatcher = dispatcher_entry(system.dispatcher_name).cluster;
   if (auto a = f.optional("agents")) {
     if (system.dispatcher != DispatcherKind::kAgents) a->fail("only a system with dispatcher: agents takes agent options");
     system.agents = read_agents(*a, s);

@@ -97,7 +97,7 @@ std::string summary_json(const EpisodeResult& result, const Scenario& scenario, 
   j["argus"] = {{"version", version()}, {"commit", commit()}};  // which build wrote it
   j["scenario"] = scenario.name;
   j["system"] = system.name;
-  j["dispatcher"] = to_string(system.dispatcher);
+  j["dispatcher"] = system.dispatcher_name;
   j["seed"] = seed;
   j["demands"] = result.demands.size();
   j["complete"] = result.ended_early.empty();

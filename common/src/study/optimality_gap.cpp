@@ -147,7 +147,7 @@ GapInstance random_gap_instance(std::uint64_t seed, size_t sensors, size_t insta
   }
   g.horizon.weights = horizon_weights(instants);
   g.k = std::max<size_t>(1, sensors - 1);
-  g.rules = {{RuleKind::kAtLeastOnePerInstant, 0.0}, {RuleKind::kAtMostKPerInstant, 0.0}};
+  g.rules = {{"at-least-one-per-instant", 0.0}, {"at-most-k-per-instant", 0.0}};
   return g;
 }
 

@@ -12,8 +12,8 @@
 #include "argus/agents/fusion_agent.hpp"
 #include "argus/agents/messages.hpp"
 #include "argus/scenario/scenario.hpp"
-#include "argus/sim/episode.hpp"
 #include "argus/sim/random.hpp"
+#include "argus/sim/records.hpp"
 #include "argus/tracker/interacting.hpp"
 
 #include <deque>
@@ -130,6 +130,16 @@ class TrackerAgent {
   std::optional<MixtureTrack> track_;
   std::optional<double> last_observed_;
 };
+
+// The dispatcher `system` names (its registry entry: `dispatcher:` with `positioning:`,
+// argus/dispatch/dispatcher_registry.hpp), over `cell` (which must outlive it). `positioning`
+// answers its pose queries (the sensor agents over DDS); empty, the dispatcher answers them
+// itself, and a learned system's policy is read here, from `system.policy` (throws
+// PolicyError).
+std::unique_ptr<Dispatcher> make_dispatcher(const SystemSpec& system, const SensorCell& cell,
+                                            const DispatchOptions& options, PositioningService positioning = {});
+// The registry entry of `system`: its `dispatcher:` with its `positioning:`.
+const DispatcherEntry& dispatcher_entry(const SystemSpec& system);
 
 class CoordinatorAgent {
  public:

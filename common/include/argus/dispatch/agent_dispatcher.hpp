@@ -10,26 +10,17 @@
 
 #include "argus/dispatch/dispatcher.hpp"
 #include "argus/dispatch/judge.hpp"
+#include "argus/dispatch/rule_registry.hpp"
 
 #include <string>
 #include <vector>
 
 namespace argus {
 
-enum class RuleKind { kAtLeastOnePerInstant, kAtMostKPerInstant, kMinFusedVisibility };
-
-struct RuleSpec {
-  RuleKind kind = RuleKind::kAtLeastOnePerInstant;
-  double value = 0.0;  // v_min for kMinFusedVisibility
-};
-
-// A referee holding the rules of `specs`; k is the fusion-subset size for kAtMostKPerInstant.
-Referee make_referee(const std::vector<RuleSpec>& specs, size_t k);
-
 struct AgentOptions {
   SensorSearchOptions search;
   std::vector<double> horizon_weights;  // a_i; empty: linearly decreasing (horizon_weights())
-  std::vector<RuleSpec> rules{{RuleKind::kAtLeastOnePerInstant, 0.0}};
+  std::vector<RuleSpec> rules{{"at-least-one-per-instant", 0.0}};  // rule_registry.hpp
   JudgeOptions judge;
   bool joint_positioning = true;  // false: the paper's agents, each at its own best pose
   // Processing budgets in steps (search nodes, judge rank combinations): deterministic

@@ -11,6 +11,7 @@
 #include "argus/learn/sarsa.hpp"
 
 #include <memory>
+#include <string>
 
 namespace argus {
 
@@ -29,6 +30,11 @@ class GreedyChooser final : public ActionChooser {
  private:
   std::shared_ptr<const QFunction> q_;
 };
+
+// The greedy chooser of the policy in the file `path` (learn/policy.hpp's load_rail_policy;
+// throws PolicyError). Reading a policy is the caller's explicit step: the dispatcher registry
+// never reads files (dispatcher_registry.hpp).
+std::shared_ptr<ActionChooser> load_greedy_chooser(const std::string& path);
 
 // The egocentric view of sensor `sensor` at `state` toward demand point `point`, with
 // `next` the demand point after it (its direction of motion), if any.

@@ -5,6 +5,7 @@
 
 #include "argus/dispatch/agent_dispatcher.hpp"
 #include "argus/dispatch/dispatcher.hpp"
+#include "argus/dispatch/dispatcher_registry.hpp"
 #include "argus/dispatch/sensor_cell.hpp"
 #include "argus/fusion/fuse.hpp"
 #include "argus/tracker/kalman.hpp"
@@ -17,9 +18,6 @@
 #include <vector>
 
 namespace argus {
-
-enum class DispatcherKind { kHeuristic, kNonDispatching, kAgents };
-std::string to_string(DispatcherKind kind);
 
 // How a heuristic system's sensors position themselves: seed 000's best-achievable poses, or
 // seed 003's learned policy.
@@ -55,6 +53,8 @@ struct SensorSpec {
 
 struct SystemSpec {
   std::string name;
+  // `dispatcher:`, a registered name (dispatcher_registry.hpp), and the cluster its entry runs on.
+  std::string dispatcher_name = "heuristic";
   DispatcherKind dispatcher = DispatcherKind::kHeuristic;
   std::optional<Dynamics> dynamics;                  // for every sensor; else each sensor's own
   std::map<std::string, RailState> initial;          // per sensor id; else the sensor's own
