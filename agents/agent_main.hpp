@@ -5,7 +5,7 @@
 #include "argus/app/cli.hpp"
 #include "argus/dds/cluster.hpp"
 #include "argus/dds/node.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>

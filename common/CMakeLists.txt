@@ -27,10 +27,10 @@ add_library(argus_core
   src/dispatch/judge.cpp
   src/dispatch/agent_dispatcher.cpp
   src/dispatch/rule_registry.cpp
-  src/scenario/yaml_field.cpp
+  src/core/yaml_field.cpp
   src/scenario/scenario.cpp
-  src/sim/random.cpp
-  src/sim/records.cpp
+  src/core/random.cpp
+  src/agents/records.cpp
   src/sim/episode.cpp
   src/sim/output.cpp
   src/agents/agents.cpp
@@ -48,7 +48,7 @@ add_library(argus_core
   src/learn/sarsa.cpp
   src/learn/encoding.cpp
   src/learn/policy.cpp
-  src/learn/training.cpp
+  src/sim/training.cpp
   src/dispatch/learned_dispatcher.cpp
   src/dispatch/dispatcher_registry.cpp
   src/vision/pinhole.cpp

@@ -310,3 +310,7 @@ add_test(NAME package_deb
                  ${CMAKE_BINARY_DIR} ${ARGUS_PACKAGE_WORK}/deb ${PROJECT_VERSION} ${CMAKE_INSTALL_LIBDIR}
                  ${ARGUS_PACKAGE_DDS})
 set_tests_properties(package_deb PROPERTIES TIMEOUT 300 LABELS integration)
+
+# The rooms' layering (docs/design.md): no room includes one it must not reach.
+argus_process_test(include_layers ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers/include_layers_test.py
+                   ${PROJECT_SOURCE_DIR})

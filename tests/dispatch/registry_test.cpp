@@ -8,7 +8,7 @@
 #include "argus/dispatch/learned_dispatcher.hpp"
 #include "argus/dispatch/rule_registry.hpp"
 #include "argus/scenario/scenario.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 
 #include "test_cell.hpp"
 

@@ -4,7 +4,7 @@
 #include "argus/learn/network.hpp"
 #include "argus/learn/policy.hpp"
 #include "argus/learn/sarsa.hpp"
-#include "argus/learn/training.hpp"
+#include "argus/sim/training.hpp"
 #include "argus/scenario/scenario.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #include "argus/optimize/initial_configuration.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 #include "argus/sim/episode.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #include "argus/scenario/scenario.hpp"
 
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 //   ./build/tools/bench/argus-bench-learn
 
 #include "argus/learn/sarsa.hpp"
-#include "argus/learn/training.hpp"
+#include "argus/sim/training.hpp"
 
 #include <benchmark/benchmark.h>
 

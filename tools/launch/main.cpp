@@ -12,7 +12,7 @@
 
 #include "argus/dds/node.hpp"
 
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 #include "argus/learn/policy.hpp"
 #include "argus/sim/output.hpp"
 

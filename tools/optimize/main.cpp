@@ -5,7 +5,7 @@
 #include "argus/app/cli.hpp"
 #include "argus/app/exit_status.hpp"
 #include "argus/optimize/initial_configuration.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 #include "argus/sim/output.hpp"
 
 #include <CLI/CLI.hpp>

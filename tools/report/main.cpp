@@ -5,7 +5,7 @@
 #include "argus/app/cli.hpp"
 #include "report.hpp"
 
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 
 #include "argus/app/exit_status.hpp"
 

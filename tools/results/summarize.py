@@ -280,13 +280,17 @@ def laser_section(runs: Path, seeds: int):
                abs(means["rotate-only"] - means["static"]) <= 1e-3)]
     out += [""] + [f"- {'holds' if ok else 'DOES NOT HOLD'}: {text}" for text, ok in claims]
     out += ["", "What the table shows: a laser's reading is precise across its line of sight (about 1 mm at 0.5 m) "
-            "and to a few millimetres along it, whatever it points at inside its 240°, so the fused errors are "
-            "an order of magnitude below the proximity cell's, panning is worth nothing (rotate-only is the "
-            "static system), and what dispatching buys is where on the rails the sensors stand: close to the "
-            "object and with crossing lines of sight. Seed 000's ranking by v_s alone cannot see that (a "
-            "laser's v_s is its range variance, flat within a metre); the information tie-break does "
-            "(docs/models.md). Seed 002's agents rank their 2^m combinations by the sum of v_s, which is flat "
-            "here too, so they fall further behind the heuristic than on the proximity cell.", ""]
+            "and to a few millimetres along it, whatever it points at inside its 240°, so its fused errors are "
+            "several times below the proximity cell's, panning is worth nothing (rotate-only is the static "
+            "system), and what dispatching buys is where on the rails the sensors stand: close to the object, "
+            "with crossing lines of sight. Seed 000's ranking by v_s alone cannot see that (a laser's v_s is its "
+            "range variance, flat within a metre); the information tie-break does, and the fast system reaches "
+            "the best achievable (docs/models.md). Slower systems fall further below it than on the proximity "
+            "cell: the best achievable is the sensors nearest the object, and they cannot follow it along the "
+            "rails in time. Seed 002's agents rank their 2^m combinations by the sum of v_s, which is flat "
+            "here: the fast agents stay far below the fast heuristic, the slow agents, which plan each sensor's "
+            "service over the whole horizon, end above the slow heuristic, and the paper's own IDDFS judge is "
+            "far below both.", ""]
     return out
 
 

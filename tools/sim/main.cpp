@@ -2,7 +2,7 @@
 // dispatching library and writes DIR/<system>/{demands.csv,sensors.csv,summary.json}.
 
 #include "argus/app/cli.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 #include "argus/sim/episode.hpp"
 #include "argus/sim/output.hpp"
 

@@ -4,8 +4,8 @@
 
 #include "argus/app/cli.hpp"
 #include "argus/app/exit_status.hpp"
-#include "argus/learn/training.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/sim/training.hpp"
+#include "argus/core/yaml_field.hpp"
 #include "argus/sim/output.hpp"
 
 #include <CLI/CLI.hpp>

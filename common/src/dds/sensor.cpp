@@ -9,7 +9,7 @@
 #include "argus/fusion/measurement.hpp"
 #include "argus/vision/camera_view.hpp"
 #include "argus/learn/policy.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 
 #include <atomic>
 #include <map>

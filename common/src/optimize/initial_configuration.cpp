@@ -1,7 +1,7 @@
 #include "argus/optimize/initial_configuration.hpp"
 
 #include "argus/core/version.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 #include "argus/sim/episode.hpp"
 
 #include <yaml-cpp/yaml.h>

@@ -2,7 +2,7 @@
 
 #include "argus/dispatch/normalized_visibility.hpp"
 #include "argus/models/registry.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 
 #include <cmath>
 #include <filesystem>

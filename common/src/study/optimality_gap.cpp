@@ -1,7 +1,7 @@
 #include "argus/study/optimality_gap.hpp"
 
 #include "argus/models/proximity_sensor.hpp"
-#include "argus/sim/random.hpp"
+#include "argus/core/random.hpp"
 
 #include <algorithm>
 #include <limits>

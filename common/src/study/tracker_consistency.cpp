@@ -1,6 +1,6 @@
 #include "argus/study/tracker_consistency.hpp"
 
-#include "argus/sim/random.hpp"
+#include "argus/core/random.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -12,8 +12,8 @@
 #include "argus/agents/fusion_agent.hpp"
 #include "argus/agents/messages.hpp"
 #include "argus/scenario/scenario.hpp"
-#include "argus/sim/random.hpp"
-#include "argus/sim/records.hpp"
+#include "argus/core/random.hpp"
+#include "argus/agents/records.hpp"
 #include "argus/tracker/interacting.hpp"
 
 #include <deque>

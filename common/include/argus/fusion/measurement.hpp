@@ -9,7 +9,7 @@
 // its accuracy there; that is what the data-fusion agent fuses.
 
 #include "argus/dispatch/sensor_cell.hpp"
-#include "argus/sim/random.hpp"
+#include "argus/core/random.hpp"
 
 #include <optional>
 #include <string>

@@ -4,7 +4,7 @@
 // vector so that eligibility traces and updates are plain vector arithmetic:
 //   [hidden weights, row by row, each row `inputs` weights then its bias | output weights, bias].
 
-#include "argus/sim/random.hpp"
+#include "argus/core/random.hpp"
 
 #include <Eigen/Core>
 

@@ -6,7 +6,7 @@
 // there (docs/extending.md).
 
 #include "argus/models/sensor_model.hpp"
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 
 #include <functional>
 #include <optional>

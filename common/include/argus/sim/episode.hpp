@@ -5,7 +5,7 @@
 // argus-sim's library path; it reads no clock. What a run records is in records.hpp.
 
 #include "argus/scenario/scenario.hpp"
-#include "argus/sim/records.hpp"
+#include "argus/agents/records.hpp"
 
 #include <cstdint>
 #include <string>

@@ -1,4 +1,4 @@
-#include "argus/learn/training.hpp"
+#include "argus/sim/training.hpp"
 
 #include "argus/agents/agents.hpp"
 #include "argus/dispatch/learned_dispatcher.hpp"
@@ -11,12 +11,18 @@ namespace argus {
 
 std::string TrainingOptions::violation() const {
   std::ostringstream out;
-  if (const std::string s = sarsa.violation(); !s.empty()) out << s;
-  else if (episodes < 1) out << "episodes must be >= 1";
-  else if (!(trajectory_noise >= 0.0) || !std::isfinite(trajectory_noise)) out << "trajectory noise must be >= 0";
-  else if (trajectory_points < 2) out << "a noisy copy needs at least 2 points";
-  else if (!(w1 >= 0.0 && w2 >= 0.0) || std::abs(w1 + w2 - 1.0) > 1e-9) out << "w1 and w2 must be >= 0 and sum to 1";
-  else if (evaluate_every < 1) out << "evaluate_every must be >= 1";
+  if (const std::string s = sarsa.violation(); !s.empty())
+    out << s;
+  else if (episodes < 1)
+    out << "episodes must be >= 1";
+  else if (!(trajectory_noise >= 0.0) || !std::isfinite(trajectory_noise))
+    out << "trajectory noise must be >= 0";
+  else if (trajectory_points < 2)
+    out << "a noisy copy needs at least 2 points";
+  else if (!(w1 >= 0.0 && w2 >= 0.0) || std::abs(w1 + w2 - 1.0) > 1e-9)
+    out << "w1 and w2 must be >= 0 and sum to 1";
+  else if (evaluate_every < 1)
+    out << "evaluate_every must be >= 1";
   return out.str();
 }
 
@@ -29,7 +35,8 @@ double demand_reward(RewardKind kind, size_t j, size_t demands, double v_n, doub
   return mean - before;
 }
 
-Trajectory noisy_copy(const Trajectory& path, int points, double sigma, const Scenario& scenario, GaussianNoise& noise) {
+Trajectory noisy_copy(const Trajectory& path, int points, double sigma, const Scenario& scenario,
+                      GaussianNoise& noise) {
   std::vector<Vec3> waypoints;
   for (int i = 0; i < points; ++i) {
     Vec3 p = path.position(path.duration() * i / (points - 1));
@@ -114,7 +121,8 @@ TrainingResult train_policy(const Scenario& scenario, const SystemSpec& system, 
   double best = -1.0;  // the greedy evaluation the kept weights reached
   for (size_t e = 1; e <= options.episodes; ++e) {
     Scenario episode = scenario;
-    episode.trajectory = noisy_copy(scenario.trajectory, options.trajectory_points, options.trajectory_noise, scenario, rng);
+    episode.trajectory =
+        noisy_copy(scenario.trajectory, options.trajectory_points, options.trajectory_noise, scenario, rng);
     const SensorCell cell = make_cell(episode, system);
     auto chooser = std::make_shared<LearningChooser>(learner, rng, cell.size());
     const LearnedDispatcher dispatcher(cell, episode.dispatch, chooser, {}, system.learned);

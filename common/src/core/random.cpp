@@ -1,4 +1,4 @@
-#include "argus/sim/random.hpp"
+#include "argus/core/random.hpp"
 
 #include "argus/core/types.hpp"
 

@@ -1,9 +1,9 @@
 #pragma once
 // What a run records: a row per demand instant (DemandRecord) and per demand instant and
 // sensor (SensorRecord), the outcome of each instant, and the episode's summary. The world
-// agent (argus/agents/agents.hpp) fills them and argus-sim's files (argus/sim/output.hpp)
-// are written from them; kept apart from the simulator (episode.hpp) so that the agents do
-// not depend on the code that runs them.
+// agent (agents.hpp) fills them and argus-sim's files (argus/sim/output.hpp) are written from
+// them. They live beside the agents, not in sim/, so that agents/ does not depend on the code
+// that runs them (sim/ depends on agents/, never the other way).
 
 #include "argus/dispatch/dispatcher.hpp"
 #include "argus/fusion/fuse.hpp"

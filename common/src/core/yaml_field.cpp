@@ -1,4 +1,4 @@
-#include "argus/scenario/yaml_field.hpp"
+#include "argus/core/yaml_field.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -67,8 +67,7 @@ void YamlField::only_keys(const std::vector<std::string_view>& known) const {
 std::vector<YamlField> YamlField::items() const {
   if (!node_.IsSequence()) fail("must be a list");
   std::vector<YamlField> out;
-  for (size_t i = 0; i < node_.size(); ++i)
-    out.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", file_);
+  for (size_t i = 0; i < node_.size(); ++i) out.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", file_);
   return out;
 }
 
@@ -110,7 +109,8 @@ double YamlField::number_above(double min, bool allow_infinite) const {
 
 double YamlField::number_in(double lo, double hi) const {
   const double v = number();
-  if (v < lo || v > hi) fail("must be in [" + format_number(lo) + ", " + format_number(hi) + "] (got " + format_number(v) + ")");
+  if (v < lo || v > hi)
+    fail("must be in [" + format_number(lo) + ", " + format_number(hi) + "] (got " + format_number(v) + ")");
   return v;
 }
 
@@ -125,7 +125,8 @@ double YamlField::angle() const {
   static const std::regex pattern(R"(^\s*([+-]?)\s*([0-9]*\.?[0-9]+)?\s*\*?\s*pi\s*(/\s*([0-9]*\.?[0-9]+))?\s*$)");
   std::smatch m;
   const std::string s = node_.Scalar();
-  if (!std::regex_match(s, m, pattern)) fail("must be an angle in radians, a number or an expression like pi/2 (got '" + s + "')");
+  if (!std::regex_match(s, m, pattern))
+    fail("must be an angle in radians, a number or an expression like pi/2 (got '" + s + "')");
   double angle = kPi;
   if (m[2].matched) angle *= std::strtod(m[2].str().c_str(), nullptr);
   if (m[4].matched) {
@@ -140,7 +141,8 @@ long YamlField::integer_in(long lo, long hi) const {
   if (!node_.IsScalar()) fail("must be an integer");
   long value = 0;
   if (!YAML::convert<long>::decode(node_, value)) fail("must be an integer (got '" + node_.Scalar() + "')");
-  if (value < lo || value > hi) fail("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " + std::to_string(value) + ")");
+  if (value < lo || value > hi)
+    fail("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " + std::to_string(value) + ")");
   return value;
 }
 

@@ -11,7 +11,7 @@ namespace argus {
 class GaussianNoise {
  public:
   explicit GaussianNoise(std::uint64_t seed) : engine_(seed) {}
-  double next();          // N(0, 1)
+  double next();  // N(0, 1)
   double uniform_open();  // in (0, 1)
 
  private:

@@ -33,7 +33,7 @@ class YamlField {
   void only_keys(std::initializer_list<std::string_view> known) const;
   void only_keys(const std::vector<std::string_view>& known) const;
 
-  std::vector<YamlField> items() const;               // elements of a sequence
+  std::vector<YamlField> items() const;  // elements of a sequence
   std::vector<std::pair<std::string, YamlField>> entries() const;  // key/value of a map
 
   std::string text() const;

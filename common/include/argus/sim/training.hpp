@@ -15,13 +15,13 @@ namespace argus {
 
 enum class RewardKind {
   kCumulative,  // eq 11a: at each demand, the change of the weighted cumulative mean of v_n
-  kPerDemand,   // eq 11a': (w1 / M) v_n at each demand (M known a priori)
+  kPerDemand,  // eq 11a': (w1 / M) v_n at each demand (M known a priori)
 };
 
 struct TrainingOptions {
   size_t episodes = 300;
   double trajectory_noise = 0.05;  // sigma of the Gaussian noise on the expected path's points, m
-  int trajectory_points = 10;      // points of each noisy copy
+  int trajectory_points = 10;  // points of each noisy copy
   SarsaOptions sarsa;
   RewardKind reward = RewardKind::kCumulative;
   double w1 = 0.9;  // eqs 11a-11b, w1 + w2 = 1
@@ -33,16 +33,16 @@ struct TrainingOptions {
 };
 
 struct EpisodeReport {
-  size_t episode = 0;        // 1-based
-  double return_value = 0.0; // sum of the episode's rewards
-  size_t updates = 0;        // TD updates so far
+  size_t episode = 0;  // 1-based
+  double return_value = 0.0;  // sum of the episode's rewards
+  size_t updates = 0;  // TD updates so far
   std::optional<double> greedy_mean_v_n;  // of the greedy policy on the expected trajectory, when evaluated
 };
 
 struct TrainingResult {
   Policy policy;  // the weights of the best greedy evaluation on the expected trajectory
   double greedy_mean_v_n = 0.0;  // that evaluation
-  size_t kept_episode = 0;       // after which episode those weights were
+  size_t kept_episode = 0;  // after which episode those weights were
   std::vector<EpisodeReport> episodes;
 };
 

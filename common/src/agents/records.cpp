@@ -1,4 +1,4 @@
-#include "argus/sim/records.hpp"
+#include "argus/agents/records.hpp"
 
 #include <algorithm>
 #include <limits>
