@@ -34,7 +34,7 @@ argus_test(world_test world/trajectory_test.cpp)
 argus_test(tracker_test tracker/kalman_test.cpp tracker/chi_square_test.cpp tracker/interacting_test.cpp)
 argus_test(dispatch_test dispatch/pose_search_test.cpp dispatch/normalized_visibility_test.cpp
            dispatch/dispatcher_test.cpp dispatch/agents_test.cpp dispatch/registry_test.cpp
-           dispatch/tie_break_test.cpp dispatch/test_cell.cpp)
+           dispatch/rule_contract_test.cpp dispatch/tie_break_test.cpp dispatch/test_cell.cpp)
 argus_test(scenario_test scenario/scenario_test.cpp)
 argus_test(sim_test sim/episode_test.cpp)
 argus_test(learn_test learn/learn_test.cpp)

@@ -21,29 +21,42 @@ trap cleanup EXIT
 sed -e 's/^name: naish2001-straight$/name: naish2001-secured/' "$src/deploy/scenarios/naish2001-straight.yaml" > "$work/s.yaml"
 "$src/deploy/security/make-keys.sh" --contract "$contract" "$work/s.yaml" "$work/keys" > "$work/keys.log" 2>&1 ||
   fail "make-keys.sh: $(tail -5 "$work/keys.log")"
-spawn "$intruder" decision-over-k --domain "$domain" --partition "argus/naish2001-secured/$system/$seed" --sensors S1,S2,S3,S4 \
-  --profile "$src/deploy/dds/udp-only.xml" 2> "$work/intruder.log"
-attacker=$spawned
-spawn "$intruder" proposal-impersonation --as argus-sensor-S2 --security "$work/keys" --domain "$domain" \
-  --partition "argus/naish2001-secured/$system/$seed" --sensors S1,S2,S3,S4 --profile "$src/deploy/dds/udp-only.xml" \
-  2> "$work/impostor.log"
-impostor=$spawned
+# The two intruders of one attempt, on its domain.
+start_intruders() {
+  spawn "$intruder" decision-over-k --domain "$domain" --partition "argus/naish2001-secured/$system/$seed" \
+    --sensors S1,S2,S3,S4 --profile "$src/deploy/dds/udp-only.xml" 2> "$work/intruder.log"
+  attacker=$spawned
+  spawn "$intruder" proposal-impersonation --as argus-sensor-S2 --security "$work/keys" --domain "$domain" \
+    --partition "argus/naish2001-secured/$system/$seed" --sensors S1,S2,S3,S4 --profile "$src/deploy/dds/udp-only.xml" \
+    2> "$work/impostor.log"
+  impostor=$spawned
+}
+stop_intruders() {
+  kill "$attacker" "$impostor" 2> /dev/null || true
+  wait "$attacker" "$impostor" 2> /dev/null || true
+}
 # Fast DDS 2.9.1 sometimes never completes one pair's handshake at start-up even with the
 # agents a second apart (docs/security.md, "Known problem"): the run then fails at its start-up
 # wait, before any round, naming the endpoints still short. Only that failure is tried again,
-# up to five times in all (each stall costs the 45 s start-up wait); any other fails the test at once.
+# up to five times in all (each stall costs the 45 s start-up wait), each time on a domain of
+# its own with intruders of its own, so that nothing of a stalled attempt's discovery state
+# (its participants, the intruders' matched endpoints) carries over; any other failure fails
+# the test at once.
 for attempt in 1 2 3 4 5; do
+  start_intruders
   code=0
   in_group timeout 240 "$launch" --scenario "$work/s.yaml" --out "$work/multi" --system "$system" --seed "$seed" --domain "$domain" \
     --timeout 45 --profile "$src/deploy/dds/udp-only.xml" --security "$work/keys" > /dev/null 2> "$work/launch.err" || code=$?
   { [ $code -ne 0 ] && ! grep -q "every agent ready" "$work/launch.err" && grep -q "waiting: .* to match" "$work/launch.err"; } ||
     break
-  echo "attempt $attempt: the secured agents did not all match at start-up (Fast DDS 2.9.1's stalled handshake); again"
-  # Whatever of the failed attempt's agents is left, in its launcher's group.
+  echo "attempt $attempt: the secured agents did not all match at start-up (Fast DDS 2.9.1's stalled handshake); again on a fresh domain"
+  # Whatever of the failed attempt's agents is left, in its launcher's group, and its intruders.
   kill -KILL -- "-$spawned" 2> /dev/null || true
+  stop_intruders
+  unset ARGUS_TEST_DOMAIN
+  claim_domain
 done
-kill "$attacker" "$impostor" 2> /dev/null || true
-wait "$attacker" "$impostor" 2> /dev/null || true
+stop_intruders
 [ "$code" -eq 0 ] || fail "the secured run exited with $code: $(grep -E 'error' "$work/launch.err" | head -5)"
 grep -q "argus-test-intruder: decision-over-k" "$work/intruder.log" || fail "the intruder did not run: $(cat "$work/intruder.log")"
 grep -q "argus-test-intruder: proposal-impersonation" "$work/impostor.log" || fail "the impostor did not run: $(cat "$work/impostor.log")"
