@@ -185,6 +185,32 @@ TEST(Scenario, SeedTwoScenarioLoadsWithCamerasObstaclesAndAgents) {
   EXPECT_TRUE(s.target_normal.isApprox(Vec3::UnitZ()));
 }
 
+// realtime: the agents' budgets, each a share of Delta: the defaults when absent, the values
+// given, and shares out of range or out of the round's order refused naming the key.
+TEST(Scenario, RealtimeBudgetsAreReadAndValidated) {
+  const RealtimeBudgets defaults = parse_scenario(shipped_text(), "s.yaml").realtime;
+  EXPECT_DOUBLE_EQ(defaults.deliberation, 0.1);
+  EXPECT_DOUBLE_EQ(defaults.judge_search, 0.4);
+  EXPECT_DOUBLE_EQ(defaults.final_drain, 1.0);
+  const Scenario s = parse_scenario(
+      with("systems:", "realtime: {deliberation: 0.05, judge_search: 0.6, fusion_wait: 0.5}\n\nsystems:"), "s.yaml");
+  EXPECT_DOUBLE_EQ(s.realtime.deliberation, 0.05);
+  EXPECT_DOUBLE_EQ(s.realtime.judge_search, 0.6);
+  EXPECT_DOUBLE_EQ(s.realtime.fusion_wait, 0.5);
+  EXPECT_DOUBLE_EQ(s.realtime.first_proposals, 0.2);
+  EXPECT_NE(error_of(with("systems:", "realtime: {fusion_wait: 0}\n\nsystems:"))
+                .find("realtime.fusion_wait: must be in [0.001, 10]"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("systems:", "realtime: {judge_search: 0.1}\n\nsystems:"))
+                .find("first_proposals (0.2) must not exceed judge_search (0.1)"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("systems:", "realtime: {deliberation: 0.3}\n\nsystems:"))
+                .find("realtime: deliberation (0.3) must not exceed"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("systems:", "realtime: {judge_serch: 0.5}\n\nsystems:")).find("judge_serch"),
+            std::string::npos);
+}
+
 // measurement: image and a camera's pinhole: read when given, the defaults otherwise, and bad
 // values named with their key.
 TEST(Scenario, ImageMeasurementAndPinholesAreRead) {

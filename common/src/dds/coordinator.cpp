@@ -41,7 +41,7 @@ class RemotePositioning {
     std::map<size_t, std::vector<size_t>> asked;  // sensor -> indices of its queries
     for (size_t q = 0; q < queries.size(); ++q) asked[queries[q].sensor].push_back(q);
     std::vector<PoseChoice> answers(queries.size());
-    const auto deadline = Clock::now() + share_of_delta(scenario_, 0.1);
+    const auto deadline = Clock::now() + share_of_delta(scenario_, scenario_.realtime.pose_answers);
     for (const auto& [sensor, indices] : asked) {
       const auto theirs = [&](const msg::PoseOffer& m) {
         return m.round() == round_ && m.step() == step && m.sensor() == ids_[sensor];

@@ -101,9 +101,10 @@ void run_fusion(const Scenario& scenario, const AgentConfig& config, spdlog::log
       continue;
     }
     const bool realtime = config.clock == ClockMode::kRealtime;
-    // Real time: fuse what has come by a third of the demand spacing; lockstep waits for all.
+    // Real time: fuse what has come by realtime.fusion_wait of Delta; lockstep waits for all.
     collect_measurements(fusion, measurements, expected.demand, ids, scenario.dimension,
-                         realtime ? Clock::now() + share_of_delta(scenario, 0.3) : deadline(), config, log);
+                         realtime ? Clock::now() + share_of_delta(scenario, scenario.realtime.fusion_wait) : deadline(),
+                         config, log);
     if (!realtime && !fusion.complete(expected.demand)) {
       std::string who;
       for (size_t s : fusion.missing(expected.demand)) who += (who.empty() ? "" : ", ") + ids[s];

@@ -130,13 +130,13 @@ DecisionMessage judge_planning_round(JudgeAgent& judge, JudgeLink& link, const T
   const auto round_start = Clock::now();
   const long long forecast_age_us = age_us(forecast.published_ns);
   auto first = first_proposals(link.proposals, scenario, tick.round, forecast.horizon.size(), link.config,
-                               round_start + share_of_delta(scenario, 0.2));
+                               round_start + share_of_delta(scenario, scenario.realtime.first_proposals));
   const auto first_in = Clock::now();
   // The rules on the proposals as sent, the referee's input, to check its verdict against.
   const std::vector<Violation> broken = judge.violations(tick, forecast, pointers(first.plans));
   judge.screen(tick, forecast, first.plans, first.left_out);
   for (const auto& [j, why] : first.left_out) log.warn("round {}: {} left out: {}", tick.round, link.ids[j], why);
-  const auto search_deadline = round_start + share_of_delta(scenario, 0.4);
+  const auto search_deadline = round_start + share_of_delta(scenario, scenario.realtime.judge_search);
   const std::optional<Clock::time_point> deadline = realtime ? std::optional(search_deadline) : std::nullopt;
   const auto verdict = verdict_of(link, tick.round, deadline);
   if (!verdict) log.warn("round {}: no verdict from the referee in time; the judge searches anyway", tick.round);
@@ -210,7 +210,8 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
     proposals.discard([&](const msg::Proposal& m) { return m.round() < tick.round; });
     verdicts.discard([&](const msg::Verdict& m) { return m.round() < tick.round; });
     if (!judge.has_plan())
-      resume_from_in_force(judge, in_force, ids, scenario.dimension, tick.round, share_of_delta(scenario, 0.1), log);
+      resume_from_in_force(judge, in_force, ids, scenario.dimension, tick.round,
+                           share_of_delta(scenario, scenario.realtime.resume), log);
     if (tick.action != RoundAction::kPlan && !judge.has_plan()) {
       log.warn("round {}: no plan to replan yet (joined mid-run, nothing in force); round let pass", tick.round);
       continue;

@@ -167,10 +167,8 @@ void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& conf
   }
 }
 
-// Real-time budgets, as shares of the demand spacing Δ counted from when an agent takes up
-// the round: sensor agents deliberate for 10 %, the referee and the judge wait for first
-// proposals until 20 %, the judge searches ranks until 40 %, so that a decision is out well
-// before the demand instant even when the agents start the round late.
+// `share` of the demand spacing Delta: a real-time budget (the scenario's `realtime:` block,
+// RealtimeBudgets in scenario.hpp, holds every share and its default).
 Clock::duration share_of_delta(const Scenario& scenario, double share) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share * scenario.schedule.delta));
 }

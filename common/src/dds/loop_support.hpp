@@ -251,10 +251,8 @@ void wait_until(const std::function<bool()>& ready, Doorbell& bell, const AgentC
 // does not carry discovery, is named.
 void wait_for_matches(const std::vector<Match>& matches, const AgentConfig& config, const std::string& what);
 
-// Real-time budgets, as shares of the demand spacing Δ counted from when an agent takes up
-// the round: sensor agents deliberate for 10 %, the referee and the judge wait for first
-// proposals until 20 %, the judge searches ranks until 40 %, so that a decision is out well
-// before the demand instant even when the agents start the round late.
+// `share` of the demand spacing Delta: a real-time budget (the scenario's `realtime:` block,
+// RealtimeBudgets in scenario.hpp, holds every share and its default).
 Clock::duration share_of_delta(const Scenario& scenario, double share);
 
 // The agent-status writer every agent but the world has (kAgentStatusTopic; durable: a world

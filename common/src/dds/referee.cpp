@@ -32,7 +32,7 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
     proposals.discard([&](const msg::Proposal& m) { return m.round() < tick.round; });
     if (tick.action != RoundAction::kPlan) continue;
     const auto first = first_proposals(proposals, scenario, tick.round, forecast.horizon.size(), config,
-                                       Clock::now() + share_of_delta(scenario, 0.2));
+                                       Clock::now() + share_of_delta(scenario, scenario.realtime.first_proposals));
     const std::vector<Violation> violations = referee.check(tick, forecast, pointers(first.plans));
     for (const Violation& v : violations) log.debug("round {}: rule {} broken", tick.round, v.rule);
     publish(verdicts, to_wire(violations, tick.round));

@@ -163,7 +163,8 @@ void propose_until_finished(SensorAgent& agent, ProposerLink& link, const Scenar
     if (tick.action != RoundAction::kPlan) continue;
     const auto taken_up = Clock::now();
     const long long forecast_age_us = age_us(forecast.published_ns);
-    if (config.clock == ClockMode::kRealtime) agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, 0.1)));
+    if (config.clock == ClockMode::kRealtime)
+      agent.deliberate(tick, forecast, deadline_after(share_of_delta(scenario, scenario.realtime.deliberation)));
     else agent.deliberate(tick, forecast);
     const auto deliberated = Clock::now();
     publish_unasked_ranks(agent, link.proposals, unasked_ranks, sensor_id, tick.round);

@@ -245,7 +245,7 @@ std::uint32_t run_world_in_real_time(WorldAgent& world, const TickWriters& ticks
     if (!tick) break;
     rounds = tick->round;
   }
-  fusion.drain(world, ids, share_of_delta(scenario, 1.0), log);
+  fusion.drain(world, ids, share_of_delta(scenario, scenario.realtime.final_drain), log);
   log.info("real time: {} rounds, {} decisions applied, {} arrived too late", rounds, applied, stale);
   return rounds;
 }

@@ -488,6 +488,38 @@ SensorFault read_fault(const YamlField& f, const Scenario& s) {
   return fault;
 }
 
+// Each share in [0.001, 10] of Delta; a round's steps in their order: the sensors deliberate
+// before the referee and the judge stop waiting for their proposals, which is before the
+// judge stops searching.
+void read_realtime(const YamlField& root, Scenario& s) {
+  const auto f = root.optional("realtime");
+  if (!f) return;
+  f->only_keys(
+      {"pose_answers", "deliberation", "first_proposals", "judge_search", "resume", "fusion_wait", "final_drain"});
+  RealtimeBudgets& r = s.realtime;
+  const auto share = [&](const char* key, double& value) {
+    if (auto v = f->optional(key)) value = v->number_in(1e-3, 10.0);
+  };
+  share("pose_answers", r.pose_answers);
+  share("deliberation", r.deliberation);
+  share("first_proposals", r.first_proposals);
+  share("judge_search", r.judge_search);
+  share("resume", r.resume);
+  share("fusion_wait", r.fusion_wait);
+  share("final_drain", r.final_drain);
+  const auto text = [](double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  };
+  if (r.deliberation > r.first_proposals)
+    f->fail("deliberation (" + text(r.deliberation) + ") must not exceed first_proposals (" + text(r.first_proposals) +
+            "): the proposals come after the sensors' deliberation");
+  if (r.first_proposals > r.judge_search)
+    f->fail("first_proposals (" + text(r.first_proposals) + ") must not exceed judge_search (" + text(r.judge_search) +
+            "): the judge searches after the first proposals are in");
+}
+
 void read_faults(const YamlField& root, Scenario& s) {
   const auto faults = root.optional("faults");
   if (!faults) return;
@@ -623,7 +655,7 @@ SystemSpec read_system(const YamlField& f, const Scenario& s) {
 Scenario read_scenario(const YAML::Node& document, const std::string& source) {
   const YamlField root(document, "", source);
   root.only_keys({"name", "description", "seed", "workspace", "trajectory", "overhead", "tracker", "dispatch",
-                  "sensor_models", "sensors", "obstacles", "fusion", "measurement", "faults", "systems"});
+                  "sensor_models", "sensors", "obstacles", "fusion", "measurement", "faults", "realtime", "systems"});
   Scenario s;
   s.source = source;
   s.name = checked_name(root.required("name"), "scenario name");
@@ -651,6 +683,7 @@ Scenario read_scenario(const YAML::Node& document, const std::string& source) {
   read_fusion(root, s);
   read_measurement(root, s);
   read_faults(root, s);
+  read_realtime(root, s);
 
   const YamlField systems = root.required("systems");
   std::set<std::string> names;

@@ -64,6 +64,20 @@ struct SystemSpec {
   LearnedOptions learned;  // `joint_positioning:` (positioning: rl); argus-train's for the system it trains
 };
 
+// The agents' real-time budgets over DDS (`realtime:`, docs/scenarios.md and docs/protocol.md,
+// "Real time"), each a share of the demand spacing Delta counted from when an agent takes up the
+// round, so that a decision is out well before the demand instant even when the agents start
+// the round late. Lockstep runs wait for everything and ignore them.
+struct RealtimeBudgets {
+  double pose_answers = 0.1;  // the coordinator waits for the sensor agents' pose answers
+  double deliberation = 0.1;  // a sensor agent searches its service combinations
+  double first_proposals = 0.2;  // the referee and the judge wait for the first-ranked proposals
+  double judge_search = 0.4;  // the judge searches deeper ranks (and waits for the verdict)
+  double resume = 0.1;  // a judge started mid-run waits for the decision in force
+  double fusion_wait = 0.3;  // the fusion agent waits for an instant's readings
+  double final_drain = 1.0;  // at the end, the world waits for the last fused estimates
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -88,6 +102,7 @@ struct Scenario {
   FusionOptions fusion;
   MeasurementOptions measurement;       // how the cameras' readings are made
   std::vector<SensorFault> faults;     // at most one per sensor
+  RealtimeBudgets realtime;
   std::vector<SystemSpec> systems;
 
   const SystemSpec& system(const std::string& name) const;  // throws naming the known systems
