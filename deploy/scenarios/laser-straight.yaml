@@ -1,7 +1,8 @@
 # Issue 19: seed 000's cell and straight line with four 2-D laser range finders in place of its
 # proximity sensors (docs/models.md, "Laser range finder"): the Hokuyo URG-04LX's datasheet
-# accuracy, a 240 deg scan. Everything else is naish2001-straight.yaml's, so the two cells'
-# results sit side by side in docs/results.md.
+# accuracy, a 240 deg scan. Everything else is naish2001-straight.yaml's but its learned systems
+# (their policies are trained for proximity sensors), so the two cells' results sit side by
+# side in docs/results.md.
 name: laser-straight
 description: Seed 000's straight line surveyed by four planar laser range finders (URG-04LX) on its rails; seed 001's five systems, the non-dispatching baseline and seed 002's agents.
 seed: 1

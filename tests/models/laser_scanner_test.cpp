@@ -61,6 +61,17 @@ TEST(LaserScannerModel, RefusesBadConstantsNamingThem) {
   p = {};
   p.range_sigma = std::nan("");
   EXPECT_EQ(p.first_violation()->key, "range_sigma");
+  // Variances below 1e-12 or above 1e6, which would overflow the information or the fused sums.
+  p = {};
+  p.angular_step = 1e-200;
+  EXPECT_EQ(p.first_violation()->key, "angular_step");
+  p = {};
+  p.min_range = 0.0;  // the lateral variance at the head would be 0
+  EXPECT_EQ(p.first_violation()->key, "min_range");
+  p = {};
+  p.range_sigma_per_metre = 1.0;
+  p.max_range = 4e3;
+  EXPECT_EQ(p.first_violation()->key, "range_sigma_per_metre");
   EXPECT_FALSE(LaserScannerParams{}.first_violation().has_value());
 }
 

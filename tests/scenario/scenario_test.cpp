@@ -189,8 +189,12 @@ TEST(Scenario, SeedTwoScenarioLoadsWithCamerasObstaclesAndAgents) {
 // given, and shares out of range or out of the round's order refused naming the key.
 TEST(Scenario, RealtimeBudgetsAreReadAndValidated) {
   const RealtimeBudgets defaults = parse_scenario(shipped_text(), "s.yaml").realtime;
+  EXPECT_DOUBLE_EQ(defaults.pose_answers, 0.1);
   EXPECT_DOUBLE_EQ(defaults.deliberation, 0.1);
+  EXPECT_DOUBLE_EQ(defaults.first_proposals, 0.2);
   EXPECT_DOUBLE_EQ(defaults.judge_search, 0.4);
+  EXPECT_DOUBLE_EQ(defaults.resume, 0.1);
+  EXPECT_DOUBLE_EQ(defaults.fusion_wait, 0.3);
   EXPECT_DOUBLE_EQ(defaults.final_drain, 1.0);
   const Scenario s = parse_scenario(
       with("systems:", "realtime: {deliberation: 0.05, judge_search: 0.6, fusion_wait: 0.5}\n\nsystems:"), "s.yaml");

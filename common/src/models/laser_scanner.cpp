@@ -31,14 +31,22 @@ std::optional<ConstantViolation> LaserScannerParams::first_violation() const {
     return ConstantViolation{"range_sigma", reason("must be a finite number > 0", range_sigma)};
   if (!(std::isfinite(range_sigma_per_metre) && range_sigma_per_metre >= 0.0))
     return ConstantViolation{"range_sigma_per_metre", reason("must be a finite number >= 0", range_sigma_per_metre)};
-  if (!(positive(angular_step) && angular_step <= kPi / 4))
-    return ConstantViolation{"angular_step", reason("must be in (0, pi/4]", angular_step)};
+  // Every variance the model states is at least kMinModelVariance and at most
+  // kMaxModelConstant, as the other models' are (docs/scenarios.md, "Limits").
+  if (!(positive(angular_step) && angular_step * angular_step / 12.0 >= kMinModelVariance && angular_step <= kPi / 4))
+    return ConstantViolation{"angular_step",
+                             reason("must be in [3.5e-6, pi/4] (its variance step^2/12 at least 1e-12)", angular_step)};
   if (!(positive(half_fov) && half_fov <= kPi))
     return ConstantViolation{"half_fov", reason("must be in (0, pi]", half_fov)};
-  if (!(std::isfinite(min_range) && min_range >= 0.0))
-    return ConstantViolation{"min_range", reason("must be a finite number >= 0", min_range)};
+  const double least_lateral = min_range * min_range * angular_step * angular_step / 12.0;
+  if (!(std::isfinite(min_range) && min_range > 0.0 && least_lateral >= kMinModelVariance))
+    return ConstantViolation{"min_range",
+                             reason("must be > 0, with min_range^2 angular_step^2 / 12 at least 1e-12 m^2", min_range)};
   if (!(std::isfinite(max_range) && max_range > min_range))
     return ConstantViolation{"max_range", reason("must be a finite number > min_range", max_range)};
+  if (!(std::max(range_sigma, range_sigma_per_metre * max_range) <= std::sqrt(kMaxModelConstant)))
+    return ConstantViolation{"range_sigma_per_metre",
+                             reason("times max_range, and range_sigma, must be at most 1000 m", range_sigma_per_metre)};
   return std::nullopt;
 }
 

@@ -67,7 +67,7 @@ struct SystemSpec {
 // The agents' real-time budgets over DDS (`realtime:`, docs/scenarios.md and docs/protocol.md,
 // "Real time"), each a share of the demand spacing Delta counted from when an agent takes up the
 // round, so that a decision is out well before the demand instant even when the agents start
-// the round late. Lockstep runs wait for everything and ignore them.
+// the round late. Lockstep waits for everything, but for `resume` (a rejoining judge's wait).
 struct RealtimeBudgets {
   double pose_answers = 0.1;  // the coordinator waits for the sensor agents' pose answers
   double deliberation = 0.1;  // a sensor agent searches its service combinations
