@@ -42,7 +42,9 @@ class RemotePositioning {
     for (size_t q = 0; q < queries.size(); ++q) asked[queries[q].sensor].push_back(q);
     std::vector<PoseChoice> answers(queries.size());
     const auto deadline = Clock::now() + share_of_delta(scenario_, scenario_.realtime.pose_answers);
-    for (const auto& [sensor, indices] : asked) {
+    for (const auto& entry : asked) {
+      const size_t sensor = entry.first;  // not a structured binding: the lambdas below capture it
+      const std::vector<size_t>& indices = entry.second;
       const auto theirs = [&](const msg::PoseOffer& m) {
         return m.round() == round_ && m.step() == step && m.sensor() == ids_[sensor];
       };

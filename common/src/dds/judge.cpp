@@ -206,7 +206,9 @@ void run_judge(const Scenario& scenario, const AgentConfig& config, spdlog::logg
   JudgeLink link{proposals, verdicts, gate, requests, scenario, config, ids,
                  scenario.system(config.system).agents.unasked_ranks};
   while (const auto round = next_round(feed, scenario, config, log)) {
-    const auto& [tick, forecast] = *round;
+    // Not a structured binding: the lambdas below capture the tick (C++17 forbids it).
+    const TickMessage& tick = round->first;
+    const ForecastMessage& forecast = round->second;
     proposals.discard([&](const msg::Proposal& m) { return m.round() < tick.round; });
     verdicts.discard([&](const msg::Verdict& m) { return m.round() < tick.round; });
     if (!judge.has_plan())

@@ -27,7 +27,9 @@ void run_referee(const Scenario& scenario, const AgentConfig& config, spdlog::lo
   announce(status, "referee", msg::AGENT_READY);
 
   while (const auto round = next_round(feed, scenario, config, log)) {
-    const auto& [tick, forecast] = *round;
+    // Not a structured binding: the lambdas below capture the tick (C++17 forbids it).
+    const TickMessage& tick = round->first;
+    const ForecastMessage& forecast = round->second;
     // Deeper ranks go to the judge (screen_proposals keeps them out); rounds gone by, out too.
     proposals.discard([&](const msg::Proposal& m) { return m.round() < tick.round; });
     if (tick.action != RoundAction::kPlan) continue;
