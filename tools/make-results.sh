@@ -181,6 +181,18 @@ python3 "$root/tools/results/scenario_copy.py" poses "$work/optimized/noise-free
   "$work/optimized/noise-free-slow-on-rotate-only.yaml"
 "$root/build/tools/argus-sim" --scenario "$work/optimized/noise-free-slow-on-rotate-only.yaml" --system slow \
   --out "$work/optimized/noise-free-run-slow-on-rotate-only" --log-level warn > /dev/null
+# Table 1 with the fixed carriages chosen too (argus-optimize --choose-fixed-carriages), from the
+# same starts as the second pass: the systems whose carriages move (rotate-only and static have
+# none to fix, so their searches above are already this one).
+for system in fast medium slow; do
+  firsts=()
+  for other in fast medium slow rotate-only static; do firsts+=(--start "$work/optimized/noise-free-first-$other.yaml:$other"); done
+  "$root/build/tools/argus-optimize" --scenario "$work/scenarios/noise-free-straight.yaml" --system "$system" \
+    --out "$work/optimized/noise-free-choose-$system.yaml" "${firsts[@]}" --choose-fixed-carriages --log-level warn \
+    2> /dev/null | sed -n '1,2p' > "$work/optimized/noise-free-choose-$system.txt"
+  "$root/build/tools/argus-sim" --scenario "$work/optimized/noise-free-choose-$system.yaml" --system "$system" \
+    --out "$work/optimized/noise-free-choose-run-$system" --log-level warn > /dev/null
+done
 # naish2004: a policy per system (static to 0.2 m/s, pi/2 rad/s), trained as naish2004 did from
 # the configuration naish2001b's method found for that system (the noisy Table 1 chain above), by
 # argus-train on noisy copies of the straight line: ours (the fusion subset positioned jointly

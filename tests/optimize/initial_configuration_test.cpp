@@ -21,7 +21,7 @@ TEST(InitialConfiguration, VectorBoundsAndTheWrittenScenarioAgree) {
   Eigen::VectorXd moved = x;
   moved(2) = 0.6;   // S2 position
   moved(7) = -1.0;  // S4 pan
-  const Scenario again = parse_scenario(scenario_with_initial(s, "slow", moved, "written.yaml"), "written.yaml");
+  const Scenario again = parse_scenario(scenario_with_initial(s, "slow", moved, {}, "written.yaml"), "written.yaml");
   EXPECT_EQ(initial_vector(again, again.system("slow")), moved);
   EXPECT_EQ(initial_vector(again, again.system("fast")), initial_vector(s, s.system("fast"))) << "other systems untouched";
 }
@@ -85,6 +85,57 @@ TEST(InitialConfiguration, WeightedTrajectorySpecsAreChecked) {
   EXPECT_NE(message_of([&] { weighted_trajectory(file); }).find("expected FILE:PROBABILITY"), std::string::npos);
   EXPECT_NE(message_of([&] { weighted_trajectory(file + ":half"); }).find("the probability is not a number"),
             std::string::npos);
+}
+
+// The straight line's expected trajectory with every system started from the configuration
+// argus-optimize found for rotate-only there (tools/make-results.sh, Table 1 like for like).
+Scenario expected_straight_from_rotate_only_optimum() {
+  Scenario s = straight();
+  s.overhead.noise_free = true;
+  const std::vector<RailState> poses = {{0.6738979, 0.0, 2.3684195},
+                                        {0.9987775, 0.0, 2.0940994},
+                                        {0.0000631, 0.0, -1.1887316},
+                                        {0.3263469, 0.0, -2.5295329}};
+  for (SystemSpec& system : s.systems)
+    for (size_t i = 0; i < poses.size(); ++i) system.initial[s.sensors[i].sensor.id] = poses[i];
+  return s;
+}
+
+TEST(InitialConfiguration, EveryCarriageFixedIsTheRotateOnlySystem) {
+  const Scenario s = expected_straight_from_rotate_only_optimum();
+  SystemSpec slow = s.system("slow");
+  slow.fixed_carriages = {"S1", "S2", "S3", "S4"};
+  const EpisodeResult held = run_episode(s, slow, 1), rotate_only = run_episode(s, s.system("rotate-only"), 1);
+  EXPECT_DOUBLE_EQ(held.summary.v_c, rotate_only.summary.v_c);
+  EXPECT_DOUBLE_EQ(held.summary.mean_v_n, rotate_only.summary.mean_v_n);
+}
+
+// From rotate-only's optimum the greedy slow system, every carriage free, scores below
+// rotate-only (its min v_n comes late, after a carriage left to serve earlier instants); the
+// search over fixed carriages finds one worth fixing and ends above rotate-only, and writes it.
+TEST(InitialConfiguration, ChoosingFixedCarriagesNeverEndsBelowFixingThemAll) {
+  const Scenario s = expected_straight_from_rotate_only_optimum();
+  InitialConfigurationProblem p{&s, "slow", {}, 1, true};
+  const Eigen::VectorXd x = initial_vector(s, s.system("slow"));
+  const double all_free = configuration_visibility(p, x);
+  const double all_fixed = configuration_visibility(p, x, {"S1", "S2", "S3", "S4"});
+  ASSERT_LT(all_free, all_fixed) << "the case this test is about";
+  FtmOptions options;
+  options.initial_size = 0.1;
+  options.max_evaluations = 15;
+  const InitialConfiguration found = optimize_initial_configuration(p, options, {}, 1);
+  EXPECT_GT(found.search.value, all_fixed);
+  EXPECT_FALSE(found.fixed_carriages.empty());
+  EXPECT_LT(found.fixed_carriages.size(), 4u);
+  EXPECT_DOUBLE_EQ(configuration_visibility(p, found.search.x, found.fixed_carriages), found.search.value);
+  const Scenario written =
+      parse_scenario(scenario_with_initial(s, "slow", found.search.x, found.fixed_carriages, "w.yaml"), "w.yaml");
+  EXPECT_EQ(written.system("slow").fixed_carriages, found.fixed_carriages);
+  EXPECT_TRUE(written.system("medium").fixed_carriages.empty());
+  // Without the choice the search keeps the system's own (none) and stays below rotate-only here.
+  p.choose_fixed_carriages = false;
+  const InitialConfiguration kept = optimize_initial_configuration(p, options, {}, 1);
+  EXPECT_TRUE(kept.fixed_carriages.empty());
 }
 
 }  // namespace

@@ -118,6 +118,25 @@ TEST(Scenario, UnknownKeysAndNamesAreReported) {
   }
 }
 
+TEST(Scenario, FixedCarriagesStopOnlyTheirCarriages) {
+  const std::string slow =
+      "  - name: slow\n    dispatcher: heuristic\n    dynamics: {max_speed: 0.1, max_rot_speed: pi/3}\n";
+  const Scenario s = parse_scenario(with(slow, slow + "    fixed_carriages: [S3, S1]\n"), "fixed.yaml");
+  const SensorCell cell = make_cell(s, s.system("slow"));
+  EXPECT_EQ(cell.dynamics[0].max_speed, 0.0);
+  EXPECT_EQ(cell.dynamics[1].max_speed, 0.1);
+  EXPECT_EQ(cell.dynamics[2].max_speed, 0.0);
+  EXPECT_EQ(cell.dynamics[3].max_speed, 0.1);
+  EXPECT_DOUBLE_EQ(cell.dynamics[0].max_rot_speed, kPi / 3) << "the pan stage still turns";
+  EXPECT_EQ(make_cell(s, s.system("medium")).dynamics[0].max_speed, 0.2) << "other systems untouched";
+  EXPECT_NE(error_of(with(slow, slow + "    fixed_carriages: [S1, S9]\n"))
+                .find("systems[2].fixed_carriages[1]: unknown sensor id 'S9'"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(slow, slow + "    fixed_carriages: [S2, S2]\n")).find("duplicate sensor id 'S2'"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(slow, slow + "    fixed_carriages: S1\n")).find("fixed_carriages"), std::string::npos);
+}
+
 TEST(Scenario, GeometryOutsideTheWorkspaceIsReported) {
   EXPECT_NE(error_of(with("from: [0.0, 0.75]", "from: [-0.5, 0.75]")).find("trajectory.from: lies outside the workspace"),
             std::string::npos);
@@ -455,7 +474,7 @@ TEST(ScenarioLimitsTest, NamesThatCannotBeFileNamesAreRefused) {
 
 TEST(ScenarioLimitsTest, AFileLargerThanTheLimitIsRefusedUnread) {
   // A 5 MB waypoint list (a comment will do: the size is checked before YAML is read).
-  const std::string big = shipped_text() + "# " + std::string(5 * 1024 * 1024, 'x') + "\n";
+  const std::string big = shipped_text() + "# " + std::string(size_t{5} * 1024 * 1024, 'x') + "\n";
   EXPECT_NE(error_of(big).find("more than a scenario may (4194304; --limits-scale raises it)"), std::string::npos);
   const auto path = std::filesystem::temp_directory_path() / ("argus-big-" + std::to_string(::getpid()) + ".yaml");
   { std::ofstream(path) << big; }

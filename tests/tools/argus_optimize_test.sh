@@ -48,6 +48,25 @@ first = float(re.search(r"v_c ([0-9.]+)", open(sys.argv[1]).read()).group(1))
 again = float(re.search(r"v_c ([0-9.]+)", open(sys.argv[2]).read()).group(1))
 assert again >= first - 1e-12, (again, first)
 PY
+# Choosing fixed carriages too: the written scenario lists the carriages printed, and argus-sim
+# of it scores the v_c printed.
+"$opt" --scenario "$scenario" --system slow --out "$work/g.yaml" --start "$work/a.yaml" --max-evaluations 40 \
+  --choose-fixed-carriages --log-level warn > "$work/g.txt" 2> /dev/null || fail "--choose-fixed-carriages failed"
+"$sim" --scenario "$work/g.yaml" --system slow --out "$work/run-g" --log-level warn > /dev/null \
+  || fail "argus-sim cannot run the scenario written with fixed carriages"
+python3 - "$work/g.txt" "$work/g.yaml" "$work/run-g/slow/summary.json" <<'PY' || fail "fixed carriages: $(cat "$work/g.txt")"
+import json, re, sys
+text = open(sys.argv[1]).read()
+printed = float(re.search(r"v_c ([0-9.]+)", text).group(1))
+fixed = re.search(r"fixed carriages: (.+)", text).group(1).strip()
+scenario = open(sys.argv[2]).read()
+block = scenario[scenario.index("name: slow\n"):]
+block = block[:block.find("- name:")] if "- name:" in block else block
+written = re.search(r"fixed_carriages: \[([^\]]*)\]", block)
+assert (written.group(1).replace(" ", "") if written else "none") == fixed.replace(" ", ""), (written, fixed)
+simulated = json.load(open(sys.argv[3]))["v_c"]
+assert abs(simulated - printed) < 1e-5, (simulated, printed)
+PY
 set +e
 "$opt" --scenario "$scenario" --system slow --out "$work/f.yaml" --start "$src/deploy/scenarios/bakhtari2008-sim.yaml:fast" \
   2> "$work/bad3.err" > /dev/null

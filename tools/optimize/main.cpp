@@ -17,6 +17,18 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
+#include <string>
+
+namespace {
+
+std::string fixed_list(const std::set<std::string>& ids) {
+  std::string out;
+  for (const std::string& id : ids) out += (out.empty() ? "" : ", ") + id;
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -47,6 +59,12 @@ int main(int argc, char** argv) {
   app.add_option("--max-evaluations", options.max_evaluations, "Simulations at most")->check(CLI::PositiveNumber);
   app.add_option("--initial-size", options.initial_size, "Edge of the initial polyhedron (m and rad)")->check(CLI::PositiveNumber);
   app.add_option("--tolerance", options.tolerance, "Stop when the flexible tolerance falls below this")->check(CLI::PositiveNumber);
+  bool choose_fixed = false;
+  app.add_flag("--choose-fixed-carriages", choose_fixed,
+               "Also choose which sensors' carriages stay where they start (their pan stages are still dispatched): "
+               "a greedy dispatcher can spend a slow carriage's travel on the next instant and miss a later one. "
+               "Written as the system's fixed_carriages (docs/models.md, \"Fixed carriages\"); default: the "
+               "scenario's own choice is kept, as naish2001b searched");
   argus::add_log_level_flag(app, log_level);
   if (const auto status = argus::parse_cli(app, argc, argv)) return *status;
   auto log = spdlog::stderr_color_mt("argus-optimize");
@@ -56,7 +74,7 @@ int main(int argc, char** argv) {
       [&] {
         const argus::Scenario scenario = argus::load_scenario(scenario_file);
         argus::prepare_output_file(out);
-        argus::InitialConfigurationProblem problem{&scenario, system, {}, seed.value_or(scenario.seed)};
+        argus::InitialConfigurationProblem problem{&scenario, system, {}, seed.value_or(scenario.seed), choose_fixed};
         for (const std::string& t : trajectories) problem.trajectories.push_back(argus::weighted_trajectory(t));
         if (const std::string why = problem.violation(); !why.empty()) throw argus::ScenarioError(why);
         const double start_value = argus::configuration_visibility(problem, argus::initial_vector(scenario, scenario.system(system)));
@@ -76,15 +94,19 @@ int main(int argc, char** argv) {
         };
         std::vector<Eigen::VectorXd> extra;
         for (const std::string& f : start_files) extra.push_back(start_from(f, scenario, system));
-        const argus::FtmResult r = argus::optimize_initial_configuration(problem, options, progress, 2, extra);
+        const argus::InitialConfiguration found =
+            argus::optimize_initial_configuration(problem, options, progress, 2, extra);
+        const argus::FtmResult& r = found.search;
         if (argus::progress_on_terminal()) std::fprintf(stderr, "\n");
         const std::filesystem::path target(out);
         if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
         const std::filesystem::path partial = target.string() + ".partial";
-        std::ofstream(partial) << argus::scenario_with_initial(scenario, system, r.x, target);
+        std::ofstream(partial) << argus::scenario_with_initial(scenario, system, r.x, found.fixed_carriages, target);
         std::filesystem::rename(partial, target);
-        std::printf("v_c %.5f (given configuration %.5f) after %d simulations: %s\nwrote %s\n", r.value, start_value,
-                    r.evaluations, r.message.c_str(), out.c_str());
+        std::printf("v_c %.5f (given configuration %.5f) after %d simulations: %s\n", r.value, start_value,
+                    r.evaluations, r.message.c_str());
+        if (choose_fixed) std::printf("fixed carriages: %s\n", fixed_list(found.fixed_carriages).c_str());
+        std::printf("wrote %s\n", out.c_str());
         return argus::kExitOk;
       });
 }

@@ -671,32 +671,59 @@ def initial_configuration(runs: Path):
     return out
 
 
+def optimized_v_c(text_file: Path):
+    return float(re.search(r"v_c ([0-9.]+)", text_file.read_text()).group(1))
+
+
+def chosen_configuration(opt: Path, name: str, free: float):
+    """The noise-free search that also chose fixed carriages: (v_c, fixed carriages, run directory).
+    Rotate-only and static have no carriage to fix, so their search with every carriage free is it.
+    Either search's configuration is a valid choice (fixing none is one), so the better counts."""
+    text_file = opt / f"noise-free-choose-{name}.txt"
+    if not text_file.exists():
+        return free, "–", opt / f"noise-free-run-{name}"
+    text = text_file.read_text()
+    fixed = re.search(r"fixed carriages: (.+)", text).group(1).strip()
+    chosen = optimized_v_c(text_file)
+    if chosen < free:
+        return free, "none", opt / f"noise-free-run-{name}"
+    return chosen, fixed, opt / f"noise-free-choose-run-{name}"
+
+
+def ordering_line(label: str, values):
+    order = [name for name, _, _ in SYSTEMS[:5]]
+    paper_order = ["fast", "medium", "slow", "rotate-only", "static"]
+    ranked = sorted(order, key=lambda n: -values[n])
+    return (f"- {'holds' if ranked == paper_order else 'DOES NOT HOLD'} ({label}): naish2001b's ordering of the five "
+            f"rows, fast > medium > slow > rotate-only > static (ours: {' > '.join(ranked)})")
+
+
 def table1_like_for_like(opt: Path):
     """Table 1 on the expected (noise-free) trajectory beside the noisy one, and the paper's ordering."""
     out = ["", "### Table 1 like for like: the expected trajectory", "",
            "naish2001b optimised and evaluated on the expected trajectory. The same chain of searches on a copy of the "
            "straight line with `overhead.noise_free: true` (the frames carry the true positions; each search also "
            "starts from the noisy chain's results, and each then runs again from every noise-free result), beside "
-           "the noisy runs above:", "",
-           "| system | v_c optimised, noisy | v_c optimised, noise-free | min v_n, noise-free | naish2001b v_c | ours / naish2001b (noise-free) |",
-           "|---|---|---|---|---|---|"]
-    noisy, clean = {}, {}
+           "the noisy runs above. *Every carriage free* is naish2001b's search, over the poses alone; *fixed "
+           "carriages chosen* also chooses which carriages stay where they start (`argus-optimize "
+           "--choose-fixed-carriages`, docs/models.md, \"Fixed carriages\"), from the same starts; min v_n and the "
+           "last two columns are the latter's:", "",
+           "| system | v_c optimised, noisy | v_c noise-free, every carriage free | v_c noise-free, fixed carriages "
+           "chosen | fixed carriages | min v_n, noise-free | naish2001b v_c | ours / naish2001b (noise-free) |",
+           "|---|---|---|---|---|---|---|---|"]
+    noisy, free, chosen = {}, {}, {}
     for name, _, paper in SYSTEMS[:5]:
-        noisy[name] = float(re.search(r"v_c ([0-9.]+)", (opt / f"{name}.txt").read_text()).group(1))
-        clean[name] = float(re.search(r"v_c ([0-9.]+)", (opt / f"noise-free-{name}.txt").read_text()).group(1))
-        summary = json.loads((opt / f"noise-free-run-{name}" / name / "summary.json").read_text())
-        out.append(f"| {name} | {noisy[name]:.4f} | {clean[name]:.4f} | {summary['min_v_n']:.4f} | {paper[0]:.5f} | "
-                   f"{clean[name] / paper[0]:.2f} |")
-    order = [name for name, _, _ in SYSTEMS[:5]]
-    paper_order = ["fast", "medium", "slow", "rotate-only", "static"]
-    for label, values in (("noisy", noisy), ("noise-free", clean)):
-        ranked = sorted(order, key=lambda n: -values[n])
-        ok = ranked == paper_order
-        out.append("")
-        out.append(f"- {'holds' if ok else 'DOES NOT HOLD'} ({label}): naish2001b's ordering of the five rows, "
-                   f"fast > medium > slow > rotate-only > static (ours: {' > '.join(ranked)})")
-    if clean["slow"] < clean["rotate-only"]:
-        out += ["", slow_against_rotate_only(opt, noisy, clean)]
+        noisy[name] = optimized_v_c(opt / f"{name}.txt")
+        free[name] = optimized_v_c(opt / f"noise-free-{name}.txt")
+        chosen[name], fixed, run = chosen_configuration(opt, name, free[name])
+        summary = json.loads((run / name / "summary.json").read_text())
+        out.append(f"| {name} | {noisy[name]:.4f} | {free[name]:.4f} | {chosen[name]:.4f} | {fixed} | "
+                   f"{summary['min_v_n']:.4f} | {paper[0]:.5f} | {chosen[name] / paper[0]:.2f} |")
+    for label, values in (("noisy", noisy), ("noise-free, every carriage free", free),
+                          ("noise-free, fixed carriages chosen", chosen)):
+        out += ["", ordering_line(label, values)]
+    if free["slow"] < free["rotate-only"]:
+        out += ["", slow_against_rotate_only(opt, noisy, free, chosen)]
     return out
 
 
@@ -704,25 +731,33 @@ def demand_v_n(demands: Path):
     return [float(r["v_n"]) for r in csv.DictReader(open(demands))]
 
 
-def slow_against_rotate_only(opt: Path, noisy, clean):
-    """Why the slow system scores below rotate-only from rotate-only's own configuration."""
+def slow_against_rotate_only(opt: Path, noisy, free, chosen):
+    """Why the slow system scores below rotate-only from rotate-only's own configuration, and what fixing
+    a carriage does about it."""
     slow = demand_v_n(opt / "noise-free-run-slow-on-rotate-only" / "slow" / "demands.csv")
     still = demand_v_n(opt / "noise-free-run-rotate-only" / "rotate-only" / "demands.csv")
     ahead = sum(a > b for a, b in zip(slow, still))
     worst = min(range(len(slow)), key=lambda j: slow[j])
-    return ("Why slow falls below rotate-only on the expected trajectory: the second pass starts the slow search "
-            "from rotate-only's configuration too, and from there the slow system scores less than rotate-only. "
-            f"Measured from that configuration: the slow system's mean v_n is {mean(slow):.3f} against rotate-only's "
-            f"{mean(still):.3f}, ahead at {ahead} of {len(slow)} demand instants, but its min v_n is {slow[worst]:.3f} "
-            f"(demand instant {worst}) against rotate-only's {min(still):.3f}, and v_c weighs the min (eq 10, w1 = 0.8). "
-            "So the cause is the dispatching, not the search: naish2001a's positioning sends each sensor to its "
-            "best-achievable pose for the next demand instant only, so a slow sensor leaves an aim that would have "
-            "served the instants after for a better pose now, and cannot come back in time; a rotate-only sensor "
-            "cannot leave. naish2001b's dispatcher is the same heuristic, so its ordering needs either its own "
-            "configurations (which we do not have) or a positioning that looks further along the horizon (not "
-            "built). With exact predictions aiming alone is worth most of the visibility, which is why rotate-only "
-            f"gains most from the expected trajectory ({noisy['rotate-only']:.2f} to {clean['rotate-only']:.2f} in "
-            "v_c here).")
+    return ("Why slow falls below rotate-only on the expected trajectory when every carriage is free: the second pass "
+            "starts the slow search from rotate-only's configuration too, and from there the slow system scores less "
+            "than rotate-only. Measured from that configuration: the slow system's mean v_n is "
+            f"{mean(slow):.3f} against rotate-only's {mean(still):.3f}, ahead at {ahead} of {len(slow)} demand "
+            f"instants, but its min v_n is {slow[worst]:.3f} (demand instant {worst}) against rotate-only's "
+            f"{min(still):.3f}, and v_c weighs the min (eq 10, w1 = 0.8). So the cause is the dispatching, not the "
+            "search: naish2001a's positioning sends each sensor to its best-achievable pose for the next demand "
+            "instant only, so a slow sensor leaves an aim that would have served the instants after for a better "
+            "pose now, and cannot come back in time; a rotate-only sensor cannot leave. A slow sensor can do "
+            "whatever a rotate-only one can, so the slow system's best configuration is never worse than "
+            "rotate-only's once the off-line search may also fix carriages: fixing every carriage *is* the "
+            "rotate-only system. The search with that choice fixes the carriages that the greedy positioning "
+            f"misuses and keeps the rest free: slow reaches {chosen['slow']:.4f} against rotate-only's "
+            f"{chosen['rotate-only']:.4f}, and Table 1's ordering holds. Looking ahead on-line instead (a "
+            "positioning that weighs the later instants of the 3-instant horizon) did not help, because the loss "
+            "comes from instants beyond the horizon (docs/models.md, \"Fixed carriages\"). With exact predictions "
+            "aiming alone is worth most of the visibility, which is why rotate-only gains most from the expected "
+            f"trajectory ({noisy['rotate-only']:.2f} to {free['rotate-only']:.2f} in v_c here). Our rotate-only "
+            f"and slow rows are {chosen['rotate-only'] / 0.55119:.2f} and {chosen['slow'] / 0.65450:.2f} times "
+            "naish2001b's; why its searches stopped lower we cannot tell without its configurations.")
 
 
 def positions_of(scenario: Path, system: str):

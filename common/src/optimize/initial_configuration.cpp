@@ -60,11 +60,13 @@ VectorXd upper_bounds(const Scenario& scenario) {
 
 namespace {
 
-Scenario configured(const Scenario& base, const std::string& system, const VectorXd& x) {
+Scenario configured(const Scenario& base, const std::string& system, const VectorXd& x,
+                    const std::set<std::string>& fixed) {
   Scenario s = base;
   const VectorXd lo = lower_bounds(base), hi = upper_bounds(base);
   for (SystemSpec& spec : s.systems) {
     if (spec.name != system) continue;
+    spec.fixed_carriages = fixed;
     for (size_t i = 0; i < s.sensors.size(); ++i) {
       const long k = 2 * static_cast<long>(i);
       spec.initial[s.sensors[i].sensor.id] = {std::clamp(x(k), lo(k), hi(k)), 0.0, std::clamp(x(k + 1), lo(k + 1), hi(k + 1))};
@@ -76,7 +78,12 @@ Scenario configured(const Scenario& base, const std::string& system, const Vecto
 }  // namespace
 
 double configuration_visibility(const InitialConfigurationProblem& problem, const VectorXd& x) {
-  const Scenario s = configured(*problem.scenario, problem.system, x);
+  return configuration_visibility(problem, x, problem.scenario->system(problem.system).fixed_carriages);
+}
+
+double configuration_visibility(const InitialConfigurationProblem& problem, const VectorXd& x,
+                                const std::set<std::string>& fixed) {
+  const Scenario s = configured(*problem.scenario, problem.system, x, fixed);
   const SystemSpec& system = s.system(problem.system);
   if (problem.trajectories.empty()) return run_episode(s, system, problem.seed).summary.v_c;
   // Each trajectory's simulation on its own thread: the two cores share the work.
@@ -93,19 +100,105 @@ double configuration_visibility(const InitialConfigurationProblem& problem, cons
   return total;
 }
 
-FtmResult optimize_initial_configuration(const InitialConfigurationProblem& problem, const FtmOptions& options,
-                                         const FtmProgress& progress, int starts,
-                                         const std::vector<VectorXd>& extra_starts) {
+namespace {
+
+// The sensors whose carriage the system can move when none is fixed: the only ones a choice of
+// fixed carriages changes.
+std::vector<std::string> movable_carriages(const Scenario& s, const std::string& system) {
+  SystemSpec all_free = s.system(system);
+  all_free.fixed_carriages.clear();
+  const SensorCell cell = make_cell(s, all_free);
+  std::vector<std::string> ids;
+  for (size_t i = 0; i < cell.size(); ++i)
+    if (cell.dynamics[i].max_speed > 0.0) ids.push_back(s.sensors[i].sensor.id);
+  return ids;
+}
+
+// A configuration and its v_c, with the simulations spent to find it.
+struct Candidate {
+  InitialConfiguration configuration;
+  double v_c = 0.0;
+  int evaluations = 0;
+};
+
+// Best-improvement descent over the fixed carriages at `c`'s poses: each pass tries fixing or
+// freeing every movable carriage and keeps the best change that raises v_c; at most one pass
+// per carriage. Returns whether the choice changed.
+bool improve_fixed_carriages(const InitialConfigurationProblem& problem, const std::vector<std::string>& movable,
+                             Candidate& c) {
+  bool changed = false;
+  for (size_t pass = 0; pass < movable.size(); ++pass) {
+    std::set<std::string> best_fixed;
+    double best_value = c.v_c;
+    for (const std::string& id : movable) {
+      std::set<std::string> fixed = c.configuration.fixed_carriages;
+      if (fixed.erase(id) == 0) fixed.insert(id);
+      const double value = configuration_visibility(problem, c.configuration.search.x, fixed);
+      ++c.evaluations;
+      if (value > best_value) {
+        best_value = value;
+        best_fixed = std::move(fixed);
+      }
+    }
+    if (best_value <= c.v_c) break;
+    c.configuration.fixed_carriages = std::move(best_fixed);
+    c.configuration.search.value = c.v_c = best_value;
+    changed = true;
+  }
+  return changed;
+}
+
+// One FTM search of the poses from `c`'s, with `c`'s fixed carriages; keeps the better of the two.
+void search_poses(const InitialConfigurationProblem& problem, const ConstrainedProblem& bounds,
+                  const FtmOptions& options, const FtmProgress& progress, Candidate& c) {
+  ConstrainedProblem p = bounds;
+  const std::set<std::string> fixed = c.configuration.fixed_carriages;
+  p.objective = [&problem, fixed](const VectorXd& x) { return -configuration_visibility(problem, x, fixed); };
+  FtmResult r = minimize_flexible_tolerance(p, c.configuration.search.x, options, progress);
+  c.evaluations += r.evaluations;
+  if (-r.value > c.v_c || c.configuration.search.message.empty()) {
+    c.v_c = -r.value;
+    r.value = c.v_c;
+    c.configuration.search = std::move(r);
+  }
+}
+
+// The search from one start: FTM over the poses, and, when the problem chooses fixed carriages,
+// a descent over them before and after, with FTM again from a changed choice (twice at most).
+Candidate search_from(const InitialConfigurationProblem& problem, const ConstrainedProblem& bounds,
+                      const FtmOptions& options, const FtmProgress& progress, const VectorXd& start) {
+  Candidate c;
+  c.configuration.search.x = start;
+  c.configuration.fixed_carriages = problem.scenario->system(problem.system).fixed_carriages;
+  if (!problem.choose_fixed_carriages) {
+    search_poses(problem, bounds, options, progress, c);
+    return c;
+  }
+  const std::vector<std::string> movable = movable_carriages(*problem.scenario, problem.system);
+  c.v_c = configuration_visibility(problem, start, c.configuration.fixed_carriages);
+  c.evaluations = 1;
+  improve_fixed_carriages(problem, movable, c);
+  search_poses(problem, bounds, options, progress, c);
+  for (int again = 0; again < 2 && improve_fixed_carriages(problem, movable, c); ++again)
+    search_poses(problem, bounds, options, {}, c);
+  return c;
+}
+
+}  // namespace
+
+InitialConfiguration optimize_initial_configuration(const InitialConfigurationProblem& problem,
+                                                    const FtmOptions& options, const FtmProgress& progress, int starts,
+                                                    const std::vector<VectorXd>& extra_starts) {
   if (starts < 1) throw ArgusError("initial configuration: starts must be >= 1");
   if (const std::string why = problem.violation(); !why.empty()) throw ArgusError("initial configuration: " + why);
   const Scenario& s = *problem.scenario;
-  ConstrainedProblem p;
-  p.objective = [&](const VectorXd& x) { return -configuration_visibility(problem, x); };  // FTM minimises
-  p.lower = lower_bounds(s);
-  p.upper = upper_bounds(s);
+  ConstrainedProblem bounds;
+  bounds.lower = lower_bounds(s);
+  bounds.upper = upper_bounds(s);
   const VectorXd x0 = initial_vector(s, s.system(problem.system));
-  if (infeasibility(p, x0) > 0.0) throw ArgusError("initial configuration: the start lies outside the rails' or stages' limits");
-  const VectorXd mirror = p.lower + p.upper - x0;
+  if (infeasibility(bounds, x0) > 0.0)
+    throw ArgusError("initial configuration: the start lies outside the rails' or stages' limits");
+  const VectorXd mirror = bounds.lower + bounds.upper - x0;
   std::vector<VectorXd> points;
   for (int k = 0; k < starts; ++k) {
     const double w = starts == 1 ? 0.0 : static_cast<double>(k) / (starts - 1);  // 0: given, 1: mirror
@@ -116,27 +209,28 @@ FtmResult optimize_initial_configuration(const InitialConfigurationProblem& prob
     if (x.size() != x0.size())
       throw ArgusError("initial configuration: start " + std::to_string(e + 1) + " has " + std::to_string(x.size()) +
                        " parameters, the problem " + std::to_string(x0.size()));
-    if (infeasibility(p, x) > 0.0)
+    if (infeasibility(bounds, x) > 0.0)
       throw ArgusError("initial configuration: start " + std::to_string(e + 1) + " lies outside the rails' or stages' limits");
     points.push_back(x);
   }
-  std::vector<std::future<FtmResult>> searches;
+  std::vector<std::future<Candidate>> searches;
   for (size_t k = 0; k < points.size(); ++k) {
-    searches.push_back(std::async(std::launch::async, [&p, &options, start = points[k], report = k == 0 ? progress : FtmProgress{}] {
-      return minimize_flexible_tolerance(p, start, options, report);
-    }));
+    searches.push_back(
+        std::async(std::launch::async, [&, start = points[k], report = k == 0 ? progress : FtmProgress{}] {
+          return search_from(problem, bounds, options, report, start);
+        }));
   }
-  FtmResult best;
+  Candidate best;
   int evaluations = 0;
   for (size_t k = 0; k < searches.size(); ++k) {
-    FtmResult r = searches[k].get();
-    evaluations += r.evaluations;
-    if (k == 0 || r.value < best.value) best = std::move(r);
+    Candidate c = searches[k].get();
+    evaluations += c.evaluations;
+    if (k == 0 || c.v_c > best.v_c) best = std::move(c);
   }
-  best.value = -best.value;
-  best.evaluations = evaluations;
-  best.message += " (best of " + std::to_string(points.size()) + " starts)";
-  return best;
+  InitialConfiguration found = std::move(best.configuration);
+  found.search.evaluations = evaluations;
+  found.search.message += " (best of " + std::to_string(points.size()) + " starts)";
+  return found;
 }
 
 namespace {
@@ -154,8 +248,8 @@ std::string moved_path(const std::string& file, const Scenario& scenario, const 
 }  // namespace
 
 std::string scenario_with_initial(const Scenario& scenario, const std::string& system, const VectorXd& x,
-                                  const std::filesystem::path& destination) {
-  const Scenario s = configured(scenario, system, x);
+                                  const std::set<std::string>& fixed, const std::filesystem::path& destination) {
+  const Scenario s = configured(scenario, system, x, fixed);
   YAML::Node root = YAML::Load(scenario.text);
   for (auto spec : root["systems"])
     if (spec["policy"]) spec["policy"] = moved_path(spec["policy"].as<std::string>(), scenario, destination);
@@ -169,6 +263,13 @@ std::string scenario_with_initial(const Scenario& scenario, const std::string& s
       initial[id] = pose;
     }
     spec["initial"] = initial;
+    spec.remove("fixed_carriages");
+    if (fixed.empty()) continue;
+    YAML::Node ids(YAML::NodeType::Sequence);
+    ids.SetStyle(YAML::EmitterStyle::Flow);
+    for (const SensorSpec& sensor : s.sensors)
+      if (fixed.count(sensor.sensor.id) > 0) ids.push_back(sensor.sensor.id);
+    spec["fixed_carriages"] = ids;
   }
   YAML::Emitter out;
   out.SetDoublePrecision(10);

@@ -100,6 +100,16 @@ void read_initial_poses(const Section& f, const Scenario& s, SystemSpec& system)
   }
 }
 
+void read_fixed_carriages(const Section& f, const Scenario& s, SystemSpec& system) {
+  const auto fixed = f.optional("fixed_carriages");
+  if (!fixed) return;
+  for (const YamlField& item : fixed->items()) {
+    const std::string id = item.text();
+    if (!sensor_with_id(s, id)) item.fail("unknown sensor id '" + id + "'");
+    if (!system.fixed_carriages.insert(id).second) item.fail("duplicate sensor id '" + id + "'");
+  }
+}
+
 SystemSpec read_system(const YamlField& field, const Scenario& s) {
   const Section f(field, "systems[]");
   SystemSpec system;
@@ -116,6 +126,7 @@ SystemSpec read_system(const YamlField& field, const Scenario& s) {
   system.multi_agent.horizon_weights = s.horizon_weights;
   if (auto d = f.optional("dynamics")) system.dynamics = read_dynamics(*d, "systems[].dynamics");
   read_initial_poses(f, s, system);
+  read_fixed_carriages(f, s, system);
   return system;
 }
 

@@ -204,6 +204,7 @@ SensorCell make_cell(const Scenario& scenario, const SystemSpec& system) {
     cell.sensors.push_back(spec.sensor);
     Dynamics d = system.dynamics.value_or(spec.dynamics);
     if (system.dispatcher == DispatcherKind::kNonDispatching) d = {0.0, kInf, 0.0};  // static by definition
+    if (system.fixed_carriages.count(spec.sensor.id) > 0) d.max_speed = 0.0;
     cell.dynamics.push_back(d);
   }
   return cell;

@@ -340,6 +340,10 @@ std::vector<SchemaSection> build_schema() {
                    opens("dynamics", false, "systems[].dynamics", "dynamics that replace every sensor's own"),
                    key("initial", false,
                        "poses per sensor id that replace the sensors' own (`S1: {position: 0.3, alpha: pi/2}`)"),
+                   key("fixed_carriages", false,
+                       "sensor ids whose carriage stays at its initial position while its pan stage is dispatched "
+                       "(`[S1]`; `argus-optimize --choose-fixed-carriages` chooses them; docs/models.md, \"Fixed "
+                       "carriages\"); default none"),
                    opens("multi_agent", false, "systems[].multi_agent",
                          "bakhtari2008's multi-agent dispatching: sensor agents, referee and judge (dispatcher: "
                          "multi-agent only)"),

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct InitialConfigurationProblem {
   std::string system;
   std::vector<WeightedTrajectory> trajectories;  // empty: the scenario's own, probability 1
   std::uint64_t seed = 1;
+  // Also choose which carriages stay where they start (SystemSpec::fixed_carriages): before and
+  // after each FTM search, one carriage at a time is fixed or freed while v_c improves, and the
+  // search runs again from a changed choice (docs/models.md, "Fixed carriages"). false: the
+  // system's own choice is kept, as naish2001b searched.
+  bool choose_fixed_carriages = false;
 
   // Empty when valid; otherwise what is wrong (unknown system, probabilities not summing to 1).
   std::string violation() const;
@@ -37,8 +43,17 @@ Eigen::VectorXd lower_bounds(const Scenario& scenario);
 Eigen::VectorXd upper_bounds(const Scenario& scenario);
 
 // sum_j P_j (v_c)_j of the system started from `x` (positions and angles clamped to their
-// limits: the search may step a tolerance outside them).
+// limits: the search may step a tolerance outside them), with the system's own fixed carriages
+// or with `fixed`.
 double configuration_visibility(const InitialConfigurationProblem& problem, const Eigen::VectorXd& x);
+double configuration_visibility(const InitialConfigurationProblem& problem, const Eigen::VectorXd& x,
+                                const std::set<std::string>& fixed);
+
+// What a search found: the poses (search.x, v_c in search.value) and the carriages fixed.
+struct InitialConfiguration {
+  FtmResult search;
+  std::set<std::string> fixed_carriages;
+};
 
 // Runs `starts` FTM searches side by side, one per thread (so both cores evaluate
 // simulations), and keeps the best: from the system's given configuration, from its mirror
@@ -46,10 +61,12 @@ double configuration_visibility(const InitialConfigurationProblem& problem, cons
 // each of `extra_starts` (configurations found before, say for another trajectory). FTM finds
 // a local optimum; several starts find better ones. Deterministic: the winner is the best
 // value, ties to the earlier start. `progress` sees the first search only. Throws ArgusError
-// for a start outside the limits or of the wrong size.
-FtmResult optimize_initial_configuration(const InitialConfigurationProblem& problem, const FtmOptions& options,
-                                         const FtmProgress& progress = {}, int starts = 2,
-                                         const std::vector<Eigen::VectorXd>& extra_starts = {});
+// for a start outside the limits or of the wrong size. `options.max_evaluations` bounds each
+// FTM search; choosing fixed carriages adds up to two more per start and n simulations per toggle.
+InitialConfiguration optimize_initial_configuration(const InitialConfigurationProblem& problem,
+                                                    const FtmOptions& options, const FtmProgress& progress = {},
+                                                    int starts = 2,
+                                                    const std::vector<Eigen::VectorXd>& extra_starts = {});
 
 // "FILE:PROBABILITY" (argus-optimize --trajectory): the trajectory of scenario FILE, observed
 // with that probability. Throws ScenarioError naming the flag and what is wrong.
@@ -59,12 +76,13 @@ WeightedTrajectory weighted_trajectory(const std::string& spec);
 // scenario FILE as a start for `scenario`'s search; FILE must have the same sensors, in order.
 Eigen::VectorXd start_from(const std::string& spec, const Scenario& scenario, const std::string& system);
 
-// The scenario's YAML with `system`'s initial poses set to `x`, ready for argus-sim and
-// argus-launch (comments are not kept).
+// The scenario's YAML with `system`'s initial poses set to `x` and its fixed carriages to
+// `fixed` (the key left out when none), ready for argus-sim and argus-launch (comments are not
+// kept).
 // `destination` is where the text will be written: relative policy paths (systems[].policy,
 // relative to the scenario's own directory) are rewritten relative to it, so that the written
 // scenario finds its policies wherever it is written.
 std::string scenario_with_initial(const Scenario& scenario, const std::string& system, const Eigen::VectorXd& x,
-                                  const std::filesystem::path& destination);
+                                  const std::set<std::string>& fixed, const std::filesystem::path& destination);
 
 }  // namespace argus

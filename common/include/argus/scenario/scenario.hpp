@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,11 @@ struct SystemSpec {
   DispatcherKind dispatcher = DispatcherKind::kHeuristic;
   std::optional<Dynamics> dynamics;                  // for every sensor; else each sensor's own
   std::map<std::string, RailState> initial;          // per sensor id; else the sensor's own
+  // Sensor ids whose carriage stays where it starts (`fixed_carriages:`): the pan stage is still
+  // dispatched. An off-line choice (argus-optimize --choose-fixed-carriages): a greedy positioning
+  // can spend a slow carriage's travel on the next instant and miss a later one (docs/models.md,
+  // "Fixed carriages").
+  std::set<std::string> fixed_carriages;
   MultiAgentOptions multi_agent;  // for dispatcher: multi-agent
   Positioning positioning = Positioning::kHeuristic;  // `positioning: rl` (dispatcher: heuristic only)
   std::string policy;  // the learned policy's file (`policy:`, relative to the scenario's directory)
