@@ -46,12 +46,15 @@ for variant in "${!fusion_variants[@]}"; do
 done
 # Aiming at the object (issue 16): the same runs with the tracker and replanning rule of the
 # earlier scenarios (CV, q = 0.02, naish2001a's replanning test), with the expected-visibility
-# objective, and with the sensors re-aimed at every newer forecast; sed edits of copies (every
-# key edited exists in the shipped files).
+# objective, with the sensors re-aimed at every newer forecast, and with the sensors' fix fed
+# back to the tracker (alone and with every-prediction); sed edits of copies (every key edited
+# exists in the shipped files).
 declare -A aim_variants=(
   [earlier-tracker]='s/^  model: .*/  model: constant-velocity/; s/^  process_noise: .*/  process_noise: 0.02/; s/^tracker:/tracker:\n  replan_rule: new-outside-planned/'
   [expected-objective]='s/^dispatch:/dispatch:\n  objective: expected/'
   [every-prediction]='s/^tracker:/tracker:\n  replan_rule: every-prediction/'
+  [fused-feedback]='s/^tracker:/tracker:\n  feedback: fused/'
+  [every-prediction-feedback]='s/^tracker:/tracker:\n  feedback: fused\n  replan_rule: every-prediction/'
 )
 for variant in "${!aim_variants[@]}"; do
   mkdir -p "$work/$variant"
@@ -161,34 +164,55 @@ for system in fast medium slow rotate-only static; do
     | head -1 > "$work/optimized/noise-free-$system.txt"
   chain+=(--start "$work/optimized/noise-free-$system.yaml:$system")
 done
-# Then each again from every noise-free result (a faster system can take a slower one's
-# configuration: slow from rotate-only's, which the chain's order gives it no start from).
-for system in fast medium slow rotate-only static; do
+# Then passes in which every system searches again from every system's latest noise-free result
+# (a faster system can take a slower one's configuration, a slower one a faster one's), until a
+# pass changes no v_c, at most four more: FTM finds local optima, and a configuration found later
+# can lead another system's search higher. Each search starts from its own result too, so no v_c
+# falls.
+systems=(fast medium slow rotate-only static)
+for system in "${systems[@]}"; do
   cp "$work/optimized/noise-free-$system.yaml" "$work/optimized/noise-free-first-$system.yaml"
 done
-for system in fast medium slow rotate-only static; do
-  firsts=()
-  for other in fast medium slow rotate-only static; do firsts+=(--start "$work/optimized/noise-free-first-$other.yaml:$other"); done
-  "$root/build/tools/argus-optimize" --scenario "$work/scenarios/noise-free-straight.yaml" --system "$system" \
-    --out "$work/optimized/noise-free-$system.yaml" "${firsts[@]}" --log-level warn 2> /dev/null \
-    | head -1 > "$work/optimized/noise-free-$system.txt"
+for pass in 2 3 4 5; do
+  for system in "${systems[@]}"; do
+    cp "$work/optimized/noise-free-$system.yaml" "$work/optimized/noise-free-previous-$system.yaml"
+    cp "$work/optimized/noise-free-$system.txt" "$work/optimized/noise-free-previous-$system.txt"
+  done
+  for system in "${systems[@]}"; do
+    starts=()
+    for other in "${systems[@]}"; do starts+=(--start "$work/optimized/noise-free-previous-$other.yaml:$other"); done
+    "$root/build/tools/argus-optimize" --scenario "$work/scenarios/noise-free-straight.yaml" --system "$system" \
+      --out "$work/optimized/noise-free-$system.yaml" "${starts[@]}" --log-level warn 2> /dev/null \
+      | head -1 > "$work/optimized/noise-free-$system.txt"
+  done
+  changed=0
+  for system in "${systems[@]}"; do
+    [ "$(cut -d' ' -f2 "$work/optimized/noise-free-previous-$system.txt")" = "$(cut -d' ' -f2 "$work/optimized/noise-free-$system.txt")" ] \
+      || changed=1
+  done
+  echo "$pass" > "$work/optimized/noise-free-passes.txt"
+  [ "$changed" = 1 ] || break
+done
+for system in "${systems[@]}"; do
   "$root/build/tools/argus-sim" --scenario "$work/optimized/noise-free-$system.yaml" --system "$system" \
     --out "$work/optimized/noise-free-run-$system" --log-level warn > /dev/null
 done
-# Why the ordering of slow and rotate-only turns on the expected trajectory: the slow system
-# from rotate-only's noise-free configuration, instant by instant.
+# What greedy positioning does to a slow system: the slow system from rotate-only's noise-free
+# configuration, instant by instant.
 python3 "$root/tools/results/scenario_copy.py" poses "$work/optimized/noise-free-rotate-only.yaml" rotate-only:slow \
   "$work/optimized/noise-free-slow-on-rotate-only.yaml"
 "$root/build/tools/argus-sim" --scenario "$work/optimized/noise-free-slow-on-rotate-only.yaml" --system slow \
   --out "$work/optimized/noise-free-run-slow-on-rotate-only" --log-level warn > /dev/null
-# Table 1 with the fixed carriages chosen too (argus-optimize --choose-fixed-carriages), from the
-# same starts as the second pass: the systems whose carriages move (rotate-only and static have
-# none to fix, so their searches above are already this one).
+# Table 1 with the fixed carriages chosen too (argus-optimize --choose-fixed-carriages), from every
+# first-pass and final result: the systems whose carriages move (rotate-only and static have none
+# to fix, so their searches above are already this one).
 for system in fast medium slow; do
-  firsts=()
-  for other in fast medium slow rotate-only static; do firsts+=(--start "$work/optimized/noise-free-first-$other.yaml:$other"); done
+  starts=()
+  for other in "${systems[@]}"; do
+    starts+=(--start "$work/optimized/noise-free-first-$other.yaml:$other" --start "$work/optimized/noise-free-$other.yaml:$other")
+  done
   "$root/build/tools/argus-optimize" --scenario "$work/scenarios/noise-free-straight.yaml" --system "$system" \
-    --out "$work/optimized/noise-free-choose-$system.yaml" "${firsts[@]}" --choose-fixed-carriages --log-level warn \
+    --out "$work/optimized/noise-free-choose-$system.yaml" "${starts[@]}" --choose-fixed-carriages --log-level warn \
     2> /dev/null | sed -n '1,2p' > "$work/optimized/noise-free-choose-$system.txt"
   "$root/build/tools/argus-sim" --scenario "$work/optimized/noise-free-choose-$system.yaml" --system "$system" \
     --out "$work/optimized/noise-free-choose-run-$system" --log-level warn > /dev/null

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace argus {
@@ -110,6 +112,30 @@ TEST(InitialConfiguration, EveryCarriageFixedIsTheRotateOnlySystem) {
   EXPECT_DOUBLE_EQ(held.summary.mean_v_n, rotate_only.summary.mean_v_n);
 }
 
+// A fixed carriage stays where it starts at every demand instant while its pan stage turns, under
+// the heuristic and the agents alike; the free carriages still travel.
+TEST(InitialConfiguration, AFixedCarriageNeverLeavesItsStart) {
+  const Scenario s = expected_straight_from_rotate_only_optimum();
+  for (const char* name : {"slow", "slow-agents"}) {
+    SystemSpec system = s.system(name);
+    system.fixed_carriages = {"S1"};
+    const EpisodeResult run = run_episode(s, system, 1);
+    const Vec3 start = s.sensors[0].sensor.rail.point(system.initial.at("S1").u);
+    double s1_turned = 0.0, others_moved = 0.0;
+    for (const SensorRecord& r : run.sensors) {
+      if (r.sensor == 0) {
+        EXPECT_NEAR((r.position - start).norm(), 0.0, 1e-12) << name << ", demand " << r.demand;
+        s1_turned = std::max(s1_turned, std::abs(r.alpha - system.initial.at("S1").alpha));
+      } else {
+        const Vec3 own = s.sensors[r.sensor].sensor.rail.point(system.initial.at(s.sensors[r.sensor].sensor.id).u);
+        others_moved = std::max(others_moved, (r.position - own).norm());
+      }
+    }
+    EXPECT_GT(s1_turned, 0.1) << name << ": the fixed sensor's pan stage is still dispatched";
+    EXPECT_GT(others_moved, 0.05) << name << ": the free carriages travel";
+  }
+}
+
 // From rotate-only's optimum the greedy slow system, every carriage free, scores below
 // rotate-only (its min v_n comes late, after a carriage left to serve earlier instants); the
 // search over fixed carriages finds one worth fixing and ends above rotate-only, and writes it.
@@ -132,10 +158,19 @@ TEST(InitialConfiguration, ChoosingFixedCarriagesNeverEndsBelowFixingThemAll) {
       parse_scenario(scenario_with_initial(s, "slow", found.search.x, found.fixed_carriages, "w.yaml"), "w.yaml");
   EXPECT_EQ(written.system("slow").fixed_carriages, found.fixed_carriages);
   EXPECT_TRUE(written.system("medium").fixed_carriages.empty());
-  // Without the choice the search keeps the system's own (none) and stays below rotate-only here.
+  // Without the choice the search keeps the system's own (none) and stays below rotate-only here,
+  // spending fewer simulations: the one FTM search's.
   p.choose_fixed_carriages = false;
   const InitialConfiguration kept = optimize_initial_configuration(p, options, {}, 1);
   EXPECT_TRUE(kept.fixed_carriages.empty());
+  EXPECT_LT(kept.search.value, all_fixed);
+  EXPECT_LT(kept.search.evaluations, found.search.evaluations);
+  EXPECT_NE(kept.search.message.find("(best of 1 starts)"), std::string::npos);
+  // A scenario written with no fixed carriages has none, whatever it had.
+  const Scenario had = parse_scenario(scenario_with_initial(s, "slow", x, {"S2"}, "w.yaml"), "w.yaml");
+  ASSERT_EQ(had.system("slow").fixed_carriages, std::set<std::string>{"S2"});
+  const std::string text = scenario_with_initial(had, "slow", x, {}, "w.yaml");
+  EXPECT_EQ(text.find("fixed_carriages"), std::string::npos) << text;
 }
 
 }  // namespace

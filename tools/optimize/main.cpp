@@ -48,15 +48,22 @@ int main(int argc, char** argv) {
                  "FILE:PROBABILITY, repeatable: optimise over these scenarios' trajectories weighted by probability "
                  "(they must sum to 1); default: the scenario's own trajectory");
   app.add_option("--system", system, "System whose initial poses are optimised")->required();
-  app.add_option("--start", start_files,
-                 "FILE[:SYSTEM], repeatable: one more search starts from the initial poses of SYSTEM (default: --system) "
-                 "in scenario FILE (a configuration found before, say for another trajectory or a faster system); "
-                 "besides the given configuration and its mirror image");
-  app.add_option("--out", out, "Scenario file to write, with the optimised initial poses")->required();
+  app.add_option(
+      "--start", start_files,
+      "FILE[:SYSTEM], repeatable: one more search starts from the initial poses of SYSTEM (default: --system) "
+      "in scenario FILE (a configuration found before, say for another trajectory or a faster system); "
+      "besides the given configuration and its mirror image. Its fixed_carriages are not taken: the "
+      "search keeps the scenario's own, or chooses them with --choose-fixed-carriages");
+  app.add_option("--out", out,
+                 "Scenario file to write, with the optimised initial poses (and the system's fixed_carriages)")
+      ->required();
   argus::add_seed_flag(
       app, seed,
       "Seed of the simulations' observation noise (the search is deterministic for it); default: the scenario's");
-  app.add_option("--max-evaluations", options.max_evaluations, "Simulations at most")->check(CLI::PositiveNumber);
+  app.add_option("--max-evaluations", options.max_evaluations,
+                 "Simulations at most per FTM search (with --choose-fixed-carriages a start runs up to three, and the "
+                 "descents over the carriages add their own)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--initial-size", options.initial_size, "Edge of the initial polyhedron (m and rad)")->check(CLI::PositiveNumber);
   app.add_option("--tolerance", options.tolerance, "Stop when the flexible tolerance falls below this")->check(CLI::PositiveNumber);
   bool choose_fixed = false;

@@ -139,31 +139,42 @@ def prior_section(runs: Path, seeds: int):
     return out + [""]
 
 
+AIM_VARIANTS = [  # directory under the results (None: the shipped scenarios), column heading
+    ("earlier-tracker", "earlier"), (None, "ours"), ("expected-objective", "expected objective"),
+    ("every-prediction", "every prediction"), ("fused-feedback", "fix fed back"),
+    ("every-prediction-feedback", "every prediction, fix fed back")]
+
+
 def aim_section(runs: Path, seeds: int):
-    out = ["## Aiming at the object: the tracker, replanning and the expected-visibility objective (issue 16)", "",
+    out = ["## Aiming at the object: the tracker, replanning, the expected-visibility objective and the sensors' fix "
+           "(issue 16)", "",
            f"Mean v_n / mean v_n(true) over seeds 1..{seeds}. *Earlier*: the tracker and replanning of the earlier "
            "scenarios (constant velocity, q = 0.02, naish2001a's replanning test), in this run. *Ours*: the shipped "
            "scenarios (a tracker consistent on its path, replanning when either prediction rules the other out; "
            "docs/models.md \"Tracker\"). *Expected*: ours with `dispatch.objective: expected` (docs/models.md "
            "\"Aiming at the object\"). *Every prediction*: ours with `tracker.replan_rule: every-prediction`, the "
-           "sensors re-aimed at each newer forecast (docs/models.md \"Replanning\"). The ratios are v_n(true) over "
-           "the earlier one's; the issue's target is 1.5.", "",
-           "| scenario | system | earlier | ours | ratio | expected objective | every prediction | ratio "
-           "| replans per run (earlier / ours / every prediction) |",
-           "|---|---|---|---|---|---|---|---|---|"]
+           "sensors re-aimed at each newer forecast (docs/models.md \"Replanning\"). *Fix fed back*: ours with "
+           "`tracker.feedback: fused`, each demand instant's measurements fused without the tracker's prior and "
+           "taken into the track (docs/models.md \"Feeding the sensors' fix back\"), alone and with every-prediction "
+           "replanning. The ratios are v_n(true) over the earlier one's (ours, every prediction, fix fed back, "
+           "both); the issue's target is 1.5.", "",
+           "| scenario | system | " + " | ".join(label for _, label in AIM_VARIANTS) +
+           " | ratios | replans per run (earlier / ours / every prediction) |",
+           "|---|---|" + "---|" * (len(AIM_VARIANTS) + 2)]
+    ratio_labels = ["ours", "every prediction", "fix fed back", "every prediction, fix fed back"]
+    ratio_columns = [1, 3, 4, 5]
     lowest = {}
     for scenario, title in SCENARIOS:
-        tables = [load(runs / "earlier-tracker", scenario), load(runs, scenario), load(runs / "expected-objective", scenario),
-                  load(runs / "every-prediction", scenario)]
+        tables = [load(runs / variant if variant else runs, scenario) for variant, _ in AIM_VARIANTS]
         for name in ["fast", "medium", "slow", "rotate-only", "fast-agents", "slow-agents"]:
             cells = [(mean(r["mean_v_n"] for r in table[name]), mean(r["mean_v_n_true"] for r in table[name]))
                      for table in tables]
             replans = " / ".join(f"{mean(r['replans'] for r in tables[t][name]):.2f}" for t in (0, 1, 3))
-            ratios = [cells[t][1] / cells[0][1] if cells[0][1] > 0 else float("nan") for t in (1, 3)]
-            pair = [f"{v:.3f} / {t:.3f}" for v, t in cells]
-            out.append(f"| {title.split(' (')[0]} | {name} | {pair[0]} | {pair[1]} | {ratios[0]:.2f} | {pair[2]} | "
-                       f"{pair[3]} | {ratios[1]:.2f} | {replans} |")
-            lowest = {label: min(lowest.get(label, math.inf), r) for label, r in zip(("ours", "every prediction"), ratios)}
+            ratios = [cells[t][1] / cells[0][1] if cells[0][1] > 0 else float("nan") for t in ratio_columns]
+            pair = " | ".join(f"{v:.3f} / {t:.3f}" for v, t in cells)
+            out.append(f"| {title.split(' (')[0]} | {name} | {pair} | {', '.join(f'{r:.2f}' for r in ratios)} | "
+                       f"{replans} |")
+            lowest = {label: min(lowest.get(label, math.inf), r) for label, r in zip(ratio_labels, ratios)}
     out += [""] + [f"- {'holds' if r >= 1.5 else 'DOES NOT HOLD'}: v_n(true) at least 1.5 times the earlier one's for "
                    f"every dynamic system ({label}; lowest ratio {r:.2f})" for label, r in lowest.items()]
     return out + [""]
@@ -676,54 +687,76 @@ def optimized_v_c(text_file: Path):
 
 
 def chosen_configuration(opt: Path, name: str, free: float):
-    """The noise-free search that also chose fixed carriages: (v_c, fixed carriages, run directory).
-    Rotate-only and static have no carriage to fix, so their search with every carriage free is it.
-    Either search's configuration is a valid choice (fixing none is one), so the better counts."""
+    """The noise-free search that also chose fixed carriages: (v_c, fixed carriages, run directory),
+    or None when it did not run. Rotate-only and static have no carriage to fix, so their search with
+    every carriage free is it. Either search's configuration is a valid choice (fixing none is one),
+    so the better of the two counts."""
     text_file = opt / f"noise-free-choose-{name}.txt"
-    if not text_file.exists():
+    if name in ("rotate-only", "static"):
         return free, "–", opt / f"noise-free-run-{name}"
+    if not text_file.exists():
+        return None
     text = text_file.read_text()
-    fixed = re.search(r"fixed carriages: (.+)", text).group(1).strip()
-    chosen = optimized_v_c(text_file)
-    if chosen < free:
-        return free, "none", opt / f"noise-free-run-{name}"
-    return chosen, fixed, opt / f"noise-free-choose-run-{name}"
+    found = re.search(r"v_c ([0-9.]+)", text)
+    fixed = re.search(r"fixed carriages: (.+)", text)
+    run = opt / f"noise-free-choose-run-{name}"
+    if not (found and fixed and (run / name / "summary.json").exists()):
+        return None
+    if float(found.group(1)) < free:
+        return free, "none (every carriage free did better)", opt / f"noise-free-run-{name}"
+    return float(found.group(1)), fixed.group(1).strip(), run
+
+
+PAPER_ORDER = ["fast", "medium", "slow", "rotate-only", "static"]
+
+
+def ordering_holds(values):
+    """naish2001b's ordering, strictly: a tie is no ordering."""
+    return all(values[a] > values[b] for a, b in zip(PAPER_ORDER, PAPER_ORDER[1:]))
 
 
 def ordering_line(label: str, values):
-    order = [name for name, _, _ in SYSTEMS[:5]]
-    paper_order = ["fast", "medium", "slow", "rotate-only", "static"]
-    ranked = sorted(order, key=lambda n: -values[n])
-    return (f"- {'holds' if ranked == paper_order else 'DOES NOT HOLD'} ({label}): naish2001b's ordering of the five "
-            f"rows, fast > medium > slow > rotate-only > static (ours: {' > '.join(ranked)})")
+    ranked = sorted(PAPER_ORDER, key=lambda n: -values[n])
+    return (f"- {'holds' if ordering_holds(values) else 'DOES NOT HOLD'} ({label}): naish2001b's ordering of the "
+            f"five rows, fast > medium > slow > rotate-only > static (ours: {' > '.join(ranked)})")
 
 
 def table1_like_for_like(opt: Path):
     """Table 1 on the expected (noise-free) trajectory beside the noisy one, and the paper's ordering."""
+    passes_file = opt / "noise-free-passes.txt"
+    passes = passes_file.read_text().strip() if passes_file.exists() else "2"
     out = ["", "### Table 1 like for like: the expected trajectory", "",
            "naish2001b optimised and evaluated on the expected trajectory. The same chain of searches on a copy of the "
            "straight line with `overhead.noise_free: true` (the frames carry the true positions; each search also "
-           "starts from the noisy chain's results, and each then runs again from every noise-free result), beside "
-           "the noisy runs above. *Every carriage free* is naish2001b's search, over the poses alone; *fixed "
-           "carriages chosen* also chooses which carriages stay where they start (`argus-optimize "
-           "--choose-fixed-carriages`, docs/models.md, \"Fixed carriages\"), from the same starts; min v_n and the "
-           "last two columns are the latter's:", "",
+           "starts from the noisy chain's results), then passes in which every system searches again from every "
+           f"system's latest result until a pass changes no v_c ({passes} passes in all here), beside the noisy runs "
+           "above. *Every carriage free* is naish2001b's search, over the poses alone; *fixed carriages chosen* also "
+           "chooses which carriages stay where they start (`argus-optimize --choose-fixed-carriages`, "
+           "docs/models.md, \"Fixed carriages\"), from every first-pass and final result, and counts the better of "
+           "the two searches; min v_n and the last two columns are its:", "",
            "| system | v_c optimised, noisy | v_c noise-free, every carriage free | v_c noise-free, fixed carriages "
            "chosen | fixed carriages | min v_n, noise-free | naish2001b v_c | ours / naish2001b (noise-free) |",
            "|---|---|---|---|---|---|---|---|"]
-    noisy, free, chosen = {}, {}, {}
+    noisy, free, chosen, min_v_n = {}, {}, {}, {}
     for name, _, paper in SYSTEMS[:5]:
         noisy[name] = optimized_v_c(opt / f"{name}.txt")
         free[name] = optimized_v_c(opt / f"noise-free-{name}.txt")
-        chosen[name], fixed, run = chosen_configuration(opt, name, free[name])
-        summary = json.loads((run / name / "summary.json").read_text())
+        choice = chosen_configuration(opt, name, free[name])
+        if choice is None:
+            out.append(f"| {name} | {noisy[name]:.4f} | {free[name]:.4f} | not run | – | – | {paper[0]:.5f} | – |")
+            continue
+        chosen[name], fixed, run = choice
+        min_v_n[name] = json.loads((run / name / "summary.json").read_text())["min_v_n"]
         out.append(f"| {name} | {noisy[name]:.4f} | {free[name]:.4f} | {chosen[name]:.4f} | {fixed} | "
-                   f"{summary['min_v_n']:.4f} | {paper[0]:.5f} | {chosen[name] / paper[0]:.2f} |")
-    for label, values in (("noisy", noisy), ("noise-free, every carriage free", free),
-                          ("noise-free, fixed carriages chosen", chosen)):
+                   f"{min_v_n[name]:.4f} | {paper[0]:.5f} | {chosen[name] / paper[0]:.2f} |")
+    orderings = [("noisy", noisy), ("noise-free, every carriage free", free)]
+    if len(chosen) == len(PAPER_ORDER):
+        orderings.append(("noise-free, fixed carriages chosen", chosen))
+    for label, values in orderings:
         out += ["", ordering_line(label, values)]
-    if free["slow"] < free["rotate-only"]:
-        out += ["", slow_against_rotate_only(opt, noisy, free, chosen)]
+    out += ["", slow_against_rotate_only(opt, noisy, free, chosen)]
+    if len(chosen) == len(PAPER_ORDER):
+        out += ["", where_table1_differs(chosen, min_v_n)]
     return out
 
 
@@ -732,32 +765,55 @@ def demand_v_n(demands: Path):
 
 
 def slow_against_rotate_only(opt: Path, noisy, free, chosen):
-    """Why the slow system scores below rotate-only from rotate-only's own configuration, and what fixing
-    a carriage does about it."""
+    """Why the slow system scores below rotate-only from rotate-only's own configuration, and what
+    choosing fixed carriages does about it."""
     slow = demand_v_n(opt / "noise-free-run-slow-on-rotate-only" / "slow" / "demands.csv")
     still = demand_v_n(opt / "noise-free-run-rotate-only" / "rotate-only" / "demands.csv")
     ahead = sum(a > b for a, b in zip(slow, still))
     worst = min(range(len(slow)), key=lambda j: slow[j])
-    return ("Why slow falls below rotate-only on the expected trajectory when every carriage is free: the second pass "
-            "starts the slow search from rotate-only's configuration too, and from there the slow system scores less "
-            "than rotate-only. Measured from that configuration: the slow system's mean v_n is "
+    text = ("What greedy positioning does to a slow system: from rotate-only's configuration, every carriage free, "
+            "the slow system's mean v_n is "
             f"{mean(slow):.3f} against rotate-only's {mean(still):.3f}, ahead at {ahead} of {len(slow)} demand "
             f"instants, but its min v_n is {slow[worst]:.3f} (demand instant {worst}) against rotate-only's "
-            f"{min(still):.3f}, and v_c weighs the min (eq 10, w1 = 0.8). So the cause is the dispatching, not the "
-            "search: naish2001a's positioning sends each sensor to its best-achievable pose for the next demand "
-            "instant only, so a slow sensor leaves an aim that would have served the instants after for a better "
-            "pose now, and cannot come back in time; a rotate-only sensor cannot leave. A slow sensor can do "
-            "whatever a rotate-only one can, so the slow system's best configuration is never worse than "
-            "rotate-only's once the off-line search may also fix carriages: fixing every carriage *is* the "
-            "rotate-only system. The search with that choice fixes the carriages that the greedy positioning "
-            f"misuses and keeps the rest free: slow reaches {chosen['slow']:.4f} against rotate-only's "
-            f"{chosen['rotate-only']:.4f}, and Table 1's ordering holds. Looking ahead on-line instead (a "
-            "positioning that weighs the later instants of the 3-instant horizon) did not help, because the loss "
-            "comes from instants beyond the horizon (docs/models.md, \"Fixed carriages\"). With exact predictions "
-            "aiming alone is worth most of the visibility, which is why rotate-only gains most from the expected "
-            f"trajectory ({noisy['rotate-only']:.2f} to {free['rotate-only']:.2f} in v_c here). Our rotate-only "
-            f"and slow rows are {chosen['rotate-only'] / 0.55119:.2f} and {chosen['slow'] / 0.65450:.2f} times "
-            "naish2001b's; why its searches stopped lower we cannot tell without its configurations.")
+            f"{min(still):.3f}, and v_c weighs the min (eq 10, w1 = 0.8). naish2001a's positioning sends each sensor "
+            "to its best-achievable pose for the next demand instant only, so a slow sensor leaves an aim that would "
+            "have served the instants after for a better pose now, and cannot come back in time; a rotate-only "
+            "sensor cannot leave. A positioning that weighs the later instants of the 3-instant horizon did not "
+            "help, because the loss comes from instants beyond the horizon (docs/models.md, \"Fixed carriages\"). "
+            "A slow sensor can do whatever a rotate-only one can, and fixing every carriage of the slow system is "
+            "the rotate-only system (the same pan speed), so the search that also chooses fixed carriages starts "
+            "each start from the better of the two: from any configuration it ends at least at rotate-only's v_c "
+            "there. Whether slow ranks above rotate-only in the table turns on the configurations the searches "
+            "find.")
+    if "slow" in chosen:
+        verdict = "above" if chosen["slow"] > chosen["rotate-only"] else "not above"
+        text += (f" Every carriage free, slow ends at {free['slow']:.4f}; with the choice, at {chosen['slow']:.4f}, "
+                 f"{verdict} rotate-only's {chosen['rotate-only']:.4f}.")
+    return (text + " With exact predictions aiming alone is worth most of the visibility, which is why rotate-only "
+            f"gains most from the expected trajectory ({noisy['rotate-only']:.2f} to {free['rotate-only']:.2f} in "
+            "v_c here).")
+
+
+def where_table1_differs(chosen, min_v_n):
+    """Where the rows' numbers differ from naish2001b's, and what we can say about why."""
+    paper = {name: values for name, _, values in SYSTEMS[:5]}
+    ratio = {name: chosen[name] / paper[name][0] for name in PAPER_ORDER}
+    parts = [f"{name} {ratio[name]:.2f}" for name in PAPER_ORDER]
+    text = f"Where the numbers differ from Table 1 (noise-free v_c, ours / naish2001b): {', '.join(parts)}."
+    if min_v_n["medium"] < paper["medium"][1]:
+        text += (f" Medium's min v_n is {min_v_n['medium']:.4f} against naish2001b's {paper['medium'][1]:.5f}: "
+                 "the configuration found leaves its worst instant below the best possible.")
+    above = [name for name in PAPER_ORDER if ratio[name] > 1.005]
+    if above:
+        text += (f" Above naish2001b's: {', '.join(above)}; why its searches ended lower we cannot tell without its "
+                 "configurations.")
+    if ratio["static"] < 0.995:
+        text += (" With nothing moving, static's v_c is the geometry of one set of lines of sight against the whole "
+                 f"path: the configuration found sees its worst instant at {min_v_n['static']:.4f} against "
+                 f"naish2001b's {paper['static'][1]:.5f}, in our rails, field of view and sensor model (docs/models.md, "
+                 "\"Geometry of the shipped naish2001a/naish2001b scenarios\").")
+    return (text + " naish2001b gives neither its rails' geometry nor its configurations, so the rows below fast "
+            "compare in their order, not digit by digit.")
 
 
 def positions_of(scenario: Path, system: str):

@@ -56,6 +56,30 @@ Estimate information_fusion(std::span<const Measurement> measurements, int dimen
   return e;
 }
 
+std::optional<PointPrediction> measured_fix(std::span<const Measurement> measurements, int dimension, double time) {
+  Covariance information = Covariance::Zero(dimension, dimension);
+  VecN weighted = VecN::Zero(dimension);
+  bool any = false;
+  for (const Measurement& m : measurements) {
+    if (m.nothing_in_view) continue;
+    const Eigen::LLT<Covariance> llt(m.covariance);
+    if (llt.info() != Eigen::Success) continue;  // the fusion agent refuses these; never trusted here
+    const Covariance r_inv = llt.solve(Covariance::Identity(dimension, dimension));
+    information += r_inv;
+    weighted += r_inv * m.position.head(dimension);
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  const Eigen::LLT<Covariance> llt(information);
+  if (llt.info() != Eigen::Success) return std::nullopt;
+  PointPrediction fix;
+  fix.covariance = llt.solve(Covariance::Identity(dimension, dimension));
+  fix.mean = fix.covariance * weighted;
+  fix.time = time;
+  if (!fix.mean.allFinite() || !fix.covariance.allFinite()) return std::nullopt;
+  return fix;
+}
+
 Estimate optimal_region_fusion(std::span<const Measurement> measurements, int dimension, double interval_sigmas) {
   require_some(measurements, "optimal-region");
   if (!(interval_sigmas > 0.0) || !std::isfinite(interval_sigmas))

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <optional>
 
 namespace argus {
 
@@ -114,21 +115,33 @@ std::vector<std::string> movable_carriages(const Scenario& s, const std::string&
   return ids;
 }
 
-// A configuration and its v_c, with the simulations spent to find it.
+// A configuration and its v_c (also in configuration.search.value), with the simulations spent
+// to find it.
 struct Candidate {
   InitialConfiguration configuration;
   double v_c = 0.0;
   int evaluations = 0;
+  bool valued = false;  // v_c is the simulated value of configuration's poses and carriages
 };
 
+// Makes `fixed` `c`'s choice when it raises v_c at `c`'s poses; one simulation.
+bool try_fixed_carriages(const InitialConfigurationProblem& problem, std::set<std::string> fixed, Candidate& c) {
+  const double value = configuration_visibility(problem, c.configuration.search.x, fixed);
+  ++c.evaluations;
+  if (value <= c.v_c) return false;
+  c.configuration.fixed_carriages = std::move(fixed);
+  c.configuration.search.value = c.v_c = value;
+  return true;
+}
+
 // Best-improvement descent over the fixed carriages at `c`'s poses: each pass tries fixing or
-// freeing every movable carriage and keeps the best change that raises v_c; at most one pass
-// per carriage. Returns whether the choice changed.
+// freeing every movable carriage (one simulation each) and keeps the best change that raises
+// v_c; at most one pass per carriage. Returns whether the choice changed.
 bool improve_fixed_carriages(const InitialConfigurationProblem& problem, const std::vector<std::string>& movable,
                              Candidate& c) {
   bool changed = false;
   for (size_t pass = 0; pass < movable.size(); ++pass) {
-    std::set<std::string> best_fixed;
+    std::optional<std::set<std::string>> best_fixed;
     double best_value = c.v_c;
     for (const std::string& id : movable) {
       std::set<std::string> fixed = c.configuration.fixed_carriages;
@@ -140,15 +153,16 @@ bool improve_fixed_carriages(const InitialConfigurationProblem& problem, const s
         best_fixed = std::move(fixed);
       }
     }
-    if (best_value <= c.v_c) break;
-    c.configuration.fixed_carriages = std::move(best_fixed);
+    if (!best_fixed) break;
+    c.configuration.fixed_carriages = std::move(*best_fixed);
     c.configuration.search.value = c.v_c = best_value;
     changed = true;
   }
   return changed;
 }
 
-// One FTM search of the poses from `c`'s, with `c`'s fixed carriages; keeps the better of the two.
+// One FTM search of the poses from `c`'s, with `c`'s fixed carriages. `c` keeps the better poses
+// of the two and the search's account (status, iterations, message).
 void search_poses(const InitialConfigurationProblem& problem, const ConstrainedProblem& bounds,
                   const FtmOptions& options, const FtmProgress& progress, Candidate& c) {
   ConstrainedProblem p = bounds;
@@ -156,15 +170,23 @@ void search_poses(const InitialConfigurationProblem& problem, const ConstrainedP
   p.objective = [&problem, fixed](const VectorXd& x) { return -configuration_visibility(problem, x, fixed); };
   FtmResult r = minimize_flexible_tolerance(p, c.configuration.search.x, options, progress);
   c.evaluations += r.evaluations;
-  if (-r.value > c.v_c || c.configuration.search.message.empty()) {
+  if (c.valued && -r.value <= c.v_c) {
+    r.x = c.configuration.search.x;
+  } else {
     c.v_c = -r.value;
-    r.value = c.v_c;
-    c.configuration.search = std::move(r);
   }
+  r.value = c.v_c;
+  c.configuration.search = std::move(r);
+  c.valued = true;
 }
 
+// FTM runs again after a descent changed the choice of fixed carriages at most this often.
+constexpr int kSearchesAfterAChange = 2;
+
 // The search from one start: FTM over the poses, and, when the problem chooses fixed carriages,
-// a descent over them before and after, with FTM again from a changed choice (twice at most).
+// a descent over them before and after each FTM search, with FTM again from a changed choice.
+// The descent starts from the better of the system's own choice and every movable carriage
+// fixed, so that a start is never left below the system with rails that do not move.
 Candidate search_from(const InitialConfigurationProblem& problem, const ConstrainedProblem& bounds,
                       const FtmOptions& options, const FtmProgress& progress, const VectorXd& start) {
   Candidate c;
@@ -175,11 +197,14 @@ Candidate search_from(const InitialConfigurationProblem& problem, const Constrai
     return c;
   }
   const std::vector<std::string> movable = movable_carriages(*problem.scenario, problem.system);
-  c.v_c = configuration_visibility(problem, start, c.configuration.fixed_carriages);
+  c.configuration.search.value = c.v_c = configuration_visibility(problem, start, c.configuration.fixed_carriages);
   c.evaluations = 1;
+  c.valued = true;
+  try_fixed_carriages(problem, {movable.begin(), movable.end()}, c);
   improve_fixed_carriages(problem, movable, c);
   search_poses(problem, bounds, options, progress, c);
-  for (int again = 0; again < 2 && improve_fixed_carriages(problem, movable, c); ++again)
+  // The descent runs after every FTM search, the last one included.
+  for (int again = 0; improve_fixed_carriages(problem, movable, c) && again < kSearchesAfterAChange; ++again)
     search_poses(problem, bounds, options, {}, c);
   return c;
 }

@@ -102,6 +102,7 @@ FusedMessage FusionRole::fuse(int demand, const std::string& missing_reason) {
     out.estimates.push_back(optimal_region_fusion(measurements, scenario_.dimension, scenario_.fusion.interval_sigmas));
     for (Estimate& e : out.estimates)
       keep_in_workspace(e, scenario_.workspace_min, scenario_.workspace_max, scenario_.dimension);
+    if (scenario_.fused_feedback) out.fix = measured_fix(measurements, scenario_.dimension, measurements.front().time);
   }
   open_.erase(it);
   fused_up_to_ = std::max(fused_up_to_, demand);

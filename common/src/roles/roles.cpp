@@ -7,8 +7,14 @@
 #include "argus/dispatch/learned_dispatcher.hpp"
 #include "argus/dispatch/normalized_visibility.hpp"
 
+#include "argus/tracker/chi_square.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace argus {
 
@@ -99,6 +105,8 @@ std::optional<TickMessage> WorldRole::tick_without_waiting() {
     unsent_observation_.reset();
     tick.window_start = step->window;
     tick.states = sim_.states();
+    tick.fix = unsent_fix_;
+    unsent_fix_.reset();
     return tick;
   }
 }
@@ -146,7 +154,11 @@ std::optional<ReadingsMessage> WorldRole::take_readings() {
   return next;
 }
 
-void WorldRole::on_fused(const FusedMessage& fused) { record_.fused(fused); }
+void WorldRole::on_fused(const FusedMessage& fused) {
+  record_.fused(fused);
+  // The tracker takes the newest fix; an older one that comes later adds nothing it can use.
+  if (fused.fix && (!unsent_fix_ || fused.fix->time > unsent_fix_->time)) unsent_fix_ = fused.fix;
+}
 
 EpisodeResult WorldRole::result() const { return record_.result(); }
 
@@ -158,9 +170,58 @@ void TrackerRole::observe(double time, const Vec3& position) {
   const VecN z = head(position, scenario_.dimension);
   track_ = track_ ? tracker_.update(tracker_.predict(*track_, time), z) : tracker_.initialize(z, time);
   last_observed_ = time;
+  if (!scenario_.fused_feedback) return;  // nothing is ever filtered again
+  kept_.push_back({time, z, std::nullopt, *track_});
+  if (kept_.size() > kKeptUpdates) kept_.pop_front();
+}
+
+MixtureTrack TrackerRole::updated(const MixtureTrack& before, const Update& u) const {
+  const MixtureTrack ahead = tracker_.predict(before, u.time);
+  return u.covariance ? tracker_.update(ahead, u.position, *u.covariance) : tracker_.update(ahead, u.position);
+}
+
+std::optional<std::string> TrackerRole::fix_refusal(const PointPrediction& fix, const MixtureTrack& before) const {
+  const int d = scenario_.dimension;
+  const Eigen::SelfAdjointEigenSolver<Covariance> eigen(fix.covariance);
+  const double camera = scenario_.tracker.measurement_sigma * scenario_.tracker.measurement_sigma;
+  if (eigen.eigenvalues().maxCoeff() >= camera)
+    return "no more accurate than the overhead camera on every axis (largest sigma " +
+           std::to_string(1e3 * std::sqrt(eigen.eigenvalues().maxCoeff())) + " mm)";
+  const PointPrediction predicted = tracker_.predict_point(before, fix.time);
+  const double distance = nees(fix.mean, predicted.mean, predicted.covariance + fix.covariance);
+  if (distance > chi_square_quantile(0.999, d))
+    return "inconsistent with the track (NEES " + std::to_string(distance) + ")";
+  return std::nullopt;
+}
+
+std::optional<std::string> TrackerRole::take_fix(const PointPrediction& fix) {
+  const int d = scenario_.dimension;
+  if (!scenario_.fused_feedback) return "the scenario's tracker takes no feedback";
+  if (!track_) return "no track yet";
+  if (fix.mean.size() != d || fix.covariance.rows() != d || fix.covariance.cols() != d || !fix.mean.allFinite() ||
+      !fix.covariance.allFinite() || !std::isfinite(fix.time))
+    return "not a finite " + std::to_string(d) + "-dimensional distribution";
+  if (Eigen::LLT<Covariance>(fix.covariance).info() != Eigen::Success ||
+      !fix.covariance.isApprox(fix.covariance.transpose()))
+    return "its covariance is not symmetric positive definite";
+  // The fix goes after every update up to its time; the later ones are filtered again.
+  const auto later =
+      std::upper_bound(kept_.begin(), kept_.end(), fix.time, [](double t, const Update& u) { return t < u.time; });
+  if (later == kept_.begin()) return "older than the updates the tracker keeps";
+  const MixtureTrack& before = std::prev(later)->after;
+  if (auto why = fix_refusal(fix, before)) return why;
+  Update u{fix.time, fix.mean, fix.covariance, {}};
+  u.after = updated(before, u);
+  auto at = kept_.insert(later, std::move(u));
+  for (auto next = std::next(at); next != kept_.end(); at = next++) next->after = updated(at->after, *next);
+  if (kept_.size() > kKeptUpdates) kept_.pop_front();
+  track_ = kept_.back().after;
+  return std::nullopt;
 }
 
 ForecastMessage TrackerRole::on_tick(const TickMessage& tick) {
+  last_fix_refusal_.reset();
+  if (tick.fix) last_fix_refusal_ = take_fix(*tick.fix);
   if (tick.observation) observe(tick.time, *tick.observation);
   if (!track_)
     throw ArgusError("tracker: round " + std::to_string(tick.round) + " asks for a forecast before any observation");

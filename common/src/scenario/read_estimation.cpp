@@ -42,6 +42,8 @@ void read_tracker(const Section& root, Scenario& s) {
                                                                 {"every-prediction", ReplanRule::kEveryPrediction}}))
     s.dispatch.replan_rule = *rule;
   if (auto v = t.optional_number("replan_confidence")) s.dispatch.replan_confidence = *v;
+  if (auto feedback = t.optional_choice<bool>("feedback", {{"none", false}, {"fused", true}}))
+    s.fused_feedback = *feedback;
 }
 
 void read_fusion(const Section& root, Scenario& s) {

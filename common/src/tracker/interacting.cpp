@@ -18,10 +18,9 @@ TrackerOptions single_mode(TrackerOptions options, double q) {
 
 // log N(nu; 0, S) of the position innovation of `state` (H selects the position block) up
 // to the constant every mode shares.
-double innovation_log_likelihood(const TrackState& state, const VecN& observed_position, double measurement_sigma) {
+double innovation_log_likelihood(const TrackState& state, const VecN& observed_position, const Covariance& r) {
   const int d = static_cast<int>(observed_position.size());
-  const Covariance s = state.covariance.topLeftCorner(d, d) +
-                       measurement_sigma * measurement_sigma * Covariance::Identity(d, d);
+  const Covariance s = state.covariance.topLeftCorner(d, d) + r;
   const Eigen::LLT<Covariance> llt(s);
   const VecN innovation = observed_position - state.mean.head(d);
   const VecN whitened = llt.matrixL().solve(innovation);
@@ -94,12 +93,26 @@ MixtureTrack InteractingTracker::predict(const MixtureTrack& track, double time)
 }
 
 MixtureTrack InteractingTracker::update(const MixtureTrack& track, const VecN& observed_position) const {
+  const int d = static_cast<int>(observed_position.size());
+  const double r = options_.measurement_sigma * options_.measurement_sigma;
+  // Each mode's own overhead-camera update, so that frames filter exactly as they always have.
+  return reweighed(track, observed_position, r * Covariance::Identity(d, d),
+                   [&](const KalmanTracker& f, const TrackState& s) { return f.update(s, observed_position); });
+}
+
+MixtureTrack InteractingTracker::update(const MixtureTrack& track, const VecN& observed_position,
+                                        const Covariance& r) const {
+  return reweighed(track, observed_position, r,
+                   [&](const KalmanTracker& f, const TrackState& s) { return f.update(s, observed_position, r); });
+}
+
+MixtureTrack InteractingTracker::reweighed(const MixtureTrack& track, const VecN& observed_position,
+                                           const Covariance& r, const ModeUpdate& update_mode) const {
   MixtureTrack out = track;
   std::vector<double> log_weight(filters_.size());
   for (size_t j = 0; j < filters_.size(); ++j) {
-    log_weight[j] = std::log(track.probability[j]) +
-                    innovation_log_likelihood(track.modes[j], observed_position, options_.measurement_sigma);
-    out.modes[j] = filters_[j].update(track.modes[j], observed_position);
+    log_weight[j] = std::log(track.probability[j]) + innovation_log_likelihood(track.modes[j], observed_position, r);
+    out.modes[j] = update_mode(filters_[j], track.modes[j]);
   }
   if (filters_.size() == 1) return out;
   // Normalised in the log domain: an innovation of many sigmas underflows exp() otherwise.

@@ -92,15 +92,19 @@ TrackState KalmanTracker::predict(const TrackState& state, double time) const {
   return next;
 }
 
-TrackState KalmanTracker::update(const TrackState& state, const VecN& observed_position) const {
-  const int d = options_.dimension;
-  const int n = state_size();
-  const double r = options_.measurement_sigma * options_.measurement_sigma;
+namespace {
+
+using Gain = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 9, 3>;
+
+// The Kalman update of the position block: `noise` is the measurement's covariance R as it
+// enters the innovation covariance (P_pos + R), and `noise_term(K)` is K R K^T. Both are given
+// rather than R alone so that the overhead camera's update, R = r I, keeps its scalar products
+// and filters bit for bit as it always has (the product with the matrix r I rounds differently).
+template <typename NoiseTerm>
+TrackState updated(const TrackState& state, const VecN& observed_position, int d, int n,
+                   const Covariance& innovation_cov, const NoiseTerm& noise_term) {
   // H selects the position block, so H P H^T and P H^T are blocks of P.
-  const Covariance innovation_cov =
-      state.covariance.topLeftCorner(d, d) + r * Covariance::Identity(d, d);
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 9, 3> gain =
-      state.covariance.leftCols(d) * innovation_cov.inverse();
+  const Gain gain = state.covariance.leftCols(d) * innovation_cov.inverse();
   const VecN innovation = observed_position - state.mean.head(d);
   TrackState next;
   next.time = state.time;
@@ -108,8 +112,25 @@ TrackState KalmanTracker::update(const TrackState& state, const VecN& observed_p
   // Joseph form keeps the covariance symmetric positive definite.
   StateCovariance i_kh = StateCovariance::Identity(n, n);
   i_kh.leftCols(d) -= gain;
-  next.covariance = i_kh * state.covariance * i_kh.transpose() + r * gain * gain.transpose();
+  next.covariance = i_kh * state.covariance * i_kh.transpose() + noise_term(gain);
   return next;
+}
+
+}  // namespace
+
+TrackState KalmanTracker::update(const TrackState& state, const VecN& observed_position) const {
+  const int d = options_.dimension;
+  const double r = options_.measurement_sigma * options_.measurement_sigma;
+  const Covariance innovation_cov = state.covariance.topLeftCorner(d, d) + r * Covariance::Identity(d, d);
+  return updated(state, observed_position, d, state_size(), innovation_cov,
+                 [r](const Gain& k) -> StateCovariance { return r * k * k.transpose(); });
+}
+
+TrackState KalmanTracker::update(const TrackState& state, const VecN& observed_position, const Covariance& r) const {
+  const int d = options_.dimension;
+  const Covariance innovation_cov = state.covariance.topLeftCorner(d, d) + r;
+  return updated(state, observed_position, d, state_size(), innovation_cov,
+                 [&r](const Gain& k) -> StateCovariance { return k * r * k.transpose(); });
 }
 
 PointPrediction KalmanTracker::predict_point(const TrackState& state, double time) const {

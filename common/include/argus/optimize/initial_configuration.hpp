@@ -27,10 +27,11 @@ struct InitialConfigurationProblem {
   std::string system;
   std::vector<WeightedTrajectory> trajectories;  // empty: the scenario's own, probability 1
   std::uint64_t seed = 1;
-  // Also choose which carriages stay where they start (SystemSpec::fixed_carriages): before and
-  // after each FTM search, one carriage at a time is fixed or freed while v_c improves, and the
-  // search runs again from a changed choice (docs/models.md, "Fixed carriages"). false: the
-  // system's own choice is kept, as naish2001b searched.
+  // Also choose which carriages stay where they start (SystemSpec::fixed_carriages): from the
+  // better of the system's own choice and every movable carriage fixed, one carriage at a time
+  // is fixed or freed while v_c improves, before and after each FTM search, and FTM runs again
+  // from a changed choice (docs/models.md, "Fixed carriages"). false: the system's own choice
+  // is kept, as naish2001b searched.
   bool choose_fixed_carriages = false;
 
   // Empty when valid; otherwise what is wrong (unknown system, probabilities not summing to 1).
@@ -60,9 +61,10 @@ struct InitialConfiguration {
 // image (u -> L - u, alpha -> lo + hi - alpha), and from points between them, and one more from
 // each of `extra_starts` (configurations found before, say for another trajectory). FTM finds
 // a local optimum; several starts find better ones. Deterministic: the winner is the best
-// value, ties to the earlier start. `progress` sees the first search only. Throws ArgusError
-// for a start outside the limits or of the wrong size. `options.max_evaluations` bounds each
-// FTM search; choosing fixed carriages adds up to two more per start and n simulations per toggle.
+// value, ties to the earlier start. Throws ArgusError for a start outside the limits or of
+// the wrong size. `options.max_evaluations` bounds each FTM search; choosing fixed carriages adds up to two more FTM
+// searches per start and one simulation per carriage tried (n per pass of the descent, at most n passes per descent).
+// `progress` sees the first FTM search of the first start only.
 InitialConfiguration optimize_initial_configuration(const InitialConfigurationProblem& problem,
                                                     const FtmOptions& options, const FtmProgress& progress = {},
                                                     int starts = 2,

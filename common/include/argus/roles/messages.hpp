@@ -22,6 +22,9 @@ struct TickMessage {
   std::optional<Vec3> observation;  // the overhead frame of this instant, delivered once
   std::uint32_t window_start = 0;  // demand index of the horizon's first instant
   std::vector<RailState> states;  // every sensor's state at `time`
+  // tracker.feedback: fused: the newest fix of the sensors (FusedMessage::fix) that arrived since
+  // the last tick, delivered once.
+  std::optional<PointPrediction> fix;
 };
 
 // The tracker's forecast of the rolling horizon for a round.
@@ -60,6 +63,9 @@ struct FusedMessage {
   int demand = 0;
   std::vector<Estimate> estimates;
   std::vector<std::pair<size_t, std::string>> rejected;  // sensor index, why
+  // tracker.feedback: fused: what the measurements alone say of the point at the instant, with
+  // its covariance (measured_fix), for the tracker.
+  std::optional<PointPrediction> fix;
 };
 
 // What only the world knows, for watchers (argus-view over `argus/monitor`): the object's

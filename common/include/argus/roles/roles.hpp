@@ -88,6 +88,7 @@ class WorldRole {
   RunRecord record_;
   std::deque<ReadingsMessage> readings_;
   std::optional<Vec3> unsent_observation_;
+  std::optional<PointPrediction> unsent_fix_;
   std::optional<DispatchPlan> plan_;
   size_t fusion_limit_ = 0;  // most sensors one instant may fuse under the system
 };
@@ -95,19 +96,43 @@ class WorldRole {
 class TrackerRole {
  public:
   explicit TrackerRole(const Scenario& scenario);
-  // Takes the tick's observation (if any) into the track and forecasts the tick's window.
+  // Takes the tick's fix (if any) and observation (if any) into the track and forecasts the
+  // tick's window.
   ForecastMessage on_tick(const TickMessage& tick);
   // Takes an observation into the track unless it is not newer than the last one taken (a
   // tracker that joins mid-run catches up on the run's observations this way; in a run it has
   // followed from the start they are all old).
   void observe(double time, const Vec3& position);
+  // tracker.feedback: fused. Takes the sensors' fix of a demand instant into the track, in time
+  // order with the observations (the ones after it are filtered again), or says why not: the
+  // feedback is off, no track yet, not a distribution of the cell's dimension, no more accurate
+  // than the overhead camera on every axis, older than the updates kept, or inconsistent with
+  // the track (a faulty sensor's, say: NEES above the 99.9 % chi-square quantile).
+  std::optional<std::string> take_fix(const PointPrediction& fix);
+  // Why the last tick's fix was not taken, or nothing (taken, or no fix).
+  const std::optional<std::string>& last_fix_refusal() const { return last_fix_refusal_; }
 
  private:
+  // An update of the track: an overhead frame (no covariance: the camera's) or a fix.
+  struct Update {
+    double time = 0.0;
+    VecN position;
+    std::optional<Covariance> covariance;
+    MixtureTrack after;
+  };
+  // Bounds the updates kept for a late fix: 12.8 s of frames at 20 Hz.
+  static constexpr size_t kKeptUpdates = 256;
+
+  MixtureTrack updated(const MixtureTrack& before, const Update& u) const;
+  std::optional<std::string> fix_refusal(const PointPrediction& fix, const MixtureTrack& before) const;
+
   const Scenario& scenario_;
   InteractingTracker tracker_;
   std::vector<double> demand_times_;
   std::optional<MixtureTrack> track_;
   std::optional<double> last_observed_;
+  std::deque<Update> kept_;  // the latest updates, oldest first
+  std::optional<std::string> last_fix_refusal_;
 };
 
 // The dispatcher `system` names (its registry entry: `dispatcher:` with `positioning:`,

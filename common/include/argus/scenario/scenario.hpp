@@ -96,6 +96,9 @@ struct Scenario {
   Trajectory trajectory = Trajectory::straight(Vec3::Zero(), Vec3::UnitX(), 1.0);
   OverheadCamera overhead;
   TrackerOptions tracker;
+  // `tracker.feedback: fused`: each demand instant's measurements, fused without the tracker's
+  // prior, go back to the tracker (docs/models.md, "Feeding the sensors' fix back").
+  bool fused_feedback = false;
   DemandSchedule schedule;
   DispatchOptions dispatch;
   MatrixNorm norm = MatrixNorm::kSpectral;
@@ -137,6 +140,10 @@ struct ScenarioLimits {
 Scenario load_scenario(const std::string& path, const ScenarioLimits& limits = {});
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
                         const ScenarioLimits& limits = {});
+
+// Throws ScenarioError, naming the file and the key, for what only argus-sim runs: `tracker.feedback:
+// fused` (the DDS agents' tick carries no fix yet, so a cluster would silently run without it).
+void check_runs_over_dds(const Scenario& scenario);
 
 // Points every system with `positioning: rl` at `policy` (the --policy flag of the tools).
 void override_policy(Scenario& scenario, const std::string& policy);

@@ -12,6 +12,7 @@
 
 #include "argus/tracker/kalman.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace argus {
@@ -37,6 +38,8 @@ class InteractingTracker {
   MixtureTrack predict(const MixtureTrack& track, double time) const;
   // Each mode's update, mode probabilities by the likelihood of its innovation.
   MixtureTrack update(const MixtureTrack& track, const VecN& observed_position) const;
+  // The same with the position's own covariance `r` (a fused fix of the sensors).
+  MixtureTrack update(const MixtureTrack& track, const VecN& observed_position, const Covariance& r) const;
 
   // The mixture's mean and covariance (moment matching).
   TrackState combined(const MixtureTrack& track) const;
@@ -48,6 +51,11 @@ class InteractingTracker {
   // (1 - exp(-2 dt / tau)) / 2, which is dt / tau for short intervals.
   double switch_probability(double dt) const;
   MixtureTrack mixed(const MixtureTrack& track, double dt) const;
+  // Each mode updated by `update_mode`, the probabilities by the likelihood of its innovation
+  // under the measurement covariance `r`.
+  using ModeUpdate = std::function<TrackState(const KalmanTracker&, const TrackState&)>;
+  MixtureTrack reweighed(const MixtureTrack& track, const VecN& observed_position, const Covariance& r,
+                         const ModeUpdate& update_mode) const;
 
   TrackerOptions options_;
   std::vector<KalmanTracker> filters_;

@@ -58,6 +58,9 @@ class KalmanTracker {
   TrackState initialize(const VecN& observed_position, double time) const;
   TrackState predict(const TrackState& state, double time) const;
   TrackState update(const TrackState& state, const VecN& observed_position) const;
+  // The same with the position's own covariance `r` in place of the overhead camera's
+  // (a fused fix of the sensors: tracker.feedback).
+  TrackState update(const TrackState& state, const VecN& observed_position, const Covariance& r) const;
 
   // The position part of predict(state, time).
   PointPrediction predict_point(const TrackState& state, double time) const;

@@ -1,0 +1,145 @@
+// tracker.feedback: fused. The tracker takes a fix of the sensors in time order with the
+// overhead frames, refuses what it cannot use, and the world relays the newest fix once.
+
+#include "argus/fusion/fuse.hpp"
+#include "argus/roles/roles.hpp"
+#include "argus/sim/episode.hpp"
+
+#include <gtest/gtest.h>
+
+namespace argus {
+namespace {
+
+Scenario with_feedback() {
+  Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml");
+  s.fused_feedback = true;
+  return s;
+}
+
+// The overhead camera's frames of the straight line, noise-free, every 0.05 s.
+Vec3 on_line(double t) { return Vec3(0.2 * t, 0.75 - 0.125 * t, 0.0); }
+
+TickMessage tick_at(double time) {
+  TickMessage t;
+  t.time = time;
+  t.action = RoundAction::kReplan;
+  return t;
+}
+
+PointPrediction fix_at(double time, const Vec3& where, double sigma) {
+  return {where.head(2), sigma * sigma * Covariance::Identity(2, 2), time};
+}
+
+void observe_until(TrackerRole& tracker, int frames) {
+  for (int k = 0; k < frames; ++k) tracker.observe(0.05 * k, on_line(0.05 * k));
+}
+
+TEST(TrackerFeedback, AFixMoreAccurateThanTheCameraTightensTheForecast) {
+  const Scenario s = with_feedback();
+  TrackerRole plain(s), fed(s);
+  observe_until(plain, 13);
+  observe_until(fed, 13);
+  EXPECT_EQ(fed.take_fix(fix_at(0.6, on_line(0.6), 0.002)), std::nullopt);
+  const ForecastMessage a = plain.on_tick(tick_at(0.6)), b = fed.on_tick(tick_at(0.6));
+  EXPECT_LT(b.horizon.front().covariance.trace(), 0.5 * a.horizon.front().covariance.trace());
+}
+
+TEST(TrackerFeedback, AFixInThePastIsFilteredInTimeOrder) {
+  const Scenario s = with_feedback();
+  TrackerRole late(s), in_order(s);
+  const PointPrediction fix = fix_at(0.3, on_line(0.3) + Vec3(0.004, -0.003, 0.0), 0.003);
+  for (int k = 0; k < 20; ++k) {
+    in_order.observe(0.05 * k, on_line(0.05 * k));
+    if (k == 6) ASSERT_EQ(in_order.take_fix(fix), std::nullopt);
+    late.observe(0.05 * k, on_line(0.05 * k));
+  }
+  ASSERT_EQ(late.take_fix(fix), std::nullopt);  // arrives 13 frames after its time
+  const ForecastMessage a = late.on_tick(tick_at(1.0)), b = in_order.on_tick(tick_at(1.0));
+  ASSERT_EQ(a.horizon.size(), b.horizon.size());
+  for (size_t p = 0; p < a.horizon.size(); ++p) {
+    EXPECT_NEAR((a.horizon[p].mean - b.horizon[p].mean).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((a.horizon[p].covariance - b.horizon[p].covariance).norm(), 0.0, 1e-15);
+  }
+}
+
+TEST(TrackerFeedback, WhatCannotHelpIsRefusedWithItsReason) {
+  const Scenario s = with_feedback();
+  TrackerRole tracker(s);
+  EXPECT_NE(tracker.take_fix(fix_at(0.0, on_line(0.0), 0.002))->find("no track yet"), std::string::npos);
+  observe_until(tracker, 13);
+  const auto refusal = [&](const PointPrediction& fix) { return tracker.take_fix(fix).value_or("taken"); };
+  EXPECT_NE(refusal(fix_at(0.6, on_line(0.6), 0.03)).find("no more accurate than the overhead camera"),
+            std::string::npos);
+  EXPECT_NE(refusal(fix_at(0.6, on_line(0.6) + Vec3(0.3, 0.0, 0.0), 0.002)).find("inconsistent with the track"),
+            std::string::npos);
+  EXPECT_NE(refusal(fix_at(-1.0, on_line(0.0), 0.002)).find("older than the updates"), std::string::npos);
+  PointPrediction nan = fix_at(0.6, on_line(0.6), 0.002);
+  nan.mean(0) = std::nan("");
+  EXPECT_NE(refusal(nan).find("not a finite 2-dimensional distribution"), std::string::npos);
+  PointPrediction flat = fix_at(0.6, on_line(0.6), 0.002);
+  flat.covariance(1, 1) = -1e-6;
+  EXPECT_NE(refusal(flat).find("not symmetric positive definite"), std::string::npos);
+  PointPrediction three = fix_at(0.6, on_line(0.6), 0.002);
+  three.mean = on_line(0.6);
+  EXPECT_NE(refusal(three).find("2-dimensional"), std::string::npos);
+  TrackerRole off(load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml"));
+  EXPECT_NE(off.take_fix(fix_at(0.6, on_line(0.6), 0.002))->find("takes no feedback"), std::string::npos);
+}
+
+// Two crossing readings fix the point; two near-parallel ones leave a direction unmeasured.
+TEST(TrackerFeedback, TheMeasuredFixIsTheMeasurementsAloneWithTheirCovariance) {
+  Measurement a, b;
+  a.position = Vec3(0.5, 0.5, 0.0);
+  a.covariance = Covariance::Zero(2, 2);
+  a.covariance.diagonal() << 1e-6, 1e-2;
+  b = a;
+  b.covariance.diagonal() << 1e-2, 1e-6;
+  b.position = Vec3(0.502, 0.498, 0.0);
+  const std::vector<Measurement> crossing{a, b};
+  const auto fix = measured_fix(crossing, 2, 0.6);
+  ASSERT_TRUE(fix.has_value());
+  EXPECT_NEAR(fix->mean(0), 0.5, 1e-3);
+  EXPECT_NEAR(fix->mean(1), 0.498, 1e-3);
+  EXPECT_LT(fix->covariance.maxCoeff(), 2e-6);
+  EXPECT_DOUBLE_EQ(fix->time, 0.6);
+  Measurement nothing = a;
+  nothing.nothing_in_view = true;
+  const std::vector<Measurement> none{nothing};
+  EXPECT_FALSE(measured_fix(none, 2, 0.6).has_value());
+}
+
+// The world hands the fused fix to the tracker in the next tick, once; a run with feedback
+// differs from one without, and argus-sim's path is deterministic with it.
+TEST(TrackerFeedback, TheWorldRelaysTheFixOnceAndTheRunUsesIt) {
+  const Scenario s = with_feedback();
+  const EpisodeResult fed = run_episode(s, s.system("fast"), 3);
+  const EpisodeResult again = run_episode(s, s.system("fast"), 3);
+  const Scenario plain = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml");
+  const EpisodeResult without = run_episode(plain, plain.system("fast"), 3);
+  EXPECT_EQ(fed.summary.mean_v_n_true, again.summary.mean_v_n_true);
+  EXPECT_NE(fed.summary.mean_v_n_true, without.summary.mean_v_n_true);
+  WorldRole world(s, s.system("fast"), 1);
+  TrackerRole tracker(s);
+  CoordinatorRole coordinator(s, s.system("fast"));
+  const auto decide = [&](const TickMessage& tick) {
+    world.on_decision(coordinator.on_round(tick, tracker.on_tick(tick)));
+  };
+  std::optional<TickMessage> tick;
+  while ((tick = world.next_tick()) && world.demands().empty()) decide(*tick);
+  ASSERT_TRUE(tick.has_value()) << "the first demand instant is serviced";
+  decide(*tick);
+  FusedMessage fused;
+  fused.demand = world.demands().front().demand;
+  fused.fix = fix_at(world.demands().front().time, on_line(world.demands().front().time), 0.002);
+  world.on_fused(fused);
+  const auto next = world.next_tick();
+  ASSERT_TRUE(next && next->fix);
+  EXPECT_DOUBLE_EQ(next->fix->time, fused.fix->time);
+  decide(*next);
+  const auto after = world.next_tick();
+  ASSERT_TRUE(after.has_value());
+  EXPECT_FALSE(after->fix.has_value()) << "delivered once";
+}
+
+}  // namespace
+}  // namespace argus
