@@ -190,8 +190,11 @@ for pass in 2 3 4 5; do
     [ "$(cut -d' ' -f2 "$work/optimized/noise-free-previous-$system.txt")" = "$(cut -d' ' -f2 "$work/optimized/noise-free-$system.txt")" ] \
       || changed=1
   done
-  echo "$pass" > "$work/optimized/noise-free-passes.txt"
-  [ "$changed" = 1 ] || break
+  if [ "$changed" = 0 ]; then
+    echo "$pass converged" > "$work/optimized/noise-free-passes.txt"
+    break
+  fi
+  echo "$pass limit" > "$work/optimized/noise-free-passes.txt"
 done
 for system in "${systems[@]}"; do
   "$root/build/tools/argus-sim" --scenario "$work/optimized/noise-free-$system.yaml" --system "$system" \

@@ -47,7 +47,8 @@ TEST(TrackerFeedback, AFixMoreAccurateThanTheCameraTightensTheForecast) {
 TEST(TrackerFeedback, AFixInThePastIsFilteredInTimeOrder) {
   const Scenario s = with_feedback();
   TrackerRole late(s), in_order(s);
-  const PointPrediction fix = fix_at(0.3, on_line(0.3) + Vec3(0.004, -0.003, 0.0), 0.003);
+  const double t = 0.05 * 6;  // a frame's time: the fix goes after the frame of its instant
+  const PointPrediction fix = fix_at(t, on_line(t) + Vec3(0.004, -0.003, 0.0), 0.003);
   for (int k = 0; k < 20; ++k) {
     in_order.observe(0.05 * k, on_line(0.05 * k));
     if (k == 6) ASSERT_EQ(in_order.take_fix(fix), std::nullopt);
@@ -73,17 +74,37 @@ TEST(TrackerFeedback, WhatCannotHelpIsRefusedWithItsReason) {
   EXPECT_NE(refusal(fix_at(0.6, on_line(0.6) + Vec3(0.3, 0.0, 0.0), 0.002)).find("inconsistent with the track"),
             std::string::npos);
   EXPECT_NE(refusal(fix_at(-1.0, on_line(0.0), 0.002)).find("older than the updates"), std::string::npos);
+  PointPrediction one_axis = fix_at(0.6, on_line(0.6), 0.002);
+  one_axis.covariance(1, 1) = 0.03 * 0.03;  // better than the camera across x, worse along y
+  EXPECT_NE(refusal(one_axis).find("no more accurate than the overhead camera on every axis"), std::string::npos);
+  ASSERT_EQ(refusal(fix_at(0.6, on_line(0.6), 0.002)), "taken");
+  EXPECT_NE(refusal(fix_at(0.6, on_line(0.6), 0.002)).find("taken already"), std::string::npos) << "not twice";
   PointPrediction nan = fix_at(0.6, on_line(0.6), 0.002);
   nan.mean(0) = std::nan("");
   EXPECT_NE(refusal(nan).find("not a finite 2-dimensional distribution"), std::string::npos);
   PointPrediction flat = fix_at(0.6, on_line(0.6), 0.002);
   flat.covariance(1, 1) = -1e-6;
   EXPECT_NE(refusal(flat).find("not symmetric positive definite"), std::string::npos);
+  PointPrediction skew = fix_at(0.6, on_line(0.6), 0.002);
+  skew.covariance(0, 1) = 1e-6;  // the lower triangle alone is positive definite
+  EXPECT_NE(refusal(skew).find("not symmetric positive definite"), std::string::npos);
   PointPrediction three = fix_at(0.6, on_line(0.6), 0.002);
   three.mean = on_line(0.6);
   EXPECT_NE(refusal(three).find("2-dimensional"), std::string::npos);
-  TrackerRole off(load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml"));
+  const Scenario plain = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-straight.yaml");
+  TrackerRole off(plain);  // a role keeps a reference to its scenario
   EXPECT_NE(off.take_fix(fix_at(0.6, on_line(0.6), 0.002))->find("takes no feedback"), std::string::npos);
+}
+
+// The tracker keeps a bounded window of updates: a fix older than it is refused, one inside it
+// is taken.
+TEST(TrackerFeedback, OnlyTheLatestUpdatesAreKept) {
+  const Scenario s = with_feedback();
+  TrackerRole tracker(s);
+  observe_until(tracker, 300);
+  EXPECT_NE(tracker.take_fix(fix_at(0.05 * 10, on_line(0.05 * 10), 0.002)).value_or("taken").find("older than"),
+            std::string::npos);
+  EXPECT_EQ(tracker.take_fix(fix_at(0.05 * 250, on_line(0.05 * 250), 0.002)), std::nullopt);
 }
 
 // Two crossing readings fix the point; two near-parallel ones leave a direction unmeasured.

@@ -10,9 +10,9 @@ shift 2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
-status_of() {  # runs "$@" with output to $work/out, prints its exit status
+status_of() {  # runs "$@" (at most 60 s) with output to $work/out, prints its exit status
   set +e
-  "$@" > "$work/out" 2>&1
+  timeout 60 "$@" > "$work/out" 2>&1
   local code=$?
   set -e
   echo "$code"
@@ -44,7 +44,7 @@ for exe in "$@"; do
   grep -q "feedback.yaml: tracker.feedback: fused runs in argus-sim only" "$work/out" || fail "$name: $(cat "$work/out")"
   refused=$((refused + 1))
 done
-[ "$refused" -ge 2 ] || fail "no agent or launcher among the executables"
+[ "$refused" = 8 ] || fail "$refused of the launcher and 7 agents were checked: one is missing from the executables"
 [ ! -e "$work/fb" ] || fail "a refused scenario wrote output"
 [ "$(status_of "$sim" --scenario "$work/feedback.yaml" --system fast --out "$work/fb-sim")" = 0 ] \
   || fail "argus-sim refused tracker.feedback: fused: $(cat "$work/out")"

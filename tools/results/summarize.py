@@ -724,12 +724,14 @@ def ordering_line(label: str, values):
 def table1_like_for_like(opt: Path):
     """Table 1 on the expected (noise-free) trajectory beside the noisy one, and the paper's ordering."""
     passes_file = opt / "noise-free-passes.txt"
-    passes = passes_file.read_text().strip() if passes_file.exists() else "2"
+    count, _, how = (passes_file.read_text().strip() if passes_file.exists() else "? limit").partition(" ")
+    passes = (f"{count} passes in all here, the last changing none" if how == "converged"
+              else f"stopped at the limit of {count} passes, the last still changing a v_c")
     out = ["", "### Table 1 like for like: the expected trajectory", "",
            "naish2001b optimised and evaluated on the expected trajectory. The same chain of searches on a copy of the "
            "straight line with `overhead.noise_free: true` (the frames carry the true positions; each search also "
            "starts from the noisy chain's results), then passes in which every system searches again from every "
-           f"system's latest result until a pass changes no v_c ({passes} passes in all here), beside the noisy runs "
+           f"system's latest result until a pass changes no v_c ({passes}), beside the noisy runs "
            "above. *Every carriage free* is naish2001b's search, over the poses alone; *fixed carriages chosen* also "
            "chooses which carriages stay where they start (`argus-optimize --choose-fixed-carriages`, "
            "docs/models.md, \"Fixed carriages\"), from every first-pass and final result, and counts the better of "
@@ -801,16 +803,18 @@ def where_table1_differs(chosen, min_v_n):
     parts = [f"{name} {ratio[name]:.2f}" for name in PAPER_ORDER]
     text = f"Where the numbers differ from Table 1 (noise-free v_c, ours / naish2001b): {', '.join(parts)}."
     if min_v_n["medium"] < paper["medium"][1]:
-        text += (f" Medium's min v_n is {min_v_n['medium']:.4f} against naish2001b's {paper['medium'][1]:.5f}: "
-                 "the configuration found leaves its worst instant below the best possible.")
+        text += f" Medium's min v_n is {min_v_n['medium']:.4f} against naish2001b's {paper['medium'][1]:.5f}."
     above = [name for name in PAPER_ORDER if ratio[name] > 1.005]
     if above:
         text += (f" Above naish2001b's: {', '.join(above)}; why its searches ended lower we cannot tell without its "
                  "configurations.")
-    if ratio["static"] < 0.995:
-        text += (" With nothing moving, static's v_c is the geometry of one set of lines of sight against the whole "
-                 f"path: the configuration found sees its worst instant at {min_v_n['static']:.4f} against "
-                 f"naish2001b's {paper['static'][1]:.5f}, in our rails, field of view and sensor model (docs/models.md, "
+    if min_v_n["static"] < paper["static"][1]:
+        w1, w2 = 0.8, 0.0888889  # the shipped scenarios' weights (docs/models.md)
+        first = (chosen["static"] - w1 * min_v_n["static"]) / w2
+        text += (f" Static's v_c is mostly its first instant's: w1 min v_n + w2 (v_n)_1 = 0.8 · {min_v_n['static']:.4f}"
+                 f" + 0.0889 · {first:.3f}. With nothing moving, one set of lines of sight meets the whole path, and "
+                 f"the configuration found sees its worst instant at {min_v_n['static']:.4f} against naish2001b's "
+                 f"{paper['static'][1]:.5f}, in our rails, field of view and sensor model (docs/models.md, "
                  "\"Geometry of the shipped naish2001a/naish2001b scenarios\").")
     return (text + " naish2001b gives neither its rails' geometry nor its configurations, so the rows below fast "
             "compare in their order, not digit by digit.")

@@ -105,8 +105,7 @@ std::optional<TickMessage> WorldRole::tick_without_waiting() {
     unsent_observation_.reset();
     tick.window_start = step->window;
     tick.states = sim_.states();
-    tick.fix = unsent_fix_;
-    unsent_fix_.reset();
+    attach_fix(tick);
     return tick;
   }
 }
@@ -156,8 +155,16 @@ std::optional<ReadingsMessage> WorldRole::take_readings() {
 
 void WorldRole::on_fused(const FusedMessage& fused) {
   record_.fused(fused);
-  // The tracker takes the newest fix; an older one that comes later adds nothing it can use.
+  // One fix waits at a time: in lockstep every instant's fix is delivered before the next
+  // instant is serviced, so a second one never comes while one waits. Should one come, the newer
+  // is kept.
   if (fused.fix && (!unsent_fix_ || fused.fix->time > unsent_fix_->time)) unsent_fix_ = fused.fix;
+}
+
+void WorldRole::attach_fix(TickMessage& tick) {
+  if (!unsent_fix_) return;
+  tick.fix = unsent_fix_;
+  unsent_fix_.reset();
 }
 
 EpisodeResult WorldRole::result() const { return record_.result(); }
@@ -167,6 +174,9 @@ TrackerRole::TrackerRole(const Scenario& scenario)
 
 void TrackerRole::observe(double time, const Vec3& position) {
   if (last_observed_ && time <= *last_observed_) return;
+  // The kept updates stay in time order: a frame older than a fix already taken (a late frame
+  // of a tracker catching up) is not filtered in behind it.
+  if (!kept_.empty() && time <= kept_.back().time) return;
   const VecN z = head(position, scenario_.dimension);
   track_ = track_ ? tracker_.update(tracker_.predict(*track_, time), z) : tracker_.initialize(z, time);
   last_observed_ = time;
@@ -208,6 +218,8 @@ std::optional<std::string> TrackerRole::take_fix(const PointPrediction& fix) {
   const auto later =
       std::upper_bound(kept_.begin(), kept_.end(), fix.time, [](double t, const Update& u) { return t < u.time; });
   if (later == kept_.begin()) return "older than the updates the tracker keeps";
+  if (std::prev(later)->covariance && std::prev(later)->time == fix.time)
+    return "a fix of that instant is taken already";
   const MixtureTrack& before = std::prev(later)->after;
   if (auto why = fix_refusal(fix, before)) return why;
   Update u{fix.time, fix.mean, fix.covariance, {}};
@@ -220,9 +232,11 @@ std::optional<std::string> TrackerRole::take_fix(const PointPrediction& fix) {
 }
 
 ForecastMessage TrackerRole::on_tick(const TickMessage& tick) {
+  // The frame first: a fix is never newer than the tick that carries it, and take_fix places it
+  // among the frames by its time.
+  if (tick.observation) observe(tick.time, *tick.observation);
   last_fix_refusal_.reset();
   if (tick.fix) last_fix_refusal_ = take_fix(*tick.fix);
-  if (tick.observation) observe(tick.time, *tick.observation);
   if (!track_)
     throw ArgusError("tracker: round " + std::to_string(tick.round) + " asks for a forecast before any observation");
   ForecastMessage forecast;
@@ -306,9 +320,10 @@ EpisodeResult run_in_process(const Scenario& scenario, const SystemSpec& system,
   const SensorMeasuring sensors(world.cell(), scenario.measurement, seed);
   FusionRole fusion(scenario);
   for (;;) {
-    const auto tick = world.next_tick();
+    auto tick = world.next_tick();
     fuse_pending_readings(world, sensors, fusion);
     if (!tick) break;
+    world.attach_fix(*tick);
     world.on_decision(coordinator.on_round(*tick, tracker.on_tick(*tick)));
   }
   return world.result();

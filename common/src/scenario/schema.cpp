@@ -207,7 +207,8 @@ std::vector<SchemaSection> build_schema() {
                  "`none` (default, the papers': the tracker sees the overhead camera alone) or `fused`: each "
                  "demand instant's sensor measurements, fused without the tracker's prior, are taken into the "
                  "track when more accurate than the overhead camera on every axis and consistent with the "
-                 "track; docs/models.md, \"Feeding the sensors' fix back\""),
+                 "track; argus-sim only (the launcher, the agents and argus-train refuse it); docs/models.md, "
+                 "\"Feeding the sensors' fix back\""),
        }});
   s.push_back(
       {"dispatch",

@@ -67,14 +67,14 @@ Estimate range_bearing_fusion(std::span<const Measurement> measurements, std::sp
 // the first `dimension` coordinates: an object is never outside the workspace.
 void keep_in_workspace(Estimate& estimate, const Vec3& lo, const Vec3& hi, int dimension);
 
-// Per axis (x, y[, z], and each normal component), intervals z_i +- interval_sigmas sigma_i,
-// fused with the largest n_f < n/2. Throws ArgusError for no measurement.
 // What the measurements alone say of the point at `time`: their information fusion without a
 // prior, x = (sum R_i^-1)^-1 sum R_i^-1 z_i, with its covariance (sum R_i^-1)^-1, for the tracker
 // to take in (tracker.feedback: fused). Nothing when no measurement has a position or their
 // information is singular (lines of sight that leave a direction unmeasured).
 std::optional<PointPrediction> measured_fix(std::span<const Measurement> measurements, int dimension, double time);
 
+// Per axis (x, y[, z], and each normal component), intervals z_i +- interval_sigmas sigma_i,
+// fused with the largest n_f < n/2. Throws ArgusError for no measurement.
 Estimate optimal_region_fusion(std::span<const Measurement> measurements, int dimension, double interval_sigmas);
 
 struct EstimationError {

@@ -69,6 +69,11 @@ class WorldRole {
   // Records the errors of the fused estimates of a serviced instant (the post-process
   // evaluation of bakhtari2008 §4.2). Throws ArgusError for an instant the world has no record of.
   void on_fused(const FusedMessage& fused);
+  // tracker.feedback: fused. Gives `tick` the newest fix not yet delivered. The tick that
+  // serviced an instant is taken before its readings are fused, so run_in_process hands the fix
+  // over with that very tick, in time for the next instant's plan; a later tick carries any fix
+  // still undelivered.
+  void attach_fix(TickMessage& tick);
 
   // The record of the run so far (complete once next_tick() returned nothing and every
   // reading's estimate is in).
@@ -96,7 +101,7 @@ class WorldRole {
 class TrackerRole {
  public:
   explicit TrackerRole(const Scenario& scenario);
-  // Takes the tick's fix (if any) and observation (if any) into the track and forecasts the
+  // Takes the tick's observation (if any) and fix (if any) into the track and forecasts the
   // tick's window.
   ForecastMessage on_tick(const TickMessage& tick);
   // Takes an observation into the track unless it is not newer than the last one taken (a
@@ -120,7 +125,7 @@ class TrackerRole {
     std::optional<Covariance> covariance;
     MixtureTrack after;
   };
-  // Bounds the updates kept for a late fix: 12.8 s of frames at 20 Hz.
+  // Bounds the updates kept for a late fix (frames and fixes): 12.8 s of frames at 20 Hz.
   static constexpr size_t kKeptUpdates = 256;
 
   MixtureTrack updated(const MixtureTrack& before, const Update& u) const;
