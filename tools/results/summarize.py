@@ -691,9 +691,9 @@ def chosen_configuration(opt: Path, name: str, free: float):
     or None when it did not run. Rotate-only and static have no carriage to fix, so their search with
     every carriage free is it. Either search's configuration is a valid choice (fixing none is one),
     so the better of the two counts."""
-    text_file = opt / f"noise-free-choose-{name}.txt"
     if name in ("rotate-only", "static"):
         return free, "–", opt / f"noise-free-run-{name}"
+    text_file = opt / f"noise-free-choose-{name}.txt"
     if not text_file.exists():
         return None
     text = text_file.read_text()

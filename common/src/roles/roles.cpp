@@ -235,8 +235,7 @@ ForecastMessage TrackerRole::on_tick(const TickMessage& tick) {
   // The frame first: a fix is never newer than the tick that carries it, and take_fix places it
   // among the frames by its time.
   if (tick.observation) observe(tick.time, *tick.observation);
-  last_fix_refusal_.reset();
-  if (tick.fix) last_fix_refusal_ = take_fix(*tick.fix);
+  if (tick.fix) take_fix(*tick.fix);  // a refused fix leaves the track as it was
   if (!track_)
     throw ArgusError("tracker: round " + std::to_string(tick.round) + " asks for a forecast before any observation");
   ForecastMessage forecast;

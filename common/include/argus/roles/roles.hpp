@@ -114,8 +114,6 @@ class TrackerRole {
   // than the overhead camera on every axis, older than the updates kept, or inconsistent with
   // the track (a faulty sensor's, say: NEES above the 99.9 % chi-square quantile).
   std::optional<std::string> take_fix(const PointPrediction& fix);
-  // Why the last tick's fix was not taken, or nothing (taken, or no fix).
-  const std::optional<std::string>& last_fix_refusal() const { return last_fix_refusal_; }
 
  private:
   // An update of the track: an overhead frame (no covariance: the camera's) or a fix.
@@ -137,7 +135,6 @@ class TrackerRole {
   std::optional<MixtureTrack> track_;
   std::optional<double> last_observed_;
   std::deque<Update> kept_;  // the latest updates, oldest first
-  std::optional<std::string> last_fix_refusal_;
 };
 
 // The dispatcher `system` names (its registry entry: `dispatcher:` with `positioning:`,
