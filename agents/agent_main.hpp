@@ -85,7 +85,6 @@ int run_agent(const std::string& name, const AgentFlags& flags, Body body) {
       *log,
       [&] {
         Scenario scenario = load_scenario(flags.scenario, flags.limits);
-        check_runs_over_dds(scenario);
         if (!flags.policy.empty()) override_policy(scenario, flags.policy);
         scenario.system(flags.system);
         body(scenario, config_from(flags, scenario), *log);

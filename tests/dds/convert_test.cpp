@@ -179,6 +179,56 @@ TEST(Convert, AReadingCarriesTheSceneAndAMeasurementThatNothingWasInView) {
   EXPECT_EQ(answer.demand, 3);
 }
 
+PointPrediction planar_fix() {
+  PointPrediction fix;
+  fix.time = 1.2;
+  fix.mean = VecN(2);
+  fix.mean << 0.4, 0.5;
+  fix.covariance = Covariance(2, 2);
+  fix.covariance << 4e-6, 1e-6, 1e-6, 9e-6;
+  return fix;
+}
+
+void expect_same_fix(const std::optional<PointPrediction>& got, const PointPrediction& sent) {
+  ASSERT_TRUE(got.has_value());
+  EXPECT_DOUBLE_EQ(got->time, sent.time);
+  EXPECT_EQ(got->mean, sent.mean);
+  EXPECT_EQ(got->covariance, sent.covariance);
+}
+
+// tracker.feedback: fused (protocol 6): the fusion agent's fix reaches the world, and the
+// world's tick takes it to the tracker, in the sensors' dimension; a fix that no tracker could
+// read is refused at the boundary with the message it came in.
+TEST(Convert, TheSensorsFixTravelsInFusedEstimatesAndTicks) {
+  FusedMessage fused;
+  fused.demand = 2;
+  EXPECT_FALSE(from_wire(to_wire(fused, kIds), kIds).fix.has_value());
+  fused.fix = planar_fix();
+  expect_same_fix(from_wire(to_wire(fused, kIds), kIds).fix, planar_fix());
+
+  TickMessage tick;
+  tick.round = 9;
+  tick.states = {RailState{}, RailState{}};
+  EXPECT_FALSE(from_wire(to_wire(tick), 2).fix.has_value());
+  tick.fix = planar_fix();
+  expect_same_fix(from_wire(to_wire(tick), 2).fix, planar_fix());
+
+  msg::Tick wire = to_wire(tick);
+  msg::SensorFix bad = wire.fix();
+  bad.dimension(4);
+  wire.fix(bad);
+  EXPECT_NE(error_of([&] { from_wire(wire, 2); }).find("tick of round 9: its fix has dimension 4, not 2 or 3"),
+            std::string::npos);
+  tick.fix->covariance(1, 1) = std::nan("");
+  EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 2); }).find("tick of round 9: its fix holds a non-finite number"),
+            std::string::npos);
+  fused.fix->time = std::numeric_limits<double>::infinity();
+  EXPECT_NE(error_of([&] {
+              from_wire(to_wire(fused, kIds), kIds);
+            }).find("fused estimate of demand instant 2: its fix holds a non-finite number"),
+            std::string::npos);
+}
+
 TEST(Convert, EveryCoordinationOutcomeOfTheLibraryIsInTheContract) {
   for (const std::string c : {"heuristic", "heuristic+rl", "all-sensors", "no-conflict", "resolved", "best-found",
                               "repaired", "fallback-timeout", "fallback-no-solution"})

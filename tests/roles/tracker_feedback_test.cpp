@@ -44,6 +44,23 @@ TEST(TrackerFeedback, AFixMoreAccurateThanTheCameraTightensTheForecast) {
   EXPECT_LT(b.horizon.front().covariance.trace(), 0.5 * a.horizon.front().covariance.trace());
 }
 
+// What a tick carries is counted: the agent over DDS logs each refusal and the totals.
+TEST(TrackerFeedback, TheFixesTicksCarryAreCountedTakenOrRefused) {
+  const Scenario s = with_feedback();
+  TrackerRole tracker(s);
+  observe_until(tracker, 12);
+  TickMessage tick = tick_at(0.6);
+  tick.observation = on_line(0.6);
+  tick.fix = fix_at(0.6, on_line(0.6), 0.002);
+  tracker.on_tick(tick);
+  tick = tick_at(0.65);
+  tick.fix = fix_at(0.65, on_line(0.65), 0.05);  // worse than the overhead camera
+  tracker.on_tick(tick);
+  EXPECT_EQ(tracker.fixes().taken, 1u);
+  EXPECT_EQ(tracker.fixes().refused, 1u);
+  EXPECT_NE(tracker.fixes().latest_refusal.find("no more accurate than the overhead camera"), std::string::npos);
+}
+
 TEST(TrackerFeedback, AFixInThePastIsFilteredInTimeOrder) {
   const Scenario s = with_feedback();
   TrackerRole late(s), in_order(s);

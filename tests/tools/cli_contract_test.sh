@@ -27,27 +27,6 @@ for exe in "$@"; do
   [ "$(status_of "$exe" --no-such-flag)" = 2 ] || fail "$name --no-such-flag: exit status is not 2"
   [ -s "$work/out" ] || fail "$name --no-such-flag: no message"
 done
-# What only argus-sim runs (tracker.feedback: fused) is refused by the launcher and every agent
-# before anything starts: a cluster would silently run without it.
-sed 's/^tracker:/tracker:\n  feedback: fused/' "$src/deploy/scenarios/naish2001-straight.yaml" > "$work/feedback.yaml"
-refused=0
-for exe in "$@"; do
-  name=$(basename "$exe")
-  case $name in
-    argus-launch | argus-world) extra=(--out "$work/fb") ;;
-    argus-sensor) extra=(--id S1) ;;
-    argus-tracker | argus-coordinator | argus-fusion | argus-referee | argus-judge) extra=() ;;
-    *) continue ;;
-  esac
-  [ "$(status_of "$exe" --scenario "$work/feedback.yaml" --system fast "${extra[@]}")" = 2 ] \
-    || fail "$name ran a scenario with tracker.feedback: fused: $(cat "$work/out")"
-  grep -q "feedback.yaml: tracker.feedback: fused runs in argus-sim only" "$work/out" || fail "$name: $(cat "$work/out")"
-  refused=$((refused + 1))
-done
-[ "$refused" = 8 ] || fail "$refused of the launcher and 7 agents were checked: one is missing from the executables"
-[ ! -e "$work/fb" ] || fail "a refused scenario wrote output"
-[ "$(status_of "$sim" --scenario "$work/feedback.yaml" --system fast --out "$work/fb-sim")" = 0 ] \
-  || fail "argus-sim refused tracker.feedback: fused: $(cat "$work/out")"
 # Defaults in --help, an unexpected argument, a missing required flag and a bad value, on argus-sim.
 "$sim" --help > "$work/help"
 grep -Eq -- '--log-level.*=info' "$work/help" || fail "argus-sim --help does not show --log-level's default"

@@ -321,7 +321,6 @@ int main(int argc, char** argv) {
       *log,
       [&] {
         argus::Scenario scenario = argus::load_scenario(f.scenario, f.limits);
-        argus::check_runs_over_dds(scenario);
         if (!f.policy.empty()) argus::override_policy(scenario, f.policy);
         // Every name and policy must hold before anything starts.
         const std::vector<std::string> systems = argus::checked_systems(scenario, f.systems);

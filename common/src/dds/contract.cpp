@@ -22,8 +22,8 @@ const std::vector<TopicContract> kContract = {
     {TopicId::kTick, "argus/tick", "argus::msg::Tick", Durability::kRecentHistory, 8,
      {{AgentRole::kWorld}},
      {{AgentRole::kTracker}, {AgentRole::kCoordinator, kCoordinated}, {AgentRole::kJudge, kMultiAgent}, {AgentRole::kView}},
-     "the lockstep clock: one per round, with the overhead frame (once) and the sensors' states; a lost tick "
-     "would stall or desynchronise the run"},
+     "the lockstep clock: one per round, with the overhead frame (once), the sensors' states and, with "
+     "tracker.feedback: fused, the sensors' newest fix (once); a lost tick would stall or desynchronise the run"},
     {TopicId::kPlanTick, "argus/tick/plan", "argus::msg::Tick", Durability::kRecentHistory, 8,
      {{AgentRole::kWorld}},
      {{AgentRole::kSensor, kMultiAgent}, {AgentRole::kReferee, kMultiAgent}},
@@ -107,7 +107,7 @@ const std::vector<TopicContract> kContract = {
      {{AgentRole::kWorld}, {AgentRole::kView}},
      "the instant's estimates by both methods (inverse covariance, Optimal Region with its guarantee and the "
      "sensors it found inconsistent) and the measurements it turned away; the world records the errors "
-     "(eqs 20-21)"},
+     "(eqs 20-21) and, with tracker.feedback: fused, hands the fix it carries to the tracker with a tick"},
     {TopicId::kMonitor, "argus/monitor", "argus::msg::Monitor", Durability::kRecentHistory, 64,
      {{AgentRole::kWorld}},
      {{AgentRole::kView}},

@@ -70,6 +70,30 @@ PointPrediction local(const msg::DemandPrediction& w, int dimension, const std::
   return p;
 }
 
+msg::SensorFix wire_fix(const std::optional<PointPrediction>& fix) {
+  msg::SensorFix w;
+  if (!fix) return w;
+  w.time(fix->time);
+  w.dimension(static_cast<std::uint16_t>(fix->mean.size()));
+  w.mean(wire(to_point(fix->mean)));
+  w.covariance(wire(fix->covariance));
+  return w;
+}
+
+// The fix as sent; whether the tracker takes it (its dimension against the cell's, a positive
+// definite covariance, its consistency) is TrackerRole::take_fix's to say.
+PointPrediction local(const msg::SensorFix& w, const std::string& what) {
+  if (w.dimension() != 2 && w.dimension() != 3)
+    throw ArgusError(what + ": its fix has dimension " + std::to_string(w.dimension()) + ", not 2 or 3");
+  PointPrediction p;
+  p.time = w.time();
+  p.mean = local(w.mean()).head(w.dimension());
+  p.covariance = local(w.covariance(), w.dimension());
+  if (!p.mean.allFinite() || !p.covariance.allFinite() || !std::isfinite(p.time))
+    throw ArgusError(what + ": its fix holds a non-finite number");
+  return p;
+}
+
 argus::Role role_of(msg::TaskRole role, std::uint32_t round) {
   switch (role) {
     case msg::TASK_ASSIGNED: return argus::Role::kAssigned;
@@ -125,6 +149,8 @@ msg::Tick to_wire(const TickMessage& tick) {
   std::vector<msg::RailState> states;
   for (const RailState& s : tick.states) states.push_back(wire(s));
   w.states(states);
+  w.has_fix(tick.fix.has_value());
+  w.fix(wire_fix(tick.fix));
   return w;
 }
 
@@ -149,6 +175,7 @@ TickMessage from_wire(const msg::Tick& w, size_t sensors) {
     if (!std::isfinite(r.u()) || !std::isfinite(r.u_dot()) || !std::isfinite(r.alpha()))
       bad("tick", t.round, "a sensor state holds a non-finite number");
   }
+  if (w.has_fix()) t.fix = local(w.fix(), "tick of round " + std::to_string(t.round));
   return t;
 }
 
@@ -485,6 +512,8 @@ msg::FusedEstimate to_wire(const FusedMessage& fused, const std::vector<std::str
     rejected.push_back(r);
   }
   w.rejected(rejected);
+  w.has_fix(fused.fix.has_value());
+  w.fix(wire_fix(fused.fix));
   return w;
 }
 
@@ -506,6 +535,7 @@ FusedMessage from_wire(const msg::FusedEstimate& w, const std::vector<std::strin
     f.estimates.push_back(e);
   }
   for (const msg::Rejection& r : w.rejected()) f.rejected.emplace_back(sensor_of(ids, r.sensor(), what), r.reason());
+  if (w.has_fix()) f.fix = local(w.fix(), what);
   return f;
 }
 

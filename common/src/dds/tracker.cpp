@@ -48,11 +48,17 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
         log.warn("{}: left out", e.what());
       }
     }
+    const size_t refused_before = tracker.fixes().refused;
     ForecastMessage forecast = tracker.on_tick(tick);
+    if (tracker.fixes().refused > refused_before)
+      log.warn("round {}: refused the sensors' fix of t = {:.3f} s that argus-world's tick carried: {}", tick.round,
+               tick.fix->time, tracker.fixes().latest_refusal);
     forecast.published_ns = monotonic_ns();
     publish_round(forecasts, plan_forecasts, to_wire(forecast), wire.action());
   }
   announce(status, "tracker", msg::AGENT_FINISHED);
+  if (scenario.fused_feedback)
+    log.info("the sensors' fixes: {} taken, {} refused", tracker.fixes().taken, tracker.fixes().refused);
   log.info("run {} done", run);
   forecasts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   plan_forecasts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));

@@ -326,9 +326,11 @@ void run_world(const Scenario& scenario, const AgentConfig& config, const std::s
           run_world_in_real_time(world, tick_writers, decisions, in_force, fusion, monitor, ids, scenario, config, log);
     }
     while (config.clock == ClockMode::kLockstep) {
-      const auto tick = world.next_tick();
+      auto tick = world.next_tick();
       fusion.exchange(world, ids, config, log);
       if (!tick) break;
+      // As in one process: the fix of the instant this tick serviced goes with it.
+      world.attach_fix(*tick);
       const auto sent = Clock::now();
       tick_writers.publish_tick(to_wire(*tick));
       const auto [wire, decision] = take_decision(decisions, tick->round, ids, scenario, config, &needed);

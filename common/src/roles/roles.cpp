@@ -235,7 +235,15 @@ ForecastMessage TrackerRole::on_tick(const TickMessage& tick) {
   // The frame first: a fix is never newer than the tick that carries it, and take_fix places it
   // among the frames by its time.
   if (tick.observation) observe(tick.time, *tick.observation);
-  if (tick.fix) take_fix(*tick.fix);  // a refused fix leaves the track as it was
+  if (tick.fix) {
+    // A refused fix leaves the track as it was.
+    if (auto why = take_fix(*tick.fix)) {
+      ++fixes_.refused;
+      fixes_.latest_refusal = std::move(*why);
+    } else {
+      ++fixes_.taken;
+    }
+  }
   if (!track_)
     throw ArgusError("tracker: round " + std::to_string(tick.round) + " asks for a forecast before any observation");
   ForecastMessage forecast;

@@ -210,14 +210,6 @@ SensorCell make_cell(const Scenario& scenario, const SystemSpec& system) {
   return cell;
 }
 
-void check_runs_over_dds(const Scenario& scenario) {
-  if (scenario.fused_feedback)
-    throw ScenarioError(
-        scenario.source +
-        ": tracker.feedback: fused runs in argus-sim only; the agents over DDS do "
-        "not carry the sensors' fix to the tracker yet (docs/models.md, \"Feeding the sensors' fix back\")");
-}
-
 std::vector<RailState> initial_states(const Scenario& scenario, const SystemSpec& system) {
   std::vector<RailState> states;
   for (const SensorSpec& spec : scenario.sensors) {

@@ -115,6 +115,14 @@ class TrackerRole {
   // the track (a faulty sensor's, say: NEES above the 99.9 % chi-square quantile).
   std::optional<std::string> take_fix(const PointPrediction& fix);
 
+  // The fixes the ticks carried: how many were taken and refused, and why the latest refusal.
+  struct FixTally {
+    size_t taken = 0;
+    size_t refused = 0;
+    std::string latest_refusal;
+  };
+  const FixTally& fixes() const { return fixes_; }
+
  private:
   // An update of the track: an overhead frame (no covariance: the camera's) or a fix.
   struct Update {
@@ -135,6 +143,7 @@ class TrackerRole {
   std::optional<MixtureTrack> track_;
   std::optional<double> last_observed_;
   std::deque<Update> kept_;  // the latest updates, oldest first
+  FixTally fixes_;
 };
 
 // The dispatcher `system` names (its registry entry: `dispatcher:` with `positioning:`,

@@ -141,10 +141,6 @@ Scenario load_scenario(const std::string& path, const ScenarioLimits& limits = {
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name,
                         const ScenarioLimits& limits = {});
 
-// Throws ScenarioError, naming the file and the key, for what only argus-sim runs: `tracker.feedback:
-// fused` (the DDS agents' tick carries no fix yet, so a cluster would silently run without it).
-void check_runs_over_dds(const Scenario& scenario);
-
 // Points every system with `positioning: rl` at `policy` (the --policy flag of the tools).
 void override_policy(Scenario& scenario, const std::string& policy);
 
