@@ -47,7 +47,8 @@ done
 # Aiming at the object (issue 16): the same runs with the tracker and replanning rule of the
 # earlier scenarios (CV, q = 0.02, naish2001a's replanning test), with the expected-visibility
 # objective, with the sensors re-aimed at every newer forecast, and with the sensors' fix fed
-# back to the tracker (alone and with every-prediction); sed edits of copies (every key edited
+# back to the tracker (alone, with every-prediction, and with both and the expected
+# objective); sed edits of copies (every key edited
 # exists in the shipped files).
 declare -A aim_variants=(
   [earlier-tracker]='s/^  model: .*/  model: constant-velocity/; s/^  process_noise: .*/  process_noise: 0.02/; s/^tracker:/tracker:\n  replan_rule: new-outside-planned/'
@@ -55,6 +56,7 @@ declare -A aim_variants=(
   [every-prediction]='s/^tracker:/tracker:\n  replan_rule: every-prediction/'
   [fused-feedback]='s/^tracker:/tracker:\n  feedback: fused/'
   [every-prediction-feedback]='s/^tracker:/tracker:\n  feedback: fused\n  replan_rule: every-prediction/'
+  [expected-every-prediction-feedback]='s/^dispatch:/dispatch:\n  objective: expected/; s/^tracker:/tracker:\n  feedback: fused\n  replan_rule: every-prediction/'
 )
 for variant in "${!aim_variants[@]}"; do
   mkdir -p "$work/$variant"

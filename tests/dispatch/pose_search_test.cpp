@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <random>
@@ -48,24 +49,77 @@ TEST(ExpectedObjective, DemandSamplesMatchTheDistribution) {
   }
 }
 
-// With the expected objective a sensor's visibility is that of its covariance averaged over
-// the points: it tends to the point's as the spread vanishes, and it is what the joint
-// positioning and the pose searches maximise.
-TEST(ExpectedObjective, ExpectedVisibilityIsThatOfTheAveragedCovariance) {
+// Monte Carlo E[R^-1] of sensor 0 at `state` over N(point, spread): what the planar expected
+// objective integrates on its graded mesh.
+Covariance sampled_information(const SensorCell& cell, const RailState& state, const Vec3& point,
+                               const Covariance& spread, int draws) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal;
+  const Eigen::LLT<Covariance> root(spread);
+  Covariance sum = Covariance::Zero(2, 2);
+  for (int k = 0; k < draws; ++k) {
+    const VecN z = root.matrixL() * VecN(Eigen::Vector2d(normal(rng), normal(rng)));
+    const auto info = sensor_information(cell, 0, state, cell.demand_at(point + Vec3(z(0), z(1), 0.0), 0.6));
+    if (info) sum += *info;
+  }
+  return sum / draws;
+}
+
+// With the expected objective a planar sensor's information is its expectation over the
+// prediction's distribution: that of the point as the spread vanishes, and a Monte Carlo
+// average's when it is wide, aimed at the mean or 2 sigma off it (the information is peaked on
+// the axis, far narrower than the spread: the graded mesh must find the peak wherever it is).
+TEST(ExpectedObjective, PlanarInformationIsItsExpectationOverTheDistribution) {
   const SensorCell cell = cell_of("fast");
-  const RailState state{0.4, 0.0, 1.2};
   const Vec3 point(0.35, 0.45, 0.0);
+  const RailState aimed{0.4, 0.0, std::atan2(0.45, 0.35 - 0.4)};
   const Demand at = cell.demand_at(point, 0.6);
   const Demand tight = cell.demand_over(point, Covariance::Identity(2, 2) * 1e-14, 0.6);
-  EXPECT_NEAR(sensor_visibility(cell, 0, state, tight), sensor_visibility(cell, 0, state, at),
-              1e-5 * sensor_visibility(cell, 0, state, at));
-  const Demand wide = cell.demand_over(point, Covariance::Identity(2, 2) * 1e-4, 0.6);
+  EXPECT_NEAR(sensor_visibility(cell, 0, aimed, tight), sensor_visibility(cell, 0, aimed, at),
+              1e-5 * sensor_visibility(cell, 0, aimed, at));
+  Covariance spread(2, 2);
+  spread << 9e-6, 2e-6, 2e-6, 4e-6;  // 3 mm and 2 mm, correlated
+  const Demand wide = cell.demand_over(point, spread, 0.6);
+  for (const double off : {0.0, 2.0 * 0.003 / 0.45}) {
+    const RailState state{aimed.u, 0.0, aimed.alpha + off};
+    const Covariance expected = *sensor_information(cell, 0, state, wide);
+    const Covariance sampled = sampled_information(cell, state, point, spread, 400000);
+    EXPECT_LT((expected - sampled).norm(), 0.02 * sampled.norm()) << "off the mean by " << off << " rad\n"
+                                                                  << expected << "\n"
+                                                                  << sampled;
+    EXPECT_NEAR(sensor_visibility(cell, 0, state, wide),
+                1.0 / covariance_norm(Covariance(expected.inverse()), cell.norm),
+                1e-9 * sensor_visibility(cell, 0, state, wide));
+  }
+  // A good aim is worth far more than the averaged covariance says (it averages the misses).
   Covariance average = Covariance::Zero(2, 2);
-  for (const DemandSample& s : wide.samples) average += s.weight * *sensor_covariance(cell, 0, state, cell.demand_at(s.target.position, 0.6));
-  EXPECT_NEAR(sensor_visibility(cell, 0, state, wide), 1.0 / covariance_norm(average, cell.norm),
-              1e-9 * sensor_visibility(cell, 0, state, wide));
-  EXPECT_LT((*sensor_information(cell, 0, state, wide) - Covariance(average.inverse())).cwiseAbs().maxCoeff(),
-            1e-9 * average.inverse().cwiseAbs().maxCoeff());
+  for (const DemandSample& s : wide.samples)
+    average += s.weight * *sensor_covariance(cell, 0, aimed, cell.demand_at(s.target.position, 0.6));
+  EXPECT_GT(sensor_visibility(cell, 0, aimed, wide), 2.0 / covariance_norm(average, cell.norm));
+}
+
+// In 3-D the expected objective judges a sensor by its covariance averaged over the unscented
+// points, p E[R]^-1 (p: the weight of the points it sees).
+TEST(ExpectedObjective, ThreeDimensionalInformationIsThatOfTheAveragedCovariance) {
+  const Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/bakhtari2008-sim.yaml");
+  const SensorCell cell = make_cell(s, s.systems.front());
+  const RailState state = s.sensors.front().initial;
+  const Vec3 point =
+      cell.sensors.front().pose(state).position + 0.5 * head_frame(state.alpha, cell.sensors.front().tilt).col(0);
+  const Demand wide = cell.demand_over(point, Covariance::Identity(3, 3) * 1e-6, 0.6);
+  Covariance sum = Covariance::Zero(3, 3);
+  double seen = 0.0;
+  for (const DemandSample& sample : wide.samples) {
+    const auto r = sensor_covariance(cell, 0, state, cell.demand_at(sample.target.position, 0.6));
+    if (!r) continue;
+    sum += sample.weight * *r;
+    seen += sample.weight;
+  }
+  ASSERT_GT(seen, 0.0);
+  const Covariance expected = seen * (sum / seen).inverse();
+  const auto info = sensor_information(cell, 0, state, wide);
+  ASSERT_TRUE(info.has_value());
+  EXPECT_LT((*info - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
 }
 
 TEST(PoseSearch, BestPossiblePoseFacesTheTargetFromTheClosestRailPoint) {

@@ -18,8 +18,12 @@ argus::Scenario twenty_demand_scenario() {
   return s;
 }
 
-void BM_Episode(benchmark::State& state, const char* system_name) {
-  const argus::Scenario scenario = twenty_demand_scenario();
+// With `dispatch.objective: expected` (BM_EpisodeExpected) every pose the searches weigh
+// integrates the sensor's information over the prediction's distribution (about 300 readings
+// of the model instead of one), measured beside the point objective's episode.
+void run_episodes(benchmark::State& state, const char* system_name, argus::DemandObjective objective) {
+  argus::Scenario scenario = twenty_demand_scenario();
+  scenario.objective = objective;
   const argus::SystemSpec& system = scenario.system(system_name);
   std::uint64_t seed = 1;
   for (auto _ : state) {
@@ -29,10 +33,19 @@ void BM_Episode(benchmark::State& state, const char* system_name) {
   state.counters["demands"] = 20;
 }
 
+void BM_Episode(benchmark::State& state, const char* system_name) {
+  run_episodes(state, system_name, argus::DemandObjective::kPoint);
+}
+void BM_EpisodeExpected(benchmark::State& state, const char* system_name) {
+  run_episodes(state, system_name, argus::DemandObjective::kExpected);
+}
+
 BENCHMARK_CAPTURE(BM_Episode, fast, "fast")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Episode, slow, "slow")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Episode, static, "static")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Episode, non_dispatching, "non-dispatching")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EpisodeExpected, fast, "fast")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EpisodeExpected, slow, "slow")->Unit(benchmark::kMillisecond);
 
 // One objective evaluation of argus-optimize: the shipped straight-line scenario (9 demand
 // instants), one system, one simulation; and the two-trajectory objective (two simulations on

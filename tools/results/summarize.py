@@ -142,7 +142,8 @@ def prior_section(runs: Path, seeds: int):
 AIM_VARIANTS = [  # directory under the results (None: the shipped scenarios), column heading
     ("earlier-tracker", "earlier"), (None, "ours"), ("expected-objective", "expected objective"),
     ("every-prediction", "every prediction"), ("fused-feedback", "fix fed back"),
-    ("every-prediction-feedback", "every prediction, fix fed back")]
+    ("every-prediction-feedback", "every prediction, fix fed back"),
+    ("expected-every-prediction-feedback", "expected objective, every prediction, fix fed back")]
 
 
 def aim_section(runs: Path, seeds: int):
@@ -152,18 +153,20 @@ def aim_section(runs: Path, seeds: int):
            "scenarios (constant velocity, q = 0.02, naish2001a's replanning test), in this run. *Ours*: the shipped "
            "scenarios (a tracker consistent on its path, replanning when either prediction rules the other out; "
            "docs/models.md \"Tracker\"). *Expected*: ours with `dispatch.objective: expected` (docs/models.md "
-           "\"Aiming at the object\"). *Every prediction*: ours with `tracker.replan_rule: every-prediction`, the "
+           "\"Aiming at the object\": the information each sensor can expect over the prediction's distribution). "
+           "*Every prediction*: ours with `tracker.replan_rule: every-prediction`, the "
            "sensors re-aimed at each newer forecast (docs/models.md \"Replanning\"). *Fix fed back*: ours with "
            "`tracker.feedback: fused`, each demand instant's measurements fused without the tracker's prior and "
-           "taken into the track (docs/models.md \"Feeding the sensors' fix back\"), alone and with every-prediction "
-           "replanning. The ratios are v_n(true) over the earlier one's (ours, every prediction, fix fed back, "
-           "both); the issue's target is 1.5.", "",
+           "taken into the track (docs/models.md \"Feeding the sensors' fix back\"), alone, with every-prediction "
+           "replanning, and with both and the expected objective. The ratios are v_n(true) over the earlier one's, "
+           "for each column after the earlier one, in order; the issue's target is 1.5.", "",
            "| scenario | system | " + " | ".join(label for _, label in AIM_VARIANTS) +
            " | ratios | replans per run (earlier / ours / every prediction) |",
            "|---|---|" + "---|" * (len(AIM_VARIANTS) + 2)]
-    ratio_labels = ["ours", "every prediction", "fix fed back", "every prediction, fix fed back"]
-    ratio_columns = [1, 3, 4, 5]
+    ratio_columns = list(range(1, len(AIM_VARIANTS)))
+    ratio_labels = [AIM_VARIANTS[t][1] for t in ratio_columns]
     lowest = {}
+    best_option = {}  # per scenario and system: the best ratio any option gives
     for scenario, title in SCENARIOS:
         tables = [load(runs / variant if variant else runs, scenario) for variant, _ in AIM_VARIANTS]
         for name in ["fast", "medium", "slow", "rotate-only", "fast-agents", "slow-agents"]:
@@ -175,8 +178,14 @@ def aim_section(runs: Path, seeds: int):
             out.append(f"| {title.split(' (')[0]} | {name} | {pair} | {', '.join(f'{r:.2f}' for r in ratios)} | "
                        f"{replans} |")
             lowest = {label: min(lowest.get(label, math.inf), r) for label, r in zip(ratio_labels, ratios)}
+            best = max(range(len(ratios)), key=lambda t: ratios[t])
+            best_option[(title.split(' (')[0], name)] = (ratios[best], ratio_labels[best])
     out += [""] + [f"- {'holds' if r >= 1.5 else 'DOES NOT HOLD'}: v_n(true) at least 1.5 times the earlier one's for "
                    f"every dynamic system ({label}; lowest ratio {r:.2f})" for label, r in lowest.items()]
+    short = {key: value for key, value in best_option.items() if value[0] < 1.5}
+    out.append(f"- {'holds' if not short else 'DOES NOT HOLD'}: every dynamic system reaches 1.5 with some option"
+               + ("" if not short else "; short: " + "; ".join(
+                   f"{scenario} {name} (best {r:.2f}, {label})" for (scenario, name), (r, label) in short.items())))
     return out + [""]
 
 

@@ -48,13 +48,14 @@ struct Demand {
   Target target;                     // the planned point: the prediction's mean
   std::vector<Obstacle> obstacles;
   std::vector<DemandSample> samples;  // the point's distribution; empty: the point alone
+  Covariance spread;  // its covariance (the samples' second moment)
 };
 
 // What a dispatcher positions sensors for (`dispatch.objective`; docs/models.md, "Aiming at the
 // object").
 enum class DemandObjective {
-  kPoint,     // the papers: the visibility of the predicted demand point
-  kExpected,  // ours: its expectation over the prediction's distribution (unscented points)
+  kPoint,  // the papers: the visibility of the predicted demand point
+  kExpected,  // ours: the information expected over the prediction's distribution
 };
 
 struct SensorCell {
@@ -78,9 +79,11 @@ struct SensorCell {
   Demand demand_for(const Vec3& point, const Covariance& spread, double time) const;
 };
 
-// A demand with samples is judged by the covariance the sensor can expect over them, E[R] / p
-// (E[R] over the samples it sees, p their weight): covariance, information and visibility
-// below are that matrix's (docs/models.md, "Aiming at the object").
+// A demand with a distribution is judged by the information the sensor can expect of it: in the
+// plane E[R^-1] over N(mean, spread), integrated on a mesh graded towards the sensor's axis; in
+// 3-D p E[R]^-1, E[R] over the unscented samples it sees and p their weight. Covariance,
+// information and visibility below are that matrix's inverse, itself and 1 / ||its inverse||
+// (docs/models.md, "Aiming at the object").
 
 // v_s of the demand from `state`, 0 when occluded or out of view (naish2001a eq 1).
 double sensor_visibility(const SensorCell& cell, size_t sensor, const RailState& state, const Demand& demand);
