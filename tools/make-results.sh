@@ -45,7 +45,7 @@ for variant in "${!fusion_variants[@]}"; do
   done
 done
 # Aiming at the object (issue 16): the same runs with the tracker and replanning rule of the
-# earlier scenarios (CV, q = 0.02, naish2001a's replanning test), with the expected-visibility
+# earlier scenarios (CV, q = 0.02, naish2001a's replanning test), with the expected-information
 # objective, with the sensors re-aimed at every newer forecast, and with the sensors' fix fed
 # back to the tracker (alone, with every-prediction, and with both and the expected
 # objective); sed edits of copies (every key edited

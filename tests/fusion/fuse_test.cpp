@@ -130,6 +130,29 @@ TEST(FusionRole, RejectsBadMeasurementsWithAReason) {
   EXPECT_THROW(agent.expect(readings_of(0, {0})), ArgusError);
 }
 
+// tracker.feedback: fused hands the tracker a fix at the instant's time: a measurement that
+// claims another time is turned away (over DDS a sensor agent says what its time is), and the fix
+// carries the time the world read the instant at.
+TEST(FusionRole, AMeasurementOfAnotherTimeIsRefusedAndTheFixHasTheInstantsTime) {
+  Scenario s = straight();
+  s.fused_feedback = true;
+  FusionRole agent(s);
+  ReadingsMessage readings = readings_of(0, {0, 1});
+  readings.time = 0.6;
+  agent.expect(readings);
+  Measurement now = of(0, 0), later = of(1, 0);
+  now.time = 0.6;
+  later.time = 1e9;
+  EXPECT_FALSE(agent.offer(now).has_value());
+  EXPECT_NE(agent.offer(later).value_or("taken").find("not at the instant's t = 0.6"), std::string::npos);
+  const FusedMessage fused = agent.fuse(0);
+  ASSERT_TRUE(fused.fix.has_value());
+  EXPECT_EQ(fused.fix->time, 0.6);
+  readings = readings_of(1, {0});
+  readings.time = std::nan("");
+  EXPECT_THROW(agent.expect(readings), ArgusError);
+}
+
 // A camera that found no whole marker in its image has answered: the instant is complete, the
 // others are fused, and the reason is recorded; it is not an unusable measurement.
 TEST(FusionRole, ACameraThatSawNothingHasAnswered) {

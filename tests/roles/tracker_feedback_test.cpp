@@ -59,6 +59,16 @@ TEST(TrackerFeedback, TheFixesTicksCarryAreCountedTakenOrRefused) {
   EXPECT_EQ(tracker.fixes().taken, 1u);
   EXPECT_EQ(tracker.fixes().refused, 1u);
   EXPECT_NE(tracker.fixes().latest_refusal.find("no more accurate than the overhead camera"), std::string::npos);
+  // A fix newer than its tick is refused, and the frames after it are still taken.
+  tick = tick_at(0.7);
+  tick.observation = on_line(0.7);
+  tick.fix = fix_at(1e9, on_line(0.7), 0.002);
+  const ForecastMessage before = tracker.on_tick(tick);
+  EXPECT_EQ(tracker.fixes().refused, 2u);
+  EXPECT_NE(tracker.fixes().latest_refusal.find("newer than the tick that carries it"), std::string::npos);
+  tick = tick_at(0.75);
+  tick.observation = on_line(0.75) + Vec3(0.01, 0.0, 0.0);
+  EXPECT_NE(tracker.on_tick(tick).horizon.front().mean, before.horizon.front().mean) << "the frame was taken";
 }
 
 TEST(TrackerFeedback, AFixInThePastIsFilteredInTimeOrder) {

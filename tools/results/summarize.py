@@ -147,7 +147,7 @@ AIM_VARIANTS = [  # directory under the results (None: the shipped scenarios), c
 
 
 def aim_section(runs: Path, seeds: int):
-    out = ["## Aiming at the object: the tracker, replanning, the expected-visibility objective and the sensors' fix "
+    out = ["## Aiming at the object: the tracker, replanning, the expected-information objective and the sensors' fix "
            "(issue 16)", "",
            f"Mean v_n / mean v_n(true) over seeds 1..{seeds}. *Earlier*: the tracker and replanning of the earlier "
            "scenarios (constant velocity, q = 0.02, naish2001a's replanning test), in this run. *Ours*: the shipped "
@@ -173,7 +173,7 @@ def aim_section(runs: Path, seeds: int):
             cells = [(mean(r["mean_v_n"] for r in table[name]), mean(r["mean_v_n_true"] for r in table[name]))
                      for table in tables]
             replans = " / ".join(f"{mean(r['replans'] for r in tables[t][name]):.2f}" for t in (0, 1, 3))
-            ratios = [cells[t][1] / cells[0][1] if cells[0][1] > 0 else float("nan") for t in ratio_columns]
+            ratios = [cells[t][1] / cells[0][1] if cells[0][1] > 0 else 0.0 for t in ratio_columns]  # 0: short
             pair = " | ".join(f"{v:.3f} / {t:.3f}" for v, t in cells)
             out.append(f"| {title.split(' (')[0]} | {name} | {pair} | {', '.join(f'{r:.2f}' for r in ratios)} | "
                        f"{replans} |")

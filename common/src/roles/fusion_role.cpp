@@ -17,7 +17,11 @@ void FusionRole::expect(const ReadingsMessage& readings) {
             p->covariance.cols() != scenario_.dimension || p->covariance.llt().info() != Eigen::Success))
     throw ArgusError("fusion: readings of demand instant " + std::to_string(readings.demand) + ": the prior is not a " +
                      std::to_string(scenario_.dimension) + "-dimensional positive-definite distribution");
+  if (!std::isfinite(readings.time))
+    throw ArgusError("fusion: readings of demand instant " + std::to_string(readings.demand) +
+                     ": the time is not a finite number");
   Open& open = open_[readings.demand];
+  open.time = readings.time;
   for (const Reading& r : readings.readings) open.expected.insert(r.sensor);
   if (scenario_.fusion.tracker_prior) open.prior = readings.prior;
 }
@@ -57,7 +61,11 @@ std::optional<std::string> FusionRole::offer(const Measurement& m) {
     open.expected.erase(m.sensor);
     return std::nullopt;
   }
-  if (auto why = unusable(m, scenario_.dimension)) {
+  auto why = unusable(m, scenario_.dimension);
+  // The fix fed back to the tracker carries the instant's time, which no sensor may move.
+  if (!why && m.time != open.time)
+    why = "taken at t = " + std::to_string(m.time) + " s, not at the instant's t = " + std::to_string(open.time) + " s";
+  if (why) {
     open.rejected.emplace_back(m.sensor, *why);
     open.expected.erase(m.sensor);  // it answered, unusably: do not wait for it
     return why;
@@ -102,7 +110,7 @@ FusedMessage FusionRole::fuse(int demand, const std::string& missing_reason) {
     out.estimates.push_back(optimal_region_fusion(measurements, scenario_.dimension, scenario_.fusion.interval_sigmas));
     for (Estimate& e : out.estimates)
       keep_in_workspace(e, scenario_.workspace_min, scenario_.workspace_max, scenario_.dimension);
-    if (scenario_.fused_feedback) out.fix = measured_fix(measurements, scenario_.dimension, measurements.front().time);
+    if (scenario_.fused_feedback) out.fix = measured_fix(measurements, scenario_.dimension, it->second.time);
   }
   open_.erase(it);
   fused_up_to_ = std::max(fused_up_to_, demand);

@@ -236,8 +236,11 @@ ForecastMessage TrackerRole::on_tick(const TickMessage& tick) {
   // among the frames by its time.
   if (tick.observation) observe(tick.time, *tick.observation);
   if (tick.fix) {
-    // A refused fix leaves the track as it was.
-    if (auto why = take_fix(*tick.fix)) {
+    // A refused fix leaves the track as it was. One newer than its tick would put the track ahead
+    // of the frames still to come, which it would then turn away.
+    auto why = tick.fix->time > tick.time ? std::optional<std::string>("newer than the tick that carries it")
+                                          : take_fix(*tick.fix);
+    if (why) {
       ++fixes_.refused;
       fixes_.latest_refusal = std::move(*why);
     } else {

@@ -36,9 +36,9 @@ struct RailSensor {
 // A demand point as the sensors will meet it: where the object is (and which way its marker
 // faces) and where the obstacles are at that demand instant.
 //
-// With the expected-visibility objective a demand also carries the predicted distribution of
-// the point, as weighted points: what the sensors' poses are chosen for is then the visibility
-// expected over where the object may be, not the visibility of the prediction's mean.
+// With the expected objective a demand also carries the predicted distribution of the point, its
+// covariance and its unscented points: what the sensors' poses are chosen for is then the
+// information expected over where the object may be, not that of the prediction's mean.
 struct DemandSample {
   Target target;
   double weight = 0.0;

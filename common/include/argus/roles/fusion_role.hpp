@@ -40,6 +40,7 @@ class FusionRole {
     std::map<size_t, Measurement> arrived;
     std::vector<std::pair<size_t, std::string>> rejected;
     std::optional<PointPrediction> prior;
+    double time = 0.0;  // the instant's, as the world read it: the time of its measurements and fix
   };
 
   // The information method's estimate: by range and bearing where the scenario says so.

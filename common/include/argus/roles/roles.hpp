@@ -70,9 +70,9 @@ class WorldRole {
   // evaluation of bakhtari2008 §4.2). Throws ArgusError for an instant the world has no record of.
   void on_fused(const FusedMessage& fused);
   // tracker.feedback: fused. Gives `tick` the newest fix not yet delivered. The tick that
-  // serviced an instant is taken before its readings are fused, so run_in_process hands the fix
-  // over with that very tick, in time for the next instant's plan; a later tick carries any fix
-  // still undelivered.
+  // serviced an instant is taken before its readings are fused, so run_in_process and the
+  // lockstep world over DDS hand the fix over with that very tick, in time for the next
+  // instant's plan; a later tick carries any fix still undelivered (real time).
   void attach_fix(TickMessage& tick);
 
   // The record of the run so far (complete once next_tick() returned nothing and every
