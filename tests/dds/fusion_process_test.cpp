@@ -24,6 +24,7 @@ Measurement good(size_t sensor, int demand) {
   Measurement m;
   m.sensor = sensor;
   m.demand = demand;
+  m.time = 0.6 * demand;  // its instant's, as readings() has it
   m.position = Vec3(0.5, 0.5, 0.0);
   m.covariance = Covariance::Identity(2, 2) * 1e-4;
   return m;
