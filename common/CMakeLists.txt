@@ -53,6 +53,7 @@ add_library(argus_core
   src/study/optimality_gap.cpp
   src/study/judge_at_size.cpp
   src/study/tracker_consistency.cpp
+  src/study/aim_ceiling.cpp
   src/optimize/flexible_tolerance.cpp
   src/optimize/initial_configuration.cpp
   src/fusion/optimal_region.cpp

@@ -61,7 +61,7 @@ foreach(exe IN LISTS ARGUS_EXECUTABLES)
 endforeach()
 argus_process_test(cli_contract bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_contract_test.sh
                  $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} ${ARGUS_EXECUTABLE_FILES})
-argus_test(study_test study/optimality_gap_test.cpp)
+argus_test(study_test study/optimality_gap_test.cpp study/aim_ceiling_test.cpp)
 argus_test(roles_test roles/roles_test.cpp roles/tracker_feedback_test.cpp roles/positioning_role_test.cpp roles/round_monitor_test.cpp roles/round_scheduler_test.cpp roles/cell_simulation_test.cpp
            roles/run_record_test.cpp)
 argus_test(vision_test vision/marker_image_test.cpp vision/calibration_test.cpp)
