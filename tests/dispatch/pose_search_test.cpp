@@ -91,11 +91,52 @@ TEST(ExpectedObjective, PlanarInformationIsItsExpectationOverTheDistribution) {
                 1.0 / covariance_norm(Covariance(expected.inverse()), cell.norm),
                 1e-9 * sensor_visibility(cell, 0, state, wide));
   }
+  // Aimed 9 sigma off, where the mesh's fine cuts lie beyond the Gaussian's bulk, and a spread
+  // strongly correlated across and along the line of sight, where the axis crosses the slices
+  // along it at different lateral offsets.
+  Covariance correlated(2, 2);
+  correlated << 9e-6, 8.5e-6, 8.5e-6, 9e-6;
+  const std::vector<std::pair<Covariance, double>> cases{
+      {spread, 9.0 * 0.003 / 0.45}, {correlated, 0.0}, {correlated, 0.004 / 0.45}};
+  for (const auto& [distribution, off] : cases) {
+    const RailState state{aimed.u, 0.0, aimed.alpha + off};
+    const Covariance expected = *sensor_information(cell, 0, state, cell.demand_over(point, distribution, 0.6));
+    const Covariance sampled = sampled_information(cell, state, point, distribution, 400000);
+    EXPECT_LT((expected - sampled).norm(), 0.02 * sampled.norm()) << "off the mean by " << off << " rad\n"
+                                                                  << expected << "\n"
+                                                                  << sampled;
+  }
   // A good aim is worth far more than the averaged covariance says (it averages the misses).
   Covariance average = Covariance::Zero(2, 2);
   for (const DemandSample& s : wide.samples)
     average += s.weight * *sensor_covariance(cell, 0, aimed, cell.demand_at(s.target.position, 0.6));
   EXPECT_GT(sensor_visibility(cell, 0, aimed, wide), 2.0 / covariance_norm(average, cell.norm));
+}
+
+// The searches prune with visibility_ceiling. A prediction's distribution reaches points nearer
+// the sensor than its mean, seen along other lines of sight, so its ceiling must hold for
+// them too: no pose within the positions beats it, for spreads from millimetres to centimetres
+// about a point near the rail.
+TEST(ExpectedObjective, NoPoseBeatsTheCeilingOfTheDistribution) {
+  const SensorCell cell = cell_of("fast");
+  const Interval positions{0.3, 0.5};
+  for (const double y : {0.055, 0.08, 0.3})
+    for (const double sigma : {0.002, 0.01, 0.03}) {
+      const Vec3 point(0.42, y, 0.0);
+      Covariance spread(2, 2);
+      spread << sigma * sigma, 0.3 * sigma * sigma, 0.3 * sigma * sigma, 2.0 * sigma * sigma;
+      const Demand wide = cell.demand_over(point, spread, 0.6);
+      const double ceiling = visibility_ceiling(cell, 0, positions, wide);
+      double best = 0.0;
+      for (int i = 0; i <= 40; ++i)
+        for (int j = -20; j <= 20; ++j) {
+          const double u = positions.lo + positions.width() * i / 40.0;
+          const RailState state{u, 0.0, std::atan2(point.y(), point.x() - u) + 0.005 * j};
+          best = std::max(best, sensor_visibility(cell, 0, state, wide));
+        }
+      EXPECT_GT(best, 0.0);
+      EXPECT_LE(best, ceiling) << "y " << y << ", sigma " << sigma;
+    }
 }
 
 // In 3-D the expected objective judges a sensor by its covariance averaged over the unscented

@@ -72,12 +72,16 @@ std::optional<Covariance> information_of_expected_covariance(const SensorCell& c
   return Covariance(seen * seen * sum->inverse());
 }
 
+// How far from the mean the expected objective reads a distribution: its integration reaches
+// 6 standard deviations across the line of sight (the unscented points less along it).
+constexpr double kSpreadReach = 6.0;
+
 // Where the offsets across the line of sight are integrated: [-6 sigma, 6 sigma], cut at the
 // point where the sensor's axis crosses it and at distances h, 2h, 4h, ... on either side
 // (h = 1e-4 sigma), so that every interval is small beside its distance to the information's
 // peak on the axis, however narrow the peak.
 std::vector<double> lateral_cuts(double sigma, double axis) {
-  const double half = 6.0 * sigma;
+  const double half = kSpreadReach * sigma;
   std::vector<double> cuts{-half, std::clamp(axis, -half, half), half};
   for (double h = 1e-4 * sigma; h < 2.0 * half; h *= 2.0)
     for (const double c : {axis - h, axis + h})
@@ -107,7 +111,7 @@ std::optional<Covariance> expected_information(const SensorCell& cell, const Rai
   const double slope = along.dot(p * across) / across_variance;  // E[along offset | l] = slope l
   const double along_sigma = std::sqrt(std::max(along.dot(p * along) - slope * slope * across_variance, 0.0));
   const double off_axis = std::remainder(pose.alpha - std::atan2(along.y(), along.x()), 2.0 * kPi);
-  const double axis = std::abs(off_axis) < kPi / 2 ? range * std::tan(off_axis) : 6.0 * across_sigma;
+  const double axis = std::abs(off_axis) < kPi / 2 ? range * std::tan(off_axis) : kSpreadReach * across_sigma;
   const std::vector<double> cuts = lateral_cuts(across_sigma, axis);
 
   static const std::array<std::pair<double, double>, 3> kLegendre{
@@ -194,12 +198,23 @@ Interval range_interval(const RailSensor& sensor, const Interval& positions, con
 
 VecN variance_floor(const SensorCell& cell, size_t sensor, const Interval& positions, const Demand& demand) {
   const RailSensor& s = cell.sensors[sensor];
-  const Interval ranges = range_interval(s, positions, demand.target.position);
+  Interval ranges = range_interval(s, positions, demand.target.position);
+  if (!demand.samples.empty()) {  // the expected objective reads points up to kSpreadReach sigma from the mean
+    const double widest = Eigen::SelfAdjointEigenSolver<Covariance>(demand.spread).eigenvalues().maxCoeff();
+    const double reach = kSpreadReach * std::sqrt(std::max(widest, 0.0));
+    ranges = {std::max(0.0, ranges.lo - reach), ranges.hi + reach};
+  }
   return s.model->variance_floor(ranges.lo, ranges.hi);
 }
 
 double visibility_ceiling(const SensorCell& cell, size_t sensor, const Interval& positions, const Demand& demand) {
-  return visibility_ceiling(variance_floor(cell, sensor, positions, demand), cell.norm);
+  const VecN floor = variance_floor(cell, sensor, positions, demand);
+  if (demand.samples.empty()) return visibility_ceiling(floor, cell.norm);
+  // An expected reading averages readings whose lines of sight differ, so its weakest direction
+  // can take some of each reading's stronger one: 1 / ||diag(floor)|| no longer bounds it. What
+  // does: lambda_min(M) <= tr(M) / d, and tr(M) <= sum 1 / floor_i for an average of readings
+  // (E[R^-1], or in 3-D p E[R]^-1 <= E[R^-1]); 1 / ||M^-1|| <= lambda_min(M) for either norm.
+  return information_trace_ceiling(floor) / cell.dimension;
 }
 
 }  // namespace argus

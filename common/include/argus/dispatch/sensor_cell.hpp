@@ -100,11 +100,13 @@ std::optional<Covariance> sensor_information(const SensorCell& cell, size_t sens
 Interval range_interval(const RailSensor& sensor, const Interval& positions, const Vec3& target);
 
 // Lower bounds of the principal variances of any reading of the demand from rail positions in
-// `positions` at any pan (SensorModel::variance_floor over their range interval).
+// `positions` at any pan (SensorModel::variance_floor over their range interval; for a demand
+// with a distribution, over the ranges of every point the expected objective reads of it).
 VecN variance_floor(const SensorCell& cell, size_t sensor, const Interval& positions, const Demand& demand);
 
 // Sound upper bound of v_s over every pose with u in `positions` and any pan: what pruned
-// searches compare with (occlusion is left out; it only lowers v_s).
+// searches compare with (occlusion is left out; it only lowers v_s). For a demand with a
+// distribution, the information's trace bound over the dimension, which is looser.
 double visibility_ceiling(const SensorCell& cell, size_t sensor, const Interval& positions, const Demand& demand);
 
 }  // namespace argus
