@@ -1,5 +1,5 @@
 // tracker.feedback: fused. The tracker takes a fix of the sensors in time order with the
-// overhead frames, refuses what it cannot use, and the world relays the newest fix once.
+// overhead frames, refuses what it cannot use, and the world relays each fix once, a tick each.
 
 #include "argus/fusion/fuse.hpp"
 #include "argus/roles/roles.hpp"
@@ -187,6 +187,41 @@ TEST(TrackerFeedback, TheWorldRelaysTheFixOnceAndTheRunUsesIt) {
   const auto after = world.next_tick();
   ASSERT_TRUE(after.has_value());
   EXPECT_FALSE(after->fix.has_value()) << "delivered once";
+}
+
+// Real time: the estimates of two instants arrive between two ticks (the data-fusion agent was
+// late). Each fix goes with a tick of its own, the older first, and the tracker takes both.
+TEST(TrackerFeedback, FixesThatArriveTogetherGoWithATickEach) {
+  const Scenario s = with_feedback();
+  WorldRole world(s, s.system("fast"), 1);
+  TrackerRole tracker(s);
+  CoordinatorRole coordinator(s, s.system("fast"));
+  const auto decide = [&](const TickMessage& tick) {
+    world.on_decision(coordinator.on_round(tick, tracker.on_tick(tick)));
+  };
+  std::optional<TickMessage> tick;
+  while ((tick = world.next_tick()) && world.demands().size() < 2) decide(*tick);
+  ASSERT_TRUE(tick.has_value()) << "two demand instants are serviced";
+  decide(*tick);
+  for (size_t i : {size_t{1}, size_t{0}}) {  // the later instant's estimate first
+    FusedMessage fused;
+    fused.demand = world.demands()[i].demand;
+    fused.fix = fix_at(world.demands()[i].time, world.demands()[i].truth, 0.002);
+    world.on_fused(fused);
+  }
+  FusedMessage again;
+  again.demand = world.demands()[1].demand;
+  again.fix = fix_at(world.demands()[1].time, world.demands()[1].truth, 0.002);
+  world.on_fused(again);  // the same instant's fix twice: once is enough
+  std::vector<double> delivered;
+  for (int k = 0; k < 3 && (tick = world.next_tick()); ++k) {
+    if (tick->fix) delivered.push_back(tick->fix->time);
+    decide(*tick);
+  }
+  ASSERT_EQ(delivered.size(), 2u);
+  EXPECT_DOUBLE_EQ(delivered[0], world.demands()[0].time);
+  EXPECT_DOUBLE_EQ(delivered[1], world.demands()[1].time);
+  EXPECT_EQ(tracker.fixes().taken, 2u) << tracker.fixes().latest_refusal;
 }
 
 }  // namespace

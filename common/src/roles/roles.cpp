@@ -155,16 +155,22 @@ std::optional<ReadingsMessage> WorldRole::take_readings() {
 
 void WorldRole::on_fused(const FusedMessage& fused) {
   record_.fused(fused);
-  // One fix waits at a time: in lockstep every instant's fix is delivered before the next
-  // instant is serviced, so a second one never comes while one waits. Should one come, the newer
-  // is kept.
-  if (fused.fix && (!unsent_fix_ || fused.fix->time > unsent_fix_->time)) unsent_fix_ = fused.fix;
+  if (!fused.fix) return;
+  // In lockstep every instant's fix is delivered before the next instant is serviced, so one
+  // waits at a time. In real time the estimates of two instants can arrive between two ticks;
+  // each then goes with a tick of its own, oldest first, and the tracker files a late one in
+  // time order. A fix of an instant already waiting is not queued twice.
+  const auto later = std::find_if(unsent_fixes_.begin(), unsent_fixes_.end(),
+                                  [&](const PointPrediction& f) { return f.time >= fused.fix->time; });
+  if (later != unsent_fixes_.end() && later->time == fused.fix->time) return;
+  unsent_fixes_.insert(later, *fused.fix);
+  if (unsent_fixes_.size() > kMostUnsentFixes) unsent_fixes_.pop_front();  // older than the tracker may keep
 }
 
 void WorldRole::attach_fix(TickMessage& tick) {
-  if (!unsent_fix_) return;
-  tick.fix = unsent_fix_;
-  unsent_fix_.reset();
+  if (unsent_fixes_.empty()) return;
+  tick.fix = unsent_fixes_.front();
+  unsent_fixes_.pop_front();
 }
 
 EpisodeResult WorldRole::result() const { return record_.result(); }

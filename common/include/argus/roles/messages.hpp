@@ -22,8 +22,8 @@ struct TickMessage {
   std::optional<Vec3> observation;  // the overhead frame of this instant, delivered once
   std::uint32_t window_start = 0;  // demand index of the horizon's first instant
   std::vector<RailState> states;  // every sensor's state at `time`
-  // tracker.feedback: fused: the newest fix of the sensors (FusedMessage::fix) that arrived since
-  // the last tick, delivered once.
+  // tracker.feedback: fused: the oldest fix of the sensors (FusedMessage::fix) not yet delivered,
+  // each delivered once (WorldRole::attach_fix).
   std::optional<PointPrediction> fix;
 };
 

@@ -69,10 +69,11 @@ class WorldRole {
   // Records the errors of the fused estimates of a serviced instant (the post-process
   // evaluation of bakhtari2008 §4.2). Throws ArgusError for an instant the world has no record of.
   void on_fused(const FusedMessage& fused);
-  // tracker.feedback: fused. Gives `tick` the newest fix not yet delivered. The tick that
+  // tracker.feedback: fused. Gives `tick` the oldest fix not yet delivered. The tick that
   // serviced an instant is taken before its readings are fused, so run_in_process and the
   // lockstep world over DDS hand the fix over with that very tick, in time for the next
-  // instant's plan; a later tick carries any fix still undelivered (real time).
+  // instant's plan; later ticks carry the fixes still undelivered, one each (real time; at most
+  // kMostUnsentFixes wait, the oldest dropped first).
   void attach_fix(TickMessage& tick);
 
   // The record of the run so far (complete once next_tick() returned nothing and every
@@ -93,7 +94,8 @@ class WorldRole {
   RunRecord record_;
   std::deque<ReadingsMessage> readings_;
   std::optional<Vec3> unsent_observation_;
-  std::optional<PointPrediction> unsent_fix_;
+  static constexpr size_t kMostUnsentFixes = 8;  // demand instants' worth: 4.8 s at naish2001a's spacing
+  std::deque<PointPrediction> unsent_fixes_;  // in time order
   std::optional<DispatchPlan> plan_;
   size_t fusion_limit_ = 0;  // most sensors one instant may fuse under the system
 };
