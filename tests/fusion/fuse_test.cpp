@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace argus {
 namespace {
@@ -210,38 +212,64 @@ TEST(InformationFusion, ThePriorKeepsNearlyParallelSightsFromWanderingOff) {
   EXPECT_THROW(information_fusion(ms, 2, singular), ArgusError);
 }
 
-// naish2001a's cell, two sensors (one per rail) aimed at a prediction 2 cm from the object, as a
-// dispatcher aims them: the object is off their axes, where d = 50 makes the bearing noise
-// tenths of a radian. Read by their Cartesian points and covariances, the measurements put the
-// estimate centimetres off; read by range and bearing with the prediction as the prior, it is
-// within the prediction's error, and better than the prediction alone.
-TEST(RangeBearingFusion, BeatsTheCartesianReadingOffTheAxis) {
-  const Scenario s = straight();
+// naish2001a's cell, sensors aimed at a prediction whose error is what it says, N(0, (2 cm)^2)
+// per axis, as a consistent tracker's is: the object is off their axes, where d = 50 makes the
+// bearing noise tenths of a radian. Read by their Cartesian points and covariances, the
+// measurements put the estimate further off than the prediction; read by range and bearing, as
+// the posterior's mean, it is well within the prediction's error. Two sensors facing each other
+// across the object (along the line between them only bearings tell where it is), and three.
+struct FusionErrors {
+  double prediction = 0.0, cartesian = 0.0, range_bearing = 0.0;  // mean, m
+};
+
+FusionErrors errors_aiming_at_a_prediction(const std::vector<size_t>& sensors,
+                                           const std::vector<double>& rail_positions) {
+  const Scenario& s = straight();
   const SensorCell cell = make_cell(s, s.system("fast"));
-  const Vec3 truth(0.52, 0.45, 0.0), predicted(0.50, 0.44, 0.0);
+  const Vec3 predicted(0.50, 0.44, 0.0);
   const Demand aim = cell.demand_at(predicted, 1.0);
-  const std::vector<size_t> sensors{0, 2};
   std::vector<RailState> states;
-  for (size_t j : sensors) states.push_back(aimed_state(cell.sensors[j], 0.5, whole_range(cell, j).angles, aim));
+  std::vector<const SensorModel*> models;
+  for (size_t i = 0; i < sensors.size(); ++i) {
+    states.push_back(
+        aimed_state(cell.sensors[sensors[i]], rail_positions[i], whole_range(cell, sensors[i]).angles, aim));
+    models.push_back(cell.sensors[sensors[i]].model.get());
+  }
   PointPrediction prior;
   prior.mean = predicted.head(2);
   prior.covariance = Covariance::Identity(2, 2) * 0.02 * 0.02;
-  std::vector<const SensorModel*> models;
-  for (size_t j : sensors) models.push_back(cell.sensors[j].model.get());
   ReadingSimulator sim(cell, {}, 7);
-  double cartesian = 0.0, polar = 0.0;
-  constexpr int kDraws = 400;
-  for (int k = 0; k < kDraws; ++k) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal;
+  FusionErrors e;
+  int fused = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Vec3 truth = predicted + Vec3(0.02 * normal(rng), 0.02 * normal(rng), 0.0);
     std::vector<Measurement> ms;
     for (size_t i = 0; i < sensors.size(); ++i)
       ms.push_back(to_world(cell.sensors[sensors[i]], 2, sim.read(sensors[i], states[i], Target(truth), k, 1.0)));
-    ASSERT_TRUE(ms[0].sighting.has_value());
-    cartesian += (information_fusion(ms, 2, prior).position - truth).norm() / kDraws;
-    polar += (range_bearing_fusion(ms, models, prior).position - truth).norm() / kDraws;
+    if (std::any_of(ms.begin(), ms.end(), [](const Measurement& m) { return !m.sighting; })) continue;
+    e.prediction += (predicted - truth).norm();
+    e.cartesian += (information_fusion(ms, 2, prior).position - truth).norm();
+    e.range_bearing += (range_bearing_fusion(ms, models, prior).position - truth).norm();
+    ++fused;
   }
-  const double prediction = (predicted - truth).norm();  // 22 mm
-  EXPECT_GT(cartesian, prediction);
-  EXPECT_LT(polar, 0.5 * prediction) << "Cartesian " << cartesian;
+  EXPECT_GT(fused, 250);
+  for (double* x : {&e.prediction, &e.cartesian, &e.range_bearing}) *x /= std::max(fused, 1);
+  return e;
+}
+
+TEST(RangeBearingFusion, BeatsTheCartesianReadingOffTheAxis) {
+  const FusionErrors facing = errors_aiming_at_a_prediction({0, 2}, {0.5, 0.5});
+  EXPECT_GT(facing.cartesian, facing.prediction);
+  EXPECT_LT(facing.range_bearing, 0.7 * facing.prediction) << "Cartesian " << facing.cartesian;
+  const FusionErrors three = errors_aiming_at_a_prediction({0, 1, 3}, {0.3, 0.5, 0.9});
+  EXPECT_GT(three.cartesian, three.prediction);
+  EXPECT_LT(three.range_bearing, 0.4 * three.prediction) << "Cartesian " << three.cartesian;
+  const std::vector<const SensorModel*> models{nullptr};
+  PointPrediction prior;
+  prior.mean = Eigen::Vector2d(0.5, 0.5);
+  prior.covariance = Covariance::Identity(2, 2) * 1e-4;
   EXPECT_THROW(range_bearing_fusion({}, models, prior), ArgusError);
 }
 
@@ -249,7 +277,7 @@ TEST(FusionRole, TakesTheReadingsPriorUnlessTheScenarioSaysNone) {
   PointPrediction prior;
   prior.mean = VecN::Constant(2, 0.5);
   prior.covariance = Covariance::Identity(2, 2) * 1e-4;
-  const Scenario with = straight();
+  const Scenario& with = straight();
   Scenario without = straight();
   without.fusion.tracker_prior = false;
   std::vector<double> x;

@@ -1,6 +1,7 @@
 #include "argus/fusion/fuse.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -9,6 +10,8 @@
 #include <functional>
 #include <limits>
 #include <set>
+#include <utility>
+#include <vector>
 
 namespace argus {
 
@@ -190,6 +193,123 @@ Vec3 minimise_in_plane(const std::function<double(const Vec3&)>& cost, const Vec
   return p[static_cast<size_t>(std::min_element(f.begin(), f.end()) - f.begin())];
 }
 
+// The mean and covariance of the density exp(-cost) on a grid over `centre` +- `reach` standard
+// deviations of `spread` in its principal axes, `cells` per axis, each cell weighed by the
+// density at its middle. Nothing when no cell has a finite cost.
+struct Moments {
+  Eigen::Vector2d mean;
+  Eigen::Matrix2d covariance;
+};
+
+std::optional<Moments> grid_moments(const std::function<double(const Vec3&)>& cost, const Eigen::Vector2d& centre,
+                                    const Eigen::Matrix2d& spread, double reach, const std::array<int, 2>& cells) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> principal(spread);
+  const Eigen::Matrix2d axes =
+      principal.eigenvectors() * principal.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  std::vector<std::pair<Eigen::Vector2d, double>> finite;
+  finite.reserve(static_cast<size_t>(cells[0]) * static_cast<size_t>(cells[1]));
+  double least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < cells[0]; ++i)
+    for (int j = 0; j < cells[1]; ++j) {
+      const Eigen::Vector2d z(reach * (2.0 * (i + 0.5) / cells[0] - 1.0), reach * (2.0 * (j + 0.5) / cells[1] - 1.0));
+      const Eigen::Vector2d x = centre + axes * z;
+      const double c = cost(Vec3(x.x(), x.y(), 0.0));
+      if (!std::isfinite(c)) continue;
+      finite.emplace_back(x, c);
+      least = std::min(least, c);
+    }
+  if (finite.empty()) return std::nullopt;
+  double total = 0.0;
+  Eigen::Vector2d first = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+  for (const auto& [x, c] : finite) {
+    const double w = std::exp(least - c);  // relative to the densest cell, so that none underflows all
+    total += w;
+    first += w * x;
+    second += w * x * x.transpose();
+  }
+  Moments m;
+  m.mean = first / total;
+  m.covariance = second / total - m.mean * m.mean.transpose();
+  return m;
+}
+
+// How far across its line of sight at `point` the peak of a sighted reading's likelihood
+// reaches on either side of the axis: the offset at which the model's bearing variance doubles
+// from its value on the axis (naish2001a's c + d theta^2: theta = sqrt(c / d), 0.38 mm at
+// 0.3 m). Infinite when it never doubles within the field of view (no peak).
+double peak_width(const Sighting& sighting, const SensorModel& model, const Eigen::Vector2d& point) {
+  const double range = (point - sighting.origin.head(2)).norm();
+  const auto on_axis = model.polar_variances(range, 0.0);
+  if (!on_axis || !(on_axis->bearing > 0.0) || !std::isfinite(on_axis->bearing))
+    return std::numeric_limits<double>::infinity();
+  const auto doubled = [&](double bearing) {
+    const auto v = model.polar_variances(range, bearing);
+    return !v || !(v->bearing < 2.0 * on_axis->bearing);
+  };
+  double low = 0.0, high = 1e-6;
+  while (!doubled(high)) {
+    if (high > kPi) return std::numeric_limits<double>::infinity();
+    low = high, high *= 2.0;
+  }
+  for (int k = 0; k < 40; ++k) {
+    const double middle = 0.5 * (low + high);
+    (doubled(middle) ? high : low) = middle;
+  }
+  return range * high;
+}
+
+// The posterior's mean. Grids of 41 x 41 cells close in on it: the first over the prior's
+// +-4 sigma, each next over +-5 sigma of what the last found (widened by a cell), until the
+// posterior spans at least three of their cells on every axis (a laser's reading can leave it
+// a millimetre wide in a prior of centimetres). A last grid over the same region then has cells
+// no wider than the narrowest peak of the readings' likelihoods (2 peak_width): a sensor that
+// read a small bearing spikes the posterior along its axis, where naish2001a's bearing variance
+// is smallest. With cells half as wide the mean errors on the naish2001 and laser cells (seeds
+// 1-3) came out the same to 0.01 mm.
+std::optional<Eigen::Vector2d> posterior_mean(const std::function<double(const Vec3&)>& cost,
+                                              std::span<const Measurement> measurements,
+                                              std::span<const SensorModel* const> models,
+                                              const PointPrediction& prior) {
+  constexpr int kCells = 41, kMostCells = 501, kMostPasses = 8;
+  constexpr double kFirstReach = 4.0, kReach = 5.0, kCellsPerSigma = 3.0;
+  Eigen::Vector2d centre = prior.mean.head(2);
+  Eigen::Matrix2d spread = prior.covariance.topLeftCorner(2, 2);
+  double reach = kFirstReach;
+  for (int pass = 0; pass < kMostPasses; ++pass) {
+    const auto found = grid_moments(cost, centre, spread, reach, {kCells, kCells});
+    if (!found) return pass == 0 ? std::nullopt : std::optional<Eigen::Vector2d>(centre);
+    // Resolved when, along each of the grid's axes, the posterior spans kCellsPerSigma cells.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(spread);
+    bool resolved = true;
+    double widest_cell = 0.0;
+    for (int a = 0; a < 2; ++a) {
+      const Eigen::Vector2d axis = axes.eigenvectors().col(a);
+      const double cell = 2.0 * reach * std::sqrt(std::max(axes.eigenvalues()(a), 0.0)) / kCells;
+      widest_cell = std::max(widest_cell, cell);
+      resolved = resolved && std::sqrt(std::max(axis.dot(found->covariance * axis), 0.0)) >= kCellsPerSigma * cell;
+    }
+    centre = found->mean;
+    spread = found->covariance + widest_cell * widest_cell * Eigen::Matrix2d::Identity();
+    reach = kReach;
+    if (resolved) break;
+  }
+  double peak = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < measurements.size(); ++i)
+    if (measurements[i].sighting && models[i])
+      peak = std::min(peak, peak_width(*measurements[i].sighting, *models[i], centre));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> principal(spread);
+  std::array<int, 2> cells{kCells, kCells};
+  for (int a = 0; a < 2; ++a) {
+    const double extent = 2.0 * reach * std::sqrt(std::max(principal.eigenvalues()(a), 0.0));
+    if (std::isfinite(peak) && peak > 0.0)
+      cells[static_cast<size_t>(a)] =
+          static_cast<int>(std::clamp(std::ceil(extent / (2.0 * peak)), double{kCells}, double{kMostCells}));
+  }
+  const auto last = grid_moments(cost, centre, spread, reach, cells);
+  return last ? last->mean : centre;
+}
+
 }  // namespace
 
 Estimate range_bearing_fusion(std::span<const Measurement> measurements, std::span<const SensorModel* const> models,
@@ -211,6 +331,10 @@ Estimate range_bearing_fusion(std::span<const Measurement> measurements, std::sp
   if (!std::isfinite(cost(start))) return e;  // no point both sees: keep the Cartesian estimate
   e.position = minimise_in_plane(cost, start, step);
   e.position.z() = 0.0;
+  // With a prior the posterior is a density to average: its mean, not its mode, which sits on
+  // the spike of whichever sensor read a small bearing, often centimetres off the posterior's mass.
+  if (prior)
+    if (const auto mean = posterior_mean(cost, measurements, models, *prior)) e.position.head(2) = *mean;
   return e;
 }
 

@@ -49,16 +49,18 @@ struct Estimate {
 Estimate information_fusion(std::span<const Measurement> measurements, int dimension,
                             const std::optional<PointPrediction>& prior = std::nullopt);
 
-// The most probable position given the measurements and the prior, reading each measurement
-// that has a sighting by its own likelihood: range ~ N(rho(x), sigma_r^2(rho(x))) and bearing ~
+// The position given the measurements and the prior, reading each measurement that has a
+// sighting by its own likelihood: range ~ N(rho(x), sigma_r^2(rho(x))) and bearing ~
 // N(beta(x), sigma_theta^2(beta(x))), the variances being `models[i]`'s polar_variances (the
 // measurement's sensor's model), where rho and beta are the range and the bearing off the axis
 // at which the sensor would see a point x, and a sighting is impossible from beyond the field
 // of view. Measurements without one (cameras) enter as Gaussians of their Cartesian point and
 // covariance. Planar only. Why: a bearing error of tenths of a radian, common off the axis,
 // puts the Cartesian point centimetres short of the object along a line of sight its
-// covariance says is precise to millimetres (docs/models.md, "Fusion"). Minimised by
-// Nelder-Mead from the prior's mean (or, without a prior, from information_fusion's estimate).
+// covariance says is precise to millimetres (docs/models.md, "Fusion"). With a prior, the
+// posterior's mean, integrated on grids fine enough for the likelihood's peaks on the sensors'
+// axes (its mode sits on one such peak, often centimetres off the posterior's mass); without
+// one, the likelihood's mode, by Nelder-Mead from information_fusion's estimate.
 // Throws ArgusError for no measurement or `models` of another size than `measurements`.
 Estimate range_bearing_fusion(std::span<const Measurement> measurements, std::span<const SensorModel* const> models,
                               const std::optional<PointPrediction>& prior);
