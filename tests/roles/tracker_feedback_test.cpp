@@ -156,6 +156,32 @@ TEST(TrackerFeedback, TheMeasuredFixIsTheMeasurementsAloneWithTheirCovariance) {
   EXPECT_FALSE(measured_fix(none, 2, 0.6).has_value());
 }
 
+// The world, the tracker and the heuristic coordinator of a run with feedback, in lockstep, the
+// estimates handed to the world by hand.
+struct FedRun {
+  Scenario scenario = with_feedback();
+  WorldRole world{scenario, scenario.system("fast"), 1};
+  TrackerRole tracker{scenario};
+  CoordinatorRole coordinator{scenario, scenario.system("fast")};
+
+  void decide(const TickMessage& tick) { world.on_decision(coordinator.on_round(tick, tracker.on_tick(tick))); }
+  // Runs until `demands` instants are serviced, deciding the tick that serviced the last one.
+  bool run_until(size_t demands) {
+    std::optional<TickMessage> tick;
+    while ((tick = world.next_tick()) && world.demands().size() < demands) decide(*tick);
+    if (!tick) return false;
+    decide(*tick);
+    return true;
+  }
+  // The data-fusion agent's estimate of the i-th serviced instant, with a fix at the truth.
+  FusedMessage fused(size_t i) const {
+    FusedMessage f;
+    f.demand = world.demands()[i].demand;
+    f.fix = fix_at(world.demands()[i].time, world.demands()[i].truth, 0.002);
+    return f;
+  }
+};
+
 // The world hands the fused fix to the tracker in the next tick, once; a run with feedback
 // differs from one without, and argus-sim's path is deterministic with it.
 TEST(TrackerFeedback, TheWorldRelaysTheFixOnceAndTheRunUsesIt) {
@@ -166,25 +192,15 @@ TEST(TrackerFeedback, TheWorldRelaysTheFixOnceAndTheRunUsesIt) {
   const EpisodeResult without = run_episode(plain, plain.system("fast"), 3);
   EXPECT_EQ(fed.summary.mean_v_n_true, again.summary.mean_v_n_true);
   EXPECT_NE(fed.summary.mean_v_n_true, without.summary.mean_v_n_true);
-  WorldRole world(s, s.system("fast"), 1);
-  TrackerRole tracker(s);
-  CoordinatorRole coordinator(s, s.system("fast"));
-  const auto decide = [&](const TickMessage& tick) {
-    world.on_decision(coordinator.on_round(tick, tracker.on_tick(tick)));
-  };
-  std::optional<TickMessage> tick;
-  while ((tick = world.next_tick()) && world.demands().empty()) decide(*tick);
-  ASSERT_TRUE(tick.has_value()) << "the first demand instant is serviced";
-  decide(*tick);
-  FusedMessage fused;
-  fused.demand = world.demands().front().demand;
-  fused.fix = fix_at(world.demands().front().time, on_line(world.demands().front().time), 0.002);
-  world.on_fused(fused);
-  const auto next = world.next_tick();
+  FedRun run;
+  ASSERT_TRUE(run.run_until(1)) << "the first demand instant is serviced";
+  const FusedMessage fused = run.fused(0);
+  run.world.on_fused(fused);
+  const auto next = run.world.next_tick();
   ASSERT_TRUE(next && next->fix);
   EXPECT_DOUBLE_EQ(next->fix->time, fused.fix->time);
-  decide(*next);
-  const auto after = world.next_tick();
+  run.decide(*next);
+  const auto after = run.world.next_tick();
   ASSERT_TRUE(after.has_value());
   EXPECT_FALSE(after->fix.has_value()) << "delivered once";
 }
@@ -192,36 +208,21 @@ TEST(TrackerFeedback, TheWorldRelaysTheFixOnceAndTheRunUsesIt) {
 // Real time: the estimates of two instants arrive between two ticks (the data-fusion agent was
 // late). Each fix goes with a tick of its own, the older first, and the tracker takes both.
 TEST(TrackerFeedback, FixesThatArriveTogetherGoWithATickEach) {
-  const Scenario s = with_feedback();
-  WorldRole world(s, s.system("fast"), 1);
-  TrackerRole tracker(s);
-  CoordinatorRole coordinator(s, s.system("fast"));
-  const auto decide = [&](const TickMessage& tick) {
-    world.on_decision(coordinator.on_round(tick, tracker.on_tick(tick)));
-  };
-  std::optional<TickMessage> tick;
-  while ((tick = world.next_tick()) && world.demands().size() < 2) decide(*tick);
-  ASSERT_TRUE(tick.has_value()) << "two demand instants are serviced";
-  decide(*tick);
-  for (size_t i : {size_t{1}, size_t{0}}) {  // the later instant's estimate first
-    FusedMessage fused;
-    fused.demand = world.demands()[i].demand;
-    fused.fix = fix_at(world.demands()[i].time, world.demands()[i].truth, 0.002);
-    world.on_fused(fused);
-  }
-  FusedMessage again;
-  again.demand = world.demands()[1].demand;
-  again.fix = fix_at(world.demands()[1].time, world.demands()[1].truth, 0.002);
-  world.on_fused(again);  // the same instant's fix twice: once is enough
+  FedRun run;
+  ASSERT_TRUE(run.run_until(2)) << "two demand instants are serviced";
+  run.world.on_fused(run.fused(1));  // the later instant's estimate first
+  run.world.on_fused(run.fused(0));
+  run.world.on_fused(run.fused(1));  // the same instant's fix twice: once is enough
   std::vector<double> delivered;
-  for (int k = 0; k < 3 && (tick = world.next_tick()); ++k) {
+  std::optional<TickMessage> tick;
+  for (int k = 0; k < 3 && (tick = run.world.next_tick()); ++k) {
     if (tick->fix) delivered.push_back(tick->fix->time);
-    decide(*tick);
+    run.decide(*tick);
   }
   ASSERT_EQ(delivered.size(), 2u);
-  EXPECT_DOUBLE_EQ(delivered[0], world.demands()[0].time);
-  EXPECT_DOUBLE_EQ(delivered[1], world.demands()[1].time);
-  EXPECT_EQ(tracker.fixes().taken, 2u) << tracker.fixes().latest_refusal;
+  EXPECT_DOUBLE_EQ(delivered[0], run.world.demands()[0].time);
+  EXPECT_DOUBLE_EQ(delivered[1], run.world.demands()[1].time);
+  EXPECT_EQ(run.tracker.fixes().taken, 2u) << run.tracker.fixes().latest_refusal;
 }
 
 }  // namespace
