@@ -116,27 +116,30 @@ TEST(ExpectedObjective, PlanarInformationIsItsExpectationOverTheDistribution) {
 // The searches prune with visibility_ceiling. A prediction's distribution reaches points nearer
 // the sensor than its mean, seen along other lines of sight, so its ceiling must hold for
 // them too: no pose within the positions beats it, for spreads from millimetres to centimetres
-// about a point near the rail.
+// about points near the rail and far from it. (A spread that reaches the rail has no finite
+// ceiling: the bearing's floor r^2 c is 0 there.)
 TEST(ExpectedObjective, NoPoseBeatsTheCeilingOfTheDistribution) {
   const SensorCell cell = cell_of("fast");
   const Interval positions{0.3, 0.5};
-  for (const double y : {0.055, 0.08, 0.3})
-    for (const double sigma : {0.002, 0.01, 0.03}) {
-      const Vec3 point(0.42, y, 0.0);
-      Covariance spread(2, 2);
-      spread << sigma * sigma, 0.3 * sigma * sigma, 0.3 * sigma * sigma, 2.0 * sigma * sigma;
-      const Demand wide = cell.demand_over(point, spread, 0.6);
-      const double ceiling = visibility_ceiling(cell, 0, positions, wide);
-      double best = 0.0;
-      for (int i = 0; i <= 40; ++i)
-        for (int j = -20; j <= 20; ++j) {
-          const double u = positions.lo + positions.width() * i / 40.0;
-          const RailState state{u, 0.0, std::atan2(point.y(), point.x() - u) + 0.005 * j};
-          best = std::max(best, sensor_visibility(cell, 0, state, wide));
-        }
-      EXPECT_GT(best, 0.0);
-      EXPECT_LE(best, ceiling) << "y " << y << ", sigma " << sigma;
-    }
+  const std::vector<std::pair<double, double>> cases{{0.055, 0.002}, {0.055, 0.005}, {0.08, 0.002}, {0.08, 0.008},
+                                                     {0.3, 0.002},   {0.3, 0.01},    {0.3, 0.03}};
+  for (const auto& [y, sigma] : cases) {
+    const Vec3 point(0.42, y, 0.0);
+    Covariance spread(2, 2);
+    spread << sigma * sigma, 0.3 * sigma * sigma, 0.3 * sigma * sigma, 2.0 * sigma * sigma;
+    const Demand wide = cell.demand_over(point, spread, 0.6);
+    const double ceiling = visibility_ceiling(cell, 0, positions, wide);
+    EXPECT_TRUE(std::isfinite(ceiling)) << "y " << y << ", sigma " << sigma;
+    double best = 0.0;
+    for (int i = 0; i <= 40; ++i)
+      for (int j = -20; j <= 20; ++j) {
+        const double u = positions.lo + positions.width() * i / 40.0;
+        const RailState state{u, 0.0, std::atan2(point.y(), point.x() - u) + 0.005 * j};
+        best = std::max(best, sensor_visibility(cell, 0, state, wide));
+      }
+    EXPECT_GT(best, 0.0);
+    EXPECT_LE(best, ceiling) << "y " << y << ", sigma " << sigma;
+  }
 }
 
 // In 3-D the expected objective judges a sensor by its covariance averaged over the unscented

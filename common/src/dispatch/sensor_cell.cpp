@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace argus {
@@ -199,9 +200,11 @@ Interval range_interval(const RailSensor& sensor, const Interval& positions, con
 VecN variance_floor(const SensorCell& cell, size_t sensor, const Interval& positions, const Demand& demand) {
   const RailSensor& s = cell.sensors[sensor];
   Interval ranges = range_interval(s, positions, demand.target.position);
-  if (!demand.samples.empty()) {  // the expected objective reads points up to kSpreadReach sigma from the mean
+  if (!demand.samples.empty()) {
+    // The expected objective reads points kSpreadReach sigma across the line of sight and sqrt(3)
+    // sigma along it: sqrt(kSpreadReach^2 + 3) standard deviations of the widest axis at most.
     const double widest = Eigen::SelfAdjointEigenSolver<Covariance>(demand.spread).eigenvalues().maxCoeff();
-    const double reach = kSpreadReach * std::sqrt(std::max(widest, 0.0));
+    const double reach = std::sqrt(kSpreadReach * kSpreadReach + 3.0) * std::sqrt(std::max(widest, 0.0));
     ranges = {std::max(0.0, ranges.lo - reach), ranges.hi + reach};
   }
   return s.model->variance_floor(ranges.lo, ranges.hi);
@@ -212,8 +215,14 @@ double visibility_ceiling(const SensorCell& cell, size_t sensor, const Interval&
   if (demand.samples.empty()) return visibility_ceiling(floor, cell.norm);
   // An expected reading averages readings whose lines of sight differ, so its weakest direction
   // can take some of each reading's stronger one: 1 / ||diag(floor)|| no longer bounds it. What
-  // does: lambda_min(M) <= tr(M) / d, and tr(M) <= sum 1 / floor_i for an average of readings
-  // (E[R^-1], or in 3-D p E[R]^-1 <= E[R^-1]); 1 / ||M^-1|| <= lambda_min(M) for either norm.
+  // does, with 1 / ||M^-1|| <= lambda_min(M) for either norm: in the plane M = E[R^-1] and
+  // lambda_min(M) <= tr(M) / d <= sum_i (1 / floor_i) / d; in 3-D M = p E[R]^-1 with p <= 1 and
+  // lambda_min(M) <= 1 / lambda_max(E[R]) <= d / tr(E[R]) <= d / sum_i floor_i, finite where
+  // the plane's bound is not (a 3-D proximity sensor's bearing floor is 0).
+  if (cell.dimension == 3) {
+    const double sum = floor.cwiseMax(0.0).sum();
+    return sum > 0.0 ? cell.dimension / sum : std::numeric_limits<double>::infinity();
+  }
   return information_trace_ceiling(floor) / cell.dimension;
 }
 

@@ -68,6 +68,11 @@ class CombinationSearch {
     std::vector<double> ahead(m + 1, 0.0);
     for (size_t l = m; l-- > 0;) {
       const Interval reach = reach_of_any_path(start, horizon_.times[l] - horizon_.now);
+      // A weight of 0 adds nothing, even against an unbounded ceiling (0 x inf would be NaN).
+      if (horizon_.weights[l] == 0.0) {
+        ahead[l] = ahead[l + 1];
+        continue;
+      }
       ahead[l] = ahead[l + 1] + horizon_.weights[l] * visibility_ceiling(cell_, sensor_, reach, horizon_.demands[l]);
     }
     return ahead;

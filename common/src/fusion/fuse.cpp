@@ -224,13 +224,15 @@ std::optional<Moments> grid_moments(const std::function<double(const Vec3&)>& co
   Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
   for (const auto& [x, c] : finite) {
     const double w = std::exp(least - c);  // relative to the densest cell, so that none underflows all
+    const Eigen::Vector2d offset = x - centre;  // small numbers: the covariance does not cancel away
     total += w;
-    first += w * x;
-    second += w * x * x.transpose();
+    first += w * offset;
+    second += w * offset * offset.transpose();
   }
   Moments m;
-  m.mean = first / total;
-  m.covariance = second / total - m.mean * m.mean.transpose();
+  const Eigen::Vector2d mean_offset = first / total;
+  m.mean = centre + mean_offset;
+  m.covariance = second / total - mean_offset * mean_offset.transpose();
   return m;
 }
 
@@ -260,36 +262,43 @@ double peak_width(const Sighting& sighting, const SensorModel& model, const Eige
 }
 
 // The posterior's mean. Grids of 41 x 41 cells close in on it: the first over the prior's
-// +-4 sigma, each next over +-5 sigma of what the last found (widened by a cell), until the
-// posterior spans at least three of their cells on every axis (a laser's reading can leave it
-// a millimetre wide in a prior of centimetres). A last grid over the same region then has cells
-// no wider than the narrowest peak of the readings' likelihoods (2 peak_width): a sensor that
-// read a small bearing spikes the posterior along its axis, where naish2001a's bearing variance
-// is smallest. With cells half as wide the mean errors on the naish2001 and laser cells (seeds
-// 1-3) came out the same to 0.01 mm.
+// +-4 sigma (about the posterior's `mode` instead when the prior puts that beyond 3 sigma), each
+// next over +-5 sigma of what the last found (widened by a cell; moved, as wide, when what it
+// found lies at its edge), until the posterior spans at least three of their cells on every axis (a laser's reading can
+// leave it a millimetre wide in a prior of centimetres). A last grid over the same region then has cells no wider than
+// the narrowest peak of the readings' likelihoods (2 peak_width): a sensor that read a small bearing spikes the
+// posterior along its axis, where naish2001a's bearing variance is smallest. With cells half as wide the mean errors on
+// the naish2001 and laser cells (seeds 1-3) came out the same to 0.01 mm.
 std::optional<Eigen::Vector2d> posterior_mean(const std::function<double(const Vec3&)>& cost,
                                               std::span<const Measurement> measurements,
-                                              std::span<const SensorModel* const> models,
-                                              const PointPrediction& prior) {
-  constexpr int kCells = 41, kMostCells = 501, kMostPasses = 8;
+                                              std::span<const SensorModel* const> models, const PointPrediction& prior,
+                                              const Eigen::Vector2d& mode) {
+  constexpr int kCells = 41, kMostCells = 501, kMostPasses = 12;
   constexpr double kFirstReach = 4.0, kReach = 5.0, kCellsPerSigma = 3.0;
   Eigen::Vector2d centre = prior.mean.head(2);
   Eigen::Matrix2d spread = prior.covariance.topLeftCorner(2, 2);
+  // A mode the prior puts beyond 3 sigma (a prediction that missed, as in a manoeuvre): the
+  // mass is about it, not about the prior's mean.
+  const Eigen::Vector2d from_prior = mode - centre;
+  if (from_prior.dot(spread.llt().solve(from_prior)) > 9.0) centre = mode;
   double reach = kFirstReach;
   for (int pass = 0; pass < kMostPasses; ++pass) {
     const auto found = grid_moments(cost, centre, spread, reach, {kCells, kCells});
     if (!found) return pass == 0 ? std::nullopt : std::optional<Eigen::Vector2d>(centre);
-    // Resolved when, along each of the grid's axes, the posterior spans kCellsPerSigma cells.
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(spread);
-    bool resolved = true;
+    const Eigen::Vector2d found_at = axes.eigenvectors().transpose() * (found->mean - centre);
+    bool resolved = true, at_the_edge = false;
     double widest_cell = 0.0;
     for (int a = 0; a < 2; ++a) {
       const Eigen::Vector2d axis = axes.eigenvectors().col(a);
-      const double cell = 2.0 * reach * std::sqrt(std::max(axes.eigenvalues()(a), 0.0)) / kCells;
+      const double sigma = std::sqrt(std::max(axes.eigenvalues()(a), 0.0)), cell = 2.0 * reach * sigma / kCells;
       widest_cell = std::max(widest_cell, cell);
+      // Resolved when, along each of the grid's axes, the posterior spans kCellsPerSigma cells.
       resolved = resolved && std::sqrt(std::max(axis.dot(found->covariance * axis), 0.0)) >= kCellsPerSigma * cell;
+      at_the_edge = at_the_edge || std::abs(found_at(a)) > reach * sigma - 2.0 * cell;
     }
     centre = found->mean;
+    if (at_the_edge) continue;  // the mass lies beyond this grid: move over it, as wide as before
     spread = found->covariance + widest_cell * widest_cell * Eigen::Matrix2d::Identity();
     reach = kReach;
     if (resolved) break;
@@ -334,7 +343,8 @@ Estimate range_bearing_fusion(std::span<const Measurement> measurements, std::sp
   // With a prior the posterior is a density to average: its mean, not its mode, which sits on
   // the spike of whichever sensor read a small bearing, often centimetres off the posterior's mass.
   if (prior)
-    if (const auto mean = posterior_mean(cost, measurements, models, *prior)) e.position.head(2) = *mean;
+    if (const auto mean = posterior_mean(cost, measurements, models, *prior, e.position.head(2)))
+      e.position.head(2) = *mean;
   return e;
 }
 

@@ -18,10 +18,6 @@
 
 namespace argus {
 
-namespace {
-
-// The most sensors one demand instant may fuse: naish2001a's k under the heuristic, every sensor
-// without dispatching, the referee's at-most rule (or every sensor) under bakhtari2008's agents.
 size_t fusion_limit(const SystemSpec& system, size_t k, size_t sensors) {
   switch (system.dispatcher) {
     case DispatcherKind::kHeuristic:
@@ -33,8 +29,6 @@ size_t fusion_limit(const SystemSpec& system, size_t k, size_t sensors) {
   }
   return sensors;
 }
-
-}  // namespace
 
 std::uint32_t max_rounds(const Scenario& scenario) {
   const std::vector<double> demands = demand_times(scenario);

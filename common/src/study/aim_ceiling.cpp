@@ -3,6 +3,7 @@
 #include "argus/core/random.hpp"
 #include "argus/dispatch/normalized_visibility.hpp"
 #include "argus/dispatch/pose_search.hpp"
+#include "argus/roles/roles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,19 +37,15 @@ std::vector<std::vector<size_t>> subsets_of(size_t n, size_t k) {
   return out;
 }
 
-// The subset's fused visibility of `truth`, each member turned to truth + miss, averaged over the misses.
-double mean_visibility_of_misses(const SensorCell& cell, const std::vector<size_t>& members,
-                                 std::vector<RailState> states, const Vec3& truth, double time,
-                                 const std::vector<Vec3>& misses) {
-  const Demand at_truth = cell.demand_at(truth, time);
-  double total = 0.0;
-  for (const Vec3& miss : misses) {
-    const Demand aimed_at = cell.demand_at(truth + miss, time);
-    for (size_t i : members)
-      states[i] = aimed_state(cell.sensors[i], states[i].u, whole_range(cell, i).angles, aimed_at);
-    total += subset_visibility(cell, members, states, at_truth);
-  }
-  return total / static_cast<double>(misses.size());
+// The best fused visibility of `truth` over `subsets`, every sensor turned to truth + miss.
+double best_visibility_of_miss(const SensorCell& cell, const std::vector<std::vector<size_t>>& subsets,
+                               std::vector<RailState> states, const Vec3& truth, double time, const Vec3& miss) {
+  const Demand at_truth = cell.demand_at(truth, time), aimed_at = cell.demand_at(truth + miss, time);
+  for (size_t i = 0; i < cell.size(); ++i)
+    states[i] = aimed_state(cell.sensors[i], states[i].u, whole_range(cell, i).angles, aimed_at);
+  double best = 0.0;
+  for (const auto& members : subsets) best = std::max(best, subset_visibility(cell, members, states, at_truth));
+  return best;
 }
 
 }  // namespace
@@ -62,28 +59,35 @@ std::vector<AimCeilingRow> aim_ceiling(const Scenario& scenario, const SystemSpe
   const SensorCell cell = make_cell(scenario, system);
   require_fixed_carriages(scenario, system, cell);
   const std::vector<RailState> starts = initial_states(scenario, system);
-  const auto subsets = subsets_of(cell.size(), scenario.dispatch.k);
-  const std::vector<double> times = demand_times(scenario);
+  // More members never see less (information adds up), so the largest subsets the system may fuse.
+  const auto subsets = subsets_of(cell.size(), fusion_limit(system, scenario.dispatch.k, cell.size()));
+  struct Instant {
+    double time;
+    Vec3 truth;
+    double best_possible;
+  };
+  std::vector<Instant> instants;
+  for (double t : demand_times(scenario)) {
+    const Vec3 truth = object_position(scenario, t);
+    instants.push_back(
+        {t, truth,
+         best_possible_visibility(cell, scenario.dispatch.k, cell.demand_at(truth, t), scenario.dispatch.search)});
+  }
   std::vector<AimCeilingRow> rows;
   for (double sigma : options.sigmas) {
     GaussianNoise noise(options.seed);
     AimCeilingRow row{sigma, 0.0};
-    int counted = 0;
-    for (double t : times) {
-      std::vector<Vec3> misses(static_cast<size_t>(options.draws), Vec3::Zero());
-      for (Vec3& m : misses)
-        for (int a = 0; a < cell.dimension; ++a) m(a) = sigma * noise.next();
-      const Vec3 truth = object_position(scenario, t);
-      const double best_possible =
-          best_possible_visibility(cell, scenario.dispatch.k, cell.demand_at(truth, t), scenario.dispatch.search);
-      if (!(best_possible > 0.0)) continue;
-      double best = 0.0;
-      for (const auto& members : subsets)
-        best = std::max(best, mean_visibility_of_misses(cell, members, starts, truth, t, misses));
-      row.mean_v_n_true += best / best_possible;
-      ++counted;
+    for (const Instant& instant : instants) {
+      double total = 0.0;
+      for (int k = 0; k < options.draws; ++k) {
+        Vec3 miss = Vec3::Zero();
+        for (int a = 0; a < cell.dimension; ++a) miss(a) = sigma * noise.next();
+        total += best_visibility_of_miss(cell, subsets, starts, instant.truth, instant.time, miss);
+      }
+      // An instant nothing can see counts as 0, as a run's record counts it.
+      if (instant.best_possible > 0.0) row.mean_v_n_true += total / options.draws / instant.best_possible;
     }
-    if (counted > 0) row.mean_v_n_true /= counted;
+    if (!instants.empty()) row.mean_v_n_true /= static_cast<double>(instants.size());
     rows.push_back(row);
   }
   return rows;

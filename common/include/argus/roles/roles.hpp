@@ -31,6 +31,10 @@ namespace argus {
 // network may claim, whichever round the run is in.
 std::uint32_t max_rounds(const Scenario& scenario);
 
+// The most sensors one demand instant may fuse: naish2001a's k under the heuristic, every sensor
+// without dispatching, the referee's at-most rule (or every sensor) under bakhtari2008's agents.
+size_t fusion_limit(const SystemSpec& system, size_t k, size_t sensors);
+
 class WorldRole {
  public:
   WorldRole(const Scenario& scenario, const SystemSpec& system, std::uint64_t seed);

@@ -1,12 +1,12 @@
 #pragma once
 // What aiming at a prediction can give at best, for a system whose carriages stay where they
 // start (rotate-only, or every carriage in fixed_carriages): at every demand instant of the
-// scenario's path, the sensors are turned to a point that misses the object by N(0, sigma^2 I)
-// (the tracker's error as the instant comes), and the fused visibility of the object's true
-// position is averaged over many such misses. The best fusion subset of each instant is taken
-// (chosen knowing the geometry, not the miss) and the stages turn without limit, so no
-// dispatcher that aims its sensors at its prediction does better (docs/models.md, "Aiming at
-// the object"). It says how sharp a prediction must be for v_n(true) to reach a target.
+// scenario's path, the sensors are turned to a point that misses the object by N(0, sigma^2 I),
+// and the fused visibility of the object's true position is averaged over many such misses.
+// For each miss the best fusion subset the system may fuse is taken, as if chosen knowing the
+// miss, and the stages turn without limit, so no dispatcher that aims every sensor at one
+// prediction missing so does better on average (docs/models.md, "Aiming at the object"). It
+// says how sharp a prediction must be for v_n(true) to reach a target.
 
 #include "argus/scenario/scenario.hpp"
 
@@ -23,7 +23,7 @@ struct AimCeilingOptions {
 
 struct AimCeilingRow {
   double sigma = 0.0;
-  double mean_v_n_true = 0.0;  // over the path's demand instants: E[v_f(truth)] of the best subset / v_p(truth)
+  double mean_v_n_true = 0.0;  // over the path's demand instants: E[best subset's v_f(truth)] / v_p(truth)
 };
 
 // Throws InputError when a sensor of `system` can move its carriage, when the cell has more
