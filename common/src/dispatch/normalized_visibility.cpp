@@ -1,5 +1,6 @@
 #include "argus/dispatch/normalized_visibility.hpp"
 
+#include "argus/core/subsets.hpp"
 #include "argus/dispatch/joint_positioning.hpp"
 #include "argus/visibility/fusion.hpp"
 
@@ -259,18 +260,11 @@ BestPossible best_possible_visibility_by_enumeration(const SensorCell& cell, siz
   const size_t n = cell.size();
   std::vector<RailState> starts(n);
   for (size_t i = 0; i < n; ++i) starts[i] = best_possible_pose(cell, i, demand, options).state;
-  // Walk every k-subset as a selection mask (prev_permutation from 1..10..0).
-  std::vector<bool> selected(n, false);
-  std::fill(selected.begin(), selected.begin() + static_cast<long>(std::min(k, n)), true);
-  std::vector<size_t> members;
   BestPossible best;
-  do {
-    members.clear();
-    for (size_t i = 0; i < n; ++i)
-      if (selected[i]) members.push_back(i);
+  for_each_subset(n, k, [&](const std::vector<size_t>& members) {
     best.value = std::max(best.value, jointly_best(cell, members, starts, demand, options));
     ++best.evaluated;
-  } while (std::prev_permutation(selected.begin(), selected.end()));
+  });
   return best;
 }
 

@@ -264,11 +264,12 @@ double peak_width(const Sighting& sighting, const SensorModel& model, const Eige
 // The posterior's mean. Grids of 41 x 41 cells close in on it: the first over the prior's
 // +-4 sigma (about the posterior's `mode` instead when the prior puts that beyond 3 sigma), each
 // next over +-5 sigma of what the last found (widened by a cell; moved, as wide, when what it
-// found lies at its edge), until the posterior spans at least three of their cells on every axis (a laser's reading can
-// leave it a millimetre wide in a prior of centimetres). A last grid over the same region then has cells no wider than
-// the narrowest peak of the readings' likelihoods (2 peak_width): a sensor that read a small bearing spikes the
-// posterior along its axis, where naish2001a's bearing variance is smallest. With cells half as wide the mean errors on
-// the naish2001 and laser cells (seeds 1-3) came out the same to 0.01 mm.
+// found lies at its edge), until the posterior spans at least three of their cells on every
+// axis (a laser's reading can leave it a millimetre wide in a prior of centimetres). A last grid
+// over the same region then has cells no wider than the narrowest peak of the readings'
+// likelihoods (2 peak_width): a sensor that read a small bearing spikes the posterior along its
+// axis, where naish2001a's bearing variance is smallest. With cells half as wide the mean errors
+// on the naish2001 and laser cells (seeds 1-3) came out the same to 0.01 mm.
 std::optional<Eigen::Vector2d> posterior_mean(const std::function<double(const Vec3&)>& cost,
                                               std::span<const Measurement> measurements,
                                               std::span<const SensorModel* const> models, const PointPrediction& prior,

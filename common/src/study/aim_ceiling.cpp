@@ -1,6 +1,7 @@
 #include "argus/study/aim_ceiling.hpp"
 
 #include "argus/core/random.hpp"
+#include "argus/core/subsets.hpp"
 #include "argus/dispatch/normalized_visibility.hpp"
 #include "argus/dispatch/pose_search.hpp"
 #include "argus/roles/roles.hpp"
@@ -25,15 +26,10 @@ void require_fixed_carriages(const Scenario& scenario, const SystemSpec& system,
 // Every subset of k of the cell's n sensors, in index order.
 std::vector<std::vector<size_t>> subsets_of(size_t n, size_t k) {
   std::vector<std::vector<size_t>> out;
-  std::vector<bool> chosen(n, false);
-  std::fill(chosen.begin(), chosen.begin() + static_cast<std::ptrdiff_t>(std::min(k, n)), true);
-  do {
-    std::vector<size_t> members;
-    for (size_t i = 0; i < n; ++i)
-      if (chosen[i]) members.push_back(i);
+  for_each_subset(n, k, [&](const std::vector<size_t>& members) {
     out.push_back(members);
     if (out.size() > 5000) throw InputError("aim ceiling: more than 5000 fusion subsets of " + std::to_string(k));
-  } while (std::prev_permutation(chosen.begin(), chosen.end()));
+  });
   return out;
 }
 
