@@ -108,6 +108,10 @@ if(ARGUS_WITH_DDS)
            bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/fused_feedback_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})
   set_tests_properties(launch_equivalence_fused_feedback PROPERTIES TIMEOUT 600)
+  argus_process_test(launch_equivalence_continuous_feedback
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/fused_feedback_test.sh
+                   $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR} continuous)
+  set_tests_properties(launch_equivalence_continuous_feedback PROPERTIES TIMEOUT 600)
   argus_process_test(launch_equivalence_image_measurement
            bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/image_measurement_test.sh
                    $<TARGET_FILE:argus-launch> $<TARGET_FILE:argus-sim> ${PROJECT_SOURCE_DIR})

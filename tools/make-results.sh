@@ -48,7 +48,8 @@ done
 # earlier scenarios (CV, q = 0.02, naish2001a's replanning test), with the expected-information
 # objective, with the sensors re-aimed at every newer forecast, and with the sensors' fix fed
 # back to the tracker (alone, with every-prediction, and with both and the expected
-# objective); sed edits of copies (every key edited
+# objective), and with the sensors tracking the object with every frame (alone and with
+# every-prediction); sed edits of copies (every key edited
 # exists in the shipped files).
 declare -A aim_variants=(
   [earlier-tracker]='s/^  model: .*/  model: constant-velocity/; s/^  process_noise: .*/  process_noise: 0.02/; s/^tracker:/tracker:\n  replan_rule: new-outside-planned/'
@@ -57,6 +58,8 @@ declare -A aim_variants=(
   [fused-feedback]='s/^tracker:/tracker:\n  feedback: fused/'
   [every-prediction-feedback]='s/^tracker:/tracker:\n  feedback: fused\n  replan_rule: every-prediction/'
   [expected-every-prediction-feedback]='s/^dispatch:/dispatch:\n  objective: expected/; s/^tracker:/tracker:\n  feedback: fused\n  replan_rule: every-prediction/'
+  [continuous-feedback]='s/^tracker:/tracker:\n  feedback: continuous/'
+  [every-prediction-continuous]='s/^tracker:/tracker:\n  feedback: continuous\n  replan_rule: every-prediction/'
 )
 for variant in "${!aim_variants[@]}"; do
   mkdir -p "$work/$variant"

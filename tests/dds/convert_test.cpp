@@ -229,6 +229,42 @@ TEST(Convert, TheSensorsFixTravelsInFusedEstimatesAndTicks) {
             std::string::npos);
 }
 
+// tracker.feedback: continuous (protocol 7): a tick's sightings travel as the sensor's index and
+// its head-frame values, and come back as readings of the tick's time from the tick's state of
+// that sensor; a sighting of a sensor the tick has no state of, a second one of a sensor, or a
+// non-finite value is refused at the boundary.
+TEST(Convert, ATicksSightingsComeBackAsReadingsOfItsTimeAndStates) {
+  TickMessage tick;
+  tick.round = 4;
+  tick.time = 1.25;
+  tick.states = {RailState{0.1, 0.0, 0.5}, RailState{0.7, 0.0, 2.0}};
+  Reading r;
+  r.sensor = 1;
+  r.demand = -1;
+  r.time = 1.25;
+  r.state = tick.states[1];
+  r.values = Vec3(0.31, -0.02, 0.0);
+  tick.sightings = {r};
+  const TickMessage back = from_wire(to_wire(tick), 2);
+  ASSERT_EQ(back.sightings.size(), 1u);
+  EXPECT_EQ(back.sightings[0].sensor, 1u);
+  EXPECT_EQ(back.sightings[0].demand, -1);
+  EXPECT_EQ(back.sightings[0].time, 1.25);
+  EXPECT_EQ(back.sightings[0].state.alpha, 2.0);
+  EXPECT_EQ(back.sightings[0].values, r.values);
+
+  tick.sightings = {r, r};
+  EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 2); }).find("tick of round 4: has two sightings of sensor 1"),
+            std::string::npos);
+  tick.sightings[1].sensor = 2;
+  EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 2); }).find("sighting of sensor 2, which it has no state of"),
+            std::string::npos);
+  tick.sightings = {r};
+  tick.sightings[0].values.x() = std::nan("");
+  EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 2); }).find("a sighting holds a non-finite number"),
+            std::string::npos);
+}
+
 TEST(Convert, EveryCoordinationOutcomeOfTheLibraryIsInTheContract) {
   for (const std::string c : {"heuristic", "heuristic+rl", "all-sensors", "no-conflict", "resolved", "best-found",
                               "repaired", "fallback-timeout", "fallback-no-solution"})

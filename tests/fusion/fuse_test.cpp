@@ -6,6 +6,7 @@
 #include "argus/models/proximity_sensor.hpp"
 #include "argus/scenario/scenario.hpp"
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -312,6 +313,58 @@ TEST(FusionRole, FusesWhatArrivedAndNamesTheMissing) {
   EXPECT_EQ(fused.rejected[0].second, "no measurement by the deadline");
   agent.expect(readings_of(4, {0}));
   EXPECT_TRUE(agent.fuse(4).estimates.empty());
+}
+
+// tracker.feedback: continuous. A sighting as a position measurement is the extended Kalman
+// filter's update at the prediction: the same posterior as an EKF that linearises the range
+// and bearing there, with naish2001a's bearing variance c + d theta^2 averaged over the
+// prediction's spread across the line of sight, c + d (theta^2 + sigma_theta^2).
+TEST(SightingAsPosition, GivesTheExtendedKalmanUpdateAtThePrediction) {
+  const Scenario& s = straight();
+  const SensorModel& model = *s.sensors[0].sensor.model;
+  const double a = 2.5e-5, b2 = 6.25e-5, r_star = 0.05, c = 8.0e-5, d = 50.0;  // the scenario's
+  Measurement m;
+  m.time = 1.0;
+  m.sighting = Sighting{Vec3(0.2, 0.0, 0.0), 1.3, 0.33, 0.03};
+  PointPrediction predicted{Eigen::Vector2d(0.28, 0.31), Covariance(2, 2), 1.0};
+  predicted.covariance << 1.2e-4, 3e-5, 3e-5, 0.8e-4;
+  const auto pseudo = sighting_as_position(m, model, predicted);
+  ASSERT_TRUE(pseudo.has_value());
+
+  const Eigen::Vector2d p = predicted.mean, off = p - m.sighting->origin.head(2);
+  const double r = off.norm(), theta = wrap_angle(std::atan2(off.y(), off.x()) - m.sighting->axis);
+  Eigen::Matrix2d jacobian;  // of (range, bearing) at the prediction
+  jacobian << off.x() / r, off.y() / r, -off.y() / (r * r), off.x() / (r * r);
+  const Eigen::Vector2d across(-off.y() / r, off.x() / r);
+  const double spread2 = across.dot(predicted.covariance * across) / (r * r);
+  const Eigen::Matrix2d noise =
+      Eigen::Vector2d(a + b2 * (r - r_star) * (r - r_star), c + d * (theta * theta + spread2)).asDiagonal();
+  const Eigen::Matrix2d prior = predicted.covariance;
+  const Eigen::Matrix2d gain =
+      prior * jacobian.transpose() * (jacobian * prior * jacobian.transpose() + noise).inverse();
+  const Eigen::Vector2d innovation(m.sighting->range - r, m.sighting->bearing - theta);
+  const Eigen::Vector2d ekf_mean = p + gain * innovation;
+  const Eigen::Matrix2d ekf_covariance = (Eigen::Matrix2d::Identity() - gain * jacobian) * prior;
+
+  const Eigen::Matrix2d kalman = prior * (prior + pseudo->covariance).inverse();
+  const Eigen::Vector2d mean = p + kalman * (pseudo->mean - p);
+  const Eigen::Matrix2d covariance = (Eigen::Matrix2d::Identity() - kalman) * prior;
+  EXPECT_LT((mean - ekf_mean).norm(), 1e-9);
+  EXPECT_LT((covariance - ekf_covariance).norm(), 1e-6 * ekf_covariance.norm());
+  EXPECT_DOUBLE_EQ(pseudo->time, 1.0);
+}
+
+TEST(SightingAsPosition, SaysNothingWithoutASightingOrWhereTheSensorCannotSee) {
+  const SensorModel& model = *straight().sensors[0].sensor.model;
+  Measurement m;
+  PointPrediction predicted{Eigen::Vector2d(0.3, 0.3), 1e-4 * Covariance::Identity(2, 2), 0.0};
+  EXPECT_FALSE(sighting_as_position(m, model, predicted));  // no sighting: a camera's
+  m.sighting = Sighting{Vec3(0.3, 0.0, 0.0), kPi / 2, 0.3, 0.0};
+  EXPECT_TRUE(sighting_as_position(m, model, predicted));
+  m.sighting->axis = -kPi / 2;  // turned away: the prediction is behind the sensor
+  EXPECT_FALSE(sighting_as_position(m, model, predicted));
+  m.sighting->origin = Vec3(0.3, 0.3, 0.0);  // at the predicted point itself
+  EXPECT_FALSE(sighting_as_position(m, model, predicted));
 }
 
 }  // namespace

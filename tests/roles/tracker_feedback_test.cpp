@@ -5,7 +5,10 @@
 #include "argus/roles/roles.hpp"
 #include "argus/sim/episode.hpp"
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace argus {
 namespace {
@@ -128,10 +131,10 @@ TEST(TrackerFeedback, WhatCannotHelpIsRefusedWithItsReason) {
 TEST(TrackerFeedback, OnlyTheLatestUpdatesAreKept) {
   const Scenario s = with_feedback();
   TrackerRole tracker(s);
-  observe_until(tracker, 300);
+  observe_until(tracker, 1100);  // more frames than the 1024 updates kept
   EXPECT_NE(tracker.take_fix(fix_at(0.05 * 10, on_line(0.05 * 10), 0.002)).value_or("taken").find("older than"),
             std::string::npos);
-  EXPECT_EQ(tracker.take_fix(fix_at(0.05 * 250, on_line(0.05 * 250), 0.002)), std::nullopt);
+  EXPECT_EQ(tracker.take_fix(fix_at(0.05 * 1050, on_line(0.05 * 1050), 0.002)), std::nullopt);
 }
 
 // Two crossing readings fix the point; two near-parallel ones leave a direction unmeasured.
@@ -223,6 +226,110 @@ TEST(TrackerFeedback, FixesThatArriveTogetherGoWithATickEach) {
   EXPECT_DOUBLE_EQ(delivered[0], run.world.demands()[0].time);
   EXPECT_DOUBLE_EQ(delivered[1], run.world.demands()[1].time);
   EXPECT_EQ(run.tracker.fixes().taken, 2u) << run.tracker.fixes().latest_refusal;
+}
+
+// tracker.feedback: continuous. Every frame, the four sensors of the parabola's cell turned to
+// the object read it, and the tracker filters their readings as well as the camera's.
+class Sightings : public ::testing::Test {
+ protected:
+  struct Forecasts {
+    double mean_nees = 0.0;  // of the forecast of each demand instant, one frame before it
+    double rms_error = 0.0;  // m, per axis
+    size_t taken = 0;  // sightings
+    size_t refused = 0;
+  };
+
+  // `runs` runs of the parabola; the forecast of each demand instant from the frame 0.05 s
+  // before it, over the instants after the first second.
+  static Forecasts forecast_errors(bool sighted, int runs) {
+    Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-parabolic.yaml");
+    s.fused_feedback = s.continuous_feedback = sighted;
+    const SensorCell cell = make_cell(s, s.systems.front());
+    const std::vector<double> demands = demand_times(s);
+    Forecasts out;
+    size_t samples = 0;
+    for (int run = 0; run < runs; ++run) {
+      TrackerRole tracker(s);
+      GaussianNoise camera(100 + static_cast<std::uint64_t>(run));
+      ReadingSimulator sensors(cell, {}, 200 + static_cast<std::uint64_t>(run));
+      std::vector<RailState> states = initial_states(s, s.systems.front());
+      for (int frame = 0; 0.05 * frame < demands.back(); ++frame) {
+        const double t = 0.05 * frame;
+        const auto next = std::upper_bound(demands.begin(), demands.end(), t + 1e-9);
+        TickMessage tick = tick_at(t);
+        tick.window_start = static_cast<std::uint32_t>(next - demands.begin());
+        const Vec3 truth = object_position(s, t);
+        tick.observation = truth + 0.02 * Vec3(camera.next(), camera.next(), 0.0);
+        if (sighted) tick.sightings = readings_of(cell, states, truth, t, sensors);
+        const ForecastMessage f = tracker.on_tick(tick);
+        if (t < 1.0 || std::abs(*next - t - 0.05) > 1e-9) continue;
+        const Eigen::Vector2d e = f.horizon.front().mean - object_position(s, *next).head(2);
+        out.mean_nees += e.dot(f.horizon.front().covariance.llt().solve(e));
+        out.rms_error += e.squaredNorm() / 2.0;
+        ++samples;
+      }
+      out.taken += tracker.sightings().taken;
+      out.refused += tracker.sightings().refused;
+    }
+    out.mean_nees /= static_cast<double>(samples);
+    out.rms_error = std::sqrt(out.rms_error / static_cast<double>(samples));
+    return out;
+  }
+
+  // Each sensor turned to the object, as far as its stage allows; those that see it read it.
+  static std::vector<Reading> readings_of(const SensorCell& cell, std::vector<RailState>& states, const Vec3& truth,
+                                          double t, ReadingSimulator& sensors) {
+    const Demand seen = cell.demand_at(truth, t);
+    std::vector<Reading> out;
+    for (size_t i = 0; i < cell.size(); ++i) {
+      const Vec3 d = truth - cell.sensors[i].sensing_pose(states[i]).position;
+      states[i].alpha = std::atan2(d.y(), d.x());
+      if (sensor_visibility(cell, i, states[i], seen) > 0.0)
+        out.push_back(sensors.read(i, states[i], seen.target, -1, t));
+    }
+    return out;
+  }
+};
+
+// Measured when written: camera alone, mean NEES 2.05 and 10.6 mm per axis; with the sightings
+// 1.80 and 2.9 mm, 7 of 62 400 sightings refused. A little cautious (docs/models.md,
+// "Sensors that track"), never overconfident.
+TEST_F(Sightings, SharpenTheForecastAndKeepItConsistent) {
+  const Forecasts camera = forecast_errors(false, 100), sighted = forecast_errors(true, 100);
+  EXPECT_LT(sighted.rms_error, 0.4 * camera.rms_error);
+  EXPECT_GT(sighted.mean_nees, 1.5);
+  EXPECT_LT(sighted.mean_nees, 2.3);
+  EXPECT_GT(sighted.taken, 40000u);
+  EXPECT_LT(sighted.refused, sighted.taken / 1000);
+}
+
+// What the tracker turns away, each with its reason, counted; the track is left as it was.
+TEST_F(Sightings, AreRefusedWhenTheyCannotBeTheLatestFramesOrAreFarOff) {
+  Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-parabolic.yaml");
+  s.fused_feedback = s.continuous_feedback = true;
+  const SensorCell cell = make_cell(s, s.systems.front());
+  TrackerRole tracker(s);
+  ReadingSimulator sensors(cell, {}, 7);
+  std::vector<RailState> states = initial_states(s, s.systems.front());
+  Reading early = readings_of(cell, states, object_position(s, 0.0), 0.0, sensors).front();
+  EXPECT_EQ(tracker.take_sighting(early), "no track yet");
+  for (int frame = 0; frame <= 20; ++frame) tracker.observe(0.05 * frame, object_position(s, 0.05 * frame));
+  Reading now = readings_of(cell, states, object_position(s, 1.0), 1.0, sensors).front();
+  EXPECT_EQ(tracker.take_sighting(now), std::nullopt);
+  EXPECT_EQ(tracker.take_sighting(early), "not of the latest frame's time");
+  Reading stranger = now;
+  stranger.sensor = 9;
+  EXPECT_EQ(tracker.take_sighting(stranger), "no sensor 9");
+  Reading far = now;
+  far.values.x() += 0.2;  // 20 cm long: a stuck or faulty sensor
+  EXPECT_NE(tracker.take_sighting(far)->find("inconsistent with the track"), std::string::npos);
+  Reading broken = now;
+  broken.values.y() = std::nan("");
+  EXPECT_NE(tracker.take_sighting(broken)->find("not a finite number"), std::string::npos);
+  Scenario camera_only = s;
+  camera_only.continuous_feedback = false;
+  TrackerRole off(camera_only);
+  EXPECT_EQ(off.take_sighting(now), "the scenario's tracker takes no sightings");
 }
 
 }  // namespace

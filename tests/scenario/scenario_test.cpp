@@ -61,6 +61,26 @@ TEST(Scenario, MissingKeyNamesFileLineAndKey) {
   EXPECT_NE(e.find("dispatch: missing required key 'delta'"), std::string::npos) << e;
 }
 
+// tracker.feedback: continuous reads planar ranges and bearings: a 3-D cell is refused, naming
+// the field and why.
+TEST(Scenario, ContinuousFeedbackIsForPlanarCells) {
+  const Scenario planar = parse_scenario(with("tracker:\n", "tracker:\n  feedback: continuous\n"), "planar.yaml");
+  EXPECT_TRUE(planar.continuous_feedback);
+  EXPECT_TRUE(planar.fused_feedback);
+  std::ifstream in(ARGUS_SOURCE_DIR "/deploy/scenarios/bakhtari2008-sim.yaml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string spatial = text.str();
+  spatial.replace(spatial.find("tracker:\n"), 9, "tracker:\n  feedback: continuous\n");
+  try {
+    parse_scenario(spatial, "spatial.yaml");
+    ADD_FAILURE() << "a 3-D cell with continuous feedback was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("tracker.feedback: continuous is for planar cells"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Scenario, WrongTypeIsReported) {
   const std::string e = error_of(with("  k: 3 ", "  k: three "));
   EXPECT_NE(e.find("dispatch.k: must be an integer (got 'three')"), std::string::npos) << e;

@@ -143,12 +143,13 @@ AIM_VARIANTS = [  # directory under the results (None: the shipped scenarios), c
     ("earlier-tracker", "earlier"), (None, "ours"), ("expected-objective", "expected objective"),
     ("every-prediction", "every prediction"), ("fused-feedback", "fix fed back"),
     ("every-prediction-feedback", "every prediction, fix fed back"),
-    ("expected-every-prediction-feedback", "expected objective, every prediction, fix fed back")]
+    ("expected-every-prediction-feedback", "expected objective, every prediction, fix fed back"),
+    ("continuous-feedback", "sensors that track"), ("every-prediction-continuous", "every prediction, sensors that track")]
 
 
 def aim_section(runs: Path, seeds: int):
-    out = ["## Aiming at the object: the tracker, replanning, the expected-information objective and the sensors' fix "
-           "(issue 16)", "",
+    out = ["## Aiming at the object: the tracker, replanning, the expected-information objective, the sensors' fix "
+           "and sensors that track (issue 16)", "",
            f"Mean v_n / mean v_n(true) over seeds 1..{seeds}. *Earlier*: the tracker and replanning of the earlier "
            "scenarios (constant velocity, q = 0.02, naish2001a's replanning test), in this run. *Ours*: the shipped "
            "scenarios (a tracker consistent on its path, replanning when either prediction rules the other out; "
@@ -158,7 +159,10 @@ def aim_section(runs: Path, seeds: int):
            "sensors re-aimed at each newer forecast (docs/models.md \"Replanning\"). *Fix fed back*: ours with "
            "`tracker.feedback: fused`, each demand instant's measurements fused without the tracker's prior and "
            "taken into the track (docs/models.md \"Feeding the sensors' fix back\"), alone, with every-prediction "
-           "replanning, and with both and the expected objective. The ratios are v_n(true) over the earlier one's, "
+           "replanning, and with both and the expected objective. *Sensors that track*: ours with `tracker.feedback: "
+           "continuous`, that fix and, with every overhead frame, the reading of every sensor that sees the object "
+           "taken into the track (docs/models.md \"Sensors that track\"), alone and with every-prediction "
+           "replanning. The ratios are v_n(true) over the earlier one's, "
            "for each column after the earlier one, in order; the issue's target is 1.5.", "",
            "| scenario | system | " + " | ".join(label for _, label in AIM_VARIANTS) +
            " | ratios | replans per run (earlier / ours / every prediction) |",

@@ -23,7 +23,8 @@ const std::vector<TopicContract> kContract = {
      {{AgentRole::kWorld}},
      {{AgentRole::kTracker}, {AgentRole::kCoordinator, kCoordinated}, {AgentRole::kJudge, kMultiAgent}, {AgentRole::kView}},
      "the lockstep clock: one per round, with the overhead frame (once), the sensors' states and, with "
-     "tracker.feedback: fused, one of the sensors' fixes not yet delivered, oldest first (each once); a lost tick would stall or desynchronise the run"},
+     "tracker.feedback: fused, one of the sensors' fixes not yet delivered, oldest first (each once), and with "
+     "continuous the frame's sightings; a lost tick would stall or desynchronise the run"},
     {TopicId::kPlanTick, "argus/tick/plan", "argus::msg::Tick", Durability::kRecentHistory, 8,
      {{AgentRole::kWorld}},
      {{AgentRole::kSensor, kMultiAgent}, {AgentRole::kReferee, kMultiAgent}},

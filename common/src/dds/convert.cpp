@@ -151,8 +151,41 @@ msg::Tick to_wire(const TickMessage& tick) {
   w.states(states);
   w.has_fix(tick.fix.has_value());
   w.fix(wire_fix(tick.fix));
+  std::vector<msg::FrameSighting> sightings;
+  for (const Reading& r : tick.sightings) {
+    msg::FrameSighting x;
+    x.sensor(static_cast<std::uint32_t>(r.sensor));
+    x.values(wire(r.values));
+    sightings.push_back(x);
+  }
+  w.sightings(sightings);
   return w;
 }
+
+namespace {
+
+// The tick's sightings as readings of its time, each from the tick's state of its sensor: one per
+// sensor at most, of a sensor the tick has a state of, with finite values.
+std::vector<Reading> sightings_of(const msg::Tick& w, const TickMessage& t) {
+  std::vector<Reading> out;
+  for (const msg::FrameSighting& x : w.sightings()) {
+    if (x.sensor() >= t.states.size())
+      bad("tick", t.round, "has a sighting of sensor " + std::to_string(x.sensor()) + ", which it has no state of");
+    const bool again = std::any_of(out.begin(), out.end(), [&](const Reading& r) { return r.sensor == x.sensor(); });
+    if (again) bad("tick", t.round, "has two sightings of sensor " + std::to_string(x.sensor()));
+    Reading r;
+    r.sensor = x.sensor();
+    r.demand = -1;
+    r.time = t.time;
+    r.state = t.states[r.sensor];
+    r.values = local(x.values());
+    if (!r.values.allFinite()) bad("tick", t.round, "a sighting holds a non-finite number");
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace
 
 TickMessage from_wire(const msg::Tick& w, size_t sensors) {
   TickMessage t;
@@ -176,6 +209,7 @@ TickMessage from_wire(const msg::Tick& w, size_t sensors) {
       bad("tick", t.round, "a sensor state holds a non-finite number");
   }
   if (w.has_fix()) t.fix = local(w.fix(), "tick of round " + std::to_string(t.round));
+  t.sightings = sightings_of(w, t);
   return t;
 }
 

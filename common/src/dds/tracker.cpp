@@ -49,16 +49,24 @@ void run_tracker(const Scenario& scenario, const AgentConfig& config, spdlog::lo
       }
     }
     const size_t refused_before = tracker.fixes().refused;
+    const size_t sightings_refused_before = tracker.sightings().refused;
     ForecastMessage forecast = tracker.on_tick(tick);
     if (tracker.fixes().refused > refused_before)
       log.warn("round {}: refused the sensors' fix of t = {:.3f} s that argus-world's tick carried: {}", tick.round,
                tick.fix->time, tracker.fixes().latest_refusal);
+    // A sighting turned away is common (an outlier, a sensor turning away): debug, not warn.
+    if (tracker.sightings().refused > sightings_refused_before)
+      log.debug("round {}: refused {} of argus-world's sightings, the latest: {}", tick.round,
+                tracker.sightings().refused - sightings_refused_before, tracker.sightings().latest_refusal);
     forecast.published_ns = monotonic_ns();
     publish_round(forecasts, plan_forecasts, to_wire(forecast), wire.action());
   }
   announce(status, "tracker", msg::AGENT_FINISHED);
   if (scenario.fused_feedback)
     log.info("the sensors' fixes: {} taken, {} refused", tracker.fixes().taken, tracker.fixes().refused);
+  if (scenario.continuous_feedback)
+    log.info("the sensors' sightings: {} taken, {} refused (the latest: {})", tracker.sightings().taken,
+             tracker.sightings().refused, tracker.sightings().latest_refusal);
   log.info("run {} done", run);
   forecasts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
   plan_forecasts->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));

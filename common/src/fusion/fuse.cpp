@@ -59,6 +59,47 @@ Estimate information_fusion(std::span<const Measurement> measurements, int dimen
   return e;
 }
 
+namespace {
+
+// E over a bearing ~ N(mean, spread^2) of the model's bearing variance there: three points with
+// weights 2/3, 1/6, 1/6 at the mean and sqrt(3) spreads either side. Infinite where a point is
+// out of view; nothing where the mean is.
+std::optional<PolarVariances> expected_polar_variances(const SensorModel& model, double range, double mean,
+                                                       double spread) {
+  const auto at_mean = model.polar_variances(range, mean);
+  if (!at_mean || !std::isfinite(at_mean->bearing)) return std::nullopt;
+  PolarVariances out{at_mean->range, 2.0 / 3.0 * at_mean->bearing};
+  for (double side : {-1.0, 1.0}) {
+    const auto v = model.polar_variances(range, mean + side * std::sqrt(3.0) * spread);
+    out.bearing += (v ? v->bearing : std::numeric_limits<double>::infinity()) / 6.0;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<PointPrediction> sighting_as_position(const Measurement& m, const SensorModel& model,
+                                                    const PointPrediction& predicted) {
+  if (!m.sighting || predicted.mean.size() != 2 || predicted.covariance.rows() != 2) return std::nullopt;
+  const Sighting& s = *m.sighting;
+  const Eigen::Vector2d d = predicted.mean.head(2) - s.origin.head(2);
+  const double range = d.norm();
+  if (!(range > 0.0) || !std::isfinite(range)) return std::nullopt;
+  const Eigen::Vector2d along = d / range;
+  const Eigen::Vector2d across(-along.y(), along.x());
+  const double bearing = wrap_angle(std::atan2(d.y(), d.x()) - s.axis);
+  const double spread = std::sqrt(std::max(0.0, across.dot(predicted.covariance * across))) / range;
+  const auto variances = expected_polar_variances(model, range, bearing, spread);
+  if (!variances) return std::nullopt;
+  const double bearing_variance = std::min(variances->bearing, kPi * kPi);
+  PointPrediction out;
+  out.time = m.time;
+  out.mean = predicted.mean + along * (s.range - range) + across * (range * wrap_angle(s.bearing - bearing));
+  out.covariance =
+      variances->range * along * along.transpose() + range * range * bearing_variance * across * across.transpose();
+  return out;
+}
+
 std::optional<PointPrediction> measured_fix(std::span<const Measurement> measurements, int dimension, double time) {
   Covariance information = Covariance::Zero(dimension, dimension);
   VecN weighted = VecN::Zero(dimension);

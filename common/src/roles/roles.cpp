@@ -67,7 +67,10 @@ std::optional<std::string> WorldRole::refusal(const DecisionMessage& decision, s
 void WorldRole::step_to_next_instant() {
   const RoundScheduler::Instant instant = clock_.next_instant();
   sim_.advance_to(instant.time, plan_ ? &*plan_ : nullptr);
-  if (instant.observation) unsent_observation_ = sim_.observe();
+  if (instant.observation) {
+    unsent_observation_ = sim_.observe();
+    if (scenario_.continuous_feedback) unsent_sightings_ = sim_.sight(object_position(scenario_, sim_.now()));
+  }
   clock_.queue(instant, plan_.has_value());
 }
 
@@ -97,6 +100,9 @@ std::optional<TickMessage> WorldRole::tick_without_waiting() {
     tick.action = step->action;
     tick.observation = unsent_observation_;
     unsent_observation_.reset();
+    tick.sightings = std::exchange(unsent_sightings_, {});
+    // A sighting is of its frame's instant, from the sensors' states the tick carries.
+    std::erase_if(tick.sightings, [&](const Reading& r) { return r.time != tick.time; });
     tick.window_start = step->window;
     tick.states = sim_.states();
     attach_fix(tick);
@@ -158,7 +164,8 @@ void WorldRole::on_fused(const FusedMessage& fused) {
                                   [&](const PointPrediction& f) { return f.time >= fused.fix->time; });
   if (later != unsent_fixes_.end() && later->time == fused.fix->time) return;
   unsent_fixes_.insert(later, *fused.fix);
-  if (unsent_fixes_.size() > kMostUnsentFixes) unsent_fixes_.pop_front();  // older than the tracker may keep
+  // Bounded: a world whose ticks stopped (a stalled run) does not queue every instant's fix.
+  if (unsent_fixes_.size() > kMostUnsentFixes) unsent_fixes_.pop_front();
 }
 
 void WorldRole::attach_fix(TickMessage& tick) {
@@ -170,7 +177,12 @@ void WorldRole::attach_fix(TickMessage& tick) {
 EpisodeResult WorldRole::result() const { return record_.result(); }
 
 TrackerRole::TrackerRole(const Scenario& scenario)
-    : scenario_(scenario), tracker_(scenario.tracker), demand_times_(demand_times(scenario)) {}
+    : scenario_(scenario), tracker_(scenario.tracker), demand_times_(demand_times(scenario)) {
+  // The sensors' geometry (rails, heads, models) is the same in every system; their speeds are
+  // not the tracker's concern.
+  if (scenario.continuous_feedback && !scenario.systems.empty())
+    cell_ = std::make_shared<const SensorCell>(make_cell(scenario, scenario.systems.front()));
+}
 
 void TrackerRole::observe(double time, const Vec3& position) {
   if (last_observed_ && time <= *last_observed_) return;
@@ -218,11 +230,10 @@ std::optional<std::string> TrackerRole::take_fix(const PointPrediction& fix) {
   const auto later =
       std::upper_bound(kept_.begin(), kept_.end(), fix.time, [](double t, const Update& u) { return t < u.time; });
   if (later == kept_.begin()) return "older than the updates the tracker keeps";
-  if (std::prev(later)->covariance && std::prev(later)->time == fix.time)
-    return "a fix of that instant is taken already";
+  if (std::prev(later)->is_fix && std::prev(later)->time == fix.time) return "a fix of that instant is taken already";
   const MixtureTrack& before = std::prev(later)->after;
   if (auto why = fix_refusal(fix, before)) return why;
-  Update u{fix.time, fix.mean, fix.covariance, {}};
+  Update u{fix.time, fix.mean, fix.covariance, {}, true};
   u.after = updated(before, u);
   auto at = kept_.insert(later, std::move(u));
   for (auto next = std::next(at); next != kept_.end(); at = next++) next->after = updated(at->after, *next);
@@ -231,10 +242,44 @@ std::optional<std::string> TrackerRole::take_fix(const PointPrediction& fix) {
   return std::nullopt;
 }
 
+std::optional<std::string> TrackerRole::take_sighting(const Reading& reading) {
+  if (!cell_) return "the scenario's tracker takes no sightings";
+  if (!track_ || kept_.empty()) return "no track yet";
+  if (reading.sensor >= cell_->size()) return "no sensor " + std::to_string(reading.sensor);
+  if (!std::isfinite(reading.time) || reading.time != kept_.back().time) return "not of the latest frame's time";
+  Measurement m;
+  try {
+    m = to_world(cell_->sensors[reading.sensor], scenario_.dimension, reading);
+  } catch (const ArgusError& e) {
+    return e.what();
+  }
+  const SensorModel& model = *cell_->sensors[reading.sensor].model;
+  const PointPrediction predicted = tracker_.predict_point(*track_, reading.time);
+  auto pseudo = sighting_as_position(m, model, predicted);
+  if (!pseudo) return "its sensor could not have seen the predicted position";
+  const double distance = nees(pseudo->mean, predicted.mean, predicted.covariance + pseudo->covariance);
+  if (distance > chi_square_quantile(0.999, scenario_.dimension))
+    return "inconsistent with the track (NEES " + std::to_string(distance) + ")";
+  Update u{reading.time, pseudo->mean, pseudo->covariance, {}, false};
+  u.after = tracker_.update(*track_, u.position, *u.covariance);
+  track_ = u.after;
+  kept_.push_back(std::move(u));
+  if (kept_.size() > kKeptUpdates) kept_.pop_front();
+  return std::nullopt;
+}
+
 ForecastMessage TrackerRole::on_tick(const TickMessage& tick) {
   // The frame first: a fix is never newer than the tick that carries it, and take_fix places it
   // among the frames by its time.
   if (tick.observation) observe(tick.time, *tick.observation);
+  for (const Reading& r : tick.sightings) {
+    if (auto why = take_sighting(r)) {
+      ++sightings_.refused;
+      sightings_.latest_refusal = std::move(*why);
+    } else {
+      ++sightings_.taken;
+    }
+  }
   if (tick.fix) {
     // A refused fix leaves the track as it was. One newer than its tick would put the track ahead
     // of the frames still to come, which it would then turn away.

@@ -42,8 +42,12 @@ void read_tracker(const Section& root, Scenario& s) {
                                                                 {"every-prediction", ReplanRule::kEveryPrediction}}))
     s.dispatch.replan_rule = *rule;
   if (auto v = t.optional_number("replan_confidence")) s.dispatch.replan_confidence = *v;
-  if (auto feedback = t.optional_choice<bool>("feedback", {{"none", false}, {"fused", true}}))
-    s.fused_feedback = *feedback;
+  if (auto feedback = t.optional_choice<int>("feedback", {{"none", 0}, {"fused", 1}, {"continuous", 2}})) {
+    s.fused_feedback = *feedback >= 1;
+    s.continuous_feedback = *feedback == 2;
+    if (s.continuous_feedback && s.dimension != 2)
+      t.required("feedback").fail("continuous is for planar cells: a sighting is a planar range and bearing");
+  }
 }
 
 void read_fusion(const Section& root, Scenario& s) {

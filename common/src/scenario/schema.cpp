@@ -203,13 +203,14 @@ std::vector<SchemaSection> build_schema() {
                  "planned point outside the new one's), `new-outside-planned` (naish2001a as written) or "
                  "`every-prediction` (every newer forecast replaces the point: the sensors re-aim at each "
                  "frame); docs/models.md, \"Replanning\""),
-           words(
-               "feedback", false, "tracker feedback", {"none", "fused"},
-               "`none` (default, the papers': the tracker sees the overhead camera alone) or `fused`: each "
-               "demand instant's sensor measurements, fused without the tracker's prior, are taken into the "
-               "track when more accurate than the overhead camera on every axis and consistent with the "
-               "track; argus-sim and the agents over DDS (protocol 6) run it, argus-train refuses it; docs/models.md, "
-               "\"Feeding the sensors' fix back\""),
+           words("feedback", false, "tracker feedback", {"none", "fused", "continuous"},
+                 "`none` (default, the papers': the tracker sees the overhead camera alone), `fused`: each "
+                 "demand instant's sensor measurements, fused without the tracker's prior, are taken into the "
+                 "track when more accurate than the overhead camera on every axis and consistent with the "
+                 "track (docs/models.md, \"Feeding the sensors' fix back\"), or `continuous`: that, and with "
+                 "every overhead frame the reading of every polar sensor that sees the object, in the plane "
+                 "(docs/models.md, \"Sensors that track\"); argus-sim and the agents over DDS run them, "
+                 "argus-train refuses them"),
        }});
   s.push_back(
       {"dispatch",

@@ -80,14 +80,15 @@ class LearningChooser final : public ActionChooser {
 
 // One lockstep run of the world and tracker with `dispatcher`; `on_demand(record)` sees each
 // demand instant as the world services it. Nothing is measured, so a scenario whose tracker
-// takes the sensors' fix (tracker.feedback: fused) is refused: it would train on another tracker
-// than the one it runs with.
+// takes the sensors' fix (tracker.feedback: fused or continuous) is refused: it would train on
+// another tracker than the one it runs with.
 template <typename OnDemand>
 EpisodeResult run_with(const Scenario& s, const SystemSpec& system, const Dispatcher& dispatcher, std::uint64_t seed,
                        OnDemand on_demand) {
   if (s.fused_feedback)
-    throw ScenarioError(s.source + ": tracker.feedback: fused: argus-train runs without measurements, so its tracker "
-                                   "would not take the sensors' fix; train on a copy without it");
+    throw ScenarioError(s.source + ": tracker.feedback: " + (s.continuous_feedback ? "continuous" : "fused") +
+                        ": argus-train runs without measurements, so its tracker would not take the sensors' fix; "
+                        "train on a copy without it");
   WorldRole world(s, system, seed);
   TrackerRole tracker(s);
   std::optional<DispatchPlan> plan;

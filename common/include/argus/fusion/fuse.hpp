@@ -75,6 +75,18 @@ void keep_in_workspace(Estimate& estimate, const Vec3& lo, const Vec3& hi, int d
 // information is singular (lines of sight that leave a direction unmeasured).
 std::optional<PointPrediction> measured_fix(std::span<const Measurement> measurements, int dimension, double time);
 
+// A planar polar reading (m.sighting, read by `model`) as a position measurement for a Kalman
+// filter whose prediction is `predicted`: the extended Kalman filter's linearisation at the
+// prediction, written as a point and a covariance. The range error goes along the predicted line
+// of sight, the bearing error across it at the predicted range; the range's variance is the
+// model's there, the bearing's the model's expected over the prediction's spread across the line
+// of sight (three points, exact for a variance quadratic in the bearing), at most pi^2. Why at
+// the prediction: read at the measured point, a bearing that is tenths of a radian off would
+// put the range along the wrong line (docs/models.md, "Sensors that track"). Nothing without a
+// sighting, at a predicted range of zero, or where the model could not see the prediction.
+std::optional<PointPrediction> sighting_as_position(const Measurement& m, const SensorModel& model,
+                                                    const PointPrediction& predicted);
+
 // Per axis (x, y[, z], and each normal component), intervals z_i +- interval_sigmas sigma_i,
 // fused with the largest n_f < n/2. Throws ArgusError for no measurement.
 Estimate optimal_region_fusion(std::span<const Measurement> measurements, int dimension, double interval_sigmas);

@@ -31,6 +31,10 @@ class CellSimulation {
   // The readings the members of `subset` that see the object at `truth` take now (a sensor
   // that cannot see it, occluded or out of view, has nothing to report), with `prior`.
   ReadingsMessage read(const std::vector<size_t>& subset, const Vec3& truth, int demand, const PointPrediction& prior);
+  // tracker.feedback: continuous: the readings every sensor that sees the object at `truth`
+  // takes now (demand -1), drawn from a noise stream of their own, so the demand instants'
+  // readings are the same with it and without.
+  std::vector<Reading> sight(const Vec3& truth);
 
  private:
   const Scenario& scenario_;
@@ -38,6 +42,7 @@ class CellSimulation {
   std::vector<RailState> states_;
   GaussianNoise noise_;
   ReadingSimulator readings_;
+  ReadingSimulator sightings_;
   double now_ = 0.0;
 };
 

@@ -25,6 +25,9 @@ struct TickMessage {
   // tracker.feedback: fused: the oldest fix of the sensors (FusedMessage::fix) not yet delivered,
   // each delivered once (WorldRole::attach_fix).
   std::optional<PointPrediction> fix;
+  // tracker.feedback: continuous: with the frame, the reading of every sensor that sees the
+  // object (demand -1), for the tracker to filter (TrackerRole::take_sighting).
+  std::vector<Reading> sightings;
 };
 
 // The tracker's forecast of the rolling horizon for a round.

@@ -98,6 +98,7 @@ class WorldRole {
   RunRecord record_;
   std::deque<ReadingsMessage> readings_;
   std::optional<Vec3> unsent_observation_;
+  std::vector<Reading> unsent_sightings_;  // continuous feedback: with the frame
   static constexpr size_t kMostUnsentFixes = 8;  // demand instants' worth: 4.8 s at naish2001a's spacing
   std::deque<PointPrediction> unsent_fixes_;  // in time order
   std::optional<DispatchPlan> plan_;
@@ -107,8 +108,8 @@ class WorldRole {
 class TrackerRole {
  public:
   explicit TrackerRole(const Scenario& scenario);
-  // Takes the tick's observation (if any) and fix (if any) into the track and forecasts the
-  // tick's window.
+  // Takes the tick's observation (if any), its sightings and its fix (if any) into the track and
+  // forecasts the tick's window.
   ForecastMessage on_tick(const TickMessage& tick);
   // Takes an observation into the track unless it is not newer than the last one taken (a
   // tracker that joins mid-run catches up on the run's observations this way; in a run it has
@@ -128,6 +129,11 @@ class TrackerRole {
     std::string latest_refusal;
   };
   const FixTally& fixes() const { return fixes_; }
+  // tracker.feedback: continuous. Takes a sensor's reading of the latest frame's instant into
+  // the track, linearised at the track's prediction (sighting_as_position), or says why not: no
+  // such sensor, not of that instant, not a polar reading, or inconsistent with the track.
+  std::optional<std::string> take_sighting(const Reading& reading);
+  const FixTally& sightings() const { return sightings_; }
 
  private:
   // An update of the track: an overhead frame (no covariance: the camera's) or a fix.
@@ -136,9 +142,11 @@ class TrackerRole {
     VecN position;
     std::optional<Covariance> covariance;
     MixtureTrack after;
+    bool is_fix = false;  // a demand instant's fix, rather than a frame or a sighting
   };
-  // Bounds the updates kept for a late fix (frames and fixes): 12.8 s of frames at 20 Hz.
-  static constexpr size_t kKeptUpdates = 256;
+  // Bounds the updates kept for a late fix (frames, sightings and fixes): 51 s of frames at
+  // 20 Hz, 10 s with four sightings per frame.
+  static constexpr size_t kKeptUpdates = 1024;
 
   MixtureTrack updated(const MixtureTrack& before, const Update& u) const;
   std::optional<std::string> fix_refusal(const PointPrediction& fix, const MixtureTrack& before) const;
@@ -150,6 +158,8 @@ class TrackerRole {
   std::optional<double> last_observed_;
   std::deque<Update> kept_;  // the latest updates, oldest first
   FixTally fixes_;
+  FixTally sightings_;
+  std::shared_ptr<const SensorCell> cell_;  // continuous feedback: where the sensors are
 };
 
 // The dispatcher `system` names (its registry entry: `dispatcher:` with `positioning:`,

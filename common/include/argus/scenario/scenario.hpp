@@ -99,6 +99,9 @@ struct Scenario {
   // `tracker.feedback: fused`: each demand instant's measurements, fused without the tracker's
   // prior, go back to the tracker (docs/models.md, "Feeding the sensors' fix back").
   bool fused_feedback = false;
+  // `tracker.feedback: continuous`: the fix as with `fused`, and with every overhead frame the
+  // reading of every sensor that sees the object (docs/models.md, "Sensors that track").
+  bool continuous_feedback = false;
   DemandSchedule schedule;
   DispatchOptions dispatch;
   MatrixNorm norm = MatrixNorm::kSpectral;
