@@ -52,7 +52,7 @@ done
 # every-prediction); sed edits of copies (every key edited
 # exists in the shipped files).
 declare -A aim_variants=(
-  [earlier-tracker]='s/^  model: .*/  model: constant-velocity/; s/^  process_noise: .*/  process_noise: 0.02/; s/^tracker:/tracker:\n  replan_rule: new-outside-planned/'
+  [earlier-tracker]='s/^  model: .*/  model: constant-velocity/; s/^  process_noise: .*/  process_noise: 0.02/; /^  manoeuvre_noise:/d; /^  mode_sojourn:/d; s/^tracker:/tracker:\n  replan_rule: new-outside-planned/'
   [expected-objective]='s/^dispatch:/dispatch:\n  objective: expected/'
   [every-prediction]='s/^tracker:/tracker:\n  replan_rule: every-prediction/'
   [fused-feedback]='s/^tracker:/tracker:\n  feedback: fused/'
@@ -60,10 +60,23 @@ declare -A aim_variants=(
   [expected-every-prediction-feedback]='s/^dispatch:/dispatch:\n  objective: expected/; s/^tracker:/tracker:\n  feedback: fused\n  replan_rule: every-prediction/'
   [continuous-feedback]='s/^tracker:/tracker:\n  feedback: continuous/'
   [every-prediction-continuous]='s/^tracker:/tracker:\n  feedback: continuous\n  replan_rule: every-prediction/'
+  [noise-free-camera]='s/^overhead:/overhead:\n  noise_free: true/'
 )
 for variant in "${!aim_variants[@]}"; do
   mkdir -p "$work/$variant"
+  [ "$variant" = noise-free-camera ] && continue  # the other cells' reference, below
   for scenario in naish2001-straight naish2001-parabolic; do
+    sed "${aim_variants[$variant]}" "$work/scenarios/$scenario.yaml" > "$work/$variant/$scenario.yaml"
+    run_seeds "$work/$variant/$scenario.yaml" "$work/$variant/$scenario"
+  done
+done
+# The same on the other shipped cells, with the options that apply to every cell (sensors that
+# track are for planar cells: the 3-D scenario refuses them), and with a noise-free overhead
+# camera: what an exact forecast would give these dispatchers.
+for variant in earlier-tracker every-prediction fused-feedback continuous-feedback every-prediction-continuous \
+  noise-free-camera; do
+  for scenario in cell16-straight cell64-straight-m8 cell64-loop laser-straight bakhtari2008-sim; do
+    [[ $variant == *continuous* && $scenario == bakhtari2008-sim ]] && continue
     sed "${aim_variants[$variant]}" "$work/scenarios/$scenario.yaml" > "$work/$variant/$scenario.yaml"
     run_seeds "$work/$variant/$scenario.yaml" "$work/$variant/$scenario"
   done

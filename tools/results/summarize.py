@@ -92,6 +92,7 @@ def main():
         out += ["", "The papers' orderings on these numbers (mean v_n):", ""] + checks(means) + [""]
     out += prior_section(runs, seeds)
     out += aim_section(runs, seeds)
+    out += aim_other_cells_section(runs, seeds)
     out += agents_against_heuristic(runs)
     out += cells_section(runs, seeds)
     out += laser_section(runs, seeds)
@@ -190,6 +191,66 @@ def aim_section(runs: Path, seeds: int):
     out.append(f"- {'holds' if not short else 'DOES NOT HOLD'}: every dynamic system reaches 1.5 with some option"
                + ("" if not short else "; short: " + "; ".join(
                    f"{scenario} {name} (best {r:.2f}, {label})" for (scenario, name), (r, label) in short.items())))
+    return out + [""]
+
+
+OTHER_CELLS = [("cell16-straight", "16 sensors, straight line"), ("cell64-straight-m8", "64 sensors, m = 8"),
+               ("cell64-loop", "64 sensors, rectangle"), ("laser-straight", "laser range finders"),
+               ("bakhtari2008-sim", "bakhtari2008's cameras (3-D)")]
+OTHER_AIM_VARIANTS = [("earlier-tracker", "earlier"), (None, "ours"), ("every-prediction", "every prediction"),
+                      ("fused-feedback", "fix fed back"), ("continuous-feedback", "sensors that track"),
+                      ("every-prediction-continuous", "every prediction, sensors that track"),
+                      ("noise-free-camera", "exact forecast")]
+
+
+def load_every_system(runs: Path, scenario: str):
+    """Each system's summaries over the seeds, for the systems the scenario has; None if not run."""
+    if not (runs / scenario).is_dir():
+        return None
+    table = {}
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        for summary in sorted(seed_dir.glob("*/summary.json")):
+            table.setdefault(summary.parent.name, []).append(json.loads(summary.read_text()))
+    return table
+
+
+def aim_other_cells_section(runs: Path, seeds: int):
+    out = ["## Aiming at the object on the other shipped cells (issue 16)", "",
+           f"Mean v_n / mean v_n(true) over seeds 1..{seeds}, columns as in the section before (the earlier "
+           "tracker is constant velocity with q = 0.02 and naish2001a's replanning test, on every cell). Sensors "
+           "that track are for planar cells: the 3-D scenario refuses `feedback: continuous` (–). *Exact "
+           "forecast*: the shipped scenario with a noise-free overhead camera (`overhead.noise_free: true`), so the "
+           "tracker's forecast is all but exact: what aiming at the object could at best give these dispatchers "
+           "on this cell. The dynamic systems of each cell; the ratios are v_n(true) over the earlier one's, for "
+           "each option (not the exact forecast).", "",
+           "| cell | system | " + " | ".join(label for _, label in OTHER_AIM_VARIANTS) + " | ratios |",
+           "|---|---|" + "---|" * (len(OTHER_AIM_VARIANTS) + 1)]
+    short, beyond_aim = [], []
+    for scenario, title in OTHER_CELLS:
+        tables = [load_every_system(runs / variant if variant else runs, scenario) for variant, _ in OTHER_AIM_VARIANTS]
+        for name in sorted(tables[0], key=list(tables[1]).index):
+            if name.startswith("static") or name == "non-dispatching" or name.endswith("-iddfs"):
+                continue  # not dynamic, or bakhtari2008's judge (its own section)
+            cells = [(mean(r["mean_v_n"] for r in t[name]), mean(r["mean_v_n_true"] for r in t[name])) if t else None
+                     for t in tables]
+            ratios = [c[1] / cells[0][1] if c and cells[0][1] > 0 else None for c in cells[1:-1]]
+            pair = " | ".join(f"{c[0]:.3f} / {c[1]:.3f}" if c else "–" for c in cells)
+            out.append(f"| {title} | {name} | {pair} | "
+                       f"{', '.join(f'{r:.2f}' if r is not None else '–' for r in ratios)} |")
+            best = max((r for r in ratios if r is not None), default=0.0)
+            exact = cells[-1][1] / cells[0][1] if cells[-1] and cells[0][1] > 0 else None
+            if best >= 1.5:
+                continue
+            if exact is not None and exact < 1.5:
+                beyond_aim.append(f"{title} {name} (best {best:.2f}, exact forecast {exact:.2f})")
+            else:
+                short.append(f"{title} {name} (best {best:.2f})")
+    out += ["", f"- {'holds' if not short else 'DOES NOT HOLD'}: every dynamic system reaches 1.5 with some option, "
+            "or not even an exact forecast would bring it there" + ("" if not short else "; short: " + "; ".join(short))]
+    if beyond_aim:
+        out.append("- where not even an exact forecast reaches 1.5, the object is lost to the sensors' speed or "
+                   "the dispatcher, not to the aim (v_n(true) is already close to v_n at the planned point): "
+                   + "; ".join(beyond_aim))
     return out + [""]
 
 

@@ -253,6 +253,7 @@ std::optional<std::string> TrackerRole::take_sighting(const Reading& reading) {
   } catch (const ArgusError& e) {
     return e.what();
   }
+  if (!m.sighting) return "not a planar range-and-bearing reading";
   const SensorModel& model = *cell_->sensors[reading.sensor].model;
   const PointPrediction predicted = tracker_.predict_point(*track_, reading.time);
   auto pseudo = sighting_as_position(m, model, predicted);
