@@ -70,6 +70,19 @@ for variant in "${!aim_variants[@]}"; do
     run_seeds "$work/$variant/$scenario.yaml" "$work/$variant/$scenario"
   done
 done
+# Sensors that track with one faulty sensor: the parabola with continuous feedback, a fault
+# appended to a copy (faults is not a key there).
+declare -A tracking_faults=(
+  [stuck]="  - {sensor: S1, kind: stuck, from: 2.0}"
+  [bias]="  - {sensor: S2, kind: bias, from: 0, offset: [0.01, -0.01]}"
+  [outliers]="  - {sensor: S3, kind: outliers, from: 0, probability: 0.2, sigma: 0.05}"
+)
+for fault in "${!tracking_faults[@]}"; do
+  mkdir -p "$work/continuous-$fault"
+  printf 'faults:\n%s\n' "${tracking_faults[$fault]}" |
+    cat "$work/continuous-feedback/naish2001-parabolic.yaml" - > "$work/continuous-$fault/naish2001-parabolic.yaml"
+  run_seeds "$work/continuous-$fault/naish2001-parabolic.yaml" "$work/continuous-$fault/naish2001-parabolic"
+done
 # The same on the other shipped cells, with the options that apply to every cell (sensors that
 # track are for planar cells: the 3-D scenario refuses them), and with a noise-free overhead
 # camera: what an exact forecast would give these dispatchers.

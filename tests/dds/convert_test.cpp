@@ -238,6 +238,7 @@ TEST(Convert, ATicksSightingsComeBackAsReadingsOfItsTimeAndStates) {
   tick.round = 4;
   tick.time = 1.25;
   tick.states = {RailState{0.1, 0.0, 0.5}, RailState{0.7, 0.0, 2.0}};
+  tick.observation = Vec3(0.4, 0.3, 0.0);
   Reading r;
   r.sensor = 1;
   r.demand = -1;
@@ -259,10 +260,18 @@ TEST(Convert, ATicksSightingsComeBackAsReadingsOfItsTimeAndStates) {
   tick.sightings[1].sensor = 2;
   EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 2); }).find("sighting of sensor 2, which it has no state of"),
             std::string::npos);
+  TickMessage finish = tick;  // a FINISH tick's states are not counted: the cell's size bounds the sightings
+  finish.action = RoundAction::kFinish;
+  finish.sightings = {r};
+  EXPECT_NE(error_of([&] { from_wire(to_wire(finish), 1); }).find("sighting of sensor 1, which it has no state of"),
+            std::string::npos);
   tick.sightings = {r};
   tick.sightings[0].values.x() = std::nan("");
   EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 2); }).find("a sighting holds a non-finite number"),
             std::string::npos);
+  tick.sightings = {r};
+  tick.observation.reset();
+  EXPECT_NE(error_of([&] { from_wire(to_wire(tick), 2); }).find("has sightings but no frame"), std::string::npos);
 }
 
 TEST(Convert, EveryCoordinationOutcomeOfTheLibraryIsInTheContract) {

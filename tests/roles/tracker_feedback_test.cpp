@@ -131,10 +131,10 @@ TEST(TrackerFeedback, WhatCannotHelpIsRefusedWithItsReason) {
 TEST(TrackerFeedback, OnlyTheLatestUpdatesAreKept) {
   const Scenario s = with_feedback();
   TrackerRole tracker(s);
-  observe_until(tracker, 1100);  // more frames than the 1024 updates kept
+  observe_until(tracker, 300);  // more frames than the 256 kept
   EXPECT_NE(tracker.take_fix(fix_at(0.05 * 10, on_line(0.05 * 10), 0.002)).value_or("taken").find("older than"),
             std::string::npos);
-  EXPECT_EQ(tracker.take_fix(fix_at(0.05 * 1050, on_line(0.05 * 1050), 0.002)), std::nullopt);
+  EXPECT_EQ(tracker.take_fix(fix_at(0.05 * 250, on_line(0.05 * 250), 0.002)), std::nullopt);
 }
 
 // Two crossing readings fix the point; two near-parallel ones leave a direction unmeasured.
@@ -276,7 +276,7 @@ class Sightings : public ::testing::Test {
     return out;
   }
 
-  // Each sensor turned to the object, as far as its stage allows; those that see it read it.
+  // Each sensor turned to the object (within its pan range on this cell); those that see it read it.
   static std::vector<Reading> readings_of(const SensorCell& cell, std::vector<RailState>& states, const Vec3& truth,
                                           double t, ReadingSimulator& sensors) {
     const Demand seen = cell.demand_at(truth, t);
@@ -298,9 +298,41 @@ TEST_F(Sightings, SharpenTheForecastAndKeepItConsistent) {
   const Forecasts camera = forecast_errors(false, 100), sighted = forecast_errors(true, 100);
   EXPECT_LT(sighted.rms_error, 0.4 * camera.rms_error);
   EXPECT_GT(sighted.mean_nees, 1.5);
-  EXPECT_LT(sighted.mean_nees, 2.3);
+  EXPECT_LT(sighted.mean_nees, 2.2);
   EXPECT_GT(sighted.taken, 40000u);
   EXPECT_LT(sighted.refused, sighted.taken / 1000);
+}
+
+// A late fix goes before the sightings after its time, which are read again at the prediction the
+// fix leaves: the track is the one taken in order. One fix per instant, sightings or not.
+TEST_F(Sightings, ALateFixGivesTheTrackOfOneTakenInOrder) {
+  Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-parabolic.yaml");
+  s.fused_feedback = s.continuous_feedback = true;
+  const SensorCell cell = make_cell(s, s.systems.front());
+  TrackerRole late(s), in_order(s);
+  ReadingSimulator sensors(cell, {}, 11);
+  GaussianNoise camera(12);
+  std::vector<RailState> states = initial_states(s, s.systems.front());
+  const double t_fix = 0.05 * 24;
+  const PointPrediction fix = fix_at(t_fix, object_position(s, t_fix) + Vec3(0.003, -0.002, 0.0), 0.004);
+  for (int frame = 0; frame <= 40; ++frame) {
+    const double t = 0.05 * frame;
+    TickMessage tick = tick_at(t);
+    tick.observation = object_position(s, t) + 0.02 * Vec3(camera.next(), camera.next(), 0.0);
+    tick.sightings = readings_of(cell, states, object_position(s, t), t, sensors);
+    late.on_tick(tick);
+    if (frame == 24) tick.fix = fix;
+    in_order.on_tick(tick);
+  }
+  ASSERT_EQ(in_order.fixes().taken, 1u);
+  ASSERT_EQ(late.take_fix(fix), std::nullopt);  // 16 frames late
+  EXPECT_EQ(late.take_fix(fix), "a fix of that instant is taken already");
+  const ForecastMessage a = late.on_tick(tick_at(2.0)), b = in_order.on_tick(tick_at(2.0));
+  ASSERT_EQ(a.horizon.size(), b.horizon.size());
+  for (size_t p = 0; p < a.horizon.size(); ++p) {
+    EXPECT_NEAR((a.horizon[p].mean - b.horizon[p].mean).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((a.horizon[p].covariance - b.horizon[p].covariance).norm(), 0.0, 1e-15);
+  }
 }
 
 // What the tracker turns away, each with its reason, counted; the track is left as it was.
@@ -314,16 +346,19 @@ TEST_F(Sightings, AreRefusedWhenTheyCannotBeTheLatestFramesOrAreFarOff) {
   Reading early = readings_of(cell, states, object_position(s, 0.0), 0.0, sensors).front();
   EXPECT_EQ(tracker.take_sighting(early), "no track yet");
   for (int frame = 0; frame <= 20; ++frame) tracker.observe(0.05 * frame, object_position(s, 0.05 * frame));
-  Reading now = readings_of(cell, states, object_position(s, 1.0), 1.0, sensors).front();
+  const std::vector<Reading> all = readings_of(cell, states, object_position(s, 1.0), 1.0, sensors);
+  ASSERT_GE(all.size(), 3u);
+  const Reading& now = all[0];
   EXPECT_EQ(tracker.take_sighting(now), std::nullopt);
   EXPECT_EQ(tracker.take_sighting(early), "not of the latest frame's time");
+  EXPECT_EQ(tracker.take_sighting(now), "a reading of that sensor at that time is taken already");
   Reading stranger = now;
   stranger.sensor = 9;
   EXPECT_EQ(tracker.take_sighting(stranger), "no sensor 9");
-  Reading far = now;
+  Reading far = all[1];
   far.values.x() += 0.2;  // 20 cm long: a stuck or faulty sensor
   EXPECT_NE(tracker.take_sighting(far)->find("inconsistent with the track"), std::string::npos);
-  Reading broken = now;
+  Reading broken = all[2];
   broken.values.y() = std::nan("");
   EXPECT_NE(tracker.take_sighting(broken)->find("not a finite number"), std::string::npos);
   Scenario camera_only = s;

@@ -92,6 +92,7 @@ def main():
         out += ["", "The papers' orderings on these numbers (mean v_n):", ""] + checks(means) + [""]
     out += prior_section(runs, seeds)
     out += aim_section(runs, seeds)
+    out += tracking_faults_section(runs, seeds)
     out += aim_other_cells_section(runs, seeds)
     out += agents_against_heuristic(runs)
     out += cells_section(runs, seeds)
@@ -148,6 +149,21 @@ AIM_VARIANTS = [  # directory under the results (None: the shipped scenarios), c
     ("continuous-feedback", "sensors that track"), ("every-prediction-continuous", "every prediction, sensors that track")]
 
 
+AIM_SYSTEMS = ["fast", "medium", "slow", "rotate-only", "fast-agents", "slow-agents"]
+
+
+def aim_miss(runs: Path, scenario: str, systems):
+    """Mean distance (m) from the planned demand point to the object at the demand instants."""
+    misses = []
+    for seed_dir in sorted((runs / scenario).glob("seed-*")):
+        for name in systems:
+            with open(seed_dir / name / "demands.csv") as f:
+                for r in csv.DictReader(f):
+                    misses.append(math.dist([float(r[f"pred_{a}"]) for a in "xyz"],
+                                            [float(r[f"true_{a}"]) for a in "xyz"]))
+    return mean(misses)
+
+
 def aim_section(runs: Path, seeds: int):
     out = ["## Aiming at the object: the tracker, replanning, the expected-information objective, the sensors' fix "
            "and sensors that track (issue 16)", "",
@@ -174,7 +190,7 @@ def aim_section(runs: Path, seeds: int):
     best_option = {}  # per scenario and system: the best ratio any option gives
     for scenario, title in SCENARIOS:
         tables = [load(runs / variant if variant else runs, scenario) for variant, _ in AIM_VARIANTS]
-        for name in ["fast", "medium", "slow", "rotate-only", "fast-agents", "slow-agents"]:
+        for name in AIM_SYSTEMS:
             cells = [(mean(r["mean_v_n"] for r in table[name]), mean(r["mean_v_n_true"] for r in table[name]))
                      for table in tables]
             replans = " / ".join(f"{mean(r['replans'] for r in tables[t][name]):.2f}" for t in (0, 1, 3))
@@ -191,6 +207,31 @@ def aim_section(runs: Path, seeds: int):
     out.append(f"- {'holds' if not short else 'DOES NOT HOLD'}: every dynamic system reaches 1.5 with some option"
                + ("" if not short else "; short: " + "; ".join(
                    f"{scenario} {name} (best {r:.2f}, {label})" for (scenario, name), (r, label) in short.items())))
+    out += ["", "Mean distance in mm from the planned demand point (the forecast the sensors were last turned to) to "
+            "the object at the demand instants, over the six systems above and every instant of every seed:", "",
+            "| scenario | " + " | ".join(label for _, label in AIM_VARIANTS) + " |", "|---|" + "---|" * len(AIM_VARIANTS)]
+    for scenario, title in SCENARIOS:
+        misses = [aim_miss(runs / variant if variant else runs, scenario, AIM_SYSTEMS) for variant, _ in AIM_VARIANTS]
+        out.append(f"| {title.split(' (')[0]} | " + " | ".join(f"{1000 * m:.1f}" for m in misses) + " |")
+    return out + [""]
+
+
+TRACKING_FAULTS = [("sound", None), ("S1 stuck from 2 s", "stuck"), ("S2 biased by (10, -10) mm", "bias"),
+          ("S3 with 20 % outliers of 5 cm", "outliers")]
+
+
+def tracking_faults_section(runs: Path, seeds: int):
+    out = ["## Sensors that track, with a faulty sensor (issue 16)", "",
+           f"The parabola with `tracker.feedback: continuous` and one fault appended (`faults:`), seeds 1..{seeds}: "
+           "mean v_n(true) / mean distance in mm from the planned point to the object at the demand instants. "
+           "Without the sensors' readings (ours) the distance is the first row of the table before's *ours* column.", "",
+           "| fault | " + " | ".join(AIM_SYSTEMS) + " |", "|---|" + "---|" * len(AIM_SYSTEMS)]
+    for label, fault in TRACKING_FAULTS:
+        base = runs / (f"continuous-{fault}" if fault else "continuous-feedback")
+        table = load(base, "naish2001-parabolic")
+        cells = [f"{mean(r['mean_v_n_true'] for r in table[n]):.3f} / "
+                 f"{1000 * aim_miss(base, 'naish2001-parabolic', [n]):.1f}" for n in AIM_SYSTEMS]
+        out.append(f"| {label} | " + " | ".join(cells) + " |")
     return out + [""]
 
 
@@ -219,13 +260,16 @@ def aim_other_cells_section(runs: Path, seeds: int):
            f"Mean v_n / mean v_n(true) over seeds 1..{seeds}, columns as in the section before (the earlier "
            "tracker is constant velocity with q = 0.02 and naish2001a's replanning test, on every cell). Sensors "
            "that track are for planar cells: the 3-D scenario refuses `feedback: continuous` (–). *Exact "
-           "forecast*: the shipped scenario with a noise-free overhead camera (`overhead.noise_free: true`), so the "
-           "tracker's forecast is all but exact: what aiming at the object could at best give these dispatchers "
-           "on this cell. The dynamic systems of each cell; the ratios are v_n(true) over the earlier one's, for "
-           "each option (not the exact forecast).", "",
-           "| cell | system | " + " | ".join(label for _, label in OTHER_AIM_VARIANTS) + " | ratios |",
-           "|---|---|" + "---|" * (len(OTHER_AIM_VARIANTS) + 1)]
-    short, beyond_aim = [], []
+           "forecast*: the shipped scenario with a noise-free overhead camera (`overhead.noise_free: true`): the "
+           "tracker still assumes the camera's noise and its motion model, but its forecast is all but exact. It is "
+           "a reference for what a better aim could give these dispatchers, not a bound: an option beats it by "
+           "a little on some rows. *v_n(true) / v_n*: the earlier run's, how much of what the sensors were "
+           "positioned for they see of the object. The dynamic systems of each cell; the ratios are v_n(true) over "
+           "the earlier one's, for each option (not the exact forecast).", "",
+           "| cell | system | " + " | ".join(label for _, label in OTHER_AIM_VARIANTS) +
+           " | v_n(true) / v_n | ratios |",
+           "|---|---|" + "---|" * (len(OTHER_AIM_VARIANTS) + 2)]
+    short, seen_already = [], []
     for scenario, title in OTHER_CELLS:
         tables = [load_every_system(runs / variant if variant else runs, scenario) for variant, _ in OTHER_AIM_VARIANTS]
         for name in sorted(tables[0], key=list(tables[1]).index):
@@ -235,22 +279,22 @@ def aim_other_cells_section(runs: Path, seeds: int):
                      for t in tables]
             ratios = [c[1] / cells[0][1] if c and cells[0][1] > 0 else None for c in cells[1:-1]]
             pair = " | ".join(f"{c[0]:.3f} / {c[1]:.3f}" if c else "–" for c in cells)
-            out.append(f"| {title} | {name} | {pair} | "
+            seen = cells[0][1] / cells[0][0] if cells[0][0] > 0 else 0.0
+            out.append(f"| {title} | {name} | {pair} | {seen:.2f} | "
                        f"{', '.join(f'{r:.2f}' if r is not None else '–' for r in ratios)} |")
             best = max((r for r in ratios if r is not None), default=0.0)
-            exact = cells[-1][1] / cells[0][1] if cells[-1] and cells[0][1] > 0 else None
             if best >= 1.5:
                 continue
-            if exact is not None and exact < 1.5:
-                beyond_aim.append(f"{title} {name} (best {best:.2f}, exact forecast {exact:.2f})")
-            else:
-                short.append(f"{title} {name} (best {best:.2f})")
-    out += ["", f"- {'holds' if not short else 'DOES NOT HOLD'}: every dynamic system reaches 1.5 with some option, "
-            "or not even an exact forecast would bring it there" + ("" if not short else "; short: " + "; ".join(short))]
-    if beyond_aim:
-        out.append("- where not even an exact forecast reaches 1.5, the object is lost to the sensors' speed or "
-                   "the dispatcher, not to the aim (v_n(true) is already close to v_n at the planned point): "
-                   + "; ".join(beyond_aim))
+            exact = cells[-1][1] / cells[0][1] if cells[-1] and cells[0][1] > 0 else float("nan")
+            entry = (f"{title} {name} (best {best:.2f}, exact forecast {exact:.2f}, earlier v_n(true) / v_n "
+                     f"{seen:.2f}{', 1.5 times would exceed 1' if 1.5 * cells[0][1] > 1 else ''})")
+            (seen_already if seen >= 0.85 else short).append(entry)
+    out += ["", f"- {'holds' if not short else 'DOES NOT HOLD'}: every dynamic system whose earlier v_n(true) was "
+            "below 0.85 of its v_n at the planned point (the aim lost the object) reaches 1.5 with some option"
+            + ("" if not short else "; short: " + "; ".join(short))]
+    if seen_already:
+        out.append("- DOES NOT HOLD: 1.5 for the systems that already saw the object as well as the planned point "
+                   "(v_n(true) / v_n at least 0.85): " + "; ".join(seen_already))
     return out + [""]
 
 

@@ -164,15 +164,19 @@ msg::Tick to_wire(const TickMessage& tick) {
 
 namespace {
 
-// The tick's sightings as readings of its time, each from the tick's state of its sensor: one per
-// sensor at most, of a sensor the tick has a state of, with finite values.
-std::vector<Reading> sightings_of(const msg::Tick& w, const TickMessage& t) {
+// The tick's sightings as readings of its time, each from the tick's state of its sensor: only
+// with a frame, one per sensor at most, of a sensor of the cell the tick has a state of, with
+// finite values.
+std::vector<Reading> sightings_of(const msg::Tick& w, const TickMessage& t, size_t sensors) {
   std::vector<Reading> out;
+  if (w.sightings().empty()) return out;
+  if (!t.observation) bad("tick", t.round, "has sightings but no frame");
+  std::vector<bool> seen(sensors, false);
   for (const msg::FrameSighting& x : w.sightings()) {
-    if (x.sensor() >= t.states.size())
+    if (x.sensor() >= sensors || x.sensor() >= t.states.size())
       bad("tick", t.round, "has a sighting of sensor " + std::to_string(x.sensor()) + ", which it has no state of");
-    const bool again = std::any_of(out.begin(), out.end(), [&](const Reading& r) { return r.sensor == x.sensor(); });
-    if (again) bad("tick", t.round, "has two sightings of sensor " + std::to_string(x.sensor()));
+    if (seen[x.sensor()]) bad("tick", t.round, "has two sightings of sensor " + std::to_string(x.sensor()));
+    seen[x.sensor()] = true;
     Reading r;
     r.sensor = x.sensor();
     r.demand = -1;
@@ -209,7 +213,7 @@ TickMessage from_wire(const msg::Tick& w, size_t sensors) {
       bad("tick", t.round, "a sensor state holds a non-finite number");
   }
   if (w.has_fix()) t.fix = local(w.fix(), "tick of round " + std::to_string(t.round));
-  t.sightings = sightings_of(w, t);
+  t.sightings = sightings_of(w, t, sensors);
   return t;
 }
 

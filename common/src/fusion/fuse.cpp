@@ -70,7 +70,7 @@ std::optional<PolarVariances> expected_polar_variances(const SensorModel& model,
   if (!at_mean || !std::isfinite(at_mean->bearing)) return std::nullopt;
   PolarVariances out{at_mean->range, 2.0 / 3.0 * at_mean->bearing};
   for (double side : {-1.0, 1.0}) {
-    const auto v = model.polar_variances(range, mean + side * std::sqrt(3.0) * spread);
+    const auto v = model.polar_variances(range, wrap_angle(mean + side * std::sqrt(3.0) * spread));
     out.bearing += (v ? v->bearing : std::numeric_limits<double>::infinity()) / 6.0;
   }
   return out;

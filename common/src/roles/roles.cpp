@@ -192,14 +192,42 @@ void TrackerRole::observe(double time, const Vec3& position) {
   const VecN z = head(position, scenario_.dimension);
   track_ = track_ ? tracker_.update(tracker_.predict(*track_, time), z) : tracker_.initialize(z, time);
   last_observed_ = time;
-  if (!scenario_.fused_feedback) return;  // nothing is ever filtered again
-  kept_.push_back({time, z, std::nullopt, *track_});
-  if (kept_.size() > kKeptUpdates) kept_.pop_front();
+  if (!scenario_.fused_feedback && !scenario_.continuous_feedback) return;  // nothing is ever filtered again
+  keep({time, Kind::kFrame, z, std::nullopt, std::nullopt, *track_});
+}
+
+void TrackerRole::keep(Update u) {
+  if (u.kind == Kind::kFrame) ++kept_frames_;
+  kept_.push_back(std::move(u));
+  // Bounded in frames, so that the time a late fix may be late by does not shrink with the
+  // sensors that see the object, and in all, so that a flood of anything else cannot grow it.
+  while (kept_frames_ > kKeptFrames || kept_.size() > kKeptFrames * kMostKeptPerFrame) drop_oldest_frame();
+}
+
+// The oldest update and what follows it up to the next frame: a sighting or a fix is never kept
+// without the frame it was filtered after.
+void TrackerRole::drop_oldest_frame() {
+  do {
+    if (kept_.front().kind == Kind::kFrame) --kept_frames_;
+    kept_.pop_front();
+  } while (!kept_.empty() && kept_.front().kind != Kind::kFrame);
 }
 
 MixtureTrack TrackerRole::updated(const MixtureTrack& before, const Update& u) const {
-  const MixtureTrack ahead = tracker_.predict(before, u.time);
-  return u.covariance ? tracker_.update(ahead, u.position, *u.covariance) : tracker_.update(ahead, u.position);
+  MixtureTrack ahead = tracker_.predict(before, u.time);
+  switch (u.kind) {
+    case Kind::kFrame:
+      return tracker_.update(ahead, u.position);
+    case Kind::kFix:
+      return tracker_.update(ahead, u.position, *u.covariance);
+    case Kind::kSighting: {
+      // Read again at this prediction, as it would have been read had the fix come in time; one
+      // the gate now turns away leaves the track as it was.
+      MixtureTrack after;
+      return sighted(ahead, *u.sighting, after) ? ahead : after;
+    }
+  }
+  return ahead;
 }
 
 std::optional<std::string> TrackerRole::fix_refusal(const PointPrediction& fix, const MixtureTrack& before) const {
@@ -230,15 +258,16 @@ std::optional<std::string> TrackerRole::take_fix(const PointPrediction& fix) {
   const auto later =
       std::upper_bound(kept_.begin(), kept_.end(), fix.time, [](double t, const Update& u) { return t < u.time; });
   if (later == kept_.begin()) return "older than the updates the tracker keeps";
-  if (std::prev(later)->is_fix && std::prev(later)->time == fix.time) return "a fix of that instant is taken already";
+  for (auto at = later; at != kept_.begin() && std::prev(at)->time == fix.time; --at)
+    if (std::prev(at)->kind == Kind::kFix) return "a fix of that instant is taken already";
   const MixtureTrack& before = std::prev(later)->after;
   if (auto why = fix_refusal(fix, before)) return why;
-  Update u{fix.time, fix.mean, fix.covariance, {}, true};
+  Update u{fix.time, Kind::kFix, fix.mean, fix.covariance, std::nullopt, {}};
   u.after = updated(before, u);
   auto at = kept_.insert(later, std::move(u));
   for (auto next = std::next(at); next != kept_.end(); at = next++) next->after = updated(at->after, *next);
-  if (kept_.size() > kKeptUpdates) kept_.pop_front();
   track_ = kept_.back().after;
+  while (kept_.size() > kKeptFrames * kMostKeptPerFrame) drop_oldest_frame();
   return std::nullopt;
 }
 
@@ -247,6 +276,18 @@ std::optional<std::string> TrackerRole::take_sighting(const Reading& reading) {
   if (!track_ || kept_.empty()) return "no track yet";
   if (reading.sensor >= cell_->size()) return "no sensor " + std::to_string(reading.sensor);
   if (!std::isfinite(reading.time) || reading.time != kept_.back().time) return "not of the latest frame's time";
+  for (auto u = kept_.rbegin(); u != kept_.rend() && u->time == reading.time; ++u)
+    if (u->kind == Kind::kSighting && u->sighting->sensor == reading.sensor)
+      return "a reading of that sensor at that time is taken already";
+  MixtureTrack after;
+  if (auto why = sighted(*track_, reading, after)) return why;
+  track_ = after;
+  keep({reading.time, Kind::kSighting, {}, std::nullopt, reading, std::move(after)});
+  return std::nullopt;
+}
+
+std::optional<std::string> TrackerRole::sighted(const MixtureTrack& track, const Reading& reading,
+                                                MixtureTrack& after) const {
   Measurement m;
   try {
     m = to_world(cell_->sensors[reading.sensor], scenario_.dimension, reading);
@@ -255,17 +296,13 @@ std::optional<std::string> TrackerRole::take_sighting(const Reading& reading) {
   }
   if (!m.sighting) return "not a planar range-and-bearing reading";
   const SensorModel& model = *cell_->sensors[reading.sensor].model;
-  const PointPrediction predicted = tracker_.predict_point(*track_, reading.time);
-  auto pseudo = sighting_as_position(m, model, predicted);
+  const PointPrediction predicted = tracker_.predict_point(track, reading.time);
+  const auto pseudo = sighting_as_position(m, model, predicted);
   if (!pseudo) return "its sensor could not have seen the predicted position";
   const double distance = nees(pseudo->mean, predicted.mean, predicted.covariance + pseudo->covariance);
   if (distance > chi_square_quantile(0.999, scenario_.dimension))
     return "inconsistent with the track (NEES " + std::to_string(distance) + ")";
-  Update u{reading.time, pseudo->mean, pseudo->covariance, {}, false};
-  u.after = tracker_.update(*track_, u.position, *u.covariance);
-  track_ = u.after;
-  kept_.push_back(std::move(u));
-  if (kept_.size() > kKeptUpdates) kept_.pop_front();
+  after = tracker_.update(track, pseudo->mean, pseudo->covariance);
   return std::nullopt;
 }
 
@@ -274,7 +311,8 @@ ForecastMessage TrackerRole::on_tick(const TickMessage& tick) {
   // among the frames by its time.
   if (tick.observation) observe(tick.time, *tick.observation);
   for (const Reading& r : tick.sightings) {
-    if (auto why = take_sighting(r)) {
+    auto why = tick.observation ? take_sighting(r) : std::optional<std::string>("not with a frame");
+    if (why) {
       ++sightings_.refused;
       sightings_.latest_refusal = std::move(*why);
     } else {

@@ -131,25 +131,35 @@ class TrackerRole {
   const FixTally& fixes() const { return fixes_; }
   // tracker.feedback: continuous. Takes a sensor's reading of the latest frame's instant into
   // the track, linearised at the track's prediction (sighting_as_position), or says why not: no
-  // such sensor, not of that instant, not a polar reading, or inconsistent with the track.
+  // such sensor, not of that frame's instant, that sensor's reading of it taken already, not a
+  // planar range and bearing, not finite, unseeable from where the sensor is, or inconsistent
+  // with the track (NEES above the 99.9 % chi-square quantile).
   std::optional<std::string> take_sighting(const Reading& reading);
   const FixTally& sightings() const { return sightings_; }
 
  private:
-  // An update of the track: an overhead frame (no covariance: the camera's) or a fix.
+  // An update of the track: an overhead frame (the camera's noise), a sensor's sighting (read
+  // again at the prediction when a late fix goes before it) or a demand instant's fix.
+  enum class Kind { kFrame, kSighting, kFix };
   struct Update {
     double time = 0.0;
-    VecN position;
-    std::optional<Covariance> covariance;
+    Kind kind = Kind::kFrame;
+    VecN position;  // a frame's or a fix's
+    std::optional<Covariance> covariance;  // a fix's
+    std::optional<Reading> sighting;  // a sighting's
     MixtureTrack after;
-    bool is_fix = false;  // a demand instant's fix, rather than a frame or a sighting
   };
-  // Bounds the updates kept for a late fix (frames, sightings and fixes): 51 s of frames at
-  // 20 Hz, 10 s with four sightings per frame.
-  static constexpr size_t kKeptUpdates = 1024;
+  // The updates kept for a late fix: the latest 256 frames (12.8 s at 20 Hz) with the sightings
+  // and fixes among them, and at most kMostKeptPerFrame updates a frame on average.
+  static constexpr size_t kKeptFrames = 256;
+  static constexpr size_t kMostKeptPerFrame = 8;
 
   MixtureTrack updated(const MixtureTrack& before, const Update& u) const;
+  // The track after `reading` at the track's time, or why the reading is refused.
+  std::optional<std::string> sighted(const MixtureTrack& track, const Reading& reading, MixtureTrack& after) const;
   std::optional<std::string> fix_refusal(const PointPrediction& fix, const MixtureTrack& before) const;
+  void keep(Update u);  // appends, then drops the oldest beyond the bounds
+  void drop_oldest_frame();
 
   const Scenario& scenario_;
   InteractingTracker tracker_;
@@ -157,6 +167,7 @@ class TrackerRole {
   std::optional<MixtureTrack> track_;
   std::optional<double> last_observed_;
   std::deque<Update> kept_;  // the latest updates, oldest first
+  size_t kept_frames_ = 0;
   FixTally fixes_;
   FixTally sightings_;
   std::shared_ptr<const SensorCell> cell_;  // continuous feedback: where the sensors are
