@@ -361,6 +361,12 @@ TEST_F(Sightings, AreRefusedWhenTheyCannotBeTheLatestFramesOrAreFarOff) {
   Reading broken = all[2];
   broken.values.y() = std::nan("");
   EXPECT_NE(tracker.take_sighting(broken)->find("not a finite number"), std::string::npos);
+  TickMessage frameless = tick_at(1.0);  // sightings on a tick without a frame
+  frameless.sightings = {all[2]};
+  frameless.sightings[0].values.y() = 0.0;
+  tracker.on_tick(frameless);
+  EXPECT_EQ(tracker.sightings().refused, 1u);
+  EXPECT_EQ(tracker.sightings().latest_refusal, "not with a frame");
   Scenario camera_only = s;
   camera_only.continuous_feedback = false;
   TrackerRole off(camera_only);

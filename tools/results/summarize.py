@@ -224,7 +224,7 @@ def tracking_faults_section(runs: Path, seeds: int):
     out = ["## Sensors that track, with a faulty sensor (issue 16)", "",
            f"The parabola with `tracker.feedback: continuous` and one fault appended (`faults:`), seeds 1..{seeds}: "
            "mean v_n(true) / mean distance in mm from the planned point to the object at the demand instants. "
-           "Without the sensors' readings (ours) the distance is the first row of the table before's *ours* column.", "",
+           "Without the sensors' readings (ours) the distance is the Parabola row of the table before's *ours* column.", "",
            "| fault | " + " | ".join(AIM_SYSTEMS) + " |", "|---|" + "---|" * len(AIM_SYSTEMS)]
     for label, fault in TRACKING_FAULTS:
         base = runs / (f"continuous-{fault}" if fault else "continuous-feedback")

@@ -177,7 +177,8 @@ void WorldRole::attach_fix(TickMessage& tick) {
 EpisodeResult WorldRole::result() const { return record_.result(); }
 
 TrackerRole::TrackerRole(const Scenario& scenario)
-    : scenario_(scenario), tracker_(scenario.tracker), demand_times_(demand_times(scenario)) {
+    : scenario_(scenario), tracker_(scenario.tracker), demand_times_(demand_times(scenario)),
+      most_kept_(kKeptFrames * (scenario.sensors.size() + 2)) {
   // The sensors' geometry (rails, heads, models) is the same in every system; their speeds are
   // not the tracker's concern.
   if (scenario.continuous_feedback && !scenario.systems.empty())
@@ -201,7 +202,7 @@ void TrackerRole::keep(Update u) {
   kept_.push_back(std::move(u));
   // Bounded in frames, so that the time a late fix may be late by does not shrink with the
   // sensors that see the object, and in all, so that a flood of anything else cannot grow it.
-  while (kept_frames_ > kKeptFrames || kept_.size() > kKeptFrames * kMostKeptPerFrame) drop_oldest_frame();
+  while (kept_frames_ > kKeptFrames || kept_.size() > most_kept_) drop_oldest_frame();
 }
 
 // The oldest update and what follows it up to the next frame: a sighting or a fix is never kept
@@ -267,7 +268,7 @@ std::optional<std::string> TrackerRole::take_fix(const PointPrediction& fix) {
   auto at = kept_.insert(later, std::move(u));
   for (auto next = std::next(at); next != kept_.end(); at = next++) next->after = updated(at->after, *next);
   track_ = kept_.back().after;
-  while (kept_.size() > kKeptFrames * kMostKeptPerFrame) drop_oldest_frame();
+  while (kept_.size() > most_kept_) drop_oldest_frame();
   return std::nullopt;
 }
 
@@ -275,7 +276,7 @@ std::optional<std::string> TrackerRole::take_sighting(const Reading& reading) {
   if (!cell_) return "the scenario's tracker takes no sightings";
   if (!track_ || kept_.empty()) return "no track yet";
   if (reading.sensor >= cell_->size()) return "no sensor " + std::to_string(reading.sensor);
-  if (!std::isfinite(reading.time) || reading.time != kept_.back().time) return "not of the latest frame's time";
+  if (!last_observed_ || reading.time != *last_observed_) return "not of the latest frame's time";
   for (auto u = kept_.rbegin(); u != kept_.rend() && u->time == reading.time; ++u)
     if (u->kind == Kind::kSighting && u->sighting->sensor == reading.sensor)
       return "a reading of that sensor at that time is taken already";

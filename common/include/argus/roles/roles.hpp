@@ -150,9 +150,9 @@ class TrackerRole {
     MixtureTrack after;
   };
   // The updates kept for a late fix: the latest 256 frames (12.8 s at 20 Hz) with the sightings
-  // and fixes among them, and at most kMostKeptPerFrame updates a frame on average.
+  // and fixes among them; in all at most most_kept_, room for a sighting of every sensor and a
+  // fix with each of those frames.
   static constexpr size_t kKeptFrames = 256;
-  static constexpr size_t kMostKeptPerFrame = 8;
 
   MixtureTrack updated(const MixtureTrack& before, const Update& u) const;
   // The track after `reading` at the track's time, or why the reading is refused.
@@ -168,6 +168,7 @@ class TrackerRole {
   std::optional<double> last_observed_;
   std::deque<Update> kept_;  // the latest updates, oldest first
   size_t kept_frames_ = 0;
+  size_t most_kept_ = 0;
   FixTally fixes_;
   FixTally sightings_;
   std::shared_ptr<const SensorCell> cell_;  // continuous feedback: where the sensors are
