@@ -37,6 +37,16 @@ void observe_until(TrackerRole& tracker, int frames) {
   for (int k = 0; k < frames; ++k) tracker.observe(0.05 * k, on_line(0.05 * k));
 }
 
+// Both trackers forecast the same horizon at `time`, to rounding.
+void expect_same_forecasts(TrackerRole& a, TrackerRole& b, double time) {
+  const ForecastMessage fa = a.on_tick(tick_at(time)), fb = b.on_tick(tick_at(time));
+  ASSERT_EQ(fa.horizon.size(), fb.horizon.size());
+  for (size_t p = 0; p < fa.horizon.size(); ++p) {
+    EXPECT_NEAR((fa.horizon[p].mean - fb.horizon[p].mean).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((fa.horizon[p].covariance - fb.horizon[p].covariance).norm(), 0.0, 1e-15);
+  }
+}
+
 TEST(TrackerFeedback, AFixMoreAccurateThanTheCameraTightensTheForecast) {
   const Scenario s = with_feedback();
   TrackerRole plain(s), fed(s);
@@ -85,12 +95,7 @@ TEST(TrackerFeedback, AFixInThePastIsFilteredInTimeOrder) {
     late.observe(0.05 * k, on_line(0.05 * k));
   }
   ASSERT_EQ(late.take_fix(fix), std::nullopt);  // arrives 13 frames after its time
-  const ForecastMessage a = late.on_tick(tick_at(1.0)), b = in_order.on_tick(tick_at(1.0));
-  ASSERT_EQ(a.horizon.size(), b.horizon.size());
-  for (size_t p = 0; p < a.horizon.size(); ++p) {
-    EXPECT_NEAR((a.horizon[p].mean - b.horizon[p].mean).norm(), 0.0, 1e-12);
-    EXPECT_NEAR((a.horizon[p].covariance - b.horizon[p].covariance).norm(), 0.0, 1e-15);
-  }
+  expect_same_forecasts(late, in_order, 1.0);
 }
 
 TEST(TrackerFeedback, WhatCannotHelpIsRefusedWithItsReason) {
@@ -239,11 +244,17 @@ class Sightings : public ::testing::Test {
     size_t refused = 0;
   };
 
+  // The parabola, its tracker taking the sensors' readings with every frame or not.
+  static Scenario parabola(bool sighted = true) {
+    Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-parabolic.yaml");
+    s.fused_feedback = s.continuous_feedback = sighted;
+    return s;
+  }
+
   // `runs` runs of the parabola; the forecast of each demand instant from the frame 0.05 s
   // before it, over the instants after the first second.
   static Forecasts forecast_errors(bool sighted, int runs) {
-    Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-parabolic.yaml");
-    s.fused_feedback = s.continuous_feedback = sighted;
+    const Scenario s = parabola(sighted);
     const SensorCell cell = make_cell(s, s.systems.front());
     const std::vector<double> demands = demand_times(s);
     Forecasts out;
@@ -306,8 +317,7 @@ TEST_F(Sightings, SharpenTheForecastAndKeepItConsistent) {
 // A late fix goes before the sightings after its time, which are read again at the prediction the
 // fix leaves: the track is the one taken in order. One fix per instant, sightings or not.
 TEST_F(Sightings, ALateFixGivesTheTrackOfOneTakenInOrder) {
-  Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-parabolic.yaml");
-  s.fused_feedback = s.continuous_feedback = true;
+  const Scenario s = parabola();
   const SensorCell cell = make_cell(s, s.systems.front());
   TrackerRole late(s), in_order(s);
   ReadingSimulator sensors(cell, {}, 11);
@@ -327,18 +337,12 @@ TEST_F(Sightings, ALateFixGivesTheTrackOfOneTakenInOrder) {
   ASSERT_EQ(in_order.fixes().taken, 1u);
   ASSERT_EQ(late.take_fix(fix), std::nullopt);  // 16 frames late
   EXPECT_EQ(late.take_fix(fix), "a fix of that instant is taken already");
-  const ForecastMessage a = late.on_tick(tick_at(2.0)), b = in_order.on_tick(tick_at(2.0));
-  ASSERT_EQ(a.horizon.size(), b.horizon.size());
-  for (size_t p = 0; p < a.horizon.size(); ++p) {
-    EXPECT_NEAR((a.horizon[p].mean - b.horizon[p].mean).norm(), 0.0, 1e-12);
-    EXPECT_NEAR((a.horizon[p].covariance - b.horizon[p].covariance).norm(), 0.0, 1e-15);
-  }
+  expect_same_forecasts(late, in_order, 2.0);
 }
 
 // What the tracker turns away, each with its reason, counted; the track is left as it was.
 TEST_F(Sightings, AreRefusedWhenTheyCannotBeTheLatestFramesOrAreFarOff) {
-  Scenario s = load_scenario(ARGUS_SOURCE_DIR "/deploy/scenarios/naish2001-parabolic.yaml");
-  s.fused_feedback = s.continuous_feedback = true;
+  const Scenario s = parabola();
   const SensorCell cell = make_cell(s, s.systems.front());
   TrackerRole tracker(s);
   ReadingSimulator sensors(cell, {}, 7);
