@@ -311,26 +311,13 @@ ForecastMessage TrackerRole::on_tick(const TickMessage& tick) {
   // The frame first: a fix is never newer than the tick that carries it, and take_fix places it
   // among the frames by its time.
   if (tick.observation) observe(tick.time, *tick.observation);
-  for (const Reading& r : tick.sightings) {
-    auto why = tick.observation ? take_sighting(r) : std::optional<std::string>("not with a frame");
-    if (why) {
-      ++sightings_.refused;
-      sightings_.latest_refusal = std::move(*why);
-    } else {
-      ++sightings_.taken;
-    }
-  }
+  for (const Reading& r : tick.sightings)
+    sightings_.count(tick.observation ? take_sighting(r) : std::optional<std::string>("not with a frame"));
   if (tick.fix) {
     // A refused fix leaves the track as it was. One newer than its tick would put the track ahead
     // of the frames still to come, which it would then turn away.
-    auto why = tick.fix->time > tick.time ? std::optional<std::string>("newer than the tick that carries it")
-                                          : take_fix(*tick.fix);
-    if (why) {
-      ++fixes_.refused;
-      fixes_.latest_refusal = std::move(*why);
-    } else {
-      ++fixes_.taken;
-    }
+    fixes_.count(tick.fix->time > tick.time ? std::optional<std::string>("newer than the tick that carries it")
+                                            : take_fix(*tick.fix));
   }
   if (!track_)
     throw ArgusError("tracker: round " + std::to_string(tick.round) + " asks for a forecast before any observation");

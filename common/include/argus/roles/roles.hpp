@@ -22,6 +22,9 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
+#include <string>
+#include <utility>
 
 namespace argus {
 
@@ -127,6 +130,15 @@ class TrackerRole {
     size_t taken = 0;
     size_t refused = 0;
     std::string latest_refusal;
+    // Counts one: taken when there is no refusal.
+    void count(std::optional<std::string> refusal) {
+      if (!refusal) {
+        ++taken;
+        return;
+      }
+      ++refused;
+      latest_refusal = std::move(*refusal);
+    }
   };
   const FixTally& fixes() const { return fixes_; }
   // tracker.feedback: continuous. Takes a sensor's reading of the latest frame's instant into
